@@ -1,0 +1,16 @@
+# mvreid: the command line. Every app/cli/*.cpp registers its subcommands itself
+# (see cli/command.hpp), so adding a subcommand touches no shared file.
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(mvreid ${cli_sources})
+mvreid_warnings(mvreid)
+target_include_directories(mvreid PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mvreid PRIVATE mvreid_core CLI11::CLI11)
+install(TARGETS mvreid RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(MVREID_BUILD_GUI)
+  file(GLOB studio_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/studio/*.cpp)
+  add_executable(mvreid-studio ${studio_sources})
+  mvreid_warnings(mvreid-studio)
+  target_link_libraries(mvreid-studio PRIVATE mvreid_widgets)
+  install(TARGETS mvreid-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

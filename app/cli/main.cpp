@@ -1,0 +1,81 @@
+// mvreid: the command-line driver. Subcommands register themselves (command.hpp).
+
+#include <iostream>
+
+#include <opencv2/core/utility.hpp>
+
+#include "cli/command.hpp"
+#include "util/error.hpp"
+#include "util/json_file.hpp"
+
+namespace mvreid::cli {
+
+std::vector<Setup>& commandRegistry() {
+  static std::vector<Setup> registry;
+  return registry;
+}
+
+void emitJson(const nlohmann::json& json, const std::string& output) {
+  if (output.empty() || output == "-") {
+    std::cout << json.dump(2) << "\n";
+  } else {
+    writeJsonFileAtomic(output, json);
+  }
+}
+
+std::vector<int> parseRange(const std::string& text, const std::string& option) {
+  std::vector<int> out;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const std::size_t comma = text.find(',', pos);
+    const std::string part = text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+    if (!part.empty()) {
+      try {
+        const std::size_t dash = part.find('-', 1);
+        std::size_t used = 0;
+        if (dash == std::string::npos) {
+          out.push_back(std::stoi(part, &used));
+          if (used != part.size()) throw std::invalid_argument(part);
+        } else {
+          const int a = std::stoi(part.substr(0, dash));
+          const int b = std::stoi(part.substr(dash + 1));
+          if (b < a) throw std::invalid_argument(part);
+          for (int i = a; i <= b; ++i) out.push_back(i);
+        }
+      } catch (const std::exception&) {
+        throw Error("", "", option, "expected a list like 0-4,7 but got \"" + part + "\"");
+      }
+    }
+    if (comma == std::string::npos) break;
+    pos = comma + 1;
+  }
+  return out;
+}
+
+}  // namespace mvreid::cli
+
+int main(int argc, char** argv) {
+  CLI::App app{"mvreid: people re-identification in calibrated multi-camera networks"};
+  app.set_version_flag("--version", std::string("mvreid ") + MVREID_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough(false);
+  for (const auto& setup : mvreid::cli::commandRegistry()) setup(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const mvreid::Cancelled&) {
+    std::cerr << "mvreid: cancelled\n";
+    return 130;
+  } catch (const mvreid::Error& e) {
+    std::cerr << "mvreid: " << e.what() << "\n";
+    return 1;
+  } catch (const cv::Exception& e) {
+    std::cerr << "mvreid: OpenCV: " << e.err << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "mvreid: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,55 @@
+# Dependency discovery, Debian 12 packages only.
+# Traps of this distribution (see DESIGN.md):
+#  - libvtkGUISupportQt and libopencv_highgui link Qt5: never ask for them.
+#  - find_package(PCL) pulls in VTK::GUISupportQt: PCL libraries are linked directly.
+#  - VTK::mpi needs MPI::MPI_C: language C is enabled at the top level.
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d videoio)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+
+if(MVREID_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(MVREID_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+# ROS bag import is optional: Debian's librosbag works without a ROS installation.
+find_library(MVREID_ROSBAG_LIB rosbag)
+find_path(MVREID_ROSBAG_INCLUDE rosbag/bag.h)
+set(MVREID_HAVE_ROSBAG OFF)
+if(MVREID_ROSBAG_LIB AND MVREID_ROSBAG_INCLUDE)
+  set(MVREID_HAVE_ROSBAG ON)
+  add_library(mvreid_rosbag INTERFACE)
+  target_include_directories(mvreid_rosbag SYSTEM INTERFACE
+    /usr/include/pluginlib /usr/include/class_loader /usr/include/rcpputils
+    /usr/include/rcutils /usr/include/ament_index_cpp)
+  target_link_libraries(mvreid_rosbag INTERFACE rosbag rosbag_storage roscpp_serialization
+    rostime cpp_common console_bridge boost_filesystem)
+endif()
+
+if(MVREID_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Charts Svg Concurrent Test LinguistTools)
+  # Only non-Qt VTK modules.
+  find_package(VTK 9.1 REQUIRED COMPONENTS
+    CommonCore CommonDataModel CommonColor CommonTransforms FiltersCore FiltersSources FiltersGeneral
+    RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType RenderingLOD
+    InteractionStyle InteractionWidgets IOImage ImagingCore)
+  find_package(Boost REQUIRED COMPONENTS system filesystem)
+
+  # PCL linked directly, never through find_package(PCL).
+  find_path(MVREID_PCL_INCLUDE pcl/visualization/pcl_visualizer.h PATH_SUFFIXES pcl-1.13 REQUIRED)
+  add_library(mvreid_pcl INTERFACE)
+  target_include_directories(mvreid_pcl SYSTEM INTERFACE ${MVREID_PCL_INCLUDE})
+  foreach(lib pcl_common pcl_visualization pcl_io pcl_kdtree pcl_search)
+    find_library(MVREID_${lib}_LIB ${lib} REQUIRED)
+    target_link_libraries(mvreid_pcl INTERFACE ${MVREID_${lib}_LIB})
+  endforeach()
+  target_link_libraries(mvreid_pcl INTERFACE ${VTK_LIBRARIES} Eigen3::Eigen Boost::system Boost::filesystem)
+endif()

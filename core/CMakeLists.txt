@@ -1,0 +1,60 @@
+# libmvreid_core: every algorithm and file format. No Qt, VTK or PCL here.
+# One static library per module (sources globbed from core/<module>/), so each
+# module builds and tests on its own; mvreid_core gathers them all.
+
+function(mvreid_core_module name)
+  cmake_parse_arguments(M "" "" "DEPENDS;LIBS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  if(NOT sources)
+    add_library(mvreid_${name} INTERFACE)
+    target_include_directories(mvreid_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+    foreach(dep ${M_DEPENDS})
+      target_link_libraries(mvreid_${name} INTERFACE mvreid_${dep})
+    endforeach()
+    target_link_libraries(mvreid_${name} INTERFACE ${M_LIBS})
+    return()
+  endif()
+  add_library(mvreid_${name} STATIC ${sources})
+  mvreid_warnings(mvreid_${name})
+  target_include_directories(mvreid_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  foreach(dep ${M_DEPENDS})
+    target_link_libraries(mvreid_${name} PUBLIC mvreid_${dep})
+  endforeach()
+  target_link_libraries(mvreid_${name} PUBLIC ${M_LIBS})
+endfunction()
+
+set(MVREID_OPENCV opencv_core opencv_imgproc opencv_imgcodecs)
+
+mvreid_core_module(util       LIBS Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
+mvreid_core_module(geometry   DEPENDS util LIBS ${MVREID_OPENCV} opencv_calib3d)
+mvreid_core_module(calibration DEPENDS geometry util LIBS ${MVREID_OPENCV})
+mvreid_core_module(skeleton   DEPENDS util)
+mvreid_core_module(pose       DEPENDS skeleton util LIBS ${MVREID_OPENCV} PkgConfig::MATIO)
+mvreid_core_module(eval       DEPENDS skeleton geometry util)
+mvreid_core_module(dataset    DEPENDS calibration geometry skeleton util LIBS ${MVREID_OPENCV} opencv_videoio)
+mvreid_core_module(fusion     DEPENDS geometry skeleton pose dataset util)
+mvreid_core_module(features   DEPENDS util LIBS ${MVREID_OPENCV} opencv_features2d)
+mvreid_core_module(reid       DEPENDS features skeleton eval dataset util)
+mvreid_core_module(pipeline   DEPENDS pose fusion reid dataset eval util)
+
+# PUBLIC for a compiled module, INTERFACE while a module has no sources yet.
+function(mvreid_scope target out)
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    set(${out} INTERFACE PARENT_SCOPE)
+  else()
+    set(${out} PUBLIC PARENT_SCOPE)
+  endif()
+endfunction()
+
+if(MVREID_HAVE_ROSBAG)
+  mvreid_scope(mvreid_dataset scope)
+  target_link_libraries(mvreid_dataset ${scope} mvreid_rosbag)
+  target_compile_definitions(mvreid_dataset ${scope} MVREID_HAVE_ROSBAG=1)
+endif()
+
+add_library(mvreid_core INTERFACE)
+target_link_libraries(mvreid_core INTERFACE
+  mvreid_util mvreid_geometry mvreid_calibration mvreid_skeleton mvreid_pose mvreid_eval
+  mvreid_dataset mvreid_fusion mvreid_features mvreid_reid mvreid_pipeline)
+target_compile_definitions(mvreid_util PUBLIC MVREID_VERSION="${PROJECT_VERSION}")

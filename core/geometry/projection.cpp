@@ -1,0 +1,73 @@
+#include "geometry/projection.hpp"
+
+#include <cmath>
+
+namespace mvreid {
+
+Eigen::Vector2d distortNormalized(const Eigen::Vector2d& xn, const std::vector<double>& d) {
+  auto at = [&d](std::size_t i) { return i < d.size() ? d[i] : 0.0; };
+  const double k1 = at(0), k2 = at(1), p1 = at(2), p2 = at(3), k3 = at(4), k4 = at(5), k5 = at(6), k6 = at(7);
+  const double x = xn.x(), y = xn.y();
+  const double r2 = x * x + y * y, r4 = r2 * r2, r6 = r4 * r2;
+  const double radial = (1 + k1 * r2 + k2 * r4 + k3 * r6) / (1 + k4 * r2 + k5 * r4 + k6 * r6);
+  return {x * radial + 2 * p1 * x * y + p2 * (r2 + 2 * x * x),
+          y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y};
+}
+
+Eigen::Vector2d undistortNormalized(const Eigen::Vector2d& xd, const std::vector<double>& d) {
+  bool any = false;
+  for (double v : d) any = any || v != 0.0;
+  if (!any) return xd;
+  // Newton's method on f(x) = distort(x) - xd with a numeric Jacobian: converges in a few
+  // steps where OpenCV's fixed-point iteration needs many.
+  Eigen::Vector2d x = xd;
+  for (int it = 0; it < 30; ++it) {
+    const Eigen::Vector2d f = distortNormalized(x, d) - xd;
+    if (f.norm() < 1e-15) break;
+    const double h = 1e-7;
+    Eigen::Matrix2d J;
+    J.col(0) = (distortNormalized(x + Eigen::Vector2d(h, 0), d) - distortNormalized(x - Eigen::Vector2d(h, 0), d)) / (2 * h);
+    J.col(1) = (distortNormalized(x + Eigen::Vector2d(0, h), d) - distortNormalized(x - Eigen::Vector2d(0, h), d)) / (2 * h);
+    const double det = J.determinant();
+    if (!(std::abs(det) > 1e-12)) break;
+    const Eigen::Vector2d step = J.inverse() * f;
+    x -= step;
+    if (step.norm() < 1e-16) break;
+  }
+  return x;
+}
+
+double depthInCamera(const Camera& camera, const Eigen::Vector3d& X) { return camera.R.row(2).dot(X) + camera.t.z(); }
+
+Eigen::Vector2d projectPointUnchecked(const Camera& camera, const Eigen::Vector3d& X) {
+  const Eigen::Vector3d xc = camera.R * X + camera.t;
+  Eigen::Vector2d xn(xc.x() / xc.z(), xc.y() / xc.z());
+  if (camera.hasDistortion()) xn = distortNormalized(xn, camera.distortion);
+  const Eigen::Matrix3d& K = camera.K;
+  return {K(0, 0) * xn.x() + K(0, 1) * xn.y() + K(0, 2), K(1, 1) * xn.y() + K(1, 2)};
+}
+
+std::optional<Eigen::Vector2d> projectPoint(const Camera& camera, const Eigen::Vector3d& X) {
+  if (!(depthInCamera(camera, X) > 1e-9)) return std::nullopt;
+  return projectPointUnchecked(camera, X);
+}
+
+Eigen::Vector2d pixelToNormalized(const Camera& camera, const Eigen::Vector2d& pixel) {
+  const Eigen::Matrix3d& K = camera.K;
+  const double yn = (pixel.y() - K(1, 2)) / K(1, 1);
+  const double xn = (pixel.x() - K(0, 2) - K(0, 1) * yn) / K(0, 0);
+  return undistortNormalized({xn, yn}, camera.distortion);
+}
+
+Eigen::Vector3d pixelToRay(const Camera& camera, const Eigen::Vector2d& pixel) {
+  const Eigen::Vector2d xn = pixelToNormalized(camera, pixel);
+  return Eigen::Vector3d(xn.x(), xn.y(), 1.0).normalized();
+}
+
+Eigen::Vector2d undistortPixel(const Camera& camera, const Eigen::Vector2d& pixel) {
+  const Eigen::Vector2d xn = pixelToNormalized(camera, pixel);
+  const Eigen::Matrix3d& K = camera.K;
+  return {K(0, 0) * xn.x() + K(0, 1) * xn.y() + K(0, 2), K(1, 1) * xn.y() + K(1, 2)};
+}
+
+}  // namespace mvreid

@@ -1,0 +1,46 @@
+#pragma once
+// JSON files: reading with errors that name the file and the field, and
+// atomic writing (temporary file, fsync, rename) so a kill never leaves a torn file.
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace mvreid {
+
+using Json = nlohmann::json;
+
+// Parses a JSON file; throws Error naming the file (and line/column on syntax errors).
+Json readJsonFile(const std::filesystem::path& path);
+
+// Writes bytes to `path` atomically: temporary file in the same folder, fsync, rename, fsync dir.
+void writeFileAtomic(const std::filesystem::path& path, const std::string& bytes);
+void writeJsonFileAtomic(const std::filesystem::path& path, const Json& json, int indent = 2);
+
+// Reads a whole file as bytes; throws Error naming the file.
+std::string readFileBytes(const std::filesystem::path& path);
+
+// Typed access to JSON fields with errors naming the file, item and field.
+class JsonReader {
+public:
+  JsonReader(std::string file, std::string item = {}) : file_(std::move(file)), item_(std::move(item)) {}
+
+  const Json& require(const Json& object, const std::string& field) const;
+  double number(const Json& object, const std::string& field) const;
+  double number(const Json& object, const std::string& field, double fallback) const;
+  int integer(const Json& object, const std::string& field) const;
+  std::string string(const Json& object, const std::string& field) const;
+  // A rows x cols matrix written as nested arrays [[...],[...]] or as a flat array of rows*cols.
+  std::vector<double> matrix(const Json& object, const std::string& field, int rows, int cols) const;
+  std::vector<double> vector(const Json& object, const std::string& field) const;
+
+  [[noreturn]] void fail(const std::string& field, const std::string& message) const;
+  JsonReader withItem(std::string item) const { return JsonReader(file_, std::move(item)); }
+  const std::string& file() const { return file_; }
+
+private:
+  std::string file_, item_;
+};
+
+}  // namespace mvreid

@@ -1,0 +1,1 @@
+# CPack and desktop integration.

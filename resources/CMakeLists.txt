@@ -1,0 +1,1 @@
+# Default settings and icons; installed with the program.

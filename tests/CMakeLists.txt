@@ -1,0 +1,53 @@
+# One GoogleTest binary per core module: tests/<module>/*.cpp -> test_<module>.
+# Widget tests (Qt Test) live in tests/widgets, one binary per file.
+# Benchmarks: tests/bench/bench_*.cpp, one Google Benchmark binary each.
+
+add_library(mvreid_test_support STATIC support/test_support.cpp)
+target_include_directories(mvreid_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mvreid_test_support PUBLIC mvreid_util GTest::gtest opencv_core opencv_imgcodecs)
+target_compile_definitions(mvreid_test_support PUBLIC
+  MVREID_DEFAULT_SHARED="${MVREID_SHARED_DIR}"
+  MVREID_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  MVREID_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  MVREID_CLI_PATH="$<TARGET_FILE:mvreid>")
+
+set(MVREID_TEST_MODULES util geometry calibration skeleton pose eval dataset fusion features reid pipeline app)
+foreach(module ${MVREID_TEST_MODULES})
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  if(NOT test_sources)
+    continue()
+  endif()
+  add_executable(test_${module} ${test_sources})
+  mvreid_warnings(test_${module})
+  target_link_libraries(test_${module} PRIVATE mvreid_core mvreid_test_support GTest::gtest_main GTest::gmock)
+  if(module STREQUAL "app")
+    add_dependencies(test_app mvreid)
+  endif()
+  gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module}
+                       ENVIRONMENT "MVREID_CLI=$<TARGET_FILE:mvreid>")
+endforeach()
+
+if(MVREID_BUILD_GUI)
+  file(GLOB widget_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*_test.cpp)
+  foreach(src ${widget_tests})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE mvreid_widgets mvreid_test_support Qt6::Test)
+    add_test(NAME widgets.${name} COMMAND ${name})
+    set_tests_properties(widgets.${name} PROPERTIES LABELS gui
+      ENVIRONMENT "QT_QPA_PLATFORM=xcb;MVREID_CLI=$<TARGET_FILE:mvreid>")
+  endforeach()
+endif()
+
+if(MVREID_BUILD_BENCHMARKS)
+  file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cpp)
+  foreach(src ${bench_sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE mvreid_core mvreid_test_support benchmark::benchmark)
+  endforeach()
+endif()
+
+# No installed binary may load Qt5 (Debian's VTK GUISupportQt and OpenCV highgui do).
+add_test(NAME install.no_qt5_in_binaries
+  COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${CMAKE_BINARY_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/CheckNoQt5.cmake)

@@ -1,0 +1,54 @@
+#pragma once
+// Shared test helpers: where the real data is, temporary folders, running the CLI.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace mvreid::test {
+
+// Root of the shared real data: $MVREID_SHARED, else the configured ../shared.
+std::filesystem::path sharedRoot();
+// True when CI demands the shared data (MVREID_REQUIRE_SHARED=1).
+bool sharedRequired();
+// Path of a file under the shared root, or empty if it does not exist.
+std::filesystem::path sharedFile(const std::string& relative);
+
+// A fresh temporary folder removed at destruction.
+class TempDir {
+public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+private:
+  std::filesystem::path path_;
+};
+
+struct CommandResult {
+  int exitCode = -1;
+  std::string out;
+  std::string err;
+};
+// Runs the mvreid CLI with arguments (no shell), capturing stdout and stderr.
+CommandResult runCli(const std::vector<std::string>& args);
+std::filesystem::path cliPath();
+std::filesystem::path sourceDir();
+
+}  // namespace mvreid::test
+
+// Yields the path of a shared file, or skips the test (fails it when the shared data is required).
+#define MVREID_SHARED_FILE(var, relative)                                                        \
+  const std::filesystem::path var = ::mvreid::test::sharedFile(relative);                        \
+  if (var.empty()) {                                                                             \
+    if (::mvreid::test::sharedRequired()) {                                                      \
+      FAIL() << "shared data missing (MVREID_REQUIRE_SHARED=1): " << (relative);                 \
+    } else {                                                                                     \
+      GTEST_SKIP() << "shared data not found: " << (relative);                                   \
+    }                                                                                            \
+  }
