@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/LU>
+
 namespace mvreid {
 
 Eigen::Vector2d distortNormalized(const Eigen::Vector2d& xn, const std::vector<double>& d) {

@@ -1,0 +1,267 @@
+// OpenCV FileStorage YAML calibrations and OpenPTrack camera poses (also YAML).
+
+#include <cmath>
+
+#include <opencv2/core.hpp>
+
+#include "calibration/calibration_io.hpp"
+#include "geometry/rotation.hpp"
+#include "util/error.hpp"
+
+namespace mvreid {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string cameraItem(const std::string& id) { return "camera \"" + id + "\""; }
+
+cv::FileStorage openStorage(const fs::path& path) {
+  if (!fs::exists(path)) throw Error(path.string(), "", "", "cannot open: no such file");
+  try {
+    cv::FileStorage fs(path.string(), cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
+    if (!fs.isOpened()) throw Error(path.string(), "", "", "cannot open as YAML");
+    return fs;
+  } catch (const cv::Exception& e) {
+    throw Error(path.string(), "", "", "not valid YAML (" + e.msg + ")");
+  }
+}
+
+// A matrix node: !!opencv-matrix, a ROS-style {rows, cols, data} map, or a plain sequence.
+cv::Mat readMatrix(const cv::FileNode& node, const std::string& file, const std::string& item, const std::string& field,
+                   int rows, int cols) {
+  if (node.empty() || node.isNone()) throw Error(file, item, field, "missing");
+  cv::Mat m;
+  try {
+    if (node.isMap() && !node["data"].empty() && node["dt"].empty()) {
+      std::vector<double> data;
+      node["data"] >> data;
+      int r = static_cast<int>(node["rows"].real()), c = static_cast<int>(node["cols"].real());
+      if (r * c != static_cast<int>(data.size()))
+        throw Error(file, item, field, "rows x cols does not match the data length");
+      m = cv::Mat(data, true).reshape(1, r);
+    } else if (node.isSeq()) {
+      std::vector<double> data;
+      node >> data;
+      m = cv::Mat(data, true).reshape(1, 1);
+    } else {
+      node >> m;
+    }
+  } catch (const cv::Exception& e) {
+    throw Error(file, item, field, "not a matrix (" + e.msg + ")");
+  }
+  if (m.empty()) throw Error(file, item, field, "not a matrix");
+  m.convertTo(m, CV_64F);
+  if (rows > 0) {
+    const bool exact = m.rows == rows && m.cols == cols;
+    const bool flat = static_cast<int>(m.total()) == rows * cols && (m.rows == 1 || m.cols == 1);
+    if (!exact && !flat)
+      throw Error(file, item, field, "expected a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix, got " +
+                                         std::to_string(m.rows) + "x" + std::to_string(m.cols));
+    m = m.reshape(1, rows).clone();
+  }
+  for (auto it = m.begin<double>(); it != m.end<double>(); ++it)
+    if (!std::isfinite(*it)) throw Error(file, item, field, "holds a value that is not finite");
+  return m;
+}
+
+Eigen::Matrix3d toEigen3(const cv::Mat& m) {
+  Eigen::Matrix3d M;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) M(r, c) = m.at<double>(r, c);
+  return M;
+}
+
+int readInt(const cv::FileNode& node, const std::string& file, const std::string& item, const std::string& field) {
+  if (node.empty() || node.isNone()) throw Error(file, item, field, "missing");
+  if (!node.isInt() && !node.isReal()) throw Error(file, item, field, "expected a number");
+  return static_cast<int>(node.real());
+}
+
+double readReal(const cv::FileNode& node, const std::string& file, const std::string& item, const std::string& field) {
+  if (node.empty() || node.isNone()) throw Error(file, item, field, "missing");
+  if (!node.isInt() && !node.isReal()) throw Error(file, item, field, "expected a number");
+  const double v = node.real();
+  if (!std::isfinite(v)) throw Error(file, item, field, "not finite");
+  return v;
+}
+
+std::string readString(const cv::FileNode& node) {
+  if (node.isString()) return node.string();
+  if (node.isInt()) return std::to_string(static_cast<int>(node.real()));
+  return {};
+}
+
+void readIntrinsics(const cv::FileNode& node, Camera& cam, const std::string& file) {
+  const std::string item = cameraItem(cam.id);
+  cam.width = readInt(node["image_width"], file, item, "image_width");
+  cam.height = readInt(node["image_height"], file, item, "image_height");
+  cam.K = toEigen3(readMatrix(node["camera_matrix"], file, item, "camera_matrix", 3, 3));
+  const cv::FileNode d = node["distortion_coefficients"];
+  if (!d.empty() && !d.isNone()) {
+    cv::Mat dm = readMatrix(d, file, item, "distortion_coefficients", 0, 0);
+    cam.distortion.assign(dm.begin<double>(), dm.end<double>());
+  }
+}
+
+Camera readOpenCvCamera(const cv::FileNode& node, const std::string& id, const std::string& file) {
+  Camera cam;
+  cam.id = id;
+  const std::string item = cameraItem(id);
+  readIntrinsics(node, cam, file);
+  if (!node["R"].empty()) {
+    cam.R = toEigen3(readMatrix(node["R"], file, item, "R", 3, 3));
+  } else if (!node["rvec"].empty()) {
+    const cv::Mat r = readMatrix(node["rvec"], file, item, "rvec", 3, 1);
+    cam.R = rotationFromRodrigues({r.at<double>(0), r.at<double>(1), r.at<double>(2)});
+  } else {
+    throw Error(file, item, "R", "missing (neither R nor rvec given)");
+  }
+  const cv::FileNode tn = !node["t"].empty() ? node["t"] : node["tvec"];
+  const cv::Mat t = readMatrix(tn, file, item, node["t"].empty() ? "tvec" : "t", 3, 1);
+  cam.t = {t.at<double>(0), t.at<double>(1), t.at<double>(2)};
+  return cam;
+}
+
+}  // namespace
+
+Rig readRigOpenCv(const fs::path& path) {
+  cv::FileStorage storage = openStorage(path);
+  const std::string file = path.string();
+  Rig rig;
+  try {
+    const cv::FileNode cams = storage["cameras"];
+    if (!cams.empty() && cams.isSeq()) {
+      for (int i = 0; i < static_cast<int>(cams.size()); ++i) {
+        const cv::FileNode c = cams[i];
+        const std::string id = readString(c["name"]);
+        if (id.empty()) throw Error(file, "camera " + std::to_string(i), "name", "missing");
+        rig.cameras.push_back(readOpenCvCamera(c, id, file));
+      }
+    } else if (!storage["camera_matrix"].empty()) {
+      // A single-camera calibration as OpenCV's calibration sample writes it; without
+      // extrinsics the camera is the world.
+      const cv::FileNode root = storage.root();
+      std::string id = readString(root["name"]);
+      if (id.empty()) id = path.stem().string();
+      if (root["R"].empty() && root["rvec"].empty()) {
+        Camera cam;
+        cam.id = id;
+        readIntrinsics(root, cam, file);
+        rig.cameras.push_back(cam);
+      } else {
+        rig.cameras.push_back(readOpenCvCamera(root, id, file));
+      }
+    } else {
+      throw Error(file, "", "cameras", "missing (expected a sequence of cameras or a camera_matrix)");
+    }
+  } catch (const cv::Exception& e) {
+    throw Error(file, "", "", "unreadable (" + e.msg + ")");
+  }
+  rig.source = {"opencv", "world-to-camera R, t (x_cam = R X + t)", "metres", file};
+  validateRig(rig, file);
+  return rig;
+}
+
+void writeRigOpenCv(const Rig& rig, const fs::path& path) {
+  // FileStorage writes in place: write next to the target and rename for atomicity.
+  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp.yaml");
+  {
+    cv::FileStorage out(tmp.string(), cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
+    if (!out.isOpened()) throw Error(path.string(), "", "", "cannot write");
+    out << "cameras" << "[";
+    for (const auto& c : rig.cameras) {
+      cv::Mat K(3, 3, CV_64F), R(3, 3, CV_64F), t(3, 1, CV_64F);
+      for (int r = 0; r < 3; ++r) {
+        for (int k = 0; k < 3; ++k) {
+          K.at<double>(r, k) = c.K(r, k);
+          R.at<double>(r, k) = c.R(r, k);
+        }
+        t.at<double>(r) = c.t(r);
+      }
+      out << "{" << "name" << c.id << "image_width" << c.width << "image_height" << c.height << "camera_matrix" << K;
+      if (!c.distortion.empty()) out << "distortion_coefficients" << cv::Mat(c.distortion, true).reshape(1, 1);
+      out << "R" << R << "t" << t << "}";
+    }
+    out << "]";
+    out.release();
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw Error(path.string(), "", "", "cannot replace: " + ec.message());
+  }
+}
+
+Rig readRigOpenPTrack(const fs::path& path) {
+  cv::FileStorage storage = openStorage(path);
+  const std::string file = path.string();
+  Rig rig;
+  try {
+    const cv::FileNode poses = storage["poses"];
+    const cv::FileNode inverse = storage["inverse_poses"];
+    const cv::FileNode intrinsics = storage["intrinsics"];
+    if ((poses.empty() || !poses.isMap()) && (inverse.empty() || !inverse.isMap()))
+      throw Error(file, "", "poses", "missing (expected poses or inverse_poses of each camera)");
+    const cv::FileNode names = !poses.empty() && poses.isMap() ? poses : inverse;
+    for (auto it = names.begin(); it != names.end(); ++it) {
+      const cv::FileNode node = *it;
+      Camera cam;
+      cam.id = node.name();
+      const std::string item = cameraItem(cam.id);
+      auto readPose = [&](const cv::FileNode& p, const std::string& what, Eigen::Matrix3d& R, Eigen::Vector3d& t) {
+        const cv::FileNode tr = p["translation"], rot = p["rotation"];
+        if (tr.empty()) throw Error(file, item, what + ".translation", "missing");
+        if (rot.empty()) throw Error(file, item, what + ".rotation", "missing");
+        t = {readReal(tr["x"], file, item, what + ".translation.x"), readReal(tr["y"], file, item, what + ".translation.y"),
+             readReal(tr["z"], file, item, what + ".translation.z")};
+        const Eigen::Vector4d q(readReal(rot["x"], file, item, what + ".rotation.x"),
+                                readReal(rot["y"], file, item, what + ".rotation.y"),
+                                readReal(rot["z"], file, item, what + ".rotation.z"),
+                                readReal(rot["w"], file, item, what + ".rotation.w"));
+        if (std::abs(q.norm() - 1.0) > 1e-3)
+          throw Error(file, item, what + ".rotation", "quaternion is not unit length (norm " + std::to_string(q.norm()) + ")");
+        R = rotationFromQuaternion(q, QuaternionOrder::XYZW);
+      };
+      Eigen::Matrix3d Rwc;
+      Eigen::Vector3d twc;
+      const cv::FileNode inv = !inverse.empty() && inverse.isMap() ? inverse[cam.id] : cv::FileNode();
+      if (!poses.empty() && poses.isMap() && !poses[cam.id].empty()) {
+        // poses: the camera's pose in the world (camera to world); invert it.
+        Eigen::Matrix3d Rp;
+        Eigen::Vector3d tp;
+        readPose(poses[cam.id], "poses", Rp, tp);
+        Rwc = Rp.transpose();
+        twc = -Rp.transpose() * tp;
+        if (!inv.empty()) {
+          Eigen::Matrix3d Ri;
+          Eigen::Vector3d ti;
+          readPose(inv, "inverse_poses", Ri, ti);
+          if ((Ri - Rwc).cwiseAbs().maxCoeff() > 1e-3 || (ti - twc).norm() > 1e-3)
+            throw Error(file, item, "inverse_poses", "is not the inverse of poses");
+        }
+      } else {
+        readPose(inv, "inverse_poses", Rwc, twc);
+      }
+      cam.R = Rwc;
+      cam.t = twc;
+      // Intrinsics: embedded under intrinsics/<id>, or a ROS camera_info YAML <id>.yaml beside the file.
+      if (!intrinsics.empty() && !intrinsics[cam.id].empty()) {
+        readIntrinsics(intrinsics[cam.id], cam, file);
+      } else {
+        const fs::path info = path.parent_path() / (cam.id + ".yaml");
+        if (!fs::exists(info)) throw Error(file, item, "intrinsics", "missing (no intrinsics entry and no " + info.string() + ")");
+        cv::FileStorage ci = openStorage(info);
+        readIntrinsics(ci.root(), cam, info.string());
+      }
+      rig.cameras.push_back(cam);
+    }
+  } catch (const cv::Exception& e) {
+    throw Error(file, "", "", "unreadable (" + e.msg + ")");
+  }
+  rig.source = {"openptrack", "camera pose in world (translation + quaternion x,y,z,w), inverted", "metres", file};
+  validateRig(rig, file);
+  return rig;
+}
+
+}  // namespace mvreid

@@ -1,0 +1,77 @@
+#include "geometry/projection.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include <opencv2/calib3d.hpp>
+
+#include "geometry/rig_fixture.hpp"
+
+using namespace mvreid;
+
+TEST(Projection, MatchesCvProjectPointsWithDistortion) {
+  const Rig rig = test::circleRig(4);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (const auto& cam : rig.cameras) {
+    std::vector<cv::Point3d> pts;
+    for (int i = 0; i < 50; ++i) pts.emplace_back(u(rng), u(rng), 1 + u(rng));
+    cv::Mat K(3, 3, CV_64F), R(3, 3, CV_64F), rvec, tvec = (cv::Mat_<double>(3, 1) << cam.t.x(), cam.t.y(), cam.t.z());
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        K.at<double>(a, b) = cam.K(a, b);
+        R.at<double>(a, b) = cam.R(a, b);
+      }
+    cv::Rodrigues(R, rvec);
+    std::vector<cv::Point2d> expected;
+    cv::projectPoints(pts, rvec, tvec, K, cam.distortion, expected);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const auto px = projectPoint(cam, {pts[i].x, pts[i].y, pts[i].z});
+      ASSERT_TRUE(px);
+      EXPECT_NEAR(px->x(), expected[i].x, 1e-7);
+      EXPECT_NEAR(px->y(), expected[i].y, 1e-7);
+    }
+  }
+}
+
+TEST(Projection, PointBehindCameraHasNoPixel) {
+  const Rig rig = test::circleRig(2);
+  const Camera& cam = rig.cameras[0];
+  const Eigen::Vector3d behind = cam.centre() - 2.0 * cam.opticalAxis();
+  EXPECT_FALSE(projectPoint(cam, behind));
+  EXPECT_TRUE(projectPoint(cam, cam.centre() + 2.0 * cam.opticalAxis()));
+}
+
+TEST(Projection, UndistortInvertsDistortAndMatchesOpenCv) {
+  const Rig rig = test::circleRig(3);
+  const Camera& cam = rig.cameras[1];
+  cv::Mat K(3, 3, CV_64F);
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) K.at<double>(a, b) = cam.K(a, b);
+  std::vector<cv::Point2d> pix;
+  for (int y = 20; y < cam.height; y += 140)
+    for (int x = 20; x < cam.width; x += 150) pix.emplace_back(x, y);
+  std::vector<cv::Point2d> cvNorm;
+  cv::undistortPoints(pix, cvNorm, K, cam.distortion, cv::noArray(), cv::noArray(),
+                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 200, 1e-14));
+  for (std::size_t i = 0; i < pix.size(); ++i) {
+    const Eigen::Vector2d n = pixelToNormalized(cam, {pix[i].x, pix[i].y});
+    EXPECT_NEAR(n.x(), cvNorm[i].x, 1e-7);
+    EXPECT_NEAR(n.y(), cvNorm[i].y, 1e-7);
+    // Round trip through the forward model.
+    const Eigen::Vector2d d = distortNormalized(n, cam.distortion);
+    const Eigen::Vector2d back(cam.K(0, 0) * d.x() + cam.K(0, 2), cam.K(1, 1) * d.y() + cam.K(1, 2));
+    EXPECT_NEAR(back.x(), pix[i].x, 1e-8);
+    EXPECT_NEAR(back.y(), pix[i].y, 1e-8);
+  }
+}
+
+TEST(Projection, PinholeFormulaOfEq23) {
+  Camera c;
+  c.K << 500, 0, 320, 0, 400, 240, 0, 0, 1;
+  const auto px = projectPoint(c, {0.5, -0.25, 2.0});
+  ASSERT_TRUE(px);
+  EXPECT_DOUBLE_EQ(px->x(), 500 * 0.25 + 320);
+  EXPECT_DOUBLE_EQ(px->y(), 400 * -0.125 + 240);
+}
