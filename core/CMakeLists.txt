@@ -33,7 +33,7 @@ mvreid_core_module(pose       DEPENDS skeleton util LIBS ${MVREID_OPENCV} PkgCon
 mvreid_core_module(eval       DEPENDS skeleton geometry util)
 mvreid_core_module(dataset    DEPENDS calibration geometry skeleton util LIBS ${MVREID_OPENCV} opencv_videoio)
 mvreid_core_module(fusion     DEPENDS geometry skeleton pose dataset util)
-mvreid_core_module(features   DEPENDS util LIBS ${MVREID_OPENCV} opencv_features2d)
+mvreid_core_module(features   DEPENDS skeleton util LIBS ${MVREID_OPENCV} opencv_features2d)
 mvreid_core_module(reid       DEPENDS features skeleton eval dataset util)
 mvreid_core_module(pipeline   DEPENDS pose fusion reid dataset eval util)
 

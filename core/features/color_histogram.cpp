@@ -1,0 +1,132 @@
+#include "features/color_histogram.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+namespace mvreid {
+
+int histogramBins(const HistogramOptions& options) {
+  if (options.binsPerDimension > 0) return options.binsPerDimension;
+  return options.space == ColorSpace::Rg ? 16 : 8;
+}
+
+int histogramLength(const HistogramOptions& options) {
+  const int b = histogramBins(options);
+  return options.space == ColorSpace::Rg ? b * b : b * b * b;
+}
+
+std::vector<float> colorHistogram(const cv::Mat& bgr, cv::Rect patch, const HistogramOptions& options) {
+  if (bgr.type() != CV_8UC3) throw std::invalid_argument("colorHistogram: expected an 8-bit BGR image");
+  patch &= cv::Rect(0, 0, bgr.cols, bgr.rows);
+  if (patch.empty()) return {};
+  const int b = histogramBins(options);
+  std::vector<float> hist(static_cast<std::size_t>(histogramLength(options)), 0.f);
+  const cv::Mat roi = bgr(patch);
+
+  if (options.space == ColorSpace::Rgb) {
+    for (int y = 0; y < roi.rows; ++y) {
+      const cv::Vec3b* row = roi.ptr<cv::Vec3b>(y);
+      for (int x = 0; x < roi.cols; ++x) {
+        const int r = row[x][2] * b >> 8, g = row[x][1] * b >> 8, bl = row[x][0] * b >> 8;
+        hist[static_cast<std::size_t>((r * b + g) * b + bl)] += 1.f;
+      }
+    }
+  } else if (options.space == ColorSpace::Hsv) {
+    cv::Mat hsv;
+    cv::cvtColor(roi, hsv, cv::COLOR_BGR2HSV);
+    for (int y = 0; y < hsv.rows; ++y) {
+      const cv::Vec3b* row = hsv.ptr<cv::Vec3b>(y);
+      for (int x = 0; x < hsv.cols; ++x) {
+        const int h = std::min(b - 1, row[x][0] * b / 180), s = row[x][1] * b >> 8, v = row[x][2] * b >> 8;
+        hist[static_cast<std::size_t>((h * b + s) * b + v)] += 1.f;
+      }
+    }
+  } else {
+    for (int y = 0; y < roi.rows; ++y) {
+      const cv::Vec3b* row = roi.ptr<cv::Vec3b>(y);
+      for (int x = 0; x < roi.cols; ++x) {
+        const int sum = row[x][0] + row[x][1] + row[x][2];
+        double r = 1.0 / 3.0, g = 1.0 / 3.0;
+        if (sum > 0) {
+          r = static_cast<double>(row[x][2]) / sum;
+          g = static_cast<double>(row[x][1]) / sum;
+        }
+        const int ri = std::min(b - 1, static_cast<int>(r * b)), gi = std::min(b - 1, static_cast<int>(g * b));
+        hist[static_cast<std::size_t>(ri * b + gi)] += 1.f;
+      }
+    }
+  }
+  const float inv = 1.f / static_cast<float>(patch.area());
+  for (float& v : hist) v *= inv;
+  return hist;
+}
+
+double histogramDistance(std::span<const float> a, std::span<const float> b, HistogramMetric metric) {
+  if (a.size() != b.size()) throw std::invalid_argument("histogramDistance: histograms of different length");
+  const std::size_t n = a.size();
+  switch (metric) {
+    case HistogramMetric::Correlation: {
+      double s1 = 0, s2 = 0, s11 = 0, s22 = 0, s12 = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double x = a[i], y = b[i];
+        s1 += x, s2 += y, s11 += x * x, s22 += y * y, s12 += x * y;
+      }
+      const double scale = n ? 1.0 / static_cast<double>(n) : 0.0;
+      const double num = s12 - s1 * s2 * scale;
+      const double denom2 = (s11 - s1 * s1 * scale) * (s22 - s2 * s2 * scale);
+      // compareHist returns 1 for a flat histogram (zero variance).
+      const double corr = std::abs(denom2) > DBL_EPSILON ? num / std::sqrt(denom2) : 1.0;
+      return 1.0 - corr;
+    }
+    case HistogramMetric::ChiSquare: {
+      double sum = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double x = a[i], d = x - b[i];
+        if (std::abs(x) > DBL_EPSILON) sum += d * d / x;
+      }
+      return sum;
+    }
+    case HistogramMetric::Intersection: {
+      double sum = 0;
+      for (std::size_t i = 0; i < n; ++i) sum += std::min(a[i], b[i]);
+      return 1.0 - sum;
+    }
+    case HistogramMetric::Bhattacharyya: {
+      double s1 = 0, s2 = 0, s12 = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double x = a[i], y = b[i];
+        s12 += std::sqrt(x * y);
+        s1 += x, s2 += y;
+      }
+      s1 *= s2;
+      s1 = std::abs(s1) > FLT_EPSILON ? 1.0 / std::sqrt(s1) : 1.0;
+      return std::sqrt(std::max(1.0 - s12 * s1, 0.0));
+    }
+  }
+  return 0.0;
+}
+
+std::string_view histogramMetricName(HistogramMetric metric) {
+  switch (metric) {
+    case HistogramMetric::Correlation: return "correlation";
+    case HistogramMetric::ChiSquare: return "chi-square";
+    case HistogramMetric::Intersection: return "intersection";
+    case HistogramMetric::Bhattacharyya: return "bhattacharyya";
+  }
+  return "";
+}
+
+std::string_view colorSpaceName(ColorSpace space) {
+  switch (space) {
+    case ColorSpace::Rgb: return "rgb";
+    case ColorSpace::Hsv: return "hsv";
+    case ColorSpace::Rg: return "rg";
+  }
+  return "";
+}
+
+}  // namespace mvreid

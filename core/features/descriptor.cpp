@@ -1,0 +1,140 @@
+#include "features/descriptor.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "features/sift.hpp"
+#include "features/surf.hpp"
+
+namespace mvreid {
+
+bool isHistogram(DescriptorKind kind) {
+  return kind == DescriptorKind::HistRgb || kind == DescriptorKind::HistHsv || kind == DescriptorKind::HistRg;
+}
+
+namespace {
+HistogramOptions histogramOptions(const DescriptorOptions& options) {
+  HistogramOptions h;
+  h.space = options.kind == DescriptorKind::HistHsv  ? ColorSpace::Hsv
+            : options.kind == DescriptorKind::HistRg ? ColorSpace::Rg
+                                                     : ColorSpace::Rgb;
+  h.binsPerDimension = options.histogramBins;
+  return h;
+}
+}  // namespace
+
+int descriptorLength(const DescriptorOptions& options) {
+  if (isHistogram(options.kind)) return histogramLength(histogramOptions(options));
+  if (options.kind == DescriptorKind::Surf) return 64;
+  return 128;
+}
+
+DistanceKind defaultDistance(DescriptorKind kind) {
+  return isHistogram(kind) ? DistanceKind::Correlation : DistanceKind::Euclidean;
+}
+
+bool distanceApplies(DescriptorKind kind, DistanceKind distance) {
+  return isHistogram(kind) ? distance != DistanceKind::Euclidean : distance == DistanceKind::Euclidean;
+}
+
+std::string_view descriptorName(DescriptorKind kind) {
+  switch (kind) {
+    case DescriptorKind::HistRgb: return "hist-rgb";
+    case DescriptorKind::HistHsv: return "hist-hsv";
+    case DescriptorKind::HistRg: return "hist-rg";
+    case DescriptorKind::Sift: return "sift";
+    case DescriptorKind::Surf: return "surf";
+    case DescriptorKind::Surf128: return "surf128";
+  }
+  return "";
+}
+
+std::string_view distanceName(DistanceKind kind) {
+  switch (kind) {
+    case DistanceKind::Correlation: return "correlation";
+    case DistanceKind::ChiSquare: return "chi-square";
+    case DistanceKind::Intersection: return "intersection";
+    case DistanceKind::Bhattacharyya: return "bhattacharyya";
+    case DistanceKind::Euclidean: return "euclidean";
+  }
+  return "";
+}
+
+const std::vector<DescriptorKind>& allDescriptors() {
+  static const std::vector<DescriptorKind> all = {DescriptorKind::HistRgb, DescriptorKind::HistHsv,
+                                                  DescriptorKind::HistRg,  DescriptorKind::Sift,
+                                                  DescriptorKind::Surf,    DescriptorKind::Surf128};
+  return all;
+}
+
+const std::vector<DistanceKind>& allDistances() {
+  static const std::vector<DistanceKind> all = {DistanceKind::Correlation, DistanceKind::ChiSquare,
+                                                DistanceKind::Intersection, DistanceKind::Bhattacharyya,
+                                                DistanceKind::Euclidean};
+  return all;
+}
+
+std::optional<DescriptorKind> parseDescriptor(std::string_view name) {
+  for (DescriptorKind k : allDescriptors())
+    if (descriptorName(k) == name) return k;
+  return std::nullopt;
+}
+
+std::optional<DistanceKind> parseDistance(std::string_view name) {
+  for (DistanceKind k : allDistances())
+    if (distanceName(k) == name) return k;
+  return std::nullopt;
+}
+
+std::vector<JointDescriptorValue> describeKeypoints(const cv::Mat& bgr, const std::vector<JointKeypoint>& keypoints,
+                                                    const DescriptorOptions& options) {
+  std::vector<JointDescriptorValue> out;
+  if (keypoints.empty()) return out;
+  out.reserve(keypoints.size());
+  if (isHistogram(options.kind)) {
+    const HistogramOptions h = histogramOptions(options);
+    for (const JointKeypoint& kp : keypoints) {
+      std::vector<float> hist = colorHistogram(bgr, kp.patch, h);
+      if (!hist.empty()) out.push_back({kp.joint, std::move(hist)});
+    }
+    return out;
+  }
+  std::vector<std::vector<float>> values;
+  if (options.kind == DescriptorKind::Sift) {
+    std::vector<SiftKeypoint> kps;
+    for (const JointKeypoint& kp : keypoints) kps.push_back({kp.center, kp.size});
+    values = computeSift(bgr, kps);
+  } else {
+    std::vector<SurfKeypoint> kps;
+    for (const JointKeypoint& kp : keypoints) kps.push_back({kp.center, surfScaleForPatch(kp.size)});
+    values = computeSurf(bgr, kps, options.kind == DescriptorKind::Surf128);
+  }
+  for (std::size_t i = 0; i < keypoints.size(); ++i) out.push_back({keypoints[i].joint, std::move(values[i])});
+  return out;
+}
+
+std::vector<JointDescriptorValue> describeSkeleton(const cv::Mat& bgr, const Skeleton2D& skeleton,
+                                                   const DescriptorOptions& options) {
+  return describeKeypoints(bgr, jointKeypoints(skeleton, bgr.size(), options.keypoints), options);
+}
+
+double descriptorDistance(std::span<const float> a, std::span<const float> b, DistanceKind distance) {
+  switch (distance) {
+    case DistanceKind::Correlation: return histogramDistance(a, b, HistogramMetric::Correlation);
+    case DistanceKind::ChiSquare: return histogramDistance(a, b, HistogramMetric::ChiSquare);
+    case DistanceKind::Intersection: return histogramDistance(a, b, HistogramMetric::Intersection);
+    case DistanceKind::Bhattacharyya: return histogramDistance(a, b, HistogramMetric::Bhattacharyya);
+    case DistanceKind::Euclidean: {
+      if (a.size() != b.size()) throw std::invalid_argument("descriptorDistance: descriptors of different length");
+      double s = 0;
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        const double d = static_cast<double>(a[i]) - b[i];
+        s += d * d;
+      }
+      return std::sqrt(s);
+    }
+  }
+  return 0.0;
+}
+
+}  // namespace mvreid

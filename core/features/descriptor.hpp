@@ -1,0 +1,61 @@
+#pragma once
+// One entry point for every descriptor of §3.2 at the joints of a skeleton, and their
+// distances (all "smaller is closer").
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "features/color_histogram.hpp"
+#include "features/joint_keypoints.hpp"
+#include "skeleton/skeleton.hpp"
+
+namespace mvreid {
+
+enum class DescriptorKind { HistRgb, HistHsv, HistRg, Sift, Surf, Surf128 };
+
+// Histogram measures (color_histogram.hpp) plus Euclidean for SIFT and SURF (the
+// method's eq. 3.2 reads as an absolute sum, a misprint for the Euclidean distance).
+enum class DistanceKind { Correlation, ChiSquare, Intersection, Bhattacharyya, Euclidean };
+
+struct DescriptorOptions {
+  DescriptorKind kind = DescriptorKind::HistRgb;
+  int histogramBins = 0;  // per dimension, 0 = default (HistogramOptions)
+  KeypointOptions keypoints;
+};
+
+bool isHistogram(DescriptorKind kind);
+int descriptorLength(const DescriptorOptions& options);
+// The natural distance of a descriptor: correlation for histograms, Euclidean otherwise.
+DistanceKind defaultDistance(DescriptorKind kind);
+// Histograms take the four histogram measures, SIFT/SURF only Euclidean.
+bool distanceApplies(DescriptorKind kind, DistanceKind distance);
+
+std::string_view descriptorName(DescriptorKind kind);  // "hist-rgb", "hist-hsv", "hist-rg", "sift", "surf", "surf128"
+std::string_view distanceName(DistanceKind kind);      // "correlation", "chi-square", "intersection", "bhattacharyya", "euclidean"
+std::optional<DescriptorKind> parseDescriptor(std::string_view name);
+std::optional<DistanceKind> parseDistance(std::string_view name);
+const std::vector<DescriptorKind>& allDescriptors();
+const std::vector<DistanceKind>& allDistances();
+
+struct JointDescriptorValue {
+  int joint = 0;
+  std::vector<float> values;
+};
+
+// Descriptors at the keypoints (one per keypoint whose patch is not empty), in keypoint order.
+std::vector<JointDescriptorValue> describeKeypoints(const cv::Mat& bgr, const std::vector<JointKeypoint>& keypoints,
+                                                    const DescriptorOptions& options);
+
+// Keypoints of the skeleton in this image, then their descriptors.
+std::vector<JointDescriptorValue> describeSkeleton(const cv::Mat& bgr, const Skeleton2D& skeleton,
+                                                   const DescriptorOptions& options);
+
+// Reference (unoptimised, double precision) distance; `a` is the query side.
+double descriptorDistance(std::span<const float> a, std::span<const float> b, DistanceKind distance);
+
+}  // namespace mvreid
