@@ -77,6 +77,7 @@ std::string calibrationFormatName(CalibrationFormat format) {
 
 CalibrationFormat detectCalibrationFormat(const fs::path& path) {
   const std::string bytes = readFileBytes(path);
+  if (bytes.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(path.string(), "", "", "is empty");
   const std::string head = bytes.substr(0, 4096);
   const std::string ext = lowerExtension(path);
   if (head.find("<calibration") != std::string::npos && head.find("<cameras") != std::string::npos)
@@ -88,12 +89,7 @@ CalibrationFormat detectCalibrationFormat(const fs::path& path) {
   }
   const auto first = head.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && head[first] == '{') {
-    Json j;
-    try {
-      j = Json::parse(bytes);
-    } catch (const Json::parse_error&) {
-      throw Error(path.string(), "", "", "looks like JSON but does not parse");
-    }
+    const Json j = parseJson(bytes, path.string());
     if (j.contains("schema") && j["schema"] == "mvreid.calibration") return CalibrationFormat::Json;
     if (j.contains("cameras") && j.contains("calibDataSource")) return CalibrationFormat::Panoptic;
     if (j.contains("cameras") && j["cameras"].is_array()) {

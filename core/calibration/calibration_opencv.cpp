@@ -15,6 +15,17 @@ namespace {
 
 std::string cameraItem(const std::string& id) { return "camera \"" + id + "\""; }
 
+// OpenCV's message without its source location: "<file>(line): what" -> "line N: what".
+std::string openCvReason(const cv::Exception& e) {
+  // The YAML parser puts "<file>(line): reason" into the function field.
+  std::string why = e.func.find("): ") != std::string::npos ? e.func : e.err;
+  while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
+  const auto open = why.rfind('('), close = why.rfind("): ");
+  if (open != std::string::npos && close != std::string::npos && close > open)
+    return "line " + why.substr(open + 1, close - open - 1) + ": " + why.substr(close + 3);
+  return why;
+}
+
 cv::FileStorage openStorage(const fs::path& path) {
   if (!fs::exists(path)) throw Error(path.string(), "", "", "cannot open: no such file");
   try {
@@ -22,7 +33,7 @@ cv::FileStorage openStorage(const fs::path& path) {
     if (!fs.isOpened()) throw Error(path.string(), "", "", "cannot open as YAML");
     return fs;
   } catch (const cv::Exception& e) {
-    throw Error(path.string(), "", "", "not valid YAML (" + e.msg + ")");
+    throw Error(path.string(), "", "", "not valid YAML: " + openCvReason(e));
   }
 }
 
@@ -47,7 +58,7 @@ cv::Mat readMatrix(const cv::FileNode& node, const std::string& file, const std:
       node >> m;
     }
   } catch (const cv::Exception& e) {
-    throw Error(file, item, field, "not a matrix (" + e.msg + ")");
+    throw Error(file, item, field, "not a matrix: " + openCvReason(e));
   }
   if (m.empty()) throw Error(file, item, field, "not a matrix");
   m.convertTo(m, CV_64F);
@@ -155,7 +166,7 @@ Rig readRigOpenCv(const fs::path& path) {
       throw Error(file, "", "cameras", "missing (expected a sequence of cameras or a camera_matrix)");
     }
   } catch (const cv::Exception& e) {
-    throw Error(file, "", "", "unreadable (" + e.msg + ")");
+    throw Error(file, "", "", "unreadable: " + openCvReason(e));
   }
   rig.source = {"opencv", "world-to-camera R, t (x_cam = R X + t)", "metres", file};
   validateRig(rig, file);
@@ -257,7 +268,7 @@ Rig readRigOpenPTrack(const fs::path& path) {
       rig.cameras.push_back(cam);
     }
   } catch (const cv::Exception& e) {
-    throw Error(file, "", "", "unreadable (" + e.msg + ")");
+    throw Error(file, "", "", "unreadable: " + openCvReason(e));
   }
   rig.source = {"openptrack", "camera pose in world (translation + quaternion x,y,z,w), inverted", "metres", file};
   validateRig(rig, file);

@@ -22,14 +22,14 @@ std::string readFileBytes(const std::filesystem::path& path) {
   return ss.str();
 }
 
-Json readJsonFile(const std::filesystem::path& path) {
-  const std::string bytes = readFileBytes(path);
+Json parseJson(const std::string& bytes, const std::string& file) {
+  if (bytes.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(file, "", "", "is empty");
   try {
     return Json::parse(bytes);
   } catch (const Json::parse_error& e) {
     // nlohmann reports a byte offset; turn it into line:column for people.
     std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i < e.byte && i < bytes.size(); ++i) {
+    for (std::size_t i = 0; i + 1 < e.byte && i < bytes.size(); ++i) {
       if (bytes[i] == '\n') {
         ++line;
         column = 1;
@@ -37,10 +37,19 @@ Json readJsonFile(const std::filesystem::path& path) {
         ++column;
       }
     }
-    throw Error(path.string(), "", "",
-                "not valid JSON at line " + std::to_string(line) + ", column " + std::to_string(column));
+    const bool truncated = e.byte >= bytes.size();
+    throw Error(file, "", "",
+                std::string("not valid JSON at line ") + std::to_string(line) + ", column " + std::to_string(column) +
+                    (truncated ? " (truncated file?)" : ""));
+  } catch (const Json::exception& e) {
+    // Numbers beyond double range and similar: not a syntax error but still unreadable.
+    std::string what = e.what();
+    const auto bracket = what.find("] ");
+    throw Error(file, "", "", "not valid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)));
   }
 }
+
+Json readJsonFile(const std::filesystem::path& path) { return parseJson(readFileBytes(path), path.string()); }
 
 void writeFileAtomic(const std::filesystem::path& path, const std::string& bytes) {
   namespace fs = std::filesystem;

@@ -13,6 +13,8 @@ using Json = nlohmann::json;
 
 // Parses a JSON file; throws Error naming the file (and line/column on syntax errors).
 Json readJsonFile(const std::filesystem::path& path);
+// Parses JSON text; `file` names the source in errors.
+Json parseJson(const std::string& bytes, const std::string& file);
 
 // Writes bytes to `path` atomically: temporary file in the same folder, fsync, rename, fsync dir.
 void writeFileAtomic(const std::filesystem::path& path, const std::string& bytes);

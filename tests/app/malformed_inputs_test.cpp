@@ -1,0 +1,72 @@
+// Every broken input of tests/data/malformed/cases.json through the CLI: a non-zero exit
+// (not a crash), one message naming the file and the reason, and no output left behind.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "support/test_support.hpp"
+#include "util/json_file.hpp"
+
+using namespace mvreid;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string replaceAll(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t pos = s.find(from); pos != std::string::npos; pos = s.find(from, pos + to.size())) s.replace(pos, from.size(), to);
+  return s;
+}
+
+struct MalformedCase {
+  std::string file;
+  Json spec;
+};
+
+std::vector<MalformedCase> loadCases() {
+  const fs::path root = test::sourceDir() / "tests/data/malformed";
+  const Json manifest = readJsonFile(root / "cases.json");
+  std::vector<MalformedCase> out;
+  for (const auto& c : manifest.at("cases")) out.push_back({c.at("file").get<std::string>(), c});
+  return out;
+}
+
+class MalformedInput : public ::testing::TestWithParam<MalformedCase> {};
+
+}  // namespace
+
+TEST_P(MalformedInput, FailsCleanlyNamingFileAndReason) {
+  const MalformedCase& c = GetParam();
+  const fs::path file = test::sourceDir() / "tests/data/malformed" / c.file;
+  ASSERT_TRUE(fs::exists(file)) << file;
+  test::TempDir out;
+  std::vector<std::string> args;
+  for (const auto& a : c.spec.at("args")) {
+    std::string s = a.get<std::string>();
+    s = replaceAll(s, "{file}", file.string());
+    s = replaceAll(s, "{out}", out.path().string());
+    s = replaceAll(s, "{shared}", test::sharedRoot().string());
+    args.push_back(s);
+  }
+  const auto r = test::runCli(args);
+  EXPECT_NE(r.exitCode, 0) << c.file;
+  EXPECT_LT(r.exitCode, 128) << c.file << " crashed: " << r.err;
+  std::string message = r.err;
+  while (!message.empty() && message.back() == '\n') message.pop_back();
+  EXPECT_EQ(message.find('\n'), std::string::npos) << c.file << ": more than one line:\n" << r.err;
+  EXPECT_NE(message.find(file.filename().string()), std::string::npos) << c.file << ": message does not name the file: " << message;
+  EXPECT_NE(message.find(c.spec.at("expect").get<std::string>()), std::string::npos)
+      << c.file << ": expected \"" << c.spec.at("expect").get<std::string>() << "\" in: " << message;
+  for (const auto& name : c.spec.value("outputs", Json::array()))
+    EXPECT_FALSE(fs::exists(out.path() / name.get<std::string>())) << c.file << ": left " << name;
+  // No stray temporary files either.
+  for (const auto& entry : fs::directory_iterator(out.path())) ADD_FAILURE() << c.file << ": left " << entry.path().filename();
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, MalformedInput, ::testing::ValuesIn(loadCases()),
+                         [](const ::testing::TestParamInfo<MalformedCase>& info) {
+                           std::string name = info.param.file;
+                           for (char& ch : name)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return name;
+                         });

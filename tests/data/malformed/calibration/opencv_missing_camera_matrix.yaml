@@ -1,0 +1,16 @@
+%YAML:1.0
+---
+cameras:
+  - name: "cam1"
+    image_width: 640
+    image_height: 480
+    R: !!opencv-matrix
+      rows: 3
+      cols: 3
+      dt: d
+      data: [1, 0, 0, 0, 1, 0, 0, 0, 1]
+    t: !!opencv-matrix
+      rows: 3
+      cols: 1
+      dt: d
+      data: [0, 0, 0]

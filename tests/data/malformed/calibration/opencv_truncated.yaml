@@ -1,0 +1,6 @@
+%YAML:1.0
+---
+cameras:
+  - name: "cam1"
+    image_width: 640
+    image_height: [480
