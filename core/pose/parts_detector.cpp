@@ -1,0 +1,482 @@
+#include "pose/parts_detector.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <numeric>
+#include <thread>
+
+#include <opencv2/imgproc.hpp>
+
+#include "pose/distance_transform.hpp"
+#include "pose/filter_responses.hpp"
+#include "util/error.hpp"
+
+namespace mvreid {
+
+struct PartsDetector::Packed {
+  PackedFilters filters;
+};
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// Runs fn(i) for i in [0, n) on up to `threads` threads, taking tasks in order.
+void parallelFor(int n, int threads, const std::function<void(int)>& fn) {
+  threads = std::clamp(threads, 1, std::max(n, 1));
+  if (threads == 1) {
+    for (int i = 0; i < n; ++i) fn(i);
+    return;
+  }
+  std::atomic<int> next{0};
+  std::vector<std::thread> pool;
+  pool.reserve(threads - 1);
+  auto work = [&] {
+    for (int i = next++; i < n; i = next++) fn(i);
+  };
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+}
+
+// Per part of a component: the pyramid level offset and what message passing needs.
+struct PartInfo {
+  int levelOffset = 0;  // levels below the root (scale * interval)
+  int step = 1;
+  int sizy = 0, sizx = 0;
+};
+
+std::vector<PartInfo> partInfos(const PartsModel& model, int c) {
+  const auto& comp = model.components[c];
+  std::vector<PartInfo> info(comp.size());
+  std::vector<int> scale(comp.size(), 0);
+  for (std::size_t k = 0; k < comp.size(); ++k) {
+    const auto& p = comp[k];
+    const auto& f = model.filters[p.filterIds[0]];
+    info[k].sizy = f.sizy;
+    info[k].sizx = f.sizx;
+    if (k == 0) continue;
+    int ds = 0;
+    for (int d : p.defIds)
+      if (d >= 0) ds = model.defs[d].anchorScale;
+    scale[k] = ds + scale[p.parent];
+    info[k].step = 1 << ds;
+    info[k].levelOffset = scale[k] * model.interval;
+  }
+  return info;
+}
+
+struct Candidate {
+  double score;
+  int x, y, mix;  // root grid, 0-based
+};
+
+// Pointers of one part on its parent's grid, per parent mixture: [l][y][x].
+struct PartPointers {
+  int rows = 0, cols = 0;
+  std::vector<int32_t> ix, iy;
+  std::vector<int8_t> ik;
+};
+
+// Scores and pointers of one (root level, component) after message passing.
+struct LevelResult {
+  int rows = 0, cols = 0;
+  std::vector<double> rscore;
+  std::vector<int8_t> rmix;
+  std::vector<PartPointers> ptr;  // per part (index 0 unused)
+  std::vector<int> level;         // pyramid level of each part
+};
+
+}  // namespace
+
+const std::array<int, kJointCount>& parse26JointParts() {
+  // Project order: head, neck, r shoulder, r elbow, r wrist, l shoulder, l elbow, l wrist,
+  // r hip, r knee, r ankle, l hip, l knee, l ankle <- parts 1, 2, 3, 5, 7, 15, 17, 19, 10, 12,
+  // 14, 22, 24, 26 of the PARSE model (1-based).
+  static const std::array<int, kJointCount> map = {0, 1, 2, 4, 6, 14, 16, 18, 9, 11, 13, 21, 23, 25};
+  return map;
+}
+
+Skeleton2D partsToSkeleton(const std::vector<PartBox>& parts, const std::array<int, kJointCount>& jointParts) {
+  Skeleton2D s;
+  for (int j = 0; j < kJointCount; ++j) {
+    const int p = jointParts[j];
+    if (p < 0 || p >= static_cast<int>(parts.size())) continue;
+    const auto& b = parts[p];
+    s.joints[j] = Eigen::Vector2d((b.x1 + b.x2) / 2.0, (b.y1 + b.y2) / 2.0);
+    s.valid[j] = true;
+  }
+  return s;
+}
+
+std::vector<int> nonMaximumSuppression(const std::vector<PartsDetection>& dets, double overlap) {
+  std::vector<int> order(dets.size());
+  std::iota(order.begin(), order.end(), 0);
+  const int n = static_cast<int>(order.size());
+  if (n == 0) return {};
+  const int np = static_cast<int>(dets[order[0]].parts.size());
+  const int nb = np;
+  std::vector<double> x1(static_cast<std::size_t>(n) * nb), y1(x1.size()), x2(x1.size()), y2(x1.size()), area(x1.size());
+  for (int i = 0; i < n; ++i) {
+    const auto& d = dets[order[i]];
+    for (int p = 0; p < np; ++p) {
+      const auto& b = d.parts[p];
+      const std::size_t o = static_cast<std::size_t>(i) * nb + p;
+      x1[o] = b.x1;
+      y1[o] = b.y1;
+      x2[o] = b.x2;
+      y2[o] = b.y2;
+      area[o] = (b.x2 - b.x1 + 1) * (b.y2 - b.y1 + 1);
+    }
+  }
+  // Ascending stable sort; the last is the best (the latest of equal scores).
+  std::vector<int> I(n);
+  std::iota(I.begin(), I.end(), 0);
+  std::stable_sort(I.begin(), I.end(), [&](int a, int b) { return dets[order[a]].score < dets[order[b]].score; });
+  std::vector<int> pick;
+  while (!I.empty()) {
+    const int i = I.back();
+    pick.push_back(order[i]);
+    std::vector<int> keep;
+    keep.reserve(I.size());
+    for (int j : I) {
+      if (j == i) continue;
+      double o = 0;
+      for (int p = 0; p < nb; ++p) {
+        const std::size_t oi = static_cast<std::size_t>(i) * nb + p, oj = static_cast<std::size_t>(j) * nb + p;
+        double w = std::min(x2[oi], x2[oj]) - std::max(x1[oi], x1[oj]) + 1;
+        double h = std::min(y2[oi], y2[oj]) - std::max(y1[oi], y1[oj]) + 1;
+        if (w < 0) w = 0;
+        if (h < 0) h = 0;
+        o = std::max(o, w * h / area[oi]);
+      }
+      if (!(o > overlap)) keep.push_back(j);
+    }
+    I.swap(keep);
+  }
+  return pick;
+}
+
+PartsDetector::PartsDetector(PartsModel model) : model_(std::move(model)) {
+  validatePartsModel(model_);
+  auto packed = std::make_shared<Packed>();
+  packed->filters = packFilters(model_.filters);
+  packed_ = packed;
+  hasJointMap_ = model_.partCount() == 26;
+}
+
+PoseCandidate PartsDetector::toCandidate(const PartsDetection& d) const {
+  PoseCandidate c;
+  c.parts = d.parts;
+  c.score = d.score;
+  c.component = d.component;
+  if (hasJointMap_) c.skeleton = partsToSkeleton(d.parts, parse26JointParts());
+  return c;
+}
+
+std::vector<PartsDetection> PartsDetector::detectAll(const RgbImage& image, double threshold, int threads,
+                                                     DetectionTimings* timings) const {
+  const auto t0 = Clock::now();
+  const FeaturePyramid pyra = buildFeaturePyramid(image, model_, threads);
+  if (timings) timings->pyramid = msSince(t0);
+  return detectAll(pyra, threshold, threads, timings);
+}
+
+namespace {
+
+// Message passing for one root level and component; collects root positions >= threshold.
+void passMessages(const PartsModel& model, int c, const std::vector<PartInfo>& info, const FeaturePyramid& pyra,
+                  const std::vector<std::vector<ResponseMap>>& resp, int rlevel, LevelResult& out) {
+  const auto& comp = model.components[c];
+  const int np = static_cast<int>(comp.size());
+  out.level.assign(np, 0);
+  for (int k = 0; k < np; ++k) out.level[k] = rlevel - info[k].levelOffset;
+  // Local scores of every part (double, mixture planes).
+  std::vector<std::vector<double>> score(np);
+  std::vector<int> rows(np), cols(np);
+  for (int k = 0; k < np; ++k) {
+    const auto& part = comp[k];
+    const int K = part.mixtures();
+    const auto& r0 = resp[out.level[k]][part.filterIds[0]];
+    rows[k] = r0.rows;
+    cols[k] = r0.cols;
+    const std::size_t N = static_cast<std::size_t>(rows[k]) * cols[k];
+    score[k].resize(N * K);
+    for (int m = 0; m < K; ++m) {
+      const auto& r = resp[out.level[k]][part.filterIds[m]];
+      std::copy(r.data.begin(), r.data.end(), score[k].begin() + N * m);
+    }
+  }
+  out.ptr.assign(np, {});
+  DistanceTransformWorkspace ws;
+  std::vector<double> M, best;
+  std::vector<int32_t> Ix, Iy;
+  for (int k = np - 1; k >= 1; --k) {
+    const auto& child = comp[k];
+    const int par = child.parent;
+    const int K = child.mixtures(), L = comp[par].mixtures();
+    const int Ny = rows[par], Nx = cols[par];
+    const std::size_t N = static_cast<std::size_t>(Ny) * Nx;
+    const std::size_t Nc = static_cast<std::size_t>(rows[k]) * cols[k];
+    auto& pp = out.ptr[k];
+    pp.rows = Ny;
+    pp.cols = Nx;
+    pp.ix.assign(N * L, 0);
+    pp.iy.assign(N * L, 0);
+    pp.ik.assign(N * L, 0);
+    M.resize(N);
+    Ix.resize(N);
+    Iy.resize(N);
+    best.resize(N);
+    const int step = info[k].step;
+    const int virtpady = (step - 1) * pyra.pady, virtpadx = (step - 1) * pyra.padx;
+    for (int l = 0; l < L; ++l) {
+      bool first = true;
+      double* msg = best.data();
+      int32_t* pix = pp.ix.data() + N * l;
+      int32_t* piy = pp.iy.data() + N * l;
+      int8_t* pik = pp.ik.data() + N * l;
+      for (int m = 0; m < K; ++m) {
+        const int d = child.defIds[static_cast<std::size_t>(l) * K + m];
+        if (d < 0) continue;  // mixture pair not allowed
+        const auto& def = model.defs[d];
+        const double b = model.biases[child.biasIds[static_cast<std::size_t>(l) * K + m]];
+        // Anchors are 1-based in the file.
+        const int offx = def.anchorX - virtpadx - 1, offy = def.anchorY - virtpady - 1;
+        shiftDistanceTransform(score[k].data() + Nc * m, rows[k], cols[k], def.w, offx, offy, Nx, Ny, step, M.data(),
+                               Ix.data(), Iy.data(), ws);
+        // First mixture wins ties, as MATLAB's max.
+        for (std::size_t i = 0; i < N; ++i) {
+          const double v = M[i] + b;
+          if (first || v > msg[i]) {
+            msg[i] = v;
+            pix[i] = Ix[i];
+            piy[i] = Iy[i];
+            pik[i] = static_cast<int8_t>(m);
+          }
+        }
+        first = false;
+      }
+      double* ps = score[par].data() + N * l;
+      for (std::size_t i = 0; i < N; ++i) ps[i] = ps[i] + msg[i];
+    }
+    score[k].clear();
+    score[k].shrink_to_fit();
+  }
+  // Root bias and best root mixture.
+  const auto& root = comp[0];
+  const int K = root.mixtures();
+  const std::size_t N = static_cast<std::size_t>(rows[0]) * cols[0];
+  out.rows = rows[0];
+  out.cols = cols[0];
+  out.rscore.assign(N, 0.0);
+  out.rmix.assign(N, 0);
+  for (int m = 0; m < K; ++m) {
+    const double b = model.biases[root.biasIds.size() == 1 ? root.biasIds[0] : root.biasIds[m]];
+    const double* s = score[0].data() + N * m;
+    for (std::size_t i = 0; i < N; ++i) {
+      const double v = s[i] + b;
+      if (m == 0 || v > out.rscore[i]) {
+        out.rscore[i] = v;
+        out.rmix[i] = static_cast<int8_t>(m);
+      }
+    }
+  }
+}
+
+PartsDetection backtrack(const PartsModel& model, int c, const std::vector<PartInfo>& info, const FeaturePyramid& pyra,
+                         const LevelResult& lr, int rlevel, int x, int y, int mix, double score) {
+  const auto& comp = model.components[c];
+  const int np = static_cast<int>(comp.size());
+  PartsDetection d;
+  d.parts.resize(np);
+  d.component = c;
+  d.score = score;
+  d.level = rlevel;
+  std::vector<int> xs(np), ys(np), ms(np);
+  for (int k = 0; k < np; ++k) {
+    if (k == 0) {
+      xs[0] = x;
+      ys[0] = y;
+      ms[0] = mix;
+    } else {
+      const int par = comp[k].parent;
+      const auto& p = lr.ptr[k];
+      const std::size_t i = (static_cast<std::size_t>(ms[par]) * p.rows + ys[par]) * p.cols + xs[par];
+      xs[k] = p.ix[i];
+      ys[k] = p.iy[i];
+      ms[k] = p.ik[i];
+    }
+    const double scale = pyra.scales[lr.level[k]];
+    auto& b = d.parts[k];
+    b.x1 = (xs[k] - pyra.padx) * scale;
+    b.y1 = (ys[k] - pyra.pady) * scale;
+    b.x2 = b.x1 + info[k].sizx * scale - 1;
+    b.y2 = b.y1 + info[k].sizy * scale - 1;
+    b.mixture = ms[k];
+  }
+  return d;
+}
+
+}  // namespace
+
+// maxPerLevel > 0 keeps, per root level and component, only that many best candidates (in
+// their original order): enough for a global top-k or the original's 1000-best NMS.
+static std::vector<PartsDetection> detectImpl(const PartsModel& model, const PackedFilters& filters,
+                                              const FeaturePyramid& pyra, double threshold, int threads,
+                                              int maxPerLevel, DetectionTimings* timings) {
+  const int levels = static_cast<int>(pyra.levels.size());
+  auto t0 = Clock::now();
+  std::vector<std::vector<ResponseMap>> resp(levels);
+  for (int l = 0; l < levels; ++l) allocateResponses(pyra.levels[l], filters, resp[l]);
+  {
+    // Tasks (level, group, block), big levels first.
+    struct Task {
+      int level, group, block;
+    };
+    std::vector<Task> tasks;
+    for (int l = 0; l < levels; ++l)
+      for (int g = 0; g < static_cast<int>(filters.groups.size()); ++g)
+        for (int b = 0; b < filters.groups[g].blocks(); ++b) tasks.push_back({l, g, b});
+    std::stable_sort(tasks.begin(), tasks.end(), [&](const Task& a, const Task& b) {
+      return pyra.levels[a.level].data.size() > pyra.levels[b.level].data.size();
+    });
+    parallelFor(static_cast<int>(tasks.size()), threads, [&](int i) {
+      const auto& t = tasks[i];
+      computeResponseBlock(pyra.levels[t.level], filters, t.group, t.block, resp[t.level]);
+    });
+  }
+  if (timings) timings->filters = msSince(t0);
+
+  const int nc = static_cast<int>(model.components.size());
+  std::vector<std::vector<PartInfo>> infos(nc);
+  for (int c = 0; c < nc; ++c) infos[c] = partInfos(model, c);
+
+  // One job per (root level, component), in the original's order; bigger levels first.
+  const int jobs = levels * nc;
+  std::vector<std::vector<PartsDetection>> found(jobs);
+  std::vector<double> msgMs(jobs, 0.0), btMs(jobs, 0.0);
+  std::vector<int> order(jobs);
+  std::iota(order.begin(), order.end(), 0);
+  parallelFor(jobs, threads, [&](int j) {
+    const int rlevel = j / nc, c = j % nc;
+    const auto& info = infos[c];
+    for (const auto& pi : info)
+      if (rlevel - pi.levelOffset < 0) return;  // a part would fall below the finest level
+    const auto tm = Clock::now();
+    LevelResult lr;
+    passMessages(model, c, info, pyra, resp, rlevel, lr);
+    msgMs[j] = msSince(tm);
+    const auto tb = Clock::now();
+    std::vector<Candidate> cand;
+    for (int x = 0; x < lr.cols; ++x)
+      for (int y = 0; y < lr.rows; ++y) {
+        const std::size_t i = static_cast<std::size_t>(y) * lr.cols + x;
+        if (lr.rscore[i] >= threshold) cand.push_back({lr.rscore[i], x, y, lr.rmix[i]});
+      }
+    // The original skips a level with a single candidate (its `length(X) > 1` test).
+    if (cand.size() > 1) {
+      if (maxPerLevel > 0 && static_cast<int>(cand.size()) > maxPerLevel) {
+        std::vector<int> idx(cand.size());
+        std::iota(idx.begin(), idx.end(), 0);
+        std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return cand[a].score > cand[b].score; });
+        idx.resize(maxPerLevel);
+        std::sort(idx.begin(), idx.end());
+        std::vector<Candidate> kept;
+        for (int i : idx) kept.push_back(cand[i]);
+        cand.swap(kept);
+      }
+      for (const auto& cd : cand)
+        found[j].push_back(backtrack(model, c, info, pyra, lr, rlevel, cd.x, cd.y, cd.mix, cd.score));
+    }
+    btMs[j] = msSince(tb);
+  });
+  std::vector<PartsDetection> all;
+  for (auto& f : found)
+    for (auto& d : f) all.push_back(std::move(d));
+  if (timings) {
+    // Wall-clock shares of the parallel stage, split by the summed per-job times.
+    const double msg = std::accumulate(msgMs.begin(), msgMs.end(), 0.0);
+    const double bt = std::accumulate(btMs.begin(), btMs.end(), 0.0);
+    const double wall = msSince(t0) - timings->filters;
+    const double sum = msg + bt;
+    timings->messages = sum > 0 ? wall * msg / sum : 0;
+    timings->backtrack = sum > 0 ? wall * bt / sum : 0;
+  }
+  return all;
+}
+
+std::vector<PartsDetection> PartsDetector::detectAll(const FeaturePyramid& pyramid, double threshold, int threads,
+                                                     DetectionTimings* timings) const {
+  return detectImpl(model_, packed_->filters, pyramid, threshold, threads, 0, timings);
+}
+
+std::vector<PartsDetection> PartsDetector::detectParts(const cv::Mat& bgrImage, const DetectOptions& options,
+                                                       DetectionTimings* timings) const {
+  if (bgrImage.empty()) throw Error("", "", "image", "is empty");
+  const auto t0 = Clock::now();
+  DetectionTimings local;
+  DetectionTimings& tm = timings ? *timings : local;
+  tm = {};
+  cv::Mat work = bgrImage;
+  double f = 1.0;
+  if (options.downscale && options.targetWidth > 0 && options.targetHeight > 0) {
+    f = std::max(options.targetWidth / bgrImage.cols, options.targetHeight / bgrImage.rows);
+    if (f < 1.0) {
+      const auto tr = Clock::now();
+      cv::resize(bgrImage, work, cv::Size(), f, f, cv::INTER_AREA);
+      tm.resize = msSince(tr);
+    } else {
+      f = 1.0;
+    }
+  }
+  const auto tp = Clock::now();
+  const FeaturePyramid pyra = buildFeaturePyramid(rgbImageFromMat(work), model_, options.threads);
+  tm.pyramid = msSince(tp);
+  const int perLevel = options.nms ? 0 : std::max(options.topK, 0);
+  auto dets = detectImpl(model_, packed_->filters, pyra, options.threshold, options.threads, perLevel, &tm);
+  std::vector<int> keep;
+  if (options.nms) {
+    const auto tn = Clock::now();
+    keep = nonMaximumSuppression(dets, options.nmsOverlap);
+    tm.nms = msSince(tn);
+  } else {
+    keep.resize(dets.size());
+    std::iota(keep.begin(), keep.end(), 0);
+    std::stable_sort(keep.begin(), keep.end(), [&](int a, int b) { return dets[a].score > dets[b].score; });
+  }
+  if (options.topK > 0 && static_cast<int>(keep.size()) > options.topK) keep.resize(options.topK);
+  std::vector<PartsDetection> out;
+  out.reserve(keep.size());
+  // Back to input pixels by 1/f, as the method does.
+  const double inv = 1.0 / f;
+  for (int i : keep) {
+    PartsDetection d = dets[i];
+    if (f != 1.0)
+      for (auto& b : d.parts) {
+        b.x1 *= inv;
+        b.y1 *= inv;
+        b.x2 *= inv;
+        b.y2 *= inv;
+      }
+    out.push_back(std::move(d));
+  }
+  tm.total = msSince(t0);
+  return out;
+}
+
+ViewCandidates PartsDetector::detect(const cv::Mat& bgrImage, const DetectOptions& options,
+                                     DetectionTimings* timings) const {
+  ViewCandidates out;
+  for (const auto& d : detectParts(bgrImage, options, timings)) out.push_back(toCandidate(d));
+  return out;
+}
+
+}  // namespace mvreid

@@ -1,0 +1,211 @@
+// Parity of the parts detector with the original release's own outputs
+// (../shared/pbd-reference: every candidate above -1 and the NMS result per image).
+
+#include "pose/parts_detector.hpp"
+
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "support/test_support.hpp"
+
+namespace mvreid {
+namespace {
+
+using Row = std::vector<double>;
+
+// Rows of a CSV, decompressed through gzip when the name ends in .gz.
+std::vector<Row> readCsv(const std::filesystem::path& path) {
+  const bool gz = path.extension() == ".gz";
+  const std::string cmd = (gz ? "gzip -dc '" : "cat '") + path.string() + "'";
+  std::vector<Row> rows;
+  FILE* f = ::popen(cmd.c_str(), "r");
+  if (!f) return rows;
+  std::string line;
+  char buf[8192];
+  while (std::fgets(buf, sizeof buf, f)) {
+    line += buf;
+    if (line.empty() || line.back() != '\n') continue;
+    Row r;
+    std::stringstream ss(line);
+    std::string t;
+    while (std::getline(ss, t, ',')) r.push_back(std::stod(t));
+    if (!r.empty()) rows.push_back(std::move(r));
+    line.clear();
+  }
+  ::pclose(f);
+  return rows;
+}
+
+// A reference row (1-based, mixtures 1-based) against a port detection.
+bool sameDetection(const PartsDetection& d, const Row& r, std::string* why = nullptr) {
+  const int np = static_cast<int>(d.parts.size());
+  if (static_cast<int>(r.size()) != np * 5 + 2) {
+    if (why) *why = "row has " + std::to_string(r.size()) + " columns";
+    return false;
+  }
+  for (int p = 0; p < np; ++p) {
+    const auto& b = d.parts[p];
+    const double* q = r.data() + 5 * p;
+    if (std::abs(b.x1 - (q[0] - 1)) > 0.01 || std::abs(b.y1 - (q[1] - 1)) > 0.01 ||
+        std::abs(b.x2 - (q[2] - 1)) > 0.01 || std::abs(b.y2 - (q[3] - 1)) > 0.01) {
+      if (why) *why = "part " + std::to_string(p + 1) + " box differs";
+      return false;
+    }
+    if (b.mixture != static_cast<int>(q[4]) - 1) {
+      if (why) *why = "part " + std::to_string(p + 1) + " mixture differs";
+      return false;
+    }
+  }
+  if (d.component != static_cast<int>(r[np * 5]) - 1) {
+    if (why) *why = "component differs";
+    return false;
+  }
+  if (std::abs(d.score - r[np * 5 + 1]) > 1e-3) {
+    if (why) *why = "score " + std::to_string(d.score) + " vs " + std::to_string(r[np * 5 + 1]);
+    return false;
+  }
+  return true;
+}
+
+class PbdParity : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PbdParity, MatchesOriginal) {
+  MVREID_SHARED_FILE(modelPath, "models/PARSE_model.mat");
+  const std::string name = GetParam();
+  MVREID_SHARED_FILE(png, "pbd-reference/" + name + ".png");
+  MVREID_SHARED_FILE(allCsv, "pbd-reference/" + name + ".all.csv.gz");
+  MVREID_SHARED_FILE(nmsCsv, "pbd-reference/" + name + ".nms.csv");
+
+  static const PartsDetector detector(readPartsModel(modelPath));
+  const cv::Mat image = cv::imread(png.string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(image.empty());
+  const auto dets = detector.detectAll(rgbImageFromMat(image), -1.0, 2);
+
+  // All candidates above -1: the same set.
+  const auto ref = readCsv(allCsv);
+  ASSERT_FALSE(ref.empty()) << "cannot read " << allCsv;
+  EXPECT_LE(std::abs(static_cast<double>(dets.size()) - static_cast<double>(ref.size())), 0.005 * ref.size())
+      << "port " << dets.size() << " vs reference " << ref.size();
+  // Index the port's candidates by root box corner for the set comparison.
+  std::multimap<std::pair<long, long>, int> byRoot;
+  for (int i = 0; i < static_cast<int>(dets.size()); ++i)
+    byRoot.emplace(std::make_pair(std::lround(dets[i].parts[0].x1 * 10), std::lround(dets[i].parts[0].y1 * 10)), i);
+  std::size_t matched = 0;
+  for (const auto& r : ref) {
+    const auto key = std::make_pair(std::lround((r[0] - 1) * 10), std::lround((r[1] - 1) * 10));
+    bool found = false;
+    for (auto [it, end] = byRoot.equal_range(key); it != end && !found; ++it) found = sameDetection(dets[it->second], r);
+    matched += found;
+  }
+  EXPECT_GE(static_cast<double>(matched), 0.995 * ref.size()) << matched << " of " << ref.size() << " matched";
+
+  // NMS output: same detections, best first.
+  const auto refNms = readCsv(nmsCsv);
+  ASSERT_FALSE(refNms.empty());
+  const auto pick = nonMaximumSuppression(dets, 0.1);
+  ASSERT_EQ(pick.size(), refNms.size());
+  for (std::size_t i = 0; i < pick.size(); ++i) {
+    std::string why;
+    EXPECT_TRUE(sameDetection(dets[pick[i]], refNms[i], &why)) << "NMS detection " << i << ": " << why;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Reference, PbdParity,
+                         ::testing::Values("im0110", "im0111", "im0117", "im0124", "im0125"));
+
+TEST(PartsDetector, PipelineDetectScalesBackAndKeepsTopK) {
+  MVREID_SHARED_FILE(modelPath, "models/PARSE_model.mat");
+  MVREID_SHARED_FILE(png, "pbd-reference/im0124.png");
+  const PartsDetector detector(readPartsModel(modelPath));
+  const cv::Mat image = cv::imread(png.string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(image.empty());
+  // Detect on a 2x upscaled copy with the pipeline's downscale to the original size: the
+  // candidates must come back in the big image's pixels, about twice the direct ones.
+  cv::Mat big;
+  cv::resize(image, big, cv::Size(image.cols * 2, image.rows * 2), 0, 0, cv::INTER_LINEAR);
+  DetectOptions opt;
+  opt.targetWidth = image.cols;
+  opt.targetHeight = image.rows;
+  opt.topK = 5;
+  DetectionTimings tm;
+  const auto cands = detector.detect(big, opt, &tm);
+  ASSERT_EQ(cands.size(), 5u);
+  for (std::size_t i = 1; i < cands.size(); ++i) EXPECT_GE(cands[i - 1].score, cands[i].score);
+  EXPECT_GT(tm.total, 0.0);
+  EXPECT_GT(tm.filters, 0.0);
+  // The same as detecting on the image downscaled by f = 0.5 and scaling by 1/f.
+  cv::Mat small;
+  cv::resize(big, small, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
+  DetectOptions direct = opt;
+  direct.downscale = false;
+  const auto ref = detector.detect(small, direct);
+  ASSERT_EQ(ref.size(), cands.size());
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    EXPECT_NEAR(cands[i].score, ref[i].score, 1e-9);
+    for (int j = 0; j < kJointCount; ++j) {
+      ASSERT_TRUE(cands[i].skeleton.valid[j]);
+      EXPECT_LT((cands[i].skeleton.joints[j] - 2.0 * ref[i].skeleton.joints[j]).norm(), 1e-9) << jointName(j);
+    }
+  }
+  direct.downscale = false;
+  direct.topK = 1;
+  const auto best = detector.detect(image, direct);
+  ASSERT_EQ(best.size(), 1u);
+  // Joints are part box centres (head <- part 1, right wrist <- part 7).
+  const auto& c = best[0];
+  EXPECT_DOUBLE_EQ(c.skeleton.joints[static_cast<int>(Joint::Head)].x(), (c.parts[0].x1 + c.parts[0].x2) / 2);
+  EXPECT_DOUBLE_EQ(c.skeleton.joints[static_cast<int>(Joint::RightWrist)].y(), (c.parts[6].y1 + c.parts[6].y2) / 2);
+  EXPECT_DOUBLE_EQ(c.skeleton.joints[static_cast<int>(Joint::LeftAnkle)].x(), (c.parts[25].x1 + c.parts[25].x2) / 2);
+}
+
+TEST(PartsDetector, NmsModeReturnsTheReferenceBest) {
+  MVREID_SHARED_FILE(modelPath, "models/PARSE_model.mat");
+  MVREID_SHARED_FILE(png, "pbd-reference/im0125.png");
+  MVREID_SHARED_FILE(nmsCsv, "pbd-reference/im0125.nms.csv");
+  const PartsDetector detector(readPartsModel(modelPath));
+  const cv::Mat image = cv::imread(png.string(), cv::IMREAD_COLOR);
+  DetectOptions opt;
+  opt.downscale = false;
+  opt.nms = true;
+  opt.topK = 0;
+  const auto dets = detector.detectParts(image, opt);
+  const auto ref = readCsv(nmsCsv);
+  ASSERT_EQ(dets.size(), ref.size());
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    std::string why;
+    EXPECT_TRUE(sameDetection(dets[i], ref[i], &why)) << why;
+  }
+}
+
+TEST(PartsDetector, UpperBodyModelRuns) {
+  MVREID_SHARED_FILE(modelPath, "models/BUFFY_model.mat");
+  MVREID_SHARED_FILE(png, "pbd-reference/im0124.png");
+  const PartsDetector detector(readPartsModel(modelPath));
+  EXPECT_EQ(detector.model().partCount(), 18);
+  const cv::Mat image = cv::imread(png.string(), cv::IMREAD_COLOR);
+  DetectOptions opt;
+  opt.downscale = false;
+  opt.threshold = -2.0;
+  opt.topK = 3;
+  const auto cands = detector.detect(image, opt);
+  ASSERT_FALSE(cands.empty());
+  for (const auto& c : cands) {
+    ASSERT_EQ(c.parts.size(), 18u);
+    for (const auto& b : c.parts) {
+      EXPECT_GT(b.x2, b.x1);
+      EXPECT_GT(b.y2, b.y1);
+      EXPECT_GE(b.mixture, 0);
+      EXPECT_LT(b.mixture, 6);
+    }
+    // No joint mapping is defined for the upper-body layout.
+    EXPECT_FALSE(c.skeleton.valid[0]);
+  }
+}
+
+}  // namespace
+}  // namespace mvreid
