@@ -1,0 +1,104 @@
+#include "fusion/fused_pose.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "geometry/projection.hpp"
+#include "geometry/triangulation.hpp"
+#include "util/error.hpp"
+
+namespace mvreid {
+
+std::string_view fusionMethodName(FusionMethod method) {
+  switch (method) {
+    case FusionMethod::BestDetections: return "best";
+    case FusionMethod::ClusterCentroids: return "centroid";
+    case FusionMethod::MinimumReprojectionError: return "mre";
+  }
+  return "mre";
+}
+
+FusionMethod fusionMethodFromName(std::string_view name, const std::string& field) {
+  if (name == "best") return FusionMethod::BestDetections;
+  if (name == "centroid") return FusionMethod::ClusterCentroids;
+  if (name == "mre") return FusionMethod::MinimumReprojectionError;
+  throw Error("", "", field, "expected best, centroid or mre but got \"" + std::string(name) + "\"");
+}
+
+int FusedPose::usedViewCount() const {
+  int n = 0;
+  for (bool u : viewUsed) n += u;
+  return n;
+}
+
+double FusedPose::meanErrorPx() const {
+  double sum = 0.0;
+  int count = 0;
+  for (std::size_t v = 0; v < errorPx.size(); ++v) {
+    if (v < viewUsed.size() && !viewUsed[v]) continue;
+    for (double e : errorPx[v])
+      if (std::isfinite(e)) {
+        sum += e;
+        ++count;
+      }
+  }
+  return count ? sum / count : 0.0;
+}
+
+FusedPose triangulateSkeletons(const Rig& rig, const std::vector<Skeleton2D>& observed, const std::vector<bool>& use) {
+  const std::size_t n = rig.cameras.size();
+  if (observed.size() != n)
+    throw Error("", "", "observations",
+                "expected one skeleton per camera (" + std::to_string(n) + ") but got " + std::to_string(observed.size()));
+  if (!use.empty() && use.size() != n) throw Error("", "", "views", "expected one flag per camera");
+  FusedPose out;
+  out.observed = observed;
+  out.reprojected.assign(n, Skeleton2D{});
+  out.errorPx.assign(n, PerJoint<double>{});
+  out.viewErrorPx.assign(n, 0.0);
+  out.chosen.assign(n, CandidateChoice{});
+  out.viewUsed.assign(n, false);
+  for (std::size_t v = 0; v < n; ++v) {
+    out.errorPx[v].fill(std::numeric_limits<double>::quiet_NaN());
+    const bool any = [&] {
+      for (bool b : observed[v].valid)
+        if (b) return true;
+      return false;
+    }();
+    out.viewUsed[v] = any && (use.empty() || use[v]);
+  }
+  std::vector<Matrix34d> poses(n);
+  for (std::size_t v = 0; v < n; ++v) poses[v] = rig.cameras[v].extrinsics();
+
+  for (int j = 0; j < kJointCount; ++j) {
+    TriangulationNormal normal;
+    int views = 0;
+    for (std::size_t v = 0; v < n; ++v) {
+      if (!out.viewUsed[v] || !observed[v].valid[j]) continue;
+      normal.add(poses[v], pixelToRay(rig.cameras[v], observed[v].joints[j]));
+      ++views;
+    }
+    if (views < 2) continue;
+    const auto X = normal.solve();
+    if (!X) continue;
+    out.skeleton.joints[j] = *X;
+    out.skeleton.valid[j] = true;
+    for (std::size_t v = 0; v < n; ++v) {
+      const Eigen::Vector2d p = projectPointUnchecked(rig.cameras[v], *X);
+      if (!p.allFinite()) continue;
+      out.reprojected[v].joints[j] = p;
+      out.reprojected[v].valid[j] = depthInCamera(rig.cameras[v], *X) > 0.0;
+      if (!observed[v].valid[j]) continue;
+      const double e = (p - observed[v].joints[j]).norm();
+      out.errorPx[v][j] = e;
+      out.viewErrorPx[v] += e;
+      if (out.viewUsed[v]) {
+        out.jointErrorPx[j] += e;
+        out.totalErrorPx += e;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace mvreid

@@ -1,0 +1,58 @@
+#pragma once
+// The result of fusing one person's 2D candidates from n views into a 3D skeleton (§2.3):
+// the 3D joints, their reprojection into every view and the errors the fusion methods use.
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "geometry/camera.hpp"
+#include "skeleton/skeleton.hpp"
+
+namespace mvreid {
+
+enum class FusionMethod { BestDetections, ClusterCentroids, MinimumReprojectionError };
+
+// "best", "centroid", "mre".
+std::string_view fusionMethodName(FusionMethod method);
+// Parses a method name; throws Error naming `field` for anything else.
+FusionMethod fusionMethodFromName(std::string_view name, const std::string& field = "method");
+
+// Which 2D input a view contributed.
+struct CandidateChoice {
+  int index = -1;         // candidate index in the view's ViewCandidates; -1 = none
+  bool mirrored = false;  // the candidate entered with left and right exchanged (flip-aware)
+  bool centroid = false;  // the view contributed its parts-cluster centroid (eq. 2.18)
+};
+
+struct FusedPose {
+  FusionMethod method = FusionMethod::MinimumReprojectionError;
+  Skeleton3D skeleton;                 // world coordinates of the rig
+  std::vector<Skeleton2D> observed;    // per view: the 2D skeleton that entered triangulation
+  std::vector<Skeleton2D> reprojected; // per view: the 3D joints projected (distortion applied)
+  // Per view and joint: |reprojected - observed| in pixels of the original image; NaN where the
+  // view did not observe the joint or the joint could not be triangulated.
+  std::vector<PerJoint<double>> errorPx;
+  std::vector<double> viewErrorPx;     // per view: sum of its joint errors (views used only)
+  PerJoint<double> jointErrorPx{};     // per joint: sum over the views used
+  double totalErrorPx = 0.0;           // sum over views used and joints: the MRE objective
+  std::vector<CandidateChoice> chosen; // per view
+  std::vector<bool> viewUsed;          // views whose observations entered triangulation
+  std::size_t tuplesEvaluated = 0;     // MRE: candidate n-tuples whose error was computed
+  std::size_t tuplesTotal = 0;         // MRE: size of the search space
+
+  std::size_t viewCount() const { return observed.size(); }
+  int usedViewCount() const;
+  // Mean reprojection error per observed joint over the views used (0 if none).
+  double meanErrorPx() const;
+};
+
+// Triangulates each joint from the views that observe it (at least two, among `use`), with the
+// project's n-view triangulation on undistorted unit rays, and reprojects into every view.
+// `observed` has one skeleton per rig camera (all joints invalid for a view without input);
+// `use` (empty = all) selects the views that enter triangulation, the others are only measured.
+FusedPose triangulateSkeletons(const Rig& rig, const std::vector<Skeleton2D>& observed,
+                               const std::vector<bool>& use = {});
+
+}  // namespace mvreid

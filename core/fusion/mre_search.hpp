@@ -1,0 +1,55 @@
+#pragma once
+// The search of the minimum-reprojection-error method (§2.3): over all n-tuples with one 2D
+// skeleton per view, triangulate every joint, reproject it into the views and sum the pixel
+// distances at the original resolution; the tuple with the smallest sum wins.
+//
+// Brute force visits all prod(k_v) tuples and is kept as the oracle. The pruned search is an
+// exact branch and bound whose bound is valid for any 3D point, hence for the algebraic
+// triangulation too:
+//   * for two views a, b and any point X, d_a(X) + d_b(X) >= m_ab, where m_ab is computed in
+//     closed form from the two viewing rays: X, C_a and C_b span a plane through the baseline,
+//     so each pixel error is at least g_v times the angle between the observed ray and that
+//     plane (g_v: pixels per radian lower bound of camera v; the gnomonic projection never
+//     shrinks angles). Minimising the sum of the two angles over the pencil of planes (a sum
+//     of concave functions between breakpoints) gives min(g_b asin(|det|/s_a), g_a asin(|det|/s_b))
+//     with det = det(r_a, r_b, baseline) and s_v = |r_v x baseline|;
+//   * every view lies in n-1 pairs, so sum_v d_v(X) >= (1/(n-1)) sum_{a<b} m_ab;
+//   * for a partial tuple, the pairs with an unassigned view are bounded by their minimum over
+//     that view's candidates.
+// The bound is exact for distortion-free cameras; with lens distortion g_v also carries the
+// smallest stretch of the distortion over the image (with a margin), sampled on a grid.
+
+#include <cstddef>
+#include <vector>
+
+#include "geometry/camera.hpp"
+#include "skeleton/skeleton.hpp"
+
+namespace mvreid {
+
+enum class MreSearchMode { BruteForce, Pruned };
+
+// Added per view observing a joint whose triangulation fails (no finite null vector), so such
+// tuples lose against every tuple that triangulates.
+inline constexpr double kFailedJointPenaltyPx = 1e7;
+
+struct MreSearchResult {
+  std::vector<int> choice;    // per view: index of the chosen skeleton, -1 for a view without any
+  double objectivePx = 0.0;   // summed reprojection error of the chosen tuple (+ penalties)
+  std::size_t evaluated = 0;  // tuples whose error was computed (fully or until cut off)
+  std::size_t total = 0;      // prod(k_v) over views with candidates
+};
+
+// `perView[v]` are the skeletons of view v (rig camera v); views without skeletons are left out
+// of the tuples. Throws Error when perView does not have one entry per camera.
+MreSearchResult searchMinimumReprojectionError(const Rig& rig, const std::vector<std::vector<Skeleton2D>>& perView,
+                                               MreSearchMode mode = MreSearchMode::Pruned);
+
+// The objective for one tuple (`choice[v]` = -1 leaves view v out), computed like the search does.
+double reprojectionObjective(const Rig& rig, const std::vector<std::vector<Skeleton2D>>& perView,
+                             const std::vector<int>& choice);
+
+// The pixels-per-radian lower bound g_v of a camera used by the bound.
+double pixelsPerRadianLowerBound(const Camera& camera);
+
+}  // namespace mvreid

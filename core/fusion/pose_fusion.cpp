@@ -1,0 +1,225 @@
+#include "fusion/pose_fusion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "util/error.hpp"
+
+namespace mvreid {
+namespace {
+
+void checkViews(const Rig& rig, const std::vector<ViewCandidates>& candidates) {
+  if (candidates.size() != rig.cameras.size())
+    throw Error("", "", "candidates",
+                "expected candidates for " + std::to_string(rig.cameras.size()) + " cameras but got " +
+                    std::to_string(candidates.size()));
+}
+
+// Skeletons entering the MRE search for one view and what each of them is.
+struct Expanded {
+  std::vector<Skeleton2D> skeletons;
+  std::vector<CandidateChoice> origin;
+};
+
+Expanded expand(const ViewCandidates& all, const std::vector<int>& indices, bool flipAware) {
+  Expanded e;
+  for (int i : indices) {
+    e.skeletons.push_back(all[i].skeleton);
+    e.origin.push_back({i, false, false});
+    if (flipAware) {
+      e.skeletons.push_back(all[i].skeleton.mirrored());
+      e.origin.push_back({i, true, false});
+    }
+  }
+  return e;
+}
+
+// Indices of the first k candidates by score.
+std::vector<int> topIndices(const ViewCandidates& candidates, int k) {
+  std::vector<int> idx(candidates.size());
+  std::iota(idx.begin(), idx.end(), 0);
+  std::stable_sort(idx.begin(), idx.end(),
+                   [&](int a, int b) { return candidates[a].score > candidates[b].score; });
+  if (k > 0 && static_cast<int>(idx.size()) > k) idx.resize(k);
+  return idx;
+}
+
+FusedPose searchAndTriangulate(const Rig& rig, const std::vector<Expanded>& views, MreSearchMode mode,
+                               FusionMethod method) {
+  std::vector<std::vector<Skeleton2D>> perView(views.size());
+  for (std::size_t v = 0; v < views.size(); ++v) perView[v] = views[v].skeletons;
+  const MreSearchResult r = searchMinimumReprojectionError(rig, perView, mode);
+  std::vector<Skeleton2D> observed(views.size());
+  std::vector<CandidateChoice> chosen(views.size());
+  int used = 0, mirrored = 0;
+  for (std::size_t v = 0; v < views.size(); ++v) {
+    if (r.choice[v] < 0) continue;
+    observed[v] = views[v].skeletons[r.choice[v]];
+    chosen[v] = views[v].origin[r.choice[v]];
+    ++used;
+    mirrored += chosen[v].mirrored;
+  }
+  // Mirroring every view gives the same 3D points with left and right exchanged and the same
+  // error; keep the labelling of the majority of the detections.
+  if (2 * mirrored > used)
+    for (std::size_t v = 0; v < views.size(); ++v) {
+      if (r.choice[v] < 0) continue;
+      observed[v] = observed[v].mirrored();
+      chosen[v].mirrored = !chosen[v].mirrored;
+    }
+  FusedPose out = triangulateSkeletons(rig, observed);
+  out.method = method;
+  out.chosen = chosen;
+  out.tuplesEvaluated = r.evaluated;
+  out.tuplesTotal = r.total;
+  return out;
+}
+
+double meanViewError(const FusedPose& pose, std::size_t v) {
+  double sum = 0.0;
+  int count = 0;
+  for (double e : pose.errorPx[v])
+    if (std::isfinite(e)) {
+      sum += e;
+      ++count;
+    }
+  return count ? sum / count : 0.0;
+}
+
+}  // namespace
+
+Json fusionOptionsToJson(const FusionOptions& o) {
+  Json j = {{"method", fusionMethodName(o.method)},
+            {"k", o.k},
+            {"flip_aware", o.flipAware},
+            {"robust", o.robust},
+            {"search", o.search == MreSearchMode::Pruned ? "pruned" : "brute_force"}};
+  if (o.robust) {
+    j["robust_ratio"] = o.robustRatio;
+    j["robust_min_error_px"] = o.robustMinErrorPx;
+  }
+  return j;
+}
+
+int bestCandidateIndex(const ViewCandidates& candidates) {
+  int best = -1;
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    if (best < 0 || candidates[i].score > candidates[best].score) best = static_cast<int>(i);
+  return best;
+}
+
+ViewCandidates topCandidates(const ViewCandidates& candidates, int k) {
+  ViewCandidates out;
+  for (int i : topIndices(candidates, k)) out.push_back(candidates[i]);
+  return out;
+}
+
+Skeleton2D clusterCentroid(const ViewCandidates& candidates) {
+  Skeleton2D out;
+  for (int j = 0; j < kJointCount; ++j) {
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    int count = 0;
+    for (const auto& c : candidates)
+      if (c.skeleton.valid[j]) {
+        sum += c.skeleton.joints[j];
+        ++count;
+      }
+    if (count) {
+      out.joints[j] = sum / count;
+      out.valid[j] = true;
+    }
+  }
+  return out;
+}
+
+FusedPose fuseBestDetections(const Rig& rig, const std::vector<ViewCandidates>& candidates, bool flipAware) {
+  checkViews(rig, candidates);
+  std::vector<Expanded> views(candidates.size());
+  for (std::size_t v = 0; v < candidates.size(); ++v) {
+    const int b = bestCandidateIndex(candidates[v]);
+    if (b >= 0) views[v] = expand(candidates[v], {b}, flipAware);
+  }
+  // Without flips there is one tuple; with flips the search picks each view's orientation.
+  return searchAndTriangulate(rig, views, MreSearchMode::Pruned, FusionMethod::BestDetections);
+}
+
+FusedPose fuseClusterCentroids(const Rig& rig, const std::vector<ViewCandidates>& candidates, int k) {
+  checkViews(rig, candidates);
+  std::vector<Skeleton2D> observed(candidates.size());
+  std::vector<CandidateChoice> chosen(candidates.size());
+  for (std::size_t v = 0; v < candidates.size(); ++v) {
+    if (candidates[v].empty()) continue;
+    observed[v] = clusterCentroid(topCandidates(candidates[v], k));
+    chosen[v].centroid = true;
+  }
+  FusedPose out = triangulateSkeletons(rig, observed);
+  out.method = FusionMethod::ClusterCentroids;
+  out.chosen = chosen;
+  return out;
+}
+
+FusedPose fuseMinimumReprojectionError(const Rig& rig, const std::vector<ViewCandidates>& candidates, int k,
+                                       bool flipAware, MreSearchMode search) {
+  checkViews(rig, candidates);
+  std::vector<Expanded> views(candidates.size());
+  for (std::size_t v = 0; v < candidates.size(); ++v)
+    views[v] = expand(candidates[v], topIndices(candidates[v], k), flipAware);
+  return searchAndTriangulate(rig, views, search, FusionMethod::MinimumReprojectionError);
+}
+
+FusedPose fusePose(const Rig& rig, const std::vector<ViewCandidates>& candidates, const FusionOptions& o) {
+  checkViews(rig, candidates);
+  auto run = [&](const std::vector<ViewCandidates>& c) {
+    switch (o.method) {
+      case FusionMethod::BestDetections: return fuseBestDetections(rig, c, o.flipAware);
+      case FusionMethod::ClusterCentroids: return fuseClusterCentroids(rig, c, o.k);
+      case FusionMethod::MinimumReprojectionError:
+        return fuseMinimumReprojectionError(rig, c, o.k, o.flipAware, o.search);
+    }
+    return fuseMinimumReprojectionError(rig, c, o.k, o.flipAware, o.search);
+  };
+  FusedPose pose = run(candidates);
+  if (!o.robust || pose.usedViewCount() < 3) return pose;
+
+  // Leave one view out at a time: a dominating view is one the others disagree with, i.e. its
+  // error against the triangulation of the others is large while theirs stays small.
+  std::size_t worst = pose.viewCount();
+  double worstRatio = 0.0, worstError = 0.0;
+  for (std::size_t v = 0; v < pose.viewCount(); ++v) {
+    if (!pose.viewUsed[v]) continue;
+    std::vector<bool> use = pose.viewUsed;
+    use[v] = false;
+    const FusedPose without = triangulateSkeletons(rig, pose.observed, use);
+    const double self = meanViewError(without, v);
+    std::vector<double> others;
+    for (std::size_t w = 0; w < pose.viewCount(); ++w)
+      if (use[w]) others.push_back(meanViewError(without, w));
+    std::nth_element(others.begin(), others.begin() + others.size() / 2, others.end());
+    const double ratio = self / std::max(others[others.size() / 2], 1e-3);
+    if (ratio > worstRatio) {
+      worstRatio = ratio;
+      worstError = self;
+      worst = v;
+    }
+  }
+  if (worst == pose.viewCount() || !(worstRatio > o.robustRatio && worstError > o.robustMinErrorPx)) return pose;
+
+  // Fuse again without the dominating view; it is still measured against what it proposed.
+  std::vector<ViewCandidates> reduced = candidates;
+  reduced[worst].clear();
+  FusedPose again = run(reduced);
+  std::vector<Skeleton2D> observed = again.observed;
+  observed[worst] = pose.observed[worst];
+  std::vector<bool> use = again.viewUsed;
+  use[worst] = false;
+  FusedPose out = triangulateSkeletons(rig, observed, use);
+  out.method = again.method;
+  out.chosen = again.chosen;
+  out.chosen[worst] = pose.chosen[worst];
+  out.tuplesEvaluated = pose.tuplesEvaluated + again.tuplesEvaluated;
+  out.tuplesTotal = again.tuplesTotal;
+  return out;
+}
+
+}  // namespace mvreid

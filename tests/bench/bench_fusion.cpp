@@ -1,0 +1,64 @@
+// MRE search: brute force (k^n tuples, where feasible) against the exact pruned search, over
+// n = 2..8 views and k = 5, 10, 20 candidates per view. Candidates follow the simulated
+// detector's defaults (4 px noise, 10% left/right swaps, 5% outlier joints).
+
+#include <random>
+
+#include <benchmark/benchmark.h>
+
+#include "../fusion/synthetic_rig.hpp"
+#include "fusion/mre_search.hpp"
+
+namespace {
+
+using namespace mvreid;
+
+struct Instance {
+  Rig rig;
+  std::vector<std::vector<Skeleton2D>> perView;
+};
+
+Instance makeInstance(int n, int k, unsigned seed) {
+  std::mt19937 rng(seed);
+  Instance in;
+  in.rig = test::circleRig(n, 4.0, 0.2);
+  const Skeleton3D truth = test::standingPerson(Eigen::Vector3d(0.2, -0.1, 0));
+  in.perView.resize(n);
+  for (int v = 0; v < n; ++v)
+    for (const auto& c : test::noisyCandidates(test::projectSkeleton(in.rig.cameras[v], truth), k, 4.0, 0.1, 0.05, rng))
+      in.perView[v].push_back(c.skeleton);
+  return in;
+}
+
+void run(benchmark::State& state, MreSearchMode mode) {
+  const int n = static_cast<int>(state.range(0)), k = static_cast<int>(state.range(1));
+  const Instance in = makeInstance(n, k, 17 + n * 31 + k);
+  std::size_t evaluated = 0, total = 0;
+  for (auto _ : state) {
+    const auto r = searchMinimumReprojectionError(in.rig, in.perView, mode);
+    benchmark::DoNotOptimize(r.objectivePx);
+    evaluated = r.evaluated;
+    total = r.total;
+  }
+  state.counters["tuples"] = static_cast<double>(total);
+  state.counters["evaluated"] = static_cast<double>(evaluated);
+}
+
+void BM_MreBruteForce(benchmark::State& state) { run(state, MreSearchMode::BruteForce); }
+void BM_MrePruned(benchmark::State& state) { run(state, MreSearchMode::Pruned); }
+
+void bruteArgs(benchmark::internal::Benchmark* b) {
+  for (int n = 2; n <= 8; ++n)
+    for (int k : {5, 10, 20})
+      if (std::pow(k, n) <= 2e5) b->Args({n, k});
+}
+void prunedArgs(benchmark::internal::Benchmark* b) {
+  for (int n = 2; n <= 8; ++n)
+    for (int k : {5, 10, 20}) b->Args({n, k});
+}
+
+}  // namespace
+
+BENCHMARK(BM_MreBruteForce)->Apply(bruteArgs)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MrePruned)->Apply(prunedArgs)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();

@@ -1,0 +1,98 @@
+#include "fusion/mre_search.hpp"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "fusion/fused_pose.hpp"
+#include "fusion/synthetic_rig.hpp"
+#include "util/error.hpp"
+
+namespace mvreid {
+namespace {
+
+using test::circleRig;
+using test::noisyCandidates;
+using test::projectSkeleton;
+using test::standingPerson;
+
+std::vector<std::vector<Skeleton2D>> randomInstance(const Rig& rig, int k, std::mt19937& rng, double sigma) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Skeleton3D truth = standingPerson(Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, 0), 0.9 + 0.2 * u(rng));
+  std::vector<std::vector<Skeleton2D>> perView(rig.cameras.size());
+  for (std::size_t v = 0; v < rig.cameras.size(); ++v) {
+    for (const auto& c : noisyCandidates(projectSkeleton(rig.cameras[v], truth), k, sigma, 0.2, 0.1, rng)) {
+      Skeleton2D s = c.skeleton;
+      if (u(rng) < 0.3) s.valid[static_cast<int>(u(rng) * kJointCount)] = false;  // a missed joint
+      perView[v].push_back(s);
+    }
+  }
+  return perView;
+}
+
+TEST(MreSearch, PrunedEqualsBruteForceOnRandomInstances) {
+  std::mt19937 rng(2024);
+  std::uniform_int_distribution<int> views(2, 4), ks(1, 5);
+  for (int trial = 0; trial < 150; ++trial) {
+    Rig rig = circleRig(views(rng), 3.0 + trial % 3, 0.1 * trial);
+    if (trial % 5 == 0)  // some lenses with distortion
+      for (auto& c : rig.cameras) c.distortion = {-0.12, 0.03, 0.001, -0.0005, 0.0};
+    const auto perView = randomInstance(rig, ks(rng), rng, 2.0 + trial % 7);
+    const auto brute = searchMinimumReprojectionError(rig, perView, MreSearchMode::BruteForce);
+    const auto pruned = searchMinimumReprojectionError(rig, perView, MreSearchMode::Pruned);
+    ASSERT_EQ(brute.choice, pruned.choice) << "trial " << trial;
+    ASSERT_NEAR(brute.objectivePx, pruned.objectivePx, 1e-9 * (1 + brute.objectivePx)) << "trial " << trial;
+    EXPECT_EQ(brute.evaluated, brute.total);
+    EXPECT_LE(pruned.evaluated, brute.total + brute.choice.size() * 5 * 4);
+  }
+}
+
+TEST(MreSearch, ObjectiveIsTheSummedReprojectionErrorOfTheTuple) {
+  std::mt19937 rng(7);
+  const Rig rig = circleRig(4);
+  const auto perView = randomInstance(rig, 4, rng, 5.0);
+  const auto r = searchMinimumReprojectionError(rig, perView, MreSearchMode::BruteForce);
+  std::vector<Skeleton2D> chosen;
+  for (std::size_t v = 0; v < perView.size(); ++v) chosen.push_back(perView[v][r.choice[v]]);
+  const FusedPose pose = triangulateSkeletons(rig, chosen);
+  EXPECT_NEAR(pose.totalErrorPx, r.objectivePx, 1e-9 * r.objectivePx);
+  EXPECT_NEAR(reprojectionObjective(rig, perView, r.choice), r.objectivePx, 1e-9 * r.objectivePx);
+  // Every other tuple is at least as bad (spot check against the full objective).
+  std::uniform_int_distribution<int> pick(0, 3);
+  for (int i = 0; i < 50; ++i) {
+    std::vector<int> other(perView.size());
+    for (auto& c : other) c = pick(rng);
+    EXPECT_GE(reprojectionObjective(rig, perView, other), r.objectivePx - 1e-9);
+  }
+}
+
+TEST(MreSearch, PrunedSearchIsExactOnLargerInstancesAndCutsTheSpace) {
+  std::mt19937 rng(99);
+  const Rig rig = circleRig(5);
+  for (int trial = 0; trial < 3; ++trial) {
+    const auto perView = randomInstance(rig, 6, rng, 4.0);
+    const auto brute = searchMinimumReprojectionError(rig, perView, MreSearchMode::BruteForce);
+    const auto pruned = searchMinimumReprojectionError(rig, perView, MreSearchMode::Pruned);
+    EXPECT_EQ(brute.choice, pruned.choice);
+    EXPECT_LT(pruned.evaluated, brute.total / 2);
+  }
+}
+
+TEST(MreSearch, PixelsPerRadianBoundOfAPinholeIsTheSmallerFocalLength) {
+  Camera c = test::lookAtCamera("c", Eigen::Vector3d(0, -3, 1), Eigen::Vector3d(0, 0, 1));
+  c.K(0, 0) = 700;
+  c.K(1, 1) = 650;
+  EXPECT_NEAR(pixelsPerRadianLowerBound(c), 650.0, 1e-9);
+  c.distortion = {-0.2, 0.05, 0, 0, 0};  // barrel distortion shrinks distances at the border
+  const double g = pixelsPerRadianLowerBound(c);
+  EXPECT_LT(g, 650.0);
+  EXPECT_GT(g, 200.0);
+}
+
+TEST(MreSearch, WrongNumberOfViewsIsAnError) {
+  const Rig rig = circleRig(3);
+  EXPECT_THROW(searchMinimumReprojectionError(rig, std::vector<std::vector<Skeleton2D>>(2)), Error);
+}
+
+}  // namespace
+}  // namespace mvreid
