@@ -32,6 +32,7 @@ if(MVREID_BUILD_GUI)
   foreach(src ${widget_tests})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
+    set_target_properties(${name} PROPERTIES AUTOMOC ON)
     target_link_libraries(${name} PRIVATE mvreid_widgets mvreid_test_support Qt6::Test)
     add_test(NAME widgets.${name} COMMAND ${name})
     set_tests_properties(widgets.${name} PROPERTIES LABELS gui

@@ -9,3 +9,5 @@ target_link_libraries(mvreid_widgets PUBLIC mvreid_core
   Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts Qt6::Svg Qt6::Concurrent
   mvreid_pcl ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS mvreid_widgets MODULES ${VTK_LIBRARIES})
+# The shared real data, for the camera demo shown when no generated demo exists.
+target_compile_definitions(mvreid_widgets PRIVATE MVREID_WIDGETS_SHARED_DIR="${MVREID_SHARED_DIR}")

@@ -1,0 +1,90 @@
+// mvreid-studio: opens the main window on a dataset, a calibration or the built-in demo.
+// With --screenshot it renders the window (or one panel) into a PNG and exits.
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDeadlineTimer>
+#include <QImage>
+#include <QSurfaceFormat>
+#include <QThread>
+#include <QWindow>
+
+#include "widgets/main_window.hpp"
+#include "widgets/scene_view.hpp"
+
+namespace {
+
+std::vector<std::string> splitIds(const QString& list) {
+  std::vector<std::string> ids;
+  for (const QString& id : list.split(',', Qt::SkipEmptyParts)) {
+    ids.push_back(id.trimmed().toStdString());
+  }
+  return ids;
+}
+
+// Lets the window map, lay out and paint a few frames before it is grabbed.
+void settle(QWidget& window) {
+  QDeadlineTimer deadline(5000);
+  while (!deadline.hasExpired() && !(window.windowHandle() && window.windowHandle()->isExposed())) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+  }
+  for (int i = 0; i < 10; ++i) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    QThread::msleep(10);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QSurfaceFormat::setDefaultFormat(mvreid::SceneView::defaultFormat());
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("mvreid");
+  QApplication::setApplicationName("mvreid-studio");
+  QApplication::setApplicationVersion(MVREID_VERSION);
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QApplication::translate("main", "mvreid studio: multi-view people re-identification"));
+  parser.addHelpOption();
+  parser.addVersionOption();
+  const QCommandLineOption calibrationOpt("calibration", QApplication::translate("main", "Show the cameras of a calibration file."), "file");
+  const QCommandLineOption camerasOpt("cameras", QApplication::translate("main", "Only these camera ids (comma separated)."), "ids");
+  const QCommandLineOption demoOpt("demo", QApplication::translate("main", "Open the built-in demo folder."), "folder");
+  const QCommandLineOption screenshotOpt("screenshot", QApplication::translate("main", "Render into a PNG file and exit."), "png");
+  const QCommandLineOption panelOpt("panel", QApplication::translate("main", "With --screenshot: only this panel (%1).").arg(mvreid::MainWindow::panelNames().join(", ")), "name");
+  const QCommandLineOption sizeOpt("size", QApplication::translate("main", "Window size for --screenshot, WxH."), "WxH", "1280x800");
+  parser.addOptions({calibrationOpt, camerasOpt, demoOpt, screenshotOpt, panelOpt, sizeOpt});
+  parser.process(app);
+
+  mvreid::MainWindow window;
+  QString error;
+  bool ok = true;
+  if (parser.isSet(calibrationOpt)) {
+    ok = window.openCalibration(parser.value(calibrationOpt), splitIds(parser.value(camerasOpt)), &error);
+  } else if (parser.isSet(demoOpt)) {
+    ok = window.openDemo(parser.value(demoOpt), &error);
+  }
+  if (!ok) {
+    qCritical("%s", qPrintable(error));
+    if (parser.isSet(screenshotOpt)) {
+      return 1;
+    }
+  }
+
+  if (parser.isSet(screenshotOpt)) {
+    const QStringList wh = parser.value(sizeOpt).split('x');
+    if (wh.size() == 2) {
+      window.resize(wh[0].toInt(), wh[1].toInt());
+    }
+    window.show();
+    settle(window);
+    const QImage image = window.screenshot(parser.value(panelOpt));
+    if (image.isNull() || !image.save(parser.value(screenshotOpt), "PNG")) {
+      qCritical("cannot write screenshot %s", qPrintable(parser.value(screenshotOpt)));
+      return 1;
+    }
+    return 0;
+  }
+  window.show();
+  return QApplication::exec();
+}

@@ -1,0 +1,54 @@
+#pragma once
+// Helpers for the Qt Test widget tests: shared data lookup (skip locally, fail in CI) and
+// pixel searches in rendered images.
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <optional>
+
+#include <QColor>
+#include <QImage>
+#include <QPoint>
+#include <QString>
+#include <QtTest>
+
+#include "support/test_support.hpp"
+
+// Declares `var` as the path of a shared file, or skips the test (fails it when CI requires
+// the shared data).
+#define MVREID_QT_SHARED_FILE(var, relative)                                        \
+  const std::filesystem::path var = ::mvreid::test::sharedFile(relative);           \
+  if (var.empty()) {                                                                \
+    if (::mvreid::test::sharedRequired()) {                                         \
+      QFAIL("shared data missing (MVREID_REQUIRE_SHARED=1): " relative);           \
+    } else {                                                                        \
+      QSKIP("shared data not found: " relative);                                    \
+    }                                                                               \
+  }
+
+namespace mvreid::test {
+
+inline bool colorNear(QRgb pixel, int r, int g, int b, int tolerance) {
+  return std::abs(qRed(pixel) - r) <= tolerance && std::abs(qGreen(pixel) - g) <= tolerance &&
+         std::abs(qBlue(pixel) - b) <= tolerance;
+}
+
+// Pixels within `radius` of `centre` (image coordinates, y down) that satisfy `match`.
+inline int countNear(const QImage& image, QPointF centre, int radius, const std::function<bool(QRgb)>& match) {
+  int count = 0;
+  const int cx = static_cast<int>(std::floor(centre.x()));
+  const int cy = static_cast<int>(std::floor(centre.y()));
+  for (int y = cy - radius; y <= cy + radius; ++y) {
+    for (int x = cx - radius; x <= cx + radius; ++x) {
+      if (x >= 0 && y >= 0 && x < image.width() && y < image.height() && (x - cx) * (x - cx) + (y - cy) * (y - cy) <= radius * radius &&
+          match(image.pixel(x, y))) {
+        ++count;
+      }
+    }
+  }
+  return count;
+}
+
+}  // namespace mvreid::test
