@@ -1,0 +1,34 @@
+# libFuzzer targets, one per loader family (MVREID_FUZZ=ON, clang only). Each also runs in
+# CTest for a bounded number of executions over its seed corpus: real files from ../shared
+# and the malformed corpus; crashes found become cases in tests/data/malformed.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "MVREID_FUZZ needs clang (configure with the asan preset)")
+endif()
+
+set(MVREID_FUZZ_RUNS 3000 CACHE STRING "Executions per fuzz target in CTest")
+set(malformed ${CMAKE_SOURCE_DIR}/tests/data/malformed)
+
+function(mvreid_fuzz_target name)
+  cmake_parse_arguments(F "" "" "SEEDS;LIBS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${F_LIBS})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  # Seeds are copied into a fresh working corpus so the fuzzer never writes into the sources or ../shared.
+  add_test(NAME fuzz.${name}
+    COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:${name}> -DRUNS=${MVREID_FUZZ_RUNS}
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name}-corpus "-DSEEDS=${F_SEEDS}"
+            -P ${CMAKE_SOURCE_DIR}/cmake/RunFuzzer.cmake)
+  set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 600)
+endfunction()
+
+mvreid_fuzz_target(fuzz_calibration LIBS mvreid_calibration SEEDS
+  ${malformed}/calibration
+  ${MVREID_SHARED_DIR}/data/campus/calibration_campus.json
+  ${MVREID_SHARED_DIR}/data/pose2sim-demo/single-person/calibration/Calib.qca.txt)
+
+file(GLOB extra_targets CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cmake)
+foreach(f ${extra_targets})
+  include(${f})
+endforeach()
