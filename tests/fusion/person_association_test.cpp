@@ -1,0 +1,90 @@
+#include "fusion/person_association.hpp"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "fusion/synthetic_rig.hpp"
+
+namespace mvreid {
+namespace {
+
+using test::circleRig;
+using test::noisyCandidates;
+using test::projectSkeleton;
+using test::standingPerson;
+
+double meanJointDistance(const Skeleton3D& a, const Skeleton3D& b) {
+  double s = 0;
+  for (int j = 0; j < kJointCount; ++j) s += (a.joints[j] - b.joints[j]).norm();
+  return s / kJointCount;
+}
+
+TEST(PersonAssociation, GroupsCandidatesAroundNmsSeeds) {
+  const Rig rig = circleRig(1);
+  std::mt19937 rng(1);
+  ViewCandidates all;
+  const auto a = noisyCandidates(projectSkeleton(rig.cameras[0], standingPerson({0.9, -1.2, 0})), 5, 3, 0, 0, rng);
+  auto b = noisyCandidates(projectSkeleton(rig.cameras[0], standingPerson({-0.8, 1.1, 0})), 4, 3, 0, 0, rng);
+  for (auto& c : b) c.score += 0.05;  // interleaved scores
+  for (std::size_t i = 0; i < 5; ++i) {
+    all.push_back(a[i]);
+    if (i < b.size()) all.push_back(b[i]);
+  }
+  const auto groups = groupCandidates(all);
+  ASSERT_EQ(groups.size(), 2u);
+  // The seed is the best-scoring candidate: b's first (score 0.05 higher) at index 1.
+  EXPECT_EQ(groups[0].seed(), 1);
+  EXPECT_EQ(groups[0].members.size(), 4u);
+  EXPECT_EQ(groups[1].members.size(), 5u);
+  for (int m : groups[0].members) EXPECT_EQ(m % 2, 1);
+}
+
+TEST(PersonAssociation, FusesEveryPersonOfAFrameSet) {
+  const Rig rig = circleRig(4, 5.0);
+  const std::vector<Skeleton3D> truth = {standingPerson({1.2, 0.3, 0}), standingPerson({-1.0, 1.0, 0}, 0.9),
+                                         standingPerson({0.1, -1.4, 0}, 1.1)};
+  std::mt19937 rng(8);
+  std::vector<ViewCandidates> cands(4);
+  for (int v = 0; v < 4; ++v)
+    for (std::size_t p = 0; p < truth.size(); ++p) {
+      if (p == 2 && v == 3) continue;  // the third person is hidden in one view
+      for (auto& c : noisyCandidates(projectSkeleton(rig.cameras[v], truth[p]), 5, 3.0, 0.1, 0.02, rng)) {
+        c.score -= 0.01 * p;
+        cands[v].push_back(c);
+      }
+    }
+  FrameSetFusionOptions o;
+  o.fusion.flipAware = true;
+  const auto people = fuseFrameSet(rig, cands, o);
+  ASSERT_EQ(people.size(), truth.size());
+  std::vector<bool> found(truth.size(), false);
+  for (const auto& person : people) {
+    // Match to the closest true person; each must be found once and fused within a few cm.
+    std::size_t best = 0;
+    for (std::size_t p = 1; p < truth.size(); ++p)
+      if (meanJointDistance(person.pose.skeleton, truth[p]) < meanJointDistance(person.pose.skeleton, truth[best]))
+        best = p;
+    EXPECT_FALSE(found[best]);
+    found[best] = true;
+    EXPECT_LT(meanJointDistance(person.pose.skeleton, truth[best]), 0.06);
+    EXPECT_EQ(person.track.viewCount(), best == 2 ? 3 : 4) << "person " << best;
+    // Chosen indices point into the full per-view lists, at candidates of this person.
+    for (int v = 0; v < 4; ++v) {
+      const int c = person.pose.chosen[v].index;
+      if (c < 0) continue;
+      EXPECT_NE(std::find(person.members[v].begin(), person.members[v].end(), c), person.members[v].end());
+    }
+  }
+}
+
+TEST(PersonAssociation, APersonSeenInOneViewIsNotFused) {
+  const Rig rig = circleRig(3);
+  std::mt19937 rng(4);
+  std::vector<ViewCandidates> cands(3);
+  cands[1] = noisyCandidates(projectSkeleton(rig.cameras[1], standingPerson()), 3, 2, 0, 0, rng);
+  EXPECT_TRUE(fuseFrameSet(rig, cands).empty());
+}
+
+}  // namespace
+}  // namespace mvreid
