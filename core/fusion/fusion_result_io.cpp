@@ -1,0 +1,241 @@
+#include "fusion/fusion_result_io.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "util/error.hpp"
+
+namespace mvreid {
+namespace {
+
+Json skeleton2DToJson(const Skeleton2D& s) {
+  Json j = Json::object();
+  for (int i = 0; i < kJointCount; ++i)
+    j[std::string(jointName(i))] = s.valid[i] ? Json::array({s.joints[i].x(), s.joints[i].y()}) : Json(nullptr);
+  return j;
+}
+
+Json skeleton3DToJson(const Skeleton3D& s) {
+  Json j = Json::object();
+  for (int i = 0; i < kJointCount; ++i)
+    j[std::string(jointName(i))] =
+        s.valid[i] ? Json::array({s.joints[i].x(), s.joints[i].y(), s.joints[i].z()}) : Json(nullptr);
+  return j;
+}
+
+Json perJointToJson(const PerJoint<double>& v) {
+  Json j = Json::object();
+  for (int i = 0; i < kJointCount; ++i) j[std::string(jointName(i))] = std::isfinite(v[i]) ? Json(v[i]) : Json(nullptr);
+  return j;
+}
+
+template <int N>
+void readPoints(const JsonReader& r, const Json& obj, const std::string& field, PerJoint<Eigen::Matrix<double, N, 1>>& joints,
+                PerJoint<bool>& valid) {
+  const Json& j = r.require(obj, field);
+  if (!j.is_object()) r.fail(field, "expected an object of joints");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const auto joint = jointFromName(it.key());
+    if (!joint) r.fail(field, "unknown joint \"" + it.key() + "\"");
+    if (it->is_null()) continue;
+    if (!it->is_array() || it->size() != N) r.fail(field, "joint \"" + it.key() + "\": expected " + std::to_string(N) + " numbers or null");
+    for (int d = 0; d < N; ++d) {
+      if (!(*it)[d].is_number()) r.fail(field, "joint \"" + it.key() + "\": expected numbers");
+      joints[*joint][d] = (*it)[d].get<double>();
+    }
+    valid[*joint] = true;
+  }
+}
+
+Skeleton2D readSkeleton2D(const JsonReader& r, const Json& obj, const std::string& field) {
+  Skeleton2D s;
+  readPoints<2>(r, obj, field, s.joints, s.valid);
+  return s;
+}
+
+PerJoint<double> readPerJoint(const JsonReader& r, const Json& obj, const std::string& field) {
+  PerJoint<double> out;
+  out.fill(std::numeric_limits<double>::quiet_NaN());
+  const Json& j = r.require(obj, field);
+  if (!j.is_object()) r.fail(field, "expected an object of joints");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const auto joint = jointFromName(it.key());
+    if (!joint) r.fail(field, "unknown joint \"" + it.key() + "\"");
+    if (it->is_null()) continue;
+    if (!it->is_number()) r.fail(field, "joint \"" + it.key() + "\": expected a number or null");
+    out[*joint] = it->get<double>();
+  }
+  return out;
+}
+
+bool readBool(const JsonReader& r, const Json& obj, const std::string& field, bool fallback) {
+  if (!obj.contains(field)) return fallback;
+  if (!obj[field].is_boolean()) r.fail(field, "expected true or false");
+  return obj[field].get<bool>();
+}
+
+}  // namespace
+
+const FrameSetFusionRecord* FusionResults::find(int frameset) const {
+  for (const auto& f : framesets)
+    if (f.frameset == frameset) return &f;
+  return nullptr;
+}
+
+FusedPersonRecord makePersonRecord(int index, const FusedPerson& person) {
+  FusedPersonRecord r;
+  r.person = index;
+  r.pose = person.pose;
+  r.associationErrorFraction = person.track.errorFraction;
+  r.bestDetection.resize(person.candidates.size());
+  r.sourcePerson.resize(person.candidates.size());
+  for (std::size_t v = 0; v < person.candidates.size(); ++v)
+    if (!person.candidates[v].empty()) r.bestDetection[v] = person.candidates[v].front().skeleton;
+  return r;
+}
+
+Json fusionResultsToJson(const FusionResults& results) {
+  Json framesets = Json::array();
+  for (const auto& f : results.framesets) {
+    Json people = Json::array();
+    for (const auto& p : f.people) {
+      Json views = Json::object();
+      for (std::size_t v = 0; v < results.cameras.size() && v < p.pose.viewCount(); ++v) {
+        const CandidateChoice& c = p.pose.chosen[v];
+        Json view = {{"used", static_cast<bool>(p.pose.viewUsed[v])},
+                     {"candidate", c.index},
+                     {"mirrored", c.mirrored},
+                     {"centroid", c.centroid},
+                     {"observed", skeleton2DToJson(p.pose.observed[v])},
+                     {"reprojected", skeleton2DToJson(p.pose.reprojected[v])},
+                     {"error_px", perJointToJson(p.pose.errorPx[v])},
+                     {"error_sum_px", p.pose.viewErrorPx[v]}};
+        if (v < p.bestDetection.size() && p.bestDetection[v]) view["best_detection"] = skeleton2DToJson(*p.bestDetection[v]);
+        if (v < p.sourcePerson.size() && !p.sourcePerson[v].empty()) view["source_person"] = p.sourcePerson[v];
+        views[results.cameras[v]] = std::move(view);
+      }
+      people.push_back({{"person", p.person},
+                        {"method", fusionMethodName(p.pose.method)},
+                        {"skeleton3d", skeleton3DToJson(p.pose.skeleton)},
+                        {"total_error_px", p.pose.totalErrorPx},
+                        {"mean_error_px", p.pose.meanErrorPx()},
+                        {"joint_error_px", perJointToJson(p.pose.jointErrorPx)},
+                        {"association_error", p.associationErrorFraction},
+                        {"search", {{"tuples_evaluated", p.pose.tuplesEvaluated}, {"tuples_total", p.pose.tuplesTotal}}},
+                        {"views", std::move(views)}});
+    }
+    framesets.push_back({{"frameset", f.frameset}, {"people", std::move(people)}});
+  }
+  return {{"schema", kFusionResultsSchema},
+          {"version", kFusionResultsVersion},
+          {"dataset", results.dataset},
+          {"detector", results.detector},
+          {"detector_options", results.detectorOptions},
+          {"fusion", fusionOptionsToJson(results.options)},
+          {"cameras", results.cameras},
+          {"complete", results.complete},
+          {"framesets", std::move(framesets)}};
+}
+
+FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
+  const JsonReader r(file);
+  if (r.string(json, "schema") != kFusionResultsSchema)
+    r.fail("schema", std::string("expected \"") + kFusionResultsSchema + "\"");
+  if (r.integer(json, "version") != kFusionResultsVersion)
+    r.fail("version", "expected " + std::to_string(kFusionResultsVersion));
+  FusionResults out;
+  out.dataset = json.value("dataset", "");
+  out.detector = r.string(json, "detector");
+  out.detectorOptions = json.value("detector_options", Json::object());
+  out.complete = readBool(r, json, "complete", false);
+  const Json& fusion = r.require(json, "fusion");
+  const JsonReader fr(file, "fusion");
+  try {
+    out.options.method = fusionMethodFromName(fr.string(fusion, "method"), "method");
+  } catch (const Error& e) {
+    throw Error(file, "fusion", "method", e.reason());
+  }
+  out.options.k = fusion.value("k", out.options.k);
+  out.options.flipAware = fusion.value("flip_aware", false);
+  out.options.robust = fusion.value("robust", false);
+  const Json& cameras = r.require(json, "cameras");
+  if (!cameras.is_array()) r.fail("cameras", "expected an array of camera ids");
+  for (const auto& c : cameras) {
+    if (!c.is_string()) r.fail("cameras", "expected camera ids (strings)");
+    out.cameras.push_back(c.get<std::string>());
+  }
+  const std::size_t n = out.cameras.size();
+  const Json& framesets = r.require(json, "framesets");
+  if (!framesets.is_array()) r.fail("framesets", "expected an array");
+  for (const auto& fj : framesets) {
+    FrameSetFusionRecord f;
+    f.frameset = r.integer(fj, "frameset");
+    const JsonReader frr(file, "frame-set " + std::to_string(f.frameset));
+    const Json& people = frr.require(fj, "people");
+    if (!people.is_array()) frr.fail("people", "expected an array");
+    for (const auto& pj : people) {
+      FusedPersonRecord p;
+      p.person = frr.integer(pj, "person");
+      const JsonReader pr(file, "frame-set " + std::to_string(f.frameset) + " person " + std::to_string(p.person));
+      try {
+        p.pose.method = fusionMethodFromName(pr.string(pj, "method"), "method");
+      } catch (const Error& e) {
+        throw Error(file, "frame-set " + std::to_string(f.frameset) + " person " + std::to_string(p.person), "method", e.reason());
+      }
+      readPoints<3>(pr, pj, "skeleton3d", p.pose.skeleton.joints, p.pose.skeleton.valid);
+      p.pose.totalErrorPx = pr.number(pj, "total_error_px");
+      p.pose.jointErrorPx = readPerJoint(pr, pj, "joint_error_px");
+      for (double& e : p.pose.jointErrorPx)
+        if (!std::isfinite(e)) e = 0.0;
+      p.associationErrorFraction = pr.number(pj, "association_error", 0.0);
+      if (pj.contains("search") && pj["search"].is_object()) {
+        p.pose.tuplesEvaluated = pj["search"].value("tuples_evaluated", std::size_t{0});
+        p.pose.tuplesTotal = pj["search"].value("tuples_total", std::size_t{0});
+      }
+      const Json& views = pr.require(pj, "views");
+      if (!views.is_object()) pr.fail("views", "expected an object keyed by camera id");
+      p.pose.observed.assign(n, Skeleton2D{});
+      p.pose.reprojected.assign(n, Skeleton2D{});
+      PerJoint<double> nan;
+      nan.fill(std::numeric_limits<double>::quiet_NaN());
+      p.pose.errorPx.assign(n, nan);
+      p.pose.viewErrorPx.assign(n, 0.0);
+      p.pose.chosen.assign(n, CandidateChoice{});
+      p.pose.viewUsed.assign(n, false);
+      p.bestDetection.assign(n, std::nullopt);
+      p.sourcePerson.assign(n, "");
+      for (auto it = views.begin(); it != views.end(); ++it) {
+        std::size_t v = n;
+        for (std::size_t i = 0; i < n; ++i)
+          if (out.cameras[i] == it.key()) v = i;
+        if (v == n) pr.fail("views", "camera \"" + it.key() + "\" is not in \"cameras\"");
+        const JsonReader vr(file, "frame-set " + std::to_string(f.frameset) + " person " + std::to_string(p.person) +
+                                      " camera \"" + it.key() + "\"");
+        const Json& vj = *it;
+        p.pose.viewUsed[v] = readBool(vr, vj, "used", false);
+        p.pose.chosen[v].index = vr.integer(vj, "candidate");
+        p.pose.chosen[v].mirrored = readBool(vr, vj, "mirrored", false);
+        p.pose.chosen[v].centroid = readBool(vr, vj, "centroid", false);
+        p.pose.observed[v] = readSkeleton2D(vr, vj, "observed");
+        p.pose.reprojected[v] = readSkeleton2D(vr, vj, "reprojected");
+        p.pose.errorPx[v] = readPerJoint(vr, vj, "error_px");
+        p.pose.viewErrorPx[v] = vr.number(vj, "error_sum_px");
+        if (vj.contains("best_detection")) p.bestDetection[v] = readSkeleton2D(vr, vj, "best_detection");
+        if (vj.contains("source_person")) p.sourcePerson[v] = vr.string(vj, "source_person");
+      }
+      f.people.push_back(std::move(p));
+    }
+    out.framesets.push_back(std::move(f));
+  }
+  return out;
+}
+
+FusionResults loadFusionResults(const std::filesystem::path& path) {
+  return fusionResultsFromJson(readJsonFile(path), path.string());
+}
+
+void saveFusionResults(const FusionResults& results, const std::filesystem::path& path) {
+  writeJsonFileAtomic(path, fusionResultsToJson(results));
+}
+
+}  // namespace mvreid

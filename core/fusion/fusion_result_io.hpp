@@ -1,0 +1,63 @@
+#pragma once
+// Fusion results as JSON: per frame-set the people found, each with its 3D skeleton, the 2D
+// skeletons per view (observed, reprojected, the view's best detection), per-joint and per-view
+// reprojection errors, the chosen candidates, and the method, parameters and detector used.
+// Written atomically after every frame-set, so an interrupted run leaves a valid partial file
+// ("complete": false).
+//
+// {"schema": "mvreid.fusion_results", "version": 1, "dataset": ..., "detector": "simulated",
+//  "detector_options": {...}, "fusion": {"method": "mre", "k": 10, ...}, "cameras": [...],
+//  "complete": true, "framesets": [{"frameset": 0, "people": [{"person": 0, "skeleton3d":
+//  {"head": [x, y, z] | null, ...}, "total_error_px": ..., "views": {"cam1": {"used": true,
+//  "candidate": 3, "mirrored": false, "centroid": false, "observed": {...}, "reprojected": {...},
+//  "best_detection": {...}, "error_px": {"head": e | null, ...}, "error_sum_px": ...}}}]}]}
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fusion/person_association.hpp"
+#include "util/json_file.hpp"
+
+namespace mvreid {
+
+inline constexpr const char* kFusionResultsSchema = "mvreid.fusion_results";
+inline constexpr int kFusionResultsVersion = 1;
+
+struct FusedPersonRecord {
+  int person = 0;                                   // index within the frame-set
+  FusedPose pose;
+  std::vector<std::optional<Skeleton2D>> bestDetection;  // per view: the hypothesis' top candidate
+  std::vector<std::string> sourcePerson;            // per view: who the detections belong to, if known
+  double associationErrorFraction = 0.0;
+};
+
+struct FrameSetFusionRecord {
+  int frameset = 0;
+  std::vector<FusedPersonRecord> people;
+};
+
+struct FusionResults {
+  std::string dataset;
+  std::string detector;                 // "simulated" for the simulated detector
+  Json detectorOptions = Json::object();
+  FusionOptions options;
+  std::vector<std::string> cameras;     // view order of every per-view array
+  bool complete = false;                // false while (or if interrupted while) running
+  std::vector<FrameSetFusionRecord> framesets;
+
+  const FrameSetFusionRecord* find(int frameset) const;
+};
+
+// A record from fuseFrameSet's output (best detection = each hypothesis' seed).
+FusedPersonRecord makePersonRecord(int index, const FusedPerson& person);
+
+Json fusionResultsToJson(const FusionResults& results);
+// Throws Error naming `file`, the item (frame-set, person, camera) and the field.
+FusionResults fusionResultsFromJson(const Json& json, const std::string& file);
+FusionResults loadFusionResults(const std::filesystem::path& path);
+// Atomic (temporary file, fsync, rename).
+void saveFusionResults(const FusionResults& results, const std::filesystem::path& path);
+
+}  // namespace mvreid

@@ -1,0 +1,100 @@
+#include "fusion/fusion_result_io.hpp"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "fusion/synthetic_rig.hpp"
+#include "support/test_support.hpp"
+#include "util/error.hpp"
+
+namespace mvreid {
+namespace {
+
+FusionResults sampleResults() {
+  const Rig rig = test::circleRig(3);
+  std::mt19937 rng(6);
+  std::vector<ViewCandidates> cands(3);
+  for (int v = 0; v < 3; ++v)
+    cands[v] = test::noisyCandidates(test::projectSkeleton(rig.cameras[v], test::standingPerson()), 4, 3, 0.2, 0.05, rng);
+  cands[1][2].skeleton.valid[7] = false;
+  FrameSetFusionOptions o;
+  o.fusion.flipAware = true;
+  FusionResults res;
+  res.dataset = "unit";
+  res.detector = "simulated";
+  res.detectorOptions = {{"noise_px", 3}};
+  res.options = o.fusion;
+  res.cameras = rig.ids();
+  const auto people = fuseFrameSet(rig, cands, o);
+  EXPECT_EQ(people.size(), 1u);
+  FrameSetFusionRecord f;
+  f.frameset = 7;
+  for (std::size_t i = 0; i < people.size(); ++i) f.people.push_back(makePersonRecord(static_cast<int>(i), people[i]));
+  f.people.front().sourcePerson[0] = "p1";
+  res.framesets.push_back(f);
+  res.complete = true;
+  return res;
+}
+
+TEST(FusionResultIo, RoundTripsThroughAFile) {
+  const FusionResults res = sampleResults();
+  test::TempDir dir;
+  saveFusionResults(res, dir / "fused.json");
+  const FusionResults back = loadFusionResults(dir / "fused.json");
+  EXPECT_EQ(back.detector, "simulated");
+  EXPECT_TRUE(back.complete);
+  EXPECT_EQ(back.cameras, res.cameras);
+  EXPECT_TRUE(back.options.flipAware);
+  ASSERT_NE(back.find(7), nullptr);
+  ASSERT_EQ(back.find(7)->people.size(), 1u);
+  const auto& a = res.framesets[0].people[0];
+  const auto& b = back.find(7)->people[0];
+  EXPECT_EQ(b.pose.method, FusionMethod::MinimumReprojectionError);
+  EXPECT_DOUBLE_EQ(b.pose.totalErrorPx, a.pose.totalErrorPx);
+  EXPECT_EQ(b.sourcePerson[0], "p1");
+  for (int j = 0; j < kJointCount; ++j) {
+    EXPECT_EQ(b.pose.skeleton.valid[j], a.pose.skeleton.valid[j]);
+    EXPECT_EQ(b.pose.skeleton.joints[j], a.pose.skeleton.joints[j]);
+  }
+  for (int v = 0; v < 3; ++v) {
+    EXPECT_EQ(b.pose.chosen[v].index, a.pose.chosen[v].index);
+    EXPECT_EQ(b.pose.chosen[v].mirrored, a.pose.chosen[v].mirrored);
+    EXPECT_EQ(b.pose.viewUsed[v], a.pose.viewUsed[v]);
+    ASSERT_TRUE(b.bestDetection[v]);
+    for (int j = 0; j < kJointCount; ++j) {
+      EXPECT_EQ(b.pose.reprojected[v].joints[j], a.pose.reprojected[v].joints[j]);
+      EXPECT_EQ(b.pose.observed[v].valid[j], a.pose.observed[v].valid[j]);
+      EXPECT_EQ(std::isfinite(b.pose.errorPx[v][j]), std::isfinite(a.pose.errorPx[v][j]));
+      EXPECT_EQ(b.bestDetection[v]->joints[j], a.bestDetection[v]->joints[j]);
+    }
+  }
+}
+
+TEST(FusionResultIo, BadFilesNameTheField) {
+  const Json good = fusionResultsToJson(sampleResults());
+  auto message = [](const Json& j) {
+    try {
+      fusionResultsFromJson(j, "fused.json");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  Json j = good;
+  j["schema"] = "other";
+  EXPECT_NE(message(j).find("schema"), std::string::npos);
+  j = good;
+  j["framesets"][0]["people"][0]["skeleton3d"]["tail"] = {0, 0, 0};
+  EXPECT_NE(message(j).find("unknown joint \"tail\""), std::string::npos);
+  j = good;
+  j["framesets"][0]["people"][0]["views"]["cam9"] = j["framesets"][0]["people"][0]["views"]["cam1"];
+  EXPECT_NE(message(j).find("cam9"), std::string::npos);
+  j = good;
+  j["fusion"]["method"] = "median";
+  EXPECT_NE(message(j).find("method"), std::string::npos);
+  EXPECT_NE(message(j).find("fused.json"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mvreid
