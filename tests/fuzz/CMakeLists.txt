@@ -28,6 +28,13 @@ mvreid_fuzz_target(fuzz_calibration LIBS mvreid_calibration SEEDS
   ${MVREID_SHARED_DIR}/data/campus/calibration_campus.json
   ${MVREID_SHARED_DIR}/data/pose2sim-demo/single-person/calibration/Calib.qca.txt)
 
+mvreid_fuzz_target(fuzz_parts_model LIBS mvreid_pose SEEDS
+  ${MVREID_SHARED_DIR}/models/BUFFY_model.mat ${malformed}/model)
+
+if(EXISTS ${CMAKE_SOURCE_DIR}/core/dataset/dataset.cpp)
+  mvreid_fuzz_target(fuzz_dataset LIBS mvreid_dataset SEEDS ${malformed}/dataset ${malformed}/annotations)
+endif()
+
 file(GLOB extra_targets CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cmake)
 foreach(f ${extra_targets})
   include(${f})
