@@ -25,13 +25,29 @@ struct SimulatedDetectorOptions {
 Json simulatedDetectorOptionsToJson(const SimulatedDetectorOptions& options);
 
 // Candidates for one person in one view from its ground-truth skeleton (invalid joints stay
-// invalid). Deterministic for (options.seed, stream): the same stream key gives the same output.
+// invalid). Candidate i: every joint moved by isotropic Gaussian noise (sigma = noisePixels per
+// axis), with probability outlierProbability per joint replaced by a displacement of
+// 0.5..1 x outlierPixels in a random direction, and with probability swapProbability the whole
+// candidate mirrored left/right. Scores fall with i: 1 - 0.05 i - u, u in [0, 0.02).
+// Deterministic for (options.seed, stream): the same stream key gives the same output.
 ViewCandidates simulateCandidates(const Skeleton2D& truth, const SimulatedDetectorOptions& options,
                                   std::uint64_t stream);
 
-// Candidates of every person annotated in one view of a frame-set, best score first; the
-// candidates of person p come in slots of k, and scores fall with rank inside each person.
+// The stream key of (frameset, camera, person), so every view is reproducible on its own.
+std::uint64_t simulatedStreamKey(int frameset, const std::string& camera, const std::string& person);
+
+struct PersonCandidates {
+  std::string person;
+  ViewCandidates candidates;  // k of them, best score first
+};
+
+// Candidates of every person annotated in one view of a frame-set (annotation order).
 // Deterministic per (seed, frameset, camera, person), independent of call order.
+std::vector<PersonCandidates> simulateViewCandidatesByPerson(const Annotations& truth, int frameset,
+                                                             const std::string& camera,
+                                                             const SimulatedDetectorOptions& options);
+
+// The same candidates merged into one list, best score first (as a detector reports them).
 ViewCandidates simulateViewCandidates(const Annotations& truth, int frameset, const std::string& camera,
                                       const SimulatedDetectorOptions& options);
 
