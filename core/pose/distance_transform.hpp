@@ -13,6 +13,10 @@ namespace mvreid {
 struct DistanceTransformWorkspace {
   std::vector<double> tmp;
   std::vector<int> tmpIy;
+  std::vector<int> ptr;
+  std::vector<double> tmpT, outT;
+  std::vector<int32_t> arg1, arg2;
+  std::vector<double> invx, invy;
   std::vector<int> v;
   std::vector<float> z;
 };
@@ -24,6 +28,12 @@ struct DistanceTransformWorkspace {
 void shiftDistanceTransform(const double* score, int rows, int cols, const std::array<double, 4>& w, int offx,
                             int offy, int lenx, int leny, int step, double* M, int32_t* Ix, int32_t* Iy,
                             DistanceTransformWorkspace& ws);
+
+// The same by the original's algorithm (lower envelope of parabolas, float breakpoints).
+// shiftDistanceTransform gives the same maxima by an exact windowed search that vectorises.
+void envelopeDistanceTransform(const double* score, int rows, int cols, const std::array<double, 4>& w, int offx,
+                               int offy, int lenx, int leny, int step, double* M, int32_t* Ix, int32_t* Iy,
+                               DistanceTransformWorkspace& ws);
 
 // Brute-force evaluation of the same maximum (ties: smallest x, then smallest y), for tests.
 void bruteForceDistanceTransform(const double* score, int rows, int cols, const std::array<double, 4>& w, int offx,

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
+#include <mutex>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -28,23 +30,82 @@ double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// Runs fn(i) for i in [0, n) on up to `threads` threads, taking tasks in order.
-void parallelFor(int n, int threads, const std::function<void(int)>& fn) {
-  threads = std::clamp(threads, 1, std::max(n, 1));
-  if (threads == 1) {
-    for (int i = 0; i < n; ++i) fn(i);
-    return;
+// A process-wide pool of worker threads, so that per-thread workspaces (thread_local) live
+// across detections instead of being reallocated and faulted in every time.
+class WorkerPool {
+public:
+  static WorkerPool& instance() {
+    static WorkerPool pool;
+    return pool;
   }
-  std::atomic<int> next{0};
-  std::vector<std::thread> pool;
-  pool.reserve(threads - 1);
-  auto work = [&] {
-    for (int i = next++; i < n; i = next++) fn(i);
-  };
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-}
+
+  // Runs fn(i) for i in [0, n) on the caller and up to threads - 1 workers, tasks in order.
+  void run(int n, int threads, const std::function<void(int)>& fn) {
+    threads = std::clamp(threads, 1, std::max(n, 1));
+    std::unique_lock<std::mutex> submit(submitMutex_, std::try_to_lock);
+    if (threads == 1 || !submit.owns_lock()) {  // busy with another caller: run here
+      for (int i = 0; i < n; ++i) fn(i);
+      return;
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      while (static_cast<int>(workers_.size()) < threads - 1) workers_.emplace_back([this] { loop(); });
+      job_ = &fn;
+      next_ = 0;
+      count_ = n;
+      wanted_ = threads - 1;
+      active_ = 0;
+      ++generation_;
+    }
+    cv_.notify_all();
+    work(fn);
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_.wait(lock, [&] { return active_ == 0 && wanted_ == 0; });
+    job_ = nullptr;
+  }
+
+  ~WorkerPool() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    for (auto& t : workers_) t.join();
+  }
+
+private:
+  void work(const std::function<void(int)>& fn) {
+    for (int i = next_++; i < count_; i = next_++) fn(i);
+  }
+  void loop() {
+    std::uint64_t seen = 0;
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      cv_.wait(lock, [&] { return stop_ || (generation_ != seen && wanted_ > 0); });
+      if (stop_) return;
+      seen = generation_;
+      --wanted_;
+      ++active_;
+      const auto* fn = job_;
+      lock.unlock();
+      work(*fn);
+      lock.lock();
+      --active_;
+      if (active_ == 0 && wanted_ == 0) done_.notify_all();
+    }
+  }
+
+  std::mutex submitMutex_, mutex_;
+  std::condition_variable cv_, done_;
+  std::vector<std::thread> workers_;
+  const std::function<void(int)>* job_ = nullptr;
+  std::atomic<int> next_{0};
+  int count_ = 0, wanted_ = 0, active_ = 0;
+  std::uint64_t generation_ = 0;
+  bool stop_ = false;
+};
+
+void parallelFor(int n, int threads, const std::function<void(int)>& fn) { WorkerPool::instance().run(n, threads, fn); }
 
 // Per part of a component: the pyramid level offset and what message passing needs.
 struct PartInfo {
@@ -92,6 +153,15 @@ struct LevelResult {
   std::vector<int8_t> rmix;
   std::vector<PartPointers> ptr;  // per part (index 0 unused)
   std::vector<int> level;         // pyramid level of each part
+};
+
+// Buffers of one worker thread, kept across levels and detections.
+struct MessageWorkspace {
+  LevelResult lr;
+  std::vector<std::vector<double>> score;
+  DistanceTransformWorkspace dt;
+  std::vector<double> M, best;
+  std::vector<int32_t> Ix, Iy;
 };
 
 }  // namespace
@@ -193,13 +263,15 @@ namespace {
 
 // Message passing for one root level and component; collects root positions >= threshold.
 void passMessages(const PartsModel& model, int c, const std::vector<PartInfo>& info, const FeaturePyramid& pyra,
-                  const std::vector<std::vector<ResponseMap>>& resp, int rlevel, LevelResult& out) {
+                  const std::vector<std::vector<ResponseMap>>& resp, int rlevel, MessageWorkspace& mw) {
+  LevelResult& out = mw.lr;
   const auto& comp = model.components[c];
   const int np = static_cast<int>(comp.size());
   out.level.assign(np, 0);
   for (int k = 0; k < np; ++k) out.level[k] = rlevel - info[k].levelOffset;
   // Local scores of every part (double, mixture planes).
-  std::vector<std::vector<double>> score(np);
+  auto& score = mw.score;
+  if (static_cast<int>(score.size()) < np) score.resize(np);
   std::vector<int> rows(np), cols(np);
   for (int k = 0; k < np; ++k) {
     const auto& part = comp[k];
@@ -214,10 +286,12 @@ void passMessages(const PartsModel& model, int c, const std::vector<PartInfo>& i
       std::copy(r.data.begin(), r.data.end(), score[k].begin() + N * m);
     }
   }
-  out.ptr.assign(np, {});
-  DistanceTransformWorkspace ws;
-  std::vector<double> M, best;
-  std::vector<int32_t> Ix, Iy;
+  out.ptr.resize(np);
+  auto& ws = mw.dt;
+  auto& M = mw.M;
+  auto& best = mw.best;
+  auto& Ix = mw.Ix;
+  auto& Iy = mw.Iy;
   for (int k = np - 1; k >= 1; --k) {
     const auto& child = comp[k];
     const int par = child.parent;
@@ -228,9 +302,10 @@ void passMessages(const PartsModel& model, int c, const std::vector<PartInfo>& i
     auto& pp = out.ptr[k];
     pp.rows = Ny;
     pp.cols = Nx;
-    pp.ix.assign(N * L, 0);
-    pp.iy.assign(N * L, 0);
-    pp.ik.assign(N * L, 0);
+    // Every cell is written below (each parent mixture allows some child mixture).
+    pp.ix.resize(N * L);
+    pp.iy.resize(N * L);
+    pp.ik.resize(N * L);
     M.resize(N);
     Ix.resize(N);
     Iy.resize(N);
@@ -267,8 +342,6 @@ void passMessages(const PartsModel& model, int c, const std::vector<PartInfo>& i
       double* ps = score[par].data() + N * l;
       for (std::size_t i = 0; i < N; ++i) ps[i] = ps[i] + msg[i];
     }
-    score[k].clear();
-    score[k].shrink_to_fit();
   }
   // Root bias and best root mixture.
   const auto& root = comp[0];
@@ -276,8 +349,8 @@ void passMessages(const PartsModel& model, int c, const std::vector<PartInfo>& i
   const std::size_t N = static_cast<std::size_t>(rows[0]) * cols[0];
   out.rows = rows[0];
   out.cols = cols[0];
-  out.rscore.assign(N, 0.0);
-  out.rmix.assign(N, 0);
+  out.rscore.resize(N);
+  out.rmix.resize(N);
   for (int m = 0; m < K; ++m) {
     const double b = model.biases[root.biasIds.size() == 1 ? root.biasIds[0] : root.biasIds[m]];
     const double* s = score[0].data() + N * m;
@@ -371,8 +444,9 @@ static std::vector<PartsDetection> detectImpl(const PartsModel& model, const Pac
     for (const auto& pi : info)
       if (rlevel - pi.levelOffset < 0) return;  // a part would fall below the finest level
     const auto tm = Clock::now();
-    LevelResult lr;
-    passMessages(model, c, info, pyra, resp, rlevel, lr);
+    thread_local MessageWorkspace mw;
+    passMessages(model, c, info, pyra, resp, rlevel, mw);
+    const LevelResult& lr = mw.lr;
     msgMs[j] = msSince(tm);
     const auto tb = Clock::now();
     std::vector<Candidate> cand;
