@@ -14,8 +14,9 @@ struct SiftKeypoint {
 };
 
 // cv::KeyPoint::size for a descriptor grid spanning `patchSide` pixels: OpenCV's grid is
-// 4 cells of 3 * size / 2 pixels, i.e. 6 * size wide.
-inline float siftKeypointSize(float patchSide) { return patchSide / 6.f; }
+// 4 cells of 3 * size / 2 pixels, i.e. 6 * size wide. At least 1: OpenCV 4.6 writes past its
+// buffer for keypoint sizes below 1 (seen with valgrind), so patches under 6 px are widened.
+inline float siftKeypointSize(float patchSide) { return patchSide < 6.f ? 1.f : patchSide / 6.f; }
 
 // 128-float descriptors, one per keypoint, in order (angle 0, octave 0). `image` is 8-bit,
 // grey or BGR.

@@ -1,0 +1,55 @@
+#pragma once
+// The re-identification experiment of §4.2.2: signatures of every person in every frame-set,
+// gallery models from chosen frame-sets (one model per identity: the union of that person's
+// views there), every other observation a query, rankings and metrics.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "eval/cmc.hpp"
+#include "reid/gallery.hpp"
+#include "reid/skeleton_signature.hpp"
+
+namespace mvreid {
+
+// One person seen in one frame-set: its views (image + 2D skeleton per camera).
+struct PersonObservation {
+  int frameset = 0;
+  std::string person;  // identity
+  std::vector<PersonView> views;
+};
+
+struct ReidQueryResult {
+  int frameset = 0;
+  std::string person;
+  int rank = 0;                  // 1-based rank of the true identity, 0 if absent from the gallery
+  std::vector<std::string> top;  // identities by increasing distance
+  std::vector<double> distances;
+};
+
+struct ReidEvaluation {
+  ReidMetrics metrics;
+  std::vector<std::string> galleryIdentities;
+  std::vector<ReidQueryResult> queries;
+  int galleryFramesets = 0;
+};
+
+struct ReidRunOptions {
+  DescriptorOptions descriptor;
+  MatchingOptions matching;
+  int threads = 2;
+};
+
+// Signatures of all observations for one descriptor (computed once, reused across distances
+// and strategies).
+std::vector<SkeletonSignature> extractSignatures(const std::vector<PersonObservation>& observations,
+                                                 const DescriptorOptions& options);
+
+// Gallery = observations whose frame-set is in `galleryFramesets` (merged per person);
+// queries = all others. Throws Error if the gallery or the query set is empty.
+ReidEvaluation evaluateReid(const std::vector<PersonObservation>& observations,
+                            const std::vector<SkeletonSignature>& signatures, const std::vector<int>& galleryFramesets,
+                            const MatchingOptions& matching, int threads = 2);
+
+}  // namespace mvreid
