@@ -3,59 +3,251 @@
 #include <filesystem>
 
 #include <QApplication>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
+#include <QGridLayout>
+#include <QKeySequence>
 #include <QLabel>
+#include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QSettings>
 #include <QStatusBar>
-#include <vtkVersion.h>
+#include <QTextBrowser>
+#include <QUndoView>
+#include <QVBoxLayout>
 #include <opencv2/core/version.hpp>
 #include <pcl/pcl_config.h>
+#include <vtkVersion.h>
 
 #include "calibration/calibration_io.hpp"
-#include "scene_view.hpp"
-#include "studio_paths.hpp"
+#include "geometry/projection.hpp"
+#include "widgets/annotation_session.hpp"
+#include "widgets/frameset_browser.hpp"
+#include "widgets/image_cache.hpp"
+#include "widgets/scene_builder.hpp"
+#include "widgets/scene_view.hpp"
+#include "widgets/studio_paths.hpp"
 
 namespace mvreid {
+
+namespace {
+
+QColor toQColor(scene::Rgb c) { return QColor(c.r, c.g, c.b); }
+
+constexpr int kMaxRecent = 8;
+
+enum EditAction { ClearJoint, ToggleVisibility, SwapLeftRight, AcceptProposal };
+
+}  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setObjectName("MainWindow");
   setWindowTitle(tr("mvreid studio"));
-  scene_ = new SceneView(this);
-  scene_->setObjectName("scene");
-  setCentralWidget(scene_);
-  statusCameras_ = new QLabel(this);
-  statusBar()->addPermanentWidget(statusCameras_);
+  setDockNestingEnabled(true);
+  session_ = new AnnotationSession(this);
+  images_ = new ImageCache(this);
+  connect(images_, &ImageCache::imageReady, this, &MainWindow::onImageReady);
+  connect(session_, &AnnotationSession::changed, this, [this](int fs) {
+    if (fs == frameset_) refreshOverlays();
+    refreshStates();
+  });
+  connect(session_, &AnnotationSession::saved, this,
+          [this](const QString& path) { statusBar()->showMessage(tr("Saved %1").arg(path), 2000); });
+  connect(session_, &AnnotationSession::saveFailed, this,
+          [this](const QString& message) { statusBar()->showMessage(tr("Autosave failed: %1").arg(message)); });
+
+  viewsPanel_ = new QWidget(this);
+  viewsPanel_->setObjectName("views");
+  viewsLayout_ = new QGridLayout(viewsPanel_);
+  viewsLayout_->setContentsMargins(2, 2, 2, 2);
+  viewsLayout_->setSpacing(2);
+  setCentralWidget(viewsPanel_);
+
+  createDocks();
   createActions();
+
+  statusFrameSet_ = new QLabel(this);
+  statusCamera_ = new QLabel(this);
+  statusTool_ = new QLabel(this);
+  statusBar()->addPermanentWidget(statusFrameSet_);
+  statusBar()->addPermanentWidget(statusCamera_);
+  statusBar()->addPermanentWidget(statusTool_);
+
   resize(1280, 800);
+  resizeDocks({docks_["scene"]}, {440}, Qt::Horizontal);
+  QSettings settings;
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreState(settings.value("window/state").toByteArray());
+  refreshStatus();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  if (session_->hasUnsavedChanges()) session_->saveNow();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (session_->hasUnsavedChanges()) session_->saveNow();
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+  QMainWindow::closeEvent(event);
+}
+
+void MainWindow::createDocks() {
+  auto addDock = [this](const QString& key, const QString& title, QWidget* widget, Qt::DockWidgetArea area) {
+    auto* dock = new QDockWidget(title, this);
+    dock->setObjectName("dock_" + key);
+    dock->setWidget(widget);
+    addDockWidget(area, dock);
+    docks_[key] = dock;
+    return dock;
+  };
+
+  browser_ = new FrameSetBrowser(this);
+  browser_->setObjectName("browser");
+  connect(browser_, &FrameSetBrowser::currentFrameSetChanged, this, &MainWindow::setCurrentFrameSet);
+  addDock("browser", tr("Frame-sets"), browser_, Qt::LeftDockWidgetArea);
+
+  scene_ = new SceneView(this);
+  scene_->setObjectName("scene");
+  connect(scene_, &SceneView::cameraClicked, this, &MainWindow::setCurrentCamera);
+  addDock("scene", tr("3D scene"), scene_, Qt::RightDockWidgetArea);
+
+  auto* annot = new QWidget(this);
+  annot->setObjectName("annotation");
+  auto* al = new QVBoxLayout(annot);
+  personBox_ = new QComboBox(annot);
+  personBox_->setToolTip(tr("Person identity being annotated"));
+  connect(personBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
+    if (i >= 0) setCurrentPerson(personBox_->itemData(i).toString().toStdString());
+  });
+  sequenceBox_ = new QCheckBox(tr("Sequence mode (arm the next joint after placing)"), annot);
+  sequenceBox_->setChecked(sequence_);
+  connect(sequenceBox_, &QCheckBox::toggled, this, &MainWindow::setSequenceMode);
+  jointList_ = new QListWidget(annot);
+  for (int j = 0; j < kJointCount; ++j) {
+    jointList_->addItem(QCoreApplication::translate("joints", jointLabel(j).data()));
+  }
+  connect(jointList_, &QListWidget::currentRowChanged, this, [this](int row) {
+    if (row >= 0 && row != armed_) armJoint(row);
+  });
+  al->addWidget(new QLabel(tr("Person"), annot));
+  al->addWidget(personBox_);
+  al->addWidget(sequenceBox_);
+  al->addWidget(new QLabel(tr("Joint"), annot));
+  al->addWidget(jointList_);
+  addDock("annotation", tr("Annotation"), annot, Qt::LeftDockWidgetArea);
+
+  undoView_ = new QUndoView(session_->undoStack(), this);
+  undoView_->setObjectName("history");
+  auto* hist = addDock("history", tr("History"), undoView_, Qt::LeftDockWidgetArea);
+  tabifyDockWidget(docks_["annotation"], hist);
+  docks_["annotation"]->raise();
+}
 
 void MainWindow::createActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* openDs = file->addAction(tr("&Open dataset..."));
+  openDs->setShortcut(QKeySequence::Open);
+  connect(openDs, &QAction::triggered, this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Open dataset folder"));
+    if (!dir.isEmpty()) {
+      QString error;
+      if (!openDataset(dir, &error)) QMessageBox::warning(this, tr("Cannot open dataset"), error);
+    }
+  });
   QAction* openCal = file->addAction(tr("Open &calibration..."));
   connect(openCal, &QAction::triggered, this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open calibration"), QString(),
                                                       tr("Calibrations (*.json *.yaml *.yml *.txt);;All files (*)"));
     if (!path.isEmpty()) {
       QString error;
-      if (!openCalibration(path, {}, &error)) {
-        QMessageBox::warning(this, tr("Cannot open calibration"), error);
-      }
+      if (!openCalibration(path, {}, &error)) QMessageBox::warning(this, tr("Cannot open calibration"), error);
     }
   });
+  recentMenu_ = file->addMenu(tr("Recent datasets"));
+  updateRecentMenu();
+  QAction* save = file->addAction(tr("&Save annotations"));
+  save->setShortcut(QKeySequence::Save);
+  connect(save, &QAction::triggered, this, [this] { session_->saveNow(); });
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"));
   quit->setShortcut(QKeySequence::Quit);
   connect(quit, &QAction::triggered, this, &QWidget::close);
 
-  QMenu* view = menuBar()->addMenu(tr("&View"));
-  QAction* reset = view->addAction(tr("&Reset 3D view"));
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = session_->undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = session_->undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addSeparator();
+  auto addEdit = [this, edit](const QString& text, const QKeySequence& key, int action) {
+    QAction* a = edit->addAction(text);
+    a->setShortcut(key);
+    a->setShortcutContext(Qt::WindowShortcut);
+    connect(a, &QAction::triggered, this, [this, action] { editCurrentJoint(action); });
+    addAction(a);
+    return a;
+  };
+  addEdit(tr("&Delete joint"), QKeySequence(Qt::Key_Delete), ClearJoint);
+  addEdit(tr("Toggle &visible/occluded"), QKeySequence(Qt::Key_V), ToggleVisibility);
+  addEdit(tr("Swap &left and right"), QKeySequence(Qt::Key_M), SwapLeftRight);
+  addEdit(tr("&Accept proposed joint"), QKeySequence(Qt::Key_A), AcceptProposal);
+  QAction* copyPrev = edit->addAction(tr("&Copy from previous frame-set"));
+  copyPrev->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C));
+  connect(copyPrev, &QAction::triggered, this, [this] {
+    if (!dataset_) return;
+    const auto pos = dataset_->frameSetPosition(frameset_);
+    if (!pos || *pos == 0) return;
+    const int n = session_->copyFromFrameSet(dataset_->framesets[*pos - 1].index, frameset_);
+    statusBar()->showMessage(tr("Copied %n annotation(s)", nullptr, n), 3000);
+  });
+
+  viewMenu_ = menuBar()->addMenu(tr("&View"));
+  for (const auto& [key, dock] : docks_) {
+    viewMenu_->addAction(dock->toggleViewAction());
+  }
+  viewMenu_->addSeparator();
+  const QStringList overlayNames{tr("Best detection (PBD)"), tr("Fused skeleton"), tr("All candidates"), tr("Ground truth")};
+  for (int k = 0; k < static_cast<int>(OverlayKind::Count); ++k) {
+    QAction* a = viewMenu_->addAction(overlayNames[k]);
+    a->setCheckable(true);
+    a->setChecked(k != static_cast<int>(OverlayKind::Candidates));
+    connect(a, &QAction::toggled, this, [this, k](bool on) {
+      for (auto* v : views_) v->setOverlayVisible(static_cast<OverlayKind>(k), on);
+    });
+    overlayActions_.push_back(a);
+  }
+  viewMenu_->addSeparator();
+  QAction* fit = viewMenu_->addAction(tr("&Fit views"));
+  fit->setShortcut(QKeySequence(Qt::Key_F));
+  connect(fit, &QAction::triggered, this, [this] {
+    for (auto* v : views_) v->fit();
+  });
+  QAction* reset = viewMenu_->addAction(tr("&Reset 3D view"));
   reset->setShortcut(QKeySequence(Qt::Key_Home));
   connect(reset, &QAction::triggered, scene_, &SceneView::resetView);
+  QAction* next = viewMenu_->addAction(tr("&Next frame-set"));
+  next->setShortcuts({QKeySequence(Qt::Key_PageDown), QKeySequence(Qt::Key_Right)});
+  connect(next, &QAction::triggered, this, [this] { browser_->step(1); });
+  QAction* prev = viewMenu_->addAction(tr("&Previous frame-set"));
+  prev->setShortcuts({QKeySequence(Qt::Key_PageUp), QKeySequence(Qt::Key_Left)});
+  connect(prev, &QAction::triggered, this, [this] { browser_->step(-1); });
+
+  QMenu* run = menuBar()->addMenu(tr("&Run"));
+  run->setObjectName("runMenu");
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
+  QAction* keys = help->addAction(tr("&Keyboard shortcuts"));
+  keys->setShortcut(QKeySequence::HelpContents);
+  connect(keys, &QAction::triggered, this, &MainWindow::showShortcuts);
   QAction* about = help->addAction(tr("&About mvreid studio"));
   connect(about, &QAction::triggered, this, &MainWindow::showAbout);
 }
@@ -69,11 +261,57 @@ void MainWindow::showAbout() {
                               QStringLiteral(CV_VERSION)));
 }
 
+void MainWindow::showShortcuts() {
+  const QString text = tr("<table>"
+                          "<tr><td><b>Page Down, Right</b></td><td>next frame-set</td></tr>"
+                          "<tr><td><b>Page Up, Left</b></td><td>previous frame-set</td></tr>"
+                          "<tr><td><b>Click</b></td><td>place the armed joint</td></tr>"
+                          "<tr><td><b>Drag</b></td><td>move a joint</td></tr>"
+                          "<tr><td><b>Delete</b></td><td>clear the armed joint in the current view</td></tr>"
+                          "<tr><td><b>V</b></td><td>toggle visible/occluded</td></tr>"
+                          "<tr><td><b>M</b></td><td>swap left and right</td></tr>"
+                          "<tr><td><b>A</b></td><td>accept the proposed joint in the other views</td></tr>"
+                          "<tr><td><b>Ctrl+Z, Ctrl+Shift+Z</b></td><td>undo, redo</td></tr>"
+                          "<tr><td><b>Wheel, right drag</b></td><td>zoom, pan a view</td></tr>"
+                          "<tr><td><b>F</b></td><td>fit the views</td></tr>"
+                          "<tr><td><b>Double click</b></td><td>enlarge a view / back to the grid</td></tr>"
+                          "<tr><td><b>Home</b></td><td>reset the 3D view</td></tr>"
+                          "</table>");
+  QMessageBox box(this);
+  box.setWindowTitle(tr("Keyboard shortcuts"));
+  box.setText(text);
+  box.exec();
+}
+
+QStringList MainWindow::recentDatasets() { return QSettings().value("recent/datasets").toStringList(); }
+
+void MainWindow::rememberDataset(const QString& folder) {
+  QStringList list = recentDatasets();
+  list.removeAll(folder);
+  list.prepend(folder);
+  while (list.size() > kMaxRecent) list.removeLast();
+  QSettings().setValue("recent/datasets", list);
+  updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu() {
+  recentMenu_->clear();
+  for (const QString& folder : recentDatasets()) {
+    QAction* a = recentMenu_->addAction(folder);
+    connect(a, &QAction::triggered, this, [this, folder] {
+      QString error;
+      if (!openDataset(folder, &error)) QMessageBox::warning(this, tr("Cannot open dataset"), error);
+    });
+  }
+  recentMenu_->setEnabled(!recentMenu_->isEmpty());
+}
+
 void MainWindow::showRig(const Rig& rig, const QString& title) {
   rig_ = rig;
   scene_->setRig(rig_);
-  statusCameras_->setText(tr("%n camera(s)", nullptr, static_cast<int>(rig_.cameras.size())));
   setWindowTitle(tr("%1 - mvreid studio").arg(title));
+  rebuildViews();
+  refreshStatus();
 }
 
 bool MainWindow::openCalibration(const QString& path, const std::vector<std::string>& cameras, QString* error) {
@@ -81,6 +319,12 @@ bool MainWindow::openCalibration(const QString& path, const std::vector<std::str
     CalibrationReadOptions options;
     options.cameras = cameras;
     const Rig rig = readRig(std::filesystem::path(path.toStdString()), options);
+    session_->close();
+    dataset_.reset();
+    truth_ = {};
+    frameset_ = -1;
+    browser_->setDataset(nullptr);
+    personBox_->clear();
     showRig(rig, QFileInfo(path).fileName());
     statusBar()->showMessage(tr("Opened calibration %1").arg(path), 5000);
     return true;
@@ -92,11 +336,58 @@ bool MainWindow::openCalibration(const QString& path, const std::vector<std::str
   }
 }
 
+bool MainWindow::openDataset(const QString& folder, QString* error) {
+  try {
+    const std::filesystem::path dir(folder.toStdString());
+    DatasetLoadOptions options;
+    options.checkImageSizes = false;  // headers are read lazily by the image cache
+    auto ds = std::make_unique<Dataset>(loadDataset(dir, options));
+    Annotations annotations;
+    if (std::filesystem::exists(dir / kAnnotationsFileName)) annotations = loadAnnotations(dir / kAnnotationsFileName);
+    GroundTruth3D truth;
+    if (std::filesystem::exists(dir / kGroundTruthFileName)) truth = loadGroundTruth3D(dir / kGroundTruthFileName);
+
+    session_->close();
+    images_->clear();
+    dataset_ = std::move(ds);
+    truth_ = std::move(truth);
+    session_->open(dataset_.get(), std::move(annotations), dir / kAnnotationsFileName);
+
+    {
+      QSignalBlocker block(personBox_);
+      personBox_->clear();
+      for (const auto& p : dataset_->persons) {
+        personBox_->addItem(QString::fromStdString(p.name.empty() ? p.id : p.name), QString::fromStdString(p.id));
+      }
+      if (personBox_->count() == 0) personBox_->addItem(QStringLiteral("p1"), QStringLiteral("p1"));
+    }
+    person_ = personBox_->itemData(0).toString().toStdString();
+
+    QString title = QString::fromStdString(dataset_->name.empty() ? dir.filename().string() : dataset_->name);
+    if (dataset_->isSynthetic()) title += QStringLiteral(" (") + QString::fromStdString(dataset_->synthetic) + ')';
+    showRig(dataset_->rig, title);
+    browser_->setDataset(dataset_.get());
+    refreshStates();
+    frameset_ = -1;
+    if (!dataset_->framesets.empty()) {
+      browser_->setCurrentFrameSet(dataset_->framesets.front().index);
+      setCurrentFrameSet(dataset_->framesets.front().index);
+    }
+    rememberDataset(QFileInfo(folder).absoluteFilePath());
+    statusBar()->showMessage(tr("Opened dataset %1").arg(folder), 5000);
+    return true;
+  } catch (const std::exception& e) {
+    const QString message = QString::fromStdString(e.what());
+    statusBar()->showMessage(message);
+    if (error) *error = message;
+    return false;
+  }
+}
+
 bool MainWindow::openDemo(const QString& folder, QString* error) {
   const std::filesystem::path dir(folder.toStdString());
-  if (!folder.isEmpty() && std::filesystem::exists(dir / "dataset.json")) {
-    const auto cal = dir / "calibration.json";
-    return openCalibration(QString::fromStdString(cal.string()), {}, error);
+  if (!folder.isEmpty() && std::filesystem::exists(dir / kDatasetFileName)) {
+    return openDataset(folder, error);
   }
   const auto panoptic = panopticDemoCalibration();
   if (!std::filesystem::exists(panoptic)) {
@@ -109,13 +400,211 @@ bool MainWindow::openDemo(const QString& folder, QString* error) {
   return openCalibration(QString::fromStdString(panoptic.string()), panopticDemoCameras(), error);
 }
 
-QStringList MainWindow::panelNames() { return {QStringLiteral("scene")}; }
+CameraView* MainWindow::cameraView(std::size_t camera) const { return camera < views_.size() ? views_[camera] : nullptr; }
+
+void MainWindow::rebuildViews() {
+  for (auto* v : views_) v->deleteLater();
+  views_.clear();
+  enlarged_ = -1;
+  const int n = static_cast<int>(rig_.cameras.size());
+  const int cols = n <= 1 ? 1 : n <= 4 ? 2 : 3;
+  for (int i = 0; i < n; ++i) {
+    const Camera& cam = rig_.cameras[static_cast<std::size_t>(i)];
+    auto* v = new CameraView(i, QString::fromStdString(cam.id), viewsPanel_);
+    v->setObjectName(QString("view_%1").arg(QString::fromStdString(cam.id)));
+    v->setImageSize(QSize(cam.width, cam.height));
+    for (int k = 0; k < static_cast<int>(OverlayKind::Count); ++k) {
+      v->setOverlayVisible(static_cast<OverlayKind>(k), overlayActions_[static_cast<std::size_t>(k)]->isChecked());
+    }
+    v->setArmedJoint(dataset_ ? armed_ : -1);
+    connect(v, &CameraView::jointPlaced, this, &MainWindow::onJointPlaced);
+    connect(v, &CameraView::jointMoved, this, &MainWindow::onJointMoved);
+    connect(v, &CameraView::activated, this, &MainWindow::setCurrentCamera);
+    connect(v, &CameraView::enlargeRequested, this, [this](int cam) {
+      enlarged_ = enlarged_ == cam ? -1 : cam;
+      for (auto* w : views_) w->setVisible(enlarged_ < 0 || w->cameraIndex() == enlarged_);
+    });
+    viewsLayout_->addWidget(v, i / cols, i % cols);
+    views_.push_back(v);
+  }
+  camera_ = std::min(camera_, std::max(0, n - 1));
+  for (auto* v : views_) v->setSelected(v->cameraIndex() == camera_);
+}
+
+QString MainWindow::imagePathOf(int frameset, std::size_t camera) const {
+  if (!dataset_) return {};
+  const FrameSet* fs = dataset_->findFrameSet(frameset);
+  if (!fs || camera >= rig_.cameras.size()) return {};
+  return QString::fromStdString(dataset_->imagePath(*fs, rig_.cameras[camera].id).string());
+}
+
+void MainWindow::setCurrentFrameSet(int index) {
+  if (!dataset_ || index == frameset_ || !dataset_->findFrameSet(index)) return;
+  frameset_ = index;
+  browser_->setCurrentFrameSet(index);
+  refreshFrameSet();
+}
+
+void MainWindow::refreshFrameSet() {
+  for (std::size_t c = 0; c < views_.size(); ++c) {
+    views_[c]->setImage(images_->request(imagePathOf(frameset_, c)));
+  }
+  // Look ahead one frame-set each way.
+  if (const auto pos = dataset_->frameSetPosition(frameset_)) {
+    for (int d : {1, -1}) {
+      const long p = static_cast<long>(*pos) + d;
+      if (p >= 0 && p < static_cast<long>(dataset_->framesets.size())) {
+        for (std::size_t c = 0; c < views_.size(); ++c) {
+          images_->prefetch(imagePathOf(dataset_->framesets[static_cast<std::size_t>(p)].index, c));
+        }
+      }
+    }
+  }
+  std::vector<scene::SceneSkeleton> skeletons;
+  for (const PersonPose3D* pose : truth_.inFrameSet(frameset_)) {
+    const auto pi = std::find_if(dataset_->persons.begin(), dataset_->persons.end(),
+                                 [&](const DatasetPerson& p) { return p.id == pose->person; });
+    skeletons.push_back({pose->skeleton, static_cast<int>(pi - dataset_->persons.begin()), true});
+  }
+  scene_->setSkeletons(skeletons);
+  refreshOverlays();
+  refreshStatus();
+}
+
+void MainWindow::onImageReady(const QString& path, const QImage& image) {
+  for (std::size_t c = 0; c < views_.size(); ++c) {
+    if (imagePathOf(frameset_, c) == path) {
+      views_[c]->setImage(image);
+      if (image.isNull()) statusBar()->showMessage(tr("Cannot read image %1").arg(path));
+    }
+  }
+}
+
+void MainWindow::waitForImages() {
+  images_->waitForIdle();
+  QCoreApplication::processEvents();
+}
+
+void MainWindow::refreshOverlays() {
+  if (!dataset_ || frameset_ < 0) return;
+  const Annotations& ann = session_->annotations();
+  auto personIndex = [this](const std::string& id) {
+    for (std::size_t i = 0; i < dataset_->persons.size(); ++i) {
+      if (dataset_->persons[i].id == id) return static_cast<int>(i);
+    }
+    return 0;
+  };
+  for (std::size_t c = 0; c < views_.size(); ++c) {
+    const std::string& cam = rig_.cameras[c].id;
+    std::vector<OverlaySkeleton> overlays;
+    for (const PersonAnnotation* a : annotationsInView(ann, frameset_, cam)) {
+      if (a->person == person_) continue;
+      overlays.push_back({OverlayKind::GroundTruth, a->skeleton(), toQColor(scene::identityColor(personIndex(a->person))), false, std::nullopt});
+    }
+    views_[c]->setOverlays(std::move(overlays));
+    std::optional<PersonAnnotation> mine;
+    if (const PersonAnnotation* a = findAnnotation(ann, frameset_, cam, person_)) mine = *a;
+    views_[c]->setAnnotation(mine, toQColor(scene::identityColor(personIndex(person_))));
+    views_[c]->setProposals({});
+  }
+  for (const auto& p : session_->proposals(frameset_, person_, armed_)) {
+    std::vector<JointProposal> list{p.proposal};
+    views_[p.camera]->setProposals(list);
+  }
+}
+
+void MainWindow::refreshStates() {
+  if (!dataset_) return;
+  std::map<int, FrameSetState> states;
+  for (const auto& item : session_->annotations().items) states[item.frameset].annotatedViews++;
+  browser_->setStates(states);
+}
+
+void MainWindow::refreshStatus() {
+  if (!statusFrameSet_) return;
+  statusFrameSet_->setText(frameset_ >= 0 ? tr("Frame-set %1").arg(frameset_) : tr("No frame-set"));
+  statusCamera_->setText(camera_ < static_cast<int>(rig_.cameras.size())
+                             ? tr("Camera %1").arg(QString::fromStdString(rig_.cameras[static_cast<std::size_t>(camera_)].id))
+                             : QString());
+  statusTool_->setText(dataset_ ? tr("Mark %1 of %2").arg(QCoreApplication::translate("joints", jointLabel(armed_).data()),
+                                                           QString::fromStdString(person_))
+                                : tr("View"));
+}
+
+void MainWindow::setCurrentCamera(int camera) {
+  if (camera < 0 || camera >= static_cast<int>(views_.size())) return;
+  camera_ = camera;
+  for (auto* v : views_) v->setSelected(v->cameraIndex() == camera_);
+  if (scene_->scene().selectedCamera() != camera) scene_->setSelectedCamera(camera);
+  refreshStatus();
+}
+
+void MainWindow::setCurrentPerson(const std::string& person) {
+  person_ = person;
+  const int i = personBox_->findData(QString::fromStdString(person));
+  if (i >= 0 && personBox_->currentIndex() != i) personBox_->setCurrentIndex(i);
+  refreshOverlays();
+  refreshStatus();
+}
+
+void MainWindow::armJoint(int joint) {
+  armed_ = ((joint % kJointCount) + kJointCount) % kJointCount;
+  if (jointList_->currentRow() != armed_) jointList_->setCurrentRow(armed_);
+  for (auto* v : views_) v->setArmedJoint(armed_);
+  refreshOverlays();
+  refreshStatus();
+}
+
+void MainWindow::setSequenceMode(bool on) {
+  sequence_ = on;
+  if (sequenceBox_->isChecked() != on) sequenceBox_->setChecked(on);
+}
+
+void MainWindow::onJointPlaced(int camera, int joint, QPointF pixel) {
+  if (!dataset_ || frameset_ < 0 || person_.empty()) return;
+  setCurrentCamera(camera);
+  session_->setJoint(frameset_, rig_.cameras[static_cast<std::size_t>(camera)].id, person_, joint, pixel);
+  if (sequence_) armJoint(joint + 1);
+}
+
+void MainWindow::onJointMoved(int camera, int joint, QPointF, QPointF to) {
+  if (!dataset_ || frameset_ < 0) return;
+  session_->setJoint(frameset_, rig_.cameras[static_cast<std::size_t>(camera)].id, person_, joint, to);
+}
+
+void MainWindow::editCurrentJoint(int action) {
+  if (!dataset_ || frameset_ < 0 || camera_ >= static_cast<int>(rig_.cameras.size())) return;
+  const std::string& cam = rig_.cameras[static_cast<std::size_t>(camera_)].id;
+  switch (action) {
+    case ClearJoint: session_->clearJoint(frameset_, cam, person_, armed_); break;
+    case ToggleVisibility: session_->toggleVisibility(frameset_, cam, person_, armed_); break;
+    case SwapLeftRight: session_->swapLeftRight(frameset_, cam, person_); break;
+    case AcceptProposal: {
+      const int n = session_->acceptProposals(frameset_, person_, armed_);
+      statusBar()->showMessage(tr("Accepted %n proposal(s)", nullptr, n), 3000);
+      break;
+    }
+  }
+}
+
+QStringList MainWindow::panelNames() {
+  return {QStringLiteral("views"), QStringLiteral("scene"), QStringLiteral("browser"), QStringLiteral("annotation"),
+          QStringLiteral("fusion"), QStringLiteral("matching")};
+}
+
+void MainWindow::showPanel(const QString& panel) {
+  if (auto it = docks_.find(panel); it != docks_.end()) {
+    it->second->show();
+    it->second->raise();
+  }
+}
 
 QImage MainWindow::screenshot(const QString& panel) {
-  if (panel == QLatin1String("scene")) {
-    return scene_->grabFramebuffer();
-  }
-  return grab().toImage();
+  if (panel.isEmpty()) return grab().toImage();
+  if (panel == QLatin1String("scene")) return scene_->grabFramebuffer();
+  if (panel == QLatin1String("views")) return viewsPanel_->grab().toImage();
+  if (auto it = docks_.find(panel); it != docks_.end()) return it->second->widget()->grab().toImage();
+  return {};
 }
 
 }  // namespace mvreid

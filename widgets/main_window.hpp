@@ -1,19 +1,40 @@
 #pragma once
 // The studio's main window. It owns the open dataset (or bare calibration) and arranges the
-// panels in dock widgets; every computation is delegated to core.
+// panels in dock widgets the user can rearrange (layout kept in QSettings); every computation
+// is delegated to core.
 
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <QMainWindow>
 
+#include "dataset/annotations.hpp"
+#include "dataset/dataset.hpp"
+#include "dataset/ground_truth.hpp"
 #include "geometry/camera.hpp"
+#include "widgets/camera_view.hpp"
 
+class QAction;
+class QActionGroup;
+class QComboBox;
+class QCheckBox;
+class QDockWidget;
+class QGridLayout;
 class QLabel;
+class QListWidget;
+class QMenu;
+class QUndoView;
 
 namespace mvreid {
 
+class AnnotationSession;
+class FrameSetBrowser;
+class FusionPanel;
+class ImageCache;
+class MatchingPanel;
 class SceneView;
 
 class MainWindow : public QMainWindow {
@@ -25,24 +46,96 @@ public:
   // Shows the cameras of a calibration file (optionally only `cameras`, in that order).
   // Returns false and reports the error in the status bar (and `error`) on failure.
   bool openCalibration(const QString& path, const std::vector<std::string>& cameras = {}, QString* error = nullptr);
+  // Opens a dataset folder (dataset.json, annotations.json, ground_truth.json).
+  bool openDataset(const QString& folder, QString* error = nullptr);
   // The built-in demo folder: its dataset if it holds one, else the Panoptic demo cameras.
   bool openDemo(const QString& folder, QString* error = nullptr);
 
+  bool hasDataset() const { return dataset_ != nullptr; }
+  const Dataset* dataset() const { return dataset_.get(); }
   const Rig& rig() const { return rig_; }
+  const GroundTruth3D& groundTruth() const { return truth_; }
+  AnnotationSession* session() const { return session_; }
   SceneView* sceneView() const { return scene_; }
+  FrameSetBrowser* browser() const { return browser_; }
+  FusionPanel* fusionPanel() const { return fusion_; }
+  MatchingPanel* matchingPanel() const { return matching_; }
+  CameraView* cameraView(std::size_t camera) const;
+  std::size_t cameraViewCount() const { return views_.size(); }
 
-  // Renders the whole window, or one panel by name ("scene"), into an image.
+  void setCurrentFrameSet(int index);
+  int currentFrameSet() const { return frameset_; }
+  void setCurrentCamera(int camera);
+  int currentCamera() const { return camera_; }
+  void setCurrentPerson(const std::string& person);
+  const std::string& currentPerson() const { return person_; }
+  void armJoint(int joint);
+  int armedJoint() const { return armed_; }
+  void setSequenceMode(bool on);
+
+  // Blocks until the current frame-set's images are decoded and shown (tests, screenshots).
+  void waitForImages();
+
+  // Renders the whole window, or one panel by name, into an image.
   QImage screenshot(const QString& panel = {});
   static QStringList panelNames();
+  // Raises the dock of a panel so it is visible (used by --panel).
+  void showPanel(const QString& panel);
+
+  static QStringList recentDatasets();
+
+protected:
+  void closeEvent(QCloseEvent* event) override;
 
 private:
+  void createDocks();
   void createActions();
   void showRig(const Rig& rig, const QString& title);
+  void rebuildViews();
+  void refreshFrameSet();
+  void refreshOverlays();
+  void refreshStates();
+  void refreshStatus();
+  void rememberDataset(const QString& folder);
+  void updateRecentMenu();
+  void onJointPlaced(int camera, int joint, QPointF pixel);
+  void onJointMoved(int camera, int joint, QPointF from, QPointF to);
+  void onImageReady(const QString& path, const QImage& image);
+  void editCurrentJoint(int action);
   void showAbout();
+  void showShortcuts();
+  QString imagePathOf(int frameset, std::size_t camera) const;
 
-  SceneView* scene_ = nullptr;
-  QLabel* statusCameras_ = nullptr;
+  std::unique_ptr<Dataset> dataset_;
   Rig rig_;
+  GroundTruth3D truth_;
+  int frameset_ = -1;
+  int camera_ = 0;
+  std::string person_;
+  int armed_ = 0;
+  bool sequence_ = true;
+  int enlarged_ = -1;
+
+  AnnotationSession* session_ = nullptr;
+  ImageCache* images_ = nullptr;
+  SceneView* scene_ = nullptr;
+  FrameSetBrowser* browser_ = nullptr;
+  FusionPanel* fusion_ = nullptr;
+  MatchingPanel* matching_ = nullptr;
+  QWidget* viewsPanel_ = nullptr;
+  QGridLayout* viewsLayout_ = nullptr;
+  std::vector<CameraView*> views_;
+  QListWidget* jointList_ = nullptr;
+  QComboBox* personBox_ = nullptr;
+  QCheckBox* sequenceBox_ = nullptr;
+  QUndoView* undoView_ = nullptr;
+  std::map<QString, QDockWidget*> docks_;
+  QMenu* recentMenu_ = nullptr;
+  QMenu* viewMenu_ = nullptr;
+  std::vector<QAction*> overlayActions_;
+  QLabel* statusFrameSet_ = nullptr;
+  QLabel* statusCamera_ = nullptr;
+  QLabel* statusTool_ = nullptr;
 };
 
 }  // namespace mvreid

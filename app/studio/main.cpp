@@ -49,17 +49,21 @@ int main(int argc, char** argv) {
   parser.addVersionOption();
   const QCommandLineOption calibrationOpt("calibration", QApplication::translate("main", "Show the cameras of a calibration file."), "file");
   const QCommandLineOption camerasOpt("cameras", QApplication::translate("main", "Only these camera ids (comma separated)."), "ids");
+  const QCommandLineOption datasetOpt("dataset", QApplication::translate("main", "Open a dataset folder."), "folder");
+  const QCommandLineOption framesetOpt("frameset", QApplication::translate("main", "Show this frame-set index."), "index");
   const QCommandLineOption demoOpt("demo", QApplication::translate("main", "Open the built-in demo folder."), "folder");
   const QCommandLineOption screenshotOpt("screenshot", QApplication::translate("main", "Render into a PNG file and exit."), "png");
   const QCommandLineOption panelOpt("panel", QApplication::translate("main", "With --screenshot: only this panel (%1).").arg(mvreid::MainWindow::panelNames().join(", ")), "name");
   const QCommandLineOption sizeOpt("size", QApplication::translate("main", "Window size for --screenshot, WxH."), "WxH", "1280x800");
-  parser.addOptions({calibrationOpt, camerasOpt, demoOpt, screenshotOpt, panelOpt, sizeOpt});
+  parser.addOptions({calibrationOpt, camerasOpt, datasetOpt, framesetOpt, demoOpt, screenshotOpt, panelOpt, sizeOpt});
   parser.process(app);
 
   mvreid::MainWindow window;
   QString error;
   bool ok = true;
-  if (parser.isSet(calibrationOpt)) {
+  if (parser.isSet(datasetOpt)) {
+    ok = window.openDataset(parser.value(datasetOpt), &error);
+  } else if (parser.isSet(calibrationOpt)) {
     ok = window.openCalibration(parser.value(calibrationOpt), splitIds(parser.value(camerasOpt)), &error);
   } else if (parser.isSet(demoOpt)) {
     ok = window.openDemo(parser.value(demoOpt), &error);
@@ -71,14 +75,33 @@ int main(int argc, char** argv) {
     }
   }
 
+  if (ok && parser.isSet(framesetOpt)) {
+    bool isInt = false;
+    const int index = parser.value(framesetOpt).toInt(&isInt);
+    if (!isInt || !window.dataset() || !window.dataset()->findFrameSet(index)) {
+      qCritical("no frame-set %s in the dataset", qPrintable(parser.value(framesetOpt)));
+      if (parser.isSet(screenshotOpt)) return 1;
+    } else {
+      window.setCurrentFrameSet(index);
+    }
+  }
+  const QString panel = parser.value(panelOpt);
+  if (!panel.isEmpty() && !mvreid::MainWindow::panelNames().contains(panel)) {
+    qCritical("unknown panel %s (known: %s)", qPrintable(panel), qPrintable(mvreid::MainWindow::panelNames().join(", ")));
+    return 2;
+  }
+
   if (parser.isSet(screenshotOpt)) {
     const QStringList wh = parser.value(sizeOpt).split('x');
     if (wh.size() == 2) {
       window.resize(wh[0].toInt(), wh[1].toInt());
     }
     window.show();
+    if (!panel.isEmpty()) window.showPanel(panel);
     settle(window);
-    const QImage image = window.screenshot(parser.value(panelOpt));
+    window.waitForImages();
+    settle(window);
+    const QImage image = window.screenshot(panel);
     if (image.isNull() || !image.save(parser.value(screenshotOpt), "PNG")) {
       qCritical("cannot write screenshot %s", qPrintable(parser.value(screenshotOpt)));
       return 1;

@@ -1,0 +1,223 @@
+// The main window on the generated demo: ground-truth overlays drawn where the core projects
+// the 3D ground truth, joints placed by synthetic mouse clicks, undo/redo, autosave content,
+// and the triangulated proposal at the core's projection.
+
+#include <QSettings>
+#include <QStandardPaths>
+#include <QUndoStack>
+#include <QtTest>
+
+#include "dataset/synthetic_demo.hpp"
+#include "geometry/projection.hpp"
+#include "geometry/triangulation.hpp"
+#include "widget_test_support.hpp"
+#include "widgets/annotation_session.hpp"
+#include "widgets/camera_view.hpp"
+#include "widgets/main_window.hpp"
+#include "widgets/scene_builder.hpp"
+#include "widgets/scene_view.hpp"
+
+using namespace mvreid;
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+  std::unique_ptr<test::TempDir> temp_;
+  std::filesystem::path demo_;
+  std::filesystem::path blank_;  // the demo without annotations
+
+  static QPointF fitted(const CameraView* v, const Camera& cam, const Eigen::Vector2d& px) {
+    // The fit transform, computed here from the widget and image sizes.
+    const double s = std::min(v->width() / double(cam.width), v->height() / double(cam.height));
+    const QPointF off((v->width() - cam.width * s) / 2.0, (v->height() - cam.height * s) / 2.0);
+    return off + QPointF(px.x() + 0.5, px.y() + 0.5) * s;
+  }
+
+private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    QSettings().clear();
+    temp_ = std::make_unique<test::TempDir>();
+    demo_ = temp_->path() / "demo";
+    DemoOptions options;
+    options.framesets = 3;
+    writeDemoDataset(demo_, options);
+    blank_ = temp_->path() / "blank";
+    std::filesystem::copy(demo_, blank_, std::filesystem::copy_options::recursive);
+    std::filesystem::remove(blank_ / kAnnotationsFileName);
+  }
+
+  void groundTruthOverlayAtProjectedJoints() {
+    MainWindow w;
+    w.resize(1400, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QString error;
+    QVERIFY2(w.openDataset(QString::fromStdString(demo_.string()), &error), qPrintable(error));
+    QCOMPARE(w.cameraViewCount(), w.rig().cameras.size());
+    const int fs = w.dataset()->framesets[1].index;
+    w.setCurrentFrameSet(fs);
+    w.waitForImages();
+    QTest::qWait(50);
+    int checked = 0, found = 0;
+    for (const PersonPose3D* pose : w.groundTruth().inFrameSet(fs)) {
+      const int identity = static_cast<int>(std::find_if(w.dataset()->persons.begin(), w.dataset()->persons.end(),
+                                                         [&](const auto& p) { return p.id == pose->person; }) -
+                                            w.dataset()->persons.begin());
+      const scene::Rgb c = scene::identityColor(identity);
+      for (std::size_t v = 0; v < w.cameraViewCount(); ++v) {
+        const Camera& cam = w.rig().cameras[v];
+        CameraView* view = w.cameraView(v);
+        const QImage image = view->grab().toImage();
+        const PersonAnnotation* ann = findAnnotation(w.session()->annotations(), fs, cam.id, pose->person);
+        for (int j = 0; j < kJointCount; ++j) {
+          if (!pose->skeleton.valid[static_cast<std::size_t>(j)] || !ann ||
+              ann->joints[static_cast<std::size_t>(j)].visibility != Visibility::Visible)
+            continue;
+          const auto px = projectPoint(cam, pose->skeleton.joints[static_cast<std::size_t>(j)]);
+          if (!px || px->x() < 0 || px->y() < 0 || px->x() >= cam.width || px->y() >= cam.height) continue;
+          ++checked;
+          const QPointF at = fitted(view, cam, *px);
+          if (test::countNear(image, at, 3, [&](QRgb p) { return test::colorNear(p, c.r, c.g, c.b, 12); }) > 0) ++found;
+        }
+      }
+    }
+    QVERIFY(checked > 50);
+    // Joints can hide under another person's joints drawn later; nearly all must show.
+    QVERIFY2(found >= 0.9 * checked, qPrintable(QString("%1 of %2 joints drawn").arg(found).arg(checked)));
+  }
+
+  void markJointsUndoRedoAutosaveAndProposals() {
+    MainWindow w;
+    w.resize(1400, 900);
+    w.show();
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    QString error;
+    QVERIFY2(w.openDataset(QString::fromStdString(blank_.string()), &error), qPrintable(error));
+    QVERIFY(w.session()->annotations().items.empty());
+    const int fs = w.currentFrameSet();
+    const std::string person = w.dataset()->persons.front().id;
+    w.setCurrentPerson(person);
+    w.setSequenceMode(false);
+    const int head = static_cast<int>(Joint::Head);
+    w.armJoint(head);
+    QTest::qWait(20);
+
+    const PersonPose3D* truth = w.groundTruth().find(fs, person);
+    QVERIFY(truth);
+    const Rig& rig = w.rig();
+    QVERIFY(rig.cameras.size() >= 3);
+    std::vector<QPointF> placed;
+    for (std::size_t v = 0; v < 2; ++v) {
+      CameraView* view = w.cameraView(v);
+      const auto px = projectPoint(rig.cameras[v], truth->skeleton.joints[static_cast<std::size_t>(head)]);
+      QVERIFY(px);
+      const QPoint click = fitted(view, rig.cameras[v], *px).toPoint();
+      QTest::mouseClick(view, Qt::LeftButton, {}, click);
+      const PersonAnnotation* a = findAnnotation(w.session()->annotations(), fs, rig.cameras[v].id, person);
+      QVERIFY(a);
+      const auto& j = a->joints[static_cast<std::size_t>(head)];
+      QCOMPARE(j.visibility, Visibility::Visible);
+      // The click lands within one widget pixel of the projected head.
+      const double perWidgetPixel = rig.cameras[v].width / (view->width() * 1.0);
+      QVERIFY(std::hypot(j.x - px->x(), j.y - px->y()) <= 1.5 * std::max(1.0, perWidgetPixel));
+      placed.push_back(QPointF(j.x, j.y));
+    }
+    QCOMPARE(w.session()->undoStack()->count(), 2);
+
+    // The proposal in the third view is the core's triangulation projected by the core.
+    std::vector<Observation> obs;
+    for (std::size_t v = 0; v < 2; ++v) obs.push_back(Observation{v, Eigen::Vector2d(placed[v].x(), placed[v].y()), 1.0});
+    const TriangulatedPoint tp = triangulate(rig, obs);
+    QVERIFY(tp);
+    const auto expected = projectPoint(rig.cameras[2], *tp.point);
+    QVERIFY(expected);
+    const auto props = w.session()->proposals(fs, person, head);
+    QCOMPARE(props.size(), rig.cameras.size() - 2);
+    QCOMPARE(props.front().camera, std::size_t(2));
+    QVERIFY(std::hypot(props.front().proposal.pixel.x() - expected->x(), props.front().proposal.pixel.y() - expected->y()) < 1e-9);
+    QVERIFY(std::abs(props.front().proposal.errorPx - tp.meanReprojectionErrorPx()) < 1e-9);
+
+    // Undo removes the second mark (and its proposal); redo restores it.
+    w.session()->undoStack()->undo();
+    QVERIFY(!findAnnotation(w.session()->annotations(), fs, rig.cameras[1].id, person));
+    QVERIFY(w.session()->proposals(fs, person, head).empty());
+    w.session()->undoStack()->redo();
+    QVERIFY(findAnnotation(w.session()->annotations(), fs, rig.cameras[1].id, person));
+
+    // Accept the proposal with the A key.
+    w.setCurrentCamera(2);
+    QTest::keyClick(&w, Qt::Key_A);
+    const PersonAnnotation* third = findAnnotation(w.session()->annotations(), fs, rig.cameras[2].id, person);
+    QVERIFY(third);
+    QVERIFY(std::hypot(third->joints[0].x - expected->x(), third->joints[0].y - expected->y()) < 1e-9);
+
+    // V marks it occluded, Delete clears it, undo brings it back.
+    QTest::keyClick(&w, Qt::Key_V);
+    QCOMPARE(findAnnotation(w.session()->annotations(), fs, rig.cameras[2].id, person)->joints[0].visibility,
+             Visibility::Occluded);
+    QTest::keyClick(&w, Qt::Key_Delete);
+    QVERIFY(!findAnnotation(w.session()->annotations(), fs, rig.cameras[2].id, person));
+    w.session()->undoStack()->undo();
+    QVERIFY(findAnnotation(w.session()->annotations(), fs, rig.cameras[2].id, person));
+
+    // Autosave within two seconds of the last change, with the same content.
+    const std::filesystem::path file = blank_ / kAnnotationsFileName;
+    QTRY_VERIFY_WITH_TIMEOUT(std::filesystem::exists(file) && !w.session()->hasUnsavedChanges(), 2000);
+    const Annotations onDisk = loadAnnotations(file);
+    QCOMPARE(onDisk.items.size(), w.session()->annotations().items.size());
+    for (const auto& item : w.session()->annotations().items) {
+      const PersonAnnotation* d = findAnnotation(onDisk, item.frameset, item.camera, item.person);
+      QVERIFY(d);
+      for (int j = 0; j < kJointCount; ++j) {
+        QCOMPARE(d->joints[static_cast<std::size_t>(j)].visibility, item.joints[static_cast<std::size_t>(j)].visibility);
+        QVERIFY(std::abs(d->joints[static_cast<std::size_t>(j)].x - item.joints[static_cast<std::size_t>(j)].x) < 1e-6);
+        QVERIFY(std::abs(d->joints[static_cast<std::size_t>(j)].y - item.joints[static_cast<std::size_t>(j)].y) < 1e-6);
+      }
+    }
+  }
+
+  void swapLeftRightAndDrag() {
+    MainWindow w;
+    w.resize(1200, 800);
+    w.show();
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    const auto dir = temp_->path() / "swap";
+    std::filesystem::copy(demo_, dir, std::filesystem::copy_options::recursive);
+    QVERIFY(w.openDataset(QString::fromStdString(dir.string())));
+    QTest::qWait(50);  // let the new views take their place in the layout
+    const int fs = w.currentFrameSet();
+    const Camera& cam = w.rig().cameras[0];
+    const PersonAnnotation* a = annotationsInView(w.session()->annotations(), fs, cam.id).front();
+    const PersonAnnotation before = *a;
+    w.setCurrentPerson(before.person);
+    w.setCurrentCamera(0);
+    QTest::keyClick(&w, Qt::Key_M);
+    const PersonAnnotation* after = findAnnotation(w.session()->annotations(), fs, cam.id, before.person);
+    for (int j = 0; j < kJointCount; ++j) {
+      QCOMPARE(after->joints[static_cast<std::size_t>(j)], before.joints[static_cast<std::size_t>(mirroredJoint(j))]);
+    }
+    w.session()->undoStack()->undo();
+    QCOMPARE(*findAnnotation(w.session()->annotations(), fs, cam.id, before.person), before);
+
+    // Drag the first labelled joint by 20 widget pixels.
+    int j0 = 0;
+    while (!before.joints[static_cast<std::size_t>(j0)].labelled()) ++j0;
+    CameraView* view = w.cameraView(0);
+    const auto& bj = before.joints[static_cast<std::size_t>(j0)];
+    const QPoint from = fitted(view, cam, Eigen::Vector2d(bj.x, bj.y)).toPoint();
+    const QPoint to = from + QPoint(20, 0);
+    QTest::mousePress(view, Qt::LeftButton, {}, from);
+    QMouseEvent move(QEvent::MouseMove, QPointF(to), view->mapToGlobal(QPointF(to)), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(view, &move);
+    QTest::mouseRelease(view, Qt::LeftButton, {}, to);
+    const auto& moved = findAnnotation(w.session()->annotations(), fs, cam.id, before.person)->joints[static_cast<std::size_t>(j0)];
+    const QPointF expected = view->widgetToImage(QPointF(to));
+    QVERIFY(std::hypot(moved.x - expected.x(), moved.y - expected.y()) < 1e-9);
+    QVERIFY2(moved.x > bj.x, qPrintable(QString("joint %1 from %2 to %3 (click %4 -> %5)").arg(j0).arg(bj.x).arg(moved.x).arg(from.x()).arg(to.x())));
+  }
+};
+
+QTEST_MAIN(MainWindowTest)
+#include "main_window_test.moc"

@@ -1,0 +1,127 @@
+#include "frameset_browser.hpp"
+
+#include <QHeaderView>
+#include <QLineEdit>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+namespace mvreid {
+
+FrameSetBrowser::FrameSetBrowser(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(2, 2, 2, 2);
+  filter_ = new QLineEdit(this);
+  filter_->setPlaceholderText(tr("Filter (index, state: annotated, fused, matched)"));
+  filter_->setClearButtonEnabled(true);
+  table_ = new QTableWidget(this);
+  table_->setColumnCount(3);
+  table_->setHorizontalHeaderLabels({tr("Frame-set"), tr("Time (s)"), tr("State")});
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->verticalHeader()->hide();
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  layout->addWidget(filter_);
+  layout->addWidget(table_);
+  connect(filter_, &QLineEdit::textChanged, this, &FrameSetBrowser::applyFilter);
+  connect(table_, &QTableWidget::currentCellChanged, this, [this](int row, int, int previous, int) {
+    if (row != previous && row >= 0) emit currentFrameSetChanged(table_->item(row, 0)->data(Qt::UserRole).toInt());
+  });
+}
+
+void FrameSetBrowser::setDataset(const Dataset* dataset) {
+  dataset_ = dataset;
+  QSignalBlocker block(table_);
+  table_->setRowCount(0);
+  if (!dataset_) return;
+  table_->setRowCount(static_cast<int>(dataset_->framesets.size()));
+  for (int r = 0; r < table_->rowCount(); ++r) {
+    const FrameSet& fs = dataset_->framesets[static_cast<std::size_t>(r)];
+    auto* idx = new QTableWidgetItem(QString::number(fs.index));
+    idx->setData(Qt::UserRole, fs.index);
+    table_->setItem(r, 0, idx);
+    table_->setItem(r, 1, new QTableWidgetItem(QString::number(fs.timestamp, 'f', 3)));
+    table_->setItem(r, 2, new QTableWidgetItem());
+  }
+  setStates(states_);
+}
+
+void FrameSetBrowser::setStates(const std::map<int, FrameSetState>& states) {
+  states_ = states;
+  for (int r = 0; r < table_->rowCount(); ++r) {
+    const int index = table_->item(r, 0)->data(Qt::UserRole).toInt();
+    QStringList parts;
+    if (auto it = states_.find(index); it != states_.end()) {
+      if (it->second.annotatedViews > 0) parts << tr("annotated (%n view(s))", nullptr, it->second.annotatedViews);
+      if (it->second.fused) parts << tr("fused");
+      if (it->second.matched) parts << tr("matched");
+    }
+    table_->item(r, 2)->setText(parts.join(QStringLiteral(", ")));
+  }
+  applyFilter();
+}
+
+void FrameSetBrowser::applyFilter() {
+  const QString f = filter_->text().trimmed();
+  for (int r = 0; r < table_->rowCount(); ++r) {
+    const bool show = f.isEmpty() || table_->item(r, 0)->text() == f || table_->item(r, 2)->text().contains(f, Qt::CaseInsensitive);
+    table_->setRowHidden(r, !show);
+  }
+}
+
+void FrameSetBrowser::setCurrentFrameSet(int index) {
+  for (int r = 0; r < table_->rowCount(); ++r) {
+    if (table_->item(r, 0)->data(Qt::UserRole).toInt() == index) {
+      if (table_->currentRow() != r) table_->setCurrentCell(r, 0);
+      return;
+    }
+  }
+}
+
+int FrameSetBrowser::currentFrameSet() const {
+  const int r = table_->currentRow();
+  return r >= 0 ? table_->item(r, 0)->data(Qt::UserRole).toInt() : -1;
+}
+
+std::vector<int> FrameSetBrowser::selectedFrameSets() const {
+  std::set<int> rows;
+  for (const auto& range : table_->selectedRanges()) {
+    for (int r = range.topRow(); r <= range.bottomRow(); ++r) rows.insert(r);
+  }
+  std::vector<int> out;
+  for (int r : rows) {
+    if (!table_->isRowHidden(r)) out.push_back(table_->item(r, 0)->data(Qt::UserRole).toInt());
+  }
+  if (out.empty() && currentFrameSet() >= 0) out.push_back(currentFrameSet());
+  return out;
+}
+
+void FrameSetBrowser::selectFrameSets(const std::vector<int>& indices) {
+  table_->clearSelection();
+  const std::set<int> want(indices.begin(), indices.end());
+  for (int r = 0; r < table_->rowCount(); ++r) {
+    if (want.count(table_->item(r, 0)->data(Qt::UserRole).toInt())) {
+      table_->selectionModel()->select(table_->model()->index(r, 0),
+                                       QItemSelectionModel::Select | QItemSelectionModel::Rows);
+    }
+  }
+}
+
+void FrameSetBrowser::step(int delta) {
+  int r = table_->currentRow();
+  const int n = table_->rowCount();
+  if (n == 0) return;
+  int moved = 0;
+  const int dir = delta > 0 ? 1 : -1;
+  int candidate = r;
+  while (moved < std::abs(delta)) {
+    int next = candidate + dir;
+    while (next >= 0 && next < n && table_->isRowHidden(next)) next += dir;
+    if (next < 0 || next >= n) break;
+    candidate = next;
+    ++moved;
+  }
+  if (candidate != r && candidate >= 0) table_->setCurrentCell(candidate, 0);
+}
+
+}  // namespace mvreid

@@ -1,0 +1,63 @@
+#include "image_cache.hpp"
+
+#include <QImageReader>
+#include <QMetaObject>
+#include <QPointer>
+
+namespace mvreid {
+
+ImageCache::ImageCache(QObject* parent, qint64 maxBytes) : QObject(parent) {
+  cache_.setMaxCost(static_cast<qsizetype>(maxBytes >> 10));  // cost in KiB
+  pool_.setMaxThreadCount(2);
+}
+
+ImageCache::~ImageCache() {
+  pool_.clear();
+  pool_.waitForDone();
+}
+
+QImage ImageCache::request(const QString& path) {
+  if (const QImage* img = cache_.object(path)) return *img;
+  schedule(path);
+  return {};
+}
+
+void ImageCache::prefetch(const QString& path) {
+  if (!cache_.contains(path)) schedule(path);
+}
+
+void ImageCache::clear() {
+  pool_.clear();
+  cache_.clear();
+  pending_.clear();
+}
+
+void ImageCache::waitForIdle() {
+  pool_.waitForDone();
+  QCoreApplication::processEvents();
+}
+
+void ImageCache::schedule(const QString& path) {
+  if (pending_.contains(path)) return;
+  pending_.insert(path);
+  QPointer<ImageCache> self(this);
+  pool_.start([self, path] {
+    QImageReader reader(path);
+    QImage image = reader.read();
+    if (!image.isNull()) image = image.convertToFormat(QImage::Format_RGB32);
+    if (!self) return;
+    QMetaObject::invokeMethod(self, [self, path, image] {
+      if (self) self->store(path, image);
+    }, Qt::QueuedConnection);
+  });
+}
+
+void ImageCache::store(const QString& path, const QImage& image) {
+  pending_.remove(path);
+  if (!image.isNull()) {
+    cache_.insert(path, new QImage(image), static_cast<qsizetype>(std::max<qint64>(1, image.sizeInBytes() >> 10)));
+  }
+  emit imageReady(path, image);
+}
+
+}  // namespace mvreid
