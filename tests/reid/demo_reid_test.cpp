@@ -1,0 +1,84 @@
+// Re-identification on the built-in synthetic demo (distinct clothing, ground-truth identities).
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "dataset/synthetic_demo.hpp"
+#include "reid/dataset_observations.hpp"
+#include "support/test_support.hpp"
+
+namespace mvreid {
+namespace {
+
+const DemoScene& scene() {
+  static const DemoScene s = [] {
+    DemoOptions o;
+    o.framesets = 12;
+    return generateDemoScene(o);
+  }();
+  return s;
+}
+
+std::vector<PersonObservation> demoObservations() {
+  const DemoScene& s = scene();
+  return observationsFromSkeletons(s.dataset, skeletonsFromAnnotations(s.annotations),
+                                   [&s](const FrameSet& fs, const std::string& camera) {
+                                     const auto pos = s.dataset.frameSetPosition(fs.index);
+                                     const auto cam = s.dataset.cameraIndex(camera);
+                                     return s.images[*pos][*cam];
+                                   });
+}
+
+TEST(DemoReid, SpmRgbHistogramCorrelationRank1AtLeast90Percent) {
+  const auto observations = demoObservations();
+  ASSERT_GE(observations.size(), 40u);
+  DescriptorOptions d;
+  d.kind = DescriptorKind::HistRgb;
+  const auto signatures = extractSignatures(observations, d);
+  MatchingOptions m;
+  m.strategy = MatchingStrategy::Spm;
+  m.distance = DistanceKind::Correlation;
+  const int first = scene().dataset.framesets.front().index;
+  const ReidEvaluation ev = evaluateReid(observations, signatures, {first}, m);
+  EXPECT_EQ(ev.galleryIdentities.size(), scene().dataset.persons.size());
+  EXPECT_GT(ev.metrics.queries, 30);
+  EXPECT_GE(ev.metrics.rank1, 0.9);
+  EXPECT_DOUBLE_EQ(ev.metrics.cmc.rate.back(), 1.0);
+  // Queries are the other frame-sets only.
+  for (const ReidQueryResult& q : ev.queries) EXPECT_NE(q.frameset, first);
+}
+
+TEST(DemoReid, CliPrintsMetricsAndTable) {
+  test::TempDir dir;
+  const auto folder = (dir / "demo").string();
+  const auto demo = test::runCli({"demo", "--output", folder, "--framesets", "6", "--quiet"});
+  ASSERT_EQ(demo.exitCode, 0) << demo.err;
+  const auto r = test::runCli({"reid", "--dataset", folder, "--gallery", "0"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["descriptor"], "hist-rgb");
+  EXPECT_EQ(j["strategy"], "spm");
+  EXPECT_NE(j["joints_source"].get<std::string>().find("ground-truth"), std::string::npos);
+  EXPECT_GE(j["rank1"].get<double>(), 0.9);
+  EXPECT_EQ(j["cmc"].size(), 4u);
+  EXPECT_NEAR(j["nauc"].get<double>(), (j["cmc"][0].get<double>() + j["cmc"][1].get<double>() +
+                                        j["cmc"][2].get<double>() + j["cmc"][3].get<double>()) / 4.0, 1e-9);
+
+  const auto all = test::runCli({"reid", "--dataset", folder, "--gallery", "0", "--all-methods", "--csv",
+                                 (dir / "cmc.csv").string()});
+  ASSERT_EQ(all.exitCode, 0) << all.err;
+  EXPECT_NE(all.out.find("SPM-HIST-RGB-CORRELATION"), std::string::npos);
+  EXPECT_NE(all.out.find("FSM-SURF"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir / "cmc.csv"));
+
+  const auto bad = test::runCli({"reid", "--dataset", folder, "--gallery", "0", "--descriptor", "sift",
+                                 "--distance", "correlation"});
+  EXPECT_EQ(bad.exitCode, 1);
+  EXPECT_NE(bad.err.find("--distance"), std::string::npos);
+  const auto missing = test::runCli({"reid", "--dataset", folder, "--gallery", "99"});
+  EXPECT_EQ(missing.exitCode, 1);
+  EXPECT_NE(missing.err.find("frame-set 99"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mvreid
