@@ -209,7 +209,8 @@ std::string poseEvaluationTable(const PoseEvaluationReport& r) {
     for (const auto& s : r.series) out << "               " << cell(s.detectionRate[g], "%6.2f");
     out << "\n";
   }
-  out << "Poses";
+  std::snprintf(buf, sizeof buf, "%-25s", "Poses");
+  out << buf;
   for (const auto& s : r.series) {
     std::snprintf(buf, sizeof buf, " %20d", s.poses);
     out << buf;

@@ -1,0 +1,38 @@
+#pragma once
+// Pose evaluation of fusion results against a dataset's annotations (§4.2.1): fused people are
+// matched to annotated people per frame-set by their reprojections, then every matched view is
+// one picture for the single-camera best detection, for each results file's method, and for
+// MRE's reprojection error.
+
+#include <string>
+#include <vector>
+
+#include "dataset/annotations.hpp"
+#include "eval/pose_evaluation.hpp"
+#include "fusion/fusion_result_io.hpp"
+
+namespace mvreid {
+
+inline constexpr const char* kSingleCameraSeries = "single_camera_best";
+
+struct FusionEvaluationOptions {
+  // A fused person matches an annotated one when their mean joint distance over the views both
+  // have is below this (pixels).
+  double maxMatchErrorPx = 80.0;
+};
+
+// Name of a results file's series: the method, "+flip" / "+robust" for the options.
+std::string fusionSeriesName(const FusionResults& results);
+
+struct FusionEvaluation {
+  PoseEvaluation evaluation;
+  int annotatedPeople = 0;  // (frame-set, person) pairs annotated in a frame-set present in the results
+  int matchedPeople = 0;    // of those, matched by the first results file
+};
+
+// The single-camera series comes from the first results file's best detections; the
+// reprojection error series from the first MRE results file.
+FusionEvaluation evaluateFusionResults(const Annotations& truth, const std::vector<FusionResults>& results,
+                                       const FusionEvaluationOptions& options = {});
+
+}  // namespace mvreid
