@@ -1,0 +1,108 @@
+// mvreid reid-crops: single-view re-identification on a set of pedestrian crops
+// (<dir>/<identity>/<camera>_<angle>.png): the parts detector on each crop scaled so the
+// person is ~150 px tall, a signature at the detected joints, ranking against the gallery.
+
+#include <chrono>
+#include <cstdlib>
+
+#include "cli/command.hpp"
+#include "reid/crop_signatures.hpp"
+#include "util/error.hpp"
+
+namespace mvreid::cli {
+namespace {
+
+struct CropCliOptions {
+  std::string query, gallery, model, output;
+  std::string descriptor = "hist-rgb";
+  std::string distance;
+  std::string strategy = "spm";
+  std::string theta = "default";
+  bool crossCamera = false;
+  int threads = 2;
+  double personHeight = 150.0;
+};
+
+std::filesystem::path defaultModel() {
+  const char* shared = std::getenv("MVREID_SHARED");
+  return std::filesystem::path(shared ? shared : "../shared") / "models" / "PARSE_model.mat";
+}
+
+void runCrops(const CropCliOptions& o) {
+  const auto kind = parseDescriptor(o.descriptor);
+  if (!kind) throw Error("", "", "--descriptor", "unknown descriptor \"" + o.descriptor + "\"");
+  DistanceKind dist = defaultDistance(*kind);
+  if (!o.distance.empty()) {
+    const auto d = parseDistance(o.distance);
+    if (!d) throw Error("", "", "--distance", "unknown distance \"" + o.distance + "\"");
+    dist = *d;
+  }
+  if (!distanceApplies(*kind, dist))
+    throw Error("", "", "--distance", std::string(distanceName(dist)) + " does not apply to " + o.descriptor);
+  const auto strategy = parseStrategy(o.strategy);
+  if (!strategy) throw Error("", "", "--strategy", "expected spm, fsm or fsm-same-camera");
+
+  const std::filesystem::path modelPath = o.model.empty() ? defaultModel() : std::filesystem::path(o.model);
+  if (!std::filesystem::exists(modelPath))
+    throw Error(modelPath.string(), "", "--model", "parts model not found (give the PARSE_model.mat path)");
+  const PartsDetector detector(readPartsModel(modelPath));
+
+  CropReidOptions ro;
+  ro.crop.personHeight = o.personHeight;
+  ro.descriptor.kind = *kind;
+  ro.matching = {*strategy, dist, parseTheta(o.theta, "--theta")};
+  ro.crossCamera = o.crossCamera;
+  ro.threads = o.threads;
+  const auto query = listCropSet(o.query), gallery = listCropSet(o.gallery);
+  const auto t0 = std::chrono::steady_clock::now();
+  const CropReidResult r = evaluateCropReid(detector, query, gallery, ro);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  nlohmann::json out = {
+      {"query", o.query},
+      {"gallery", o.gallery},
+      {"model", modelPath.string()},
+      {"joints_source", "parts detector on each crop scaled to " + std::to_string(static_cast<int>(o.personHeight)) +
+                            " px height (best candidate)"},
+      {"descriptor", descriptorName(*kind)},
+      {"distance", distanceName(dist)},
+      {"strategy", strategyName(*strategy)},
+      {"excluded_from_ranking", o.crossCamera ? "same image; same identity and camera" : "same image"},
+      {"query_images", r.queryImages},
+      {"gallery_images", r.galleryImages},
+      {"gallery_identities", r.metrics.galleryIdentities},
+      {"undetected_crops", r.undetected},
+      {"queries", r.metrics.queries},
+      {"cmc", r.metrics.cmc.rate},
+      {"rank1", r.metrics.rank1},
+      {"nauc", r.metrics.nAuc},
+      {"mAP", r.metrics.mAP},
+      {"chance_rank1", r.metrics.galleryIdentities ? 1.0 / r.metrics.galleryIdentities : 0.0},
+      {"reference", {{"method", "deep transformer model (published on this validation split)"},
+                     {"rank1", 0.929},
+                     {"mAP", 0.915}}},
+      {"seconds", seconds}};
+  emitJson(out, o.output);
+}
+
+void setupReidCrops(CLI::App& app) {
+  auto o = std::make_shared<CropCliOptions>();
+  CLI::App* cmd = app.add_subcommand("reid-crops", "Single-view re-identification on pedestrian crops (CMC, mAP)");
+  cmd->add_option("--query", o->query, "Query folder: <identity>/<camera>_<angle>.png")->required();
+  cmd->add_option("--gallery", o->gallery, "Gallery folder, same layout")->required();
+  cmd->add_option("--model", o->model, "Parts model (default $MVREID_SHARED/models/PARSE_model.mat)");
+  cmd->add_option("--descriptor", o->descriptor, "hist-rgb | hist-hsv | hist-rg | sift | surf | surf128");
+  cmd->add_option("--distance", o->distance, "correlation | chi-square | intersection | bhattacharyya | euclidean");
+  cmd->add_option("--strategy", o->strategy, "spm | fsm | fsm-same-camera");
+  cmd->add_option("--theta", o->theta, "Joint weights: 14 values, 7 per joint group, or default");
+  cmd->add_flag("--cross-camera", o->crossCamera, "Leave out gallery images of the query's identity and camera");
+  cmd->add_option("--person-height", o->personHeight, "Height the crops are scaled to before detection")
+      ->check(CLI::Range(40.0, 600.0));
+  cmd->add_option("--threads", o->threads, "Threads")->check(CLI::Range(1, 64));
+  cmd->add_option("--output,-o", o->output, "Write the JSON here instead of stdout");
+  cmd->callback([o] { runCrops(*o); });
+}
+
+}  // namespace
+MVREID_CLI_COMMAND(setupReidCrops);
+}  // namespace mvreid::cli
