@@ -1,0 +1,160 @@
+// mvreid fuse and eval-pose on the built-in demo with the simulated detector.
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "dataset/dataset.hpp"
+#include "support/test_support.hpp"
+#include "util/json_file.hpp"
+
+namespace mvreid {
+namespace {
+
+namespace fs = std::filesystem;
+using test::runCli;
+
+class FuseCli : public ::testing::Test {
+protected:
+  static void SetUpTestSuite() {
+    dir_ = new test::TempDir();
+    const auto r = runCli({"demo", "--output", (dir() / "demo").string(), "--framesets", "3", "--quiet"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+  static const test::TempDir& dir() { return *dir_; }
+  static std::string demo() { return (dir() / "demo").string(); }
+
+private:
+  static test::TempDir* dir_;
+};
+test::TempDir* FuseCli::dir_ = nullptr;
+
+TEST_F(FuseCli, FusesEveryFrameSetAndEvaluates) {
+  const std::string out = (dir() / "mre.json").string();
+  auto r = runCli({"fuse", "--dataset", demo(), "--method", "mre", "--flip", "--output", out});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("fuse ["), std::string::npos);  // the progress bar
+  const Json j = readJsonFile(out);
+  EXPECT_EQ(j["schema"], "mvreid.fusion_results");
+  EXPECT_EQ(j["detector"], "simulated");
+  EXPECT_TRUE(j["complete"].get<bool>());
+  EXPECT_EQ(j["fusion"]["method"], "mre");
+  EXPECT_TRUE(j["fusion"]["flip_aware"].get<bool>());
+  ASSERT_EQ(j["framesets"].size(), 3u);
+  for (const auto& f : j["framesets"]) {
+    EXPECT_GE(f["people"].size(), 2u);
+    EXPECT_LE(f["people"].size(), 4u);  // the demo has four people
+  }
+  const std::string best = (dir() / "best.json").string();
+  r = runCli({"fuse", "--dataset", demo(), "--method", "best", "--quiet", "--output", best});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;  // --quiet hides the progress bar
+
+  const std::string evalJson = (dir() / "eval.json").string(), csv = (dir() / "pictures.csv").string();
+  r = runCli({"eval-pose", "--dataset", demo(), "--results", out, best, "--radius", "30", "--json", evalJson, "--csv",
+              csv});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("synthetic demo"), std::string::npos);
+  EXPECT_NE(r.out.find("single_camera_best"), std::string::npos);
+  EXPECT_NE(r.out.find("mre+flip"), std::string::npos);
+  const Json e = readJsonFile(evalJson);
+  EXPECT_EQ(e["radius_px"], 30.0);
+  ASSERT_EQ(e["series"].size(), 3u);
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("frameset,camera,person,", 0), 0u);
+}
+
+TEST_F(FuseCli, BadInputFailsWithAClearMessageAndWritesNothing) {
+  const fs::path out = dir() / "never.json";
+  auto r = runCli({"fuse", "--dataset", demo(), "--method", "median", "--output", out.string()});
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("--method"), std::string::npos) << r.err;
+  r = runCli({"fuse", "--dataset", demo(), "--framesets", "0,99", "--output", out.string()});
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("frame-set 99"), std::string::npos) << r.err;
+  r = runCli({"fuse", "--dataset", demo(), "--detector", "pbd", "--output", out.string()});
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("--model"), std::string::npos) << r.err;
+  r = runCli({"fuse", "--dataset", (dir() / "nowhere").string(), "--output", out.string()});
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("nowhere"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+
+  // A dataset with a missing image is rejected before anything is written.
+  const fs::path broken = dir() / "broken";
+  fs::copy(demo(), broken, fs::copy_options::recursive);
+  const Json d = readJsonFile(broken / kDatasetFileName);
+  const std::string image = d["framesets"][1]["images"].begin()->get<std::string>();
+  fs::remove(broken / image);
+  r = runCli({"fuse", "--dataset", broken.string(), "--output", out.string()});
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find(fs::path(image).filename().string()), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+
+  r = runCli({"eval-pose", "--dataset", demo(), "--results", (dir() / "missing.json").string()});
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("missing.json"), std::string::npos) << r.err;
+}
+
+TEST_F(FuseCli, InterruptLeavesAValidPartialFile) {
+  const fs::path big = dir() / "big";
+  auto r = runCli({"demo", "--output", big.string(), "--framesets", "20", "--quiet"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const fs::path out = dir() / "partial.json";
+  const std::string cli = test::cliPath().string();
+  std::vector<std::string> args = {cli,   "fuse", "--dataset", big.string(), "--method", "mre", "--flip", "--k",
+                                   "20",  "--quiet", "--output", out.string()};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execv(cli.c_str(), argv.data());
+    ::_exit(127);
+  }
+  // Interrupt once the first frame-set is on disk.
+  bool sent = false;
+  for (int i = 0; i < 3000 && !sent; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (!fs::exists(out)) continue;
+    try {
+      if (!readJsonFile(out)["framesets"].empty()) {
+        ::kill(pid, SIGINT);
+        sent = true;
+      }
+    } catch (...) {
+      // Never torn (atomic writes), but keep polling if a read races the rename.
+    }
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(sent);
+  ASSERT_TRUE(WIFEXITED(status));
+  const Json j = readJsonFile(out);  // valid JSON
+  if (WEXITSTATUS(status) == 130) {
+    EXPECT_FALSE(j["complete"].get<bool>());
+    EXPECT_GE(j["framesets"].size(), 1u);
+    EXPECT_LT(j["framesets"].size(), 20u);
+  } else {
+    // The run finished before the signal arrived.
+    EXPECT_EQ(WEXITSTATUS(status), 0);
+    EXPECT_TRUE(j["complete"].get<bool>());
+  }
+}
+
+}  // namespace
+}  // namespace mvreid
