@@ -222,15 +222,12 @@ void maxRows(const double* in, int n, int w, double a, double b, int dshift, int
 
 }  // namespace
 
-void shiftDistanceTransform(const double* score, int rows, int cols, const std::array<double, 4>& w, int offx,
-                            int offy, int lenx, int leny, int step, double* M, int32_t* Ix, int32_t* Iy,
-                            DistanceTransformWorkspace& ws) {
-  const double ax = -w[0], bx = -w[1], ay = -w[2], by = -w[3];
-  if (rows <= 0 || cols <= 0 || lenx <= 0 || leny <= 0) return;
-  if (!(ax < 0) || !(ay < 0)) {  // not a maximum of concave parabolas: the original's algorithm
-    envelopeDistanceTransform(score, rows, cols, w, offx, offy, lenx, leny, step, M, Ix, Iy, ws);
-    return;
-  }
+namespace {
+
+// Both windowed passes; results in ws.outT ([x][y] of the output grid), ws.arg2 (child x) and
+// ws.arg1 (child y per pass-1 row and child x).
+void windowedPasses(const double* score, int rows, int cols, double ax, double bx, double ay, double by, int offx,
+                    int offy, int lenx, int leny, int step, DistanceTransformWorkspace& ws) {
   const std::size_t n1 = static_cast<std::size_t>(leny) * cols;
   ws.tmp.resize(n1);
   ws.arg1.resize(n1);
@@ -240,20 +237,91 @@ void shiftDistanceTransform(const double* score, int rows, int cols, const std::
   // Along x on the transpose, lanes over y: outT[j][i].
   ws.tmpT.resize(n1);
   for (int i = 0; i < leny; ++i)
-    for (int x = 0; x < cols; ++x) ws.tmpT[static_cast<std::size_t>(x) * leny + i] = ws.tmp[static_cast<std::size_t>(i) * cols + x];
+    for (int x = 0; x < cols; ++x)
+      ws.tmpT[static_cast<std::size_t>(x) * leny + i] = ws.tmp[static_cast<std::size_t>(i) * cols + x];
   const std::size_t n2 = static_cast<std::size_t>(lenx) * leny;
   ws.outT.resize(n2);
   ws.arg2.resize(n2);
   maxRows(ws.tmpT.data(), cols, leny, ax, bx, offx, lenx, step, rangeOf(ws.tmpT.data(), n1), ws.outT.data(),
           ws.arg2.data());
-  for (int j = 0; j < lenx; ++j)
-    for (int i = 0; i < leny; ++i) {
+}
+
+}  // namespace
+
+void shiftDistanceTransform(const double* score, int rows, int cols, const std::array<double, 4>& w, int offx,
+                            int offy, int lenx, int leny, int step, double* M, int32_t* Ix, int32_t* Iy,
+                            DistanceTransformWorkspace& ws) {
+  const double ax = -w[0], bx = -w[1], ay = -w[2], by = -w[3];
+  if (rows <= 0 || cols <= 0 || lenx <= 0 || leny <= 0) return;
+  if (!(ax < 0) || !(ay < 0)) {  // not a maximum of concave parabolas: the original's algorithm
+    envelopeDistanceTransform(score, rows, cols, w, offx, offy, lenx, leny, step, M, Ix, Iy, ws);
+    return;
+  }
+  windowedPasses(score, rows, cols, ax, bx, ay, by, offx, offy, lenx, leny, step, ws);
+  for (int i = 0; i < leny; ++i)
+    for (int j = 0; j < lenx; ++j) {
       const std::size_t t = static_cast<std::size_t>(j) * leny + i, o = static_cast<std::size_t>(i) * lenx + j;
       M[o] = ws.outT[t];
       const int px = ws.arg2[t];
       Ix[o] = px;
       Iy[o] = ws.arg1[static_cast<std::size_t>(i) * cols + px];
     }
+}
+
+void shiftDistanceTransformMax(const double* score, int rows, int cols, const std::array<double, 4>& w, int offx,
+                               int offy, int lenx, int leny, int step, double bias, int mixture, bool first,
+                               double* msg, int32_t* Ix, int32_t* Iy, int8_t* Ik, DistanceTransformWorkspace& ws) {
+  const double ax = -w[0], bx = -w[1], ay = -w[2], by = -w[3];
+  if (rows <= 0 || cols <= 0 || lenx <= 0 || leny <= 0) return;
+  const std::size_t n = static_cast<std::size_t>(lenx) * leny;
+  if (!(ax < 0) || !(ay < 0)) {
+    ws.M.resize(n);
+    ws.Ix.resize(n);
+    ws.Iy.resize(n);
+    envelopeDistanceTransform(score, rows, cols, w, offx, offy, lenx, leny, step, ws.M.data(), ws.Ix.data(),
+                              ws.Iy.data(), ws);
+    for (std::size_t o = 0; o < n; ++o) {
+      const double v = ws.M[o] + bias;
+      if (first || v > msg[o]) {
+        msg[o] = v;
+        Ix[o] = ws.Ix[o];
+        Iy[o] = ws.Iy[o];
+        Ik[o] = static_cast<int8_t>(mixture);
+      }
+    }
+    return;
+  }
+  windowedPasses(score, rows, cols, ax, bx, ay, by, offx, offy, lenx, leny, step, ws);
+  const auto mix = static_cast<int8_t>(mixture);
+  for (int i = 0; i < leny; ++i) {
+    const int32_t* a1 = ws.arg1.data() + static_cast<std::size_t>(i) * cols;
+    double* mrow = msg + static_cast<std::size_t>(i) * lenx;
+    int32_t* xrow = Ix + static_cast<std::size_t>(i) * lenx;
+    int32_t* yrow = Iy + static_cast<std::size_t>(i) * lenx;
+    int8_t* krow = Ik + static_cast<std::size_t>(i) * lenx;
+    if (first) {
+      for (int j = 0; j < lenx; ++j) {
+        const std::size_t t = static_cast<std::size_t>(j) * leny + i;
+        const int px = ws.arg2[t];
+        mrow[j] = ws.outT[t] + bias;
+        xrow[j] = px;
+        yrow[j] = a1[px];
+        krow[j] = mix;
+      }
+    } else {
+      // Branch-free select: the earlier mixture keeps ties.
+      for (int j = 0; j < lenx; ++j) {
+        const std::size_t t = static_cast<std::size_t>(j) * leny + i;
+        const int px = ws.arg2[t];
+        const double v = ws.outT[t] + bias;
+        const bool gt = v > mrow[j];
+        mrow[j] = gt ? v : mrow[j];
+        xrow[j] = gt ? px : xrow[j];
+        yrow[j] = gt ? a1[px] : yrow[j];
+        krow[j] = gt ? mix : krow[j];
+      }
+    }
+  }
 }
 
 void bruteForceDistanceTransform(const double* score, int rows, int cols, const std::array<double, 4>& w, int offx,

@@ -16,6 +16,8 @@ struct DistanceTransformWorkspace {
   std::vector<int> ptr;
   std::vector<double> tmpT, outT;
   std::vector<int32_t> arg1, arg2;
+  std::vector<double> M;
+  std::vector<int32_t> Ix, Iy;
   std::vector<double> invx, invy;
   std::vector<int> v;
   std::vector<float> z;
@@ -28,6 +30,12 @@ struct DistanceTransformWorkspace {
 void shiftDistanceTransform(const double* score, int rows, int cols, const std::array<double, 4>& w, int offx,
                             int offy, int lenx, int leny, int step, double* M, int32_t* Ix, int32_t* Iy,
                             DistanceTransformWorkspace& ws);
+
+// The transform of one mixture pair plus its co-occurrence bias, maximised into a message:
+// where value + bias beats msg (or `first`), msg, the pointers and the mixture are replaced.
+void shiftDistanceTransformMax(const double* score, int rows, int cols, const std::array<double, 4>& w, int offx,
+                               int offy, int lenx, int leny, int step, double bias, int mixture, bool first,
+                               double* msg, int32_t* Ix, int32_t* Iy, int8_t* Ik, DistanceTransformWorkspace& ws);
 
 // The same by the original's algorithm (lower envelope of parabolas, float breakpoints).
 // shiftDistanceTransform gives the same maxima by an exact windowed search that vectorises.

@@ -160,8 +160,7 @@ struct MessageWorkspace {
   LevelResult lr;
   std::vector<std::vector<double>> score;
   DistanceTransformWorkspace dt;
-  std::vector<double> M, best;
-  std::vector<int32_t> Ix, Iy;
+  std::vector<double> best;
 };
 
 }  // namespace
@@ -288,10 +287,7 @@ void passMessages(const PartsModel& model, int c, const std::vector<PartInfo>& i
   }
   out.ptr.resize(np);
   auto& ws = mw.dt;
-  auto& M = mw.M;
   auto& best = mw.best;
-  auto& Ix = mw.Ix;
-  auto& Iy = mw.Iy;
   for (int k = np - 1; k >= 1; --k) {
     const auto& child = comp[k];
     const int par = child.parent;
@@ -306,9 +302,6 @@ void passMessages(const PartsModel& model, int c, const std::vector<PartInfo>& i
     pp.ix.resize(N * L);
     pp.iy.resize(N * L);
     pp.ik.resize(N * L);
-    M.resize(N);
-    Ix.resize(N);
-    Iy.resize(N);
     best.resize(N);
     const int step = info[k].step;
     const int virtpady = (step - 1) * pyra.pady, virtpadx = (step - 1) * pyra.padx;
@@ -325,18 +318,9 @@ void passMessages(const PartsModel& model, int c, const std::vector<PartInfo>& i
         const double b = model.biases[child.biasIds[static_cast<std::size_t>(l) * K + m]];
         // Anchors are 1-based in the file.
         const int offx = def.anchorX - virtpadx - 1, offy = def.anchorY - virtpady - 1;
-        shiftDistanceTransform(score[k].data() + Nc * m, rows[k], cols[k], def.w, offx, offy, Nx, Ny, step, M.data(),
-                               Ix.data(), Iy.data(), ws);
         // First mixture wins ties, as MATLAB's max.
-        for (std::size_t i = 0; i < N; ++i) {
-          const double v = M[i] + b;
-          if (first || v > msg[i]) {
-            msg[i] = v;
-            pix[i] = Ix[i];
-            piy[i] = Iy[i];
-            pik[i] = static_cast<int8_t>(m);
-          }
-        }
+        shiftDistanceTransformMax(score[k].data() + Nc * m, rows[k], cols[k], def.w, offx, offy, Nx, Ny, step, b, m,
+                                  first, msg, pix, piy, pik, ws);
         first = false;
       }
       double* ps = score[par].data() + N * l;
