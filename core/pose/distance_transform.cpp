@@ -167,6 +167,34 @@ void maxRowsPortable(const double* in, int n, int w, double a, double b, int dsh
   }
 }
 
+void maxRowsPortableF(const float* in, int n, int w, double a, double b, int dshift, int m, int dstep, double range,
+                      float* out, int32_t* arg) {
+  for (int i = 0; i < m; ++i) {
+    const int q = dshift + i * dstep;
+    const Window wnd = window(a, b, q, n, range);
+    float* o = out + static_cast<std::size_t>(i) * w;
+    int32_t* g = arg + static_cast<std::size_t>(i) * w;
+    {
+      const float c = static_cast<float>(cost(a, b, q - wnd.p0));
+      const float* src = in + static_cast<std::size_t>(wnd.p0) * w;
+      for (int x = 0; x < w; ++x) {
+        o[x] = c + src[x];
+        g[x] = wnd.p0;
+      }
+    }
+    for (int p = wnd.p0 + 1; p <= wnd.p1; ++p) {
+      const float c = static_cast<float>(cost(a, b, q - p));
+      const float* src = in + static_cast<std::size_t>(p) * w;
+      for (int x = 0; x < w; ++x) {
+        const float v = c + src[x];
+        const bool gt = v > o[x];
+        o[x] = gt ? v : o[x];
+        g[x] = gt ? p : g[x];
+      }
+    }
+  }
+}
+
 #if defined(__x86_64__)
 __attribute__((target("avx2"))) void maxRowsAvx2(const double* in, int n, int w, double a, double b, int dshift,
                                                   int m, int dstep, double range, double* out, int32_t* arg) {
@@ -206,11 +234,56 @@ __attribute__((target("avx2"))) void maxRowsAvx2(const double* in, int n, int w,
     }
   }
 }
+__attribute__((target("avx2"))) void maxRowsAvx2F(const float* in, int n, int w, double a, double b, int dshift,
+                                                   int m, int dstep, double range, float* out, int32_t* arg) {
+  for (int i = 0; i < m; ++i) {
+    const int q = dshift + i * dstep;
+    const Window wnd = window(a, b, q, n, range);
+    float* o = out + static_cast<std::size_t>(i) * w;
+    int32_t* g = arg + static_cast<std::size_t>(i) * w;
+    int x = 0;
+    for (; x + 8 <= w; x += 8) {
+      __m256 best = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(cost(a, b, q - wnd.p0))),
+                                  _mm256_loadu_ps(in + static_cast<std::size_t>(wnd.p0) * w + x));
+      __m256i bi = _mm256_set1_epi32(wnd.p0);
+      for (int p = wnd.p0 + 1; p <= wnd.p1; ++p) {
+        const __m256 v = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(cost(a, b, q - p))),
+                                       _mm256_loadu_ps(in + static_cast<std::size_t>(p) * w + x));
+        const __m256 gt = _mm256_cmp_ps(v, best, _CMP_GT_OQ);
+        best = _mm256_blendv_ps(best, v, gt);
+        bi = _mm256_castps_si256(_mm256_blendv_ps(_mm256_castsi256_ps(bi), _mm256_castsi256_ps(_mm256_set1_epi32(p)), gt));
+      }
+      _mm256_storeu_ps(o + x, best);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(g + x), bi);
+    }
+    for (; x < w; ++x) {
+      float bv = static_cast<float>(cost(a, b, q - wnd.p0)) + in[static_cast<std::size_t>(wnd.p0) * w + x];
+      int bp = wnd.p0;
+      for (int p = wnd.p0 + 1; p <= wnd.p1; ++p) {
+        const float v = static_cast<float>(cost(a, b, q - p)) + in[static_cast<std::size_t>(p) * w + x];
+        if (v > bv) {
+          bv = v;
+          bp = p;
+        }
+      }
+      o[x] = bv;
+      g[x] = bp;
+    }
+  }
+}
 bool haveAvx2Dt() {
   static const bool have = __builtin_cpu_supports("avx2");
   return have;
 }
 #endif
+
+void maxRowsF(const float* in, int n, int w, double a, double b, int dshift, int m, int dstep, double range, float* out,
+              int32_t* arg) {
+#if defined(__x86_64__)
+  if (haveAvx2Dt()) return maxRowsAvx2F(in, n, w, a, b, dshift, m, dstep, range, out, arg);
+#endif
+  maxRowsPortableF(in, n, w, a, b, dshift, m, dstep, range, out, arg);
+}
 
 void maxRows(const double* in, int n, int w, double a, double b, int dshift, int m, int dstep, double range, double* out,
              int32_t* arg) {
@@ -320,6 +393,61 @@ void shiftDistanceTransformMax(const double* score, int rows, int cols, const st
         yrow[j] = gt ? a1[px] : yrow[j];
         krow[j] = gt ? mix : krow[j];
       }
+    }
+  }
+}
+
+void shiftDistanceTransformMaxF(const float* score, int rows, int cols, const std::array<double, 4>& w, int offx,
+                                int offy, int lenx, int leny, int step, double bias, int mixture, bool first,
+                                double* msg, int32_t* Ix, int32_t* Iy, int8_t* Ik, DistanceTransformWorkspace& ws) {
+  const double ax = -w[0], bx = -w[1], ay = -w[2], by = -w[3];
+  if (rows <= 0 || cols <= 0 || lenx <= 0 || leny <= 0) return;
+  if (!(ax < 0) || !(ay < 0)) {
+    std::vector<double> d(score, score + static_cast<std::size_t>(rows) * cols);
+    shiftDistanceTransformMax(d.data(), rows, cols, w, offx, offy, lenx, leny, step, bias, mixture, first, msg, Ix, Iy,
+                              Ik, ws);
+    return;
+  }
+  const std::size_t n1 = static_cast<std::size_t>(leny) * cols;
+  ws.ftmp.resize(n1);
+  ws.arg1.resize(n1);
+  float lo = score[0], hi = score[0];
+  for (std::size_t i = 1; i < static_cast<std::size_t>(rows) * cols; ++i) {
+    lo = std::min(lo, score[i]);
+    hi = std::max(hi, score[i]);
+  }
+  // Ranges are widened slightly: float sums round.
+  maxRowsF(score, rows, cols, ay, by, offy, leny, step, (hi - lo) * 1.0001 + 1e-4, ws.ftmp.data(), ws.arg1.data());
+  ws.ftmpT.resize(n1);
+  float lo2 = ws.ftmp[0], hi2 = ws.ftmp[0];
+  for (int i = 0; i < leny; ++i)
+    for (int x = 0; x < cols; ++x) {
+      const float v = ws.ftmp[static_cast<std::size_t>(i) * cols + x];
+      ws.ftmpT[static_cast<std::size_t>(x) * leny + i] = v;
+      lo2 = std::min(lo2, v);
+      hi2 = std::max(hi2, v);
+    }
+  const std::size_t n2 = static_cast<std::size_t>(lenx) * leny;
+  ws.foutT.resize(n2);
+  ws.arg2.resize(n2);
+  maxRowsF(ws.ftmpT.data(), cols, leny, ax, bx, offx, lenx, step, (hi2 - lo2) * 1.0001 + 1e-4, ws.foutT.data(),
+           ws.arg2.data());
+  const auto mix = static_cast<int8_t>(mixture);
+  for (int i = 0; i < leny; ++i) {
+    const int32_t* a1 = ws.arg1.data() + static_cast<std::size_t>(i) * cols;
+    double* mrow = msg + static_cast<std::size_t>(i) * lenx;
+    int32_t* xrow = Ix + static_cast<std::size_t>(i) * lenx;
+    int32_t* yrow = Iy + static_cast<std::size_t>(i) * lenx;
+    int8_t* krow = Ik + static_cast<std::size_t>(i) * lenx;
+    for (int j = 0; j < lenx; ++j) {
+      const std::size_t t = static_cast<std::size_t>(j) * leny + i;
+      const int px = ws.arg2[t];
+      const double v = static_cast<double>(ws.foutT[t]) + bias;
+      const bool gt = first || v > mrow[j];
+      mrow[j] = gt ? v : mrow[j];
+      xrow[j] = gt ? px : xrow[j];
+      yrow[j] = gt ? a1[px] : yrow[j];
+      krow[j] = gt ? mix : krow[j];
     }
   }
 }

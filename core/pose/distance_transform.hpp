@@ -17,6 +17,7 @@ struct DistanceTransformWorkspace {
   std::vector<double> tmpT, outT;
   std::vector<int32_t> arg1, arg2;
   std::vector<double> M;
+  std::vector<float> ftmp, ftmpT, foutT;
   std::vector<int32_t> Ix, Iy;
   std::vector<double> invx, invy;
   std::vector<int> v;
@@ -36,6 +37,12 @@ void shiftDistanceTransform(const double* score, int rows, int cols, const std::
 void shiftDistanceTransformMax(const double* score, int rows, int cols, const std::array<double, 4>& w, int offx,
                                int offy, int lenx, int leny, int step, double bias, int mixture, bool first,
                                double* msg, int32_t* Ix, int32_t* Iy, int8_t* Ik, DistanceTransformWorkspace& ws);
+
+// The same in single precision (scores within ~1e-6 of the double version; pointers equal
+// except at near-ties).
+void shiftDistanceTransformMaxF(const float* score, int rows, int cols, const std::array<double, 4>& w, int offx,
+                                int offy, int lenx, int leny, int step, double bias, int mixture, bool first,
+                                double* msg, int32_t* Ix, int32_t* Iy, int8_t* Ik, DistanceTransformWorkspace& ws);
 
 // The same by the original's algorithm (lower envelope of parabolas, float breakpoints).
 // shiftDistanceTransform gives the same maxima by an exact windowed search that vectorises.

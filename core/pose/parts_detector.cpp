@@ -161,6 +161,7 @@ struct MessageWorkspace {
   std::vector<std::vector<double>> score;
   DistanceTransformWorkspace dt;
   std::vector<double> best;
+  std::vector<float> fscore;
 };
 
 }  // namespace
@@ -304,6 +305,8 @@ void passMessages(const PartsModel& model, int c, const std::vector<PartInfo>& i
     pp.ik.resize(N * L);
     best.resize(N);
     const int step = info[k].step;
+    auto& fscore = mw.fscore;
+    fscore.assign(score[k].begin(), score[k].end());
     const int virtpady = (step - 1) * pyra.pady, virtpadx = (step - 1) * pyra.padx;
     for (int l = 0; l < L; ++l) {
       bool first = true;
@@ -319,8 +322,8 @@ void passMessages(const PartsModel& model, int c, const std::vector<PartInfo>& i
         // Anchors are 1-based in the file.
         const int offx = def.anchorX - virtpadx - 1, offy = def.anchorY - virtpady - 1;
         // First mixture wins ties, as MATLAB's max.
-        shiftDistanceTransformMax(score[k].data() + Nc * m, rows[k], cols[k], def.w, offx, offy, Nx, Ny, step, b, m,
-                                  first, msg, pix, piy, pik, ws);
+        shiftDistanceTransformMaxF(fscore.data() + Nc * m, rows[k], cols[k], def.w, offx, offy, Nx, Ny, step, b, m,
+                                   first, msg, pix, piy, pik, ws);
         first = false;
       }
       double* ps = score[par].data() + N * l;
