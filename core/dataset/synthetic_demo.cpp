@@ -695,8 +695,8 @@ DemoScene generateDemoScene(const DemoOptions& options, const Progress& progress
 }
 
 Dataset writeDemoDataset(const fs::path& folder, const DemoOptions& options, const Progress& progress) {
+  StagedFolder staged(folder);  // refuses a folder it must not replace before any work
   DemoScene scene = generateDemoScene(options, progress);
-  StagedFolder staged(folder);
   const fs::path root = staged.path();
   const std::vector<int> jpeg = {cv::IMWRITE_JPEG_QUALITY, 93};
   for (std::size_t f = 0; f < scene.dataset.framesets.size(); ++f) {

@@ -1,0 +1,64 @@
+// mvreid import through the command line, on the real shared data and on bad input.
+
+#include <gtest/gtest.h>
+
+#include "dataset/dataset.hpp"
+#include "support/test_support.hpp"
+#include "util/json_file.hpp"
+
+namespace mvreid {
+namespace {
+namespace fs = std::filesystem;
+
+TEST(ImportCli, Panoptic) {
+  MVREID_SHARED_FILE(calib, "data/panoptic-demo/camera_parameters.json");
+  test::TempDir tmp;
+  const auto r = test::runCli({"import", "panoptic", calib.parent_path().string(), "--output", (tmp / "pan").string(),
+                               "--cameras", "00_03,00_06,00_12", "-q"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(Json::parse(r.out)["framesets"], 5);
+  const Dataset d = loadDataset(tmp / "pan");
+  EXPECT_EQ(d.cameras, (std::vector<std::string>{"00_03", "00_06", "00_12"}));
+  EXPECT_EQ(d.framesets.size(), 5u);
+}
+
+TEST(ImportCli, Pose2Sim) {
+  MVREID_SHARED_FILE(calib, "data/pose2sim-demo/multi-person/calibration/Calib.qca.txt");
+  test::TempDir tmp;
+  const auto r = test::runCli({"import", "pose2sim", calib.parent_path().parent_path().string(), "-o",
+                               (tmp / "p2s").string(), "--every", "30", "--max-frames", "2", "-q"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const Dataset d = loadDataset(tmp / "p2s");
+  EXPECT_EQ(d.cameras.size(), 4u);
+  EXPECT_EQ(d.framesets.size(), 2u);
+  EXPECT_NEAR(d.framesets[1].timestamp, 0.5, 1e-6);  // frame 30 at 60 fps
+}
+
+TEST(ImportCli, BadInputGivesOneClearMessage) {
+  MVREID_SHARED_FILE(calib, "data/panoptic-demo/camera_parameters.json");
+  test::TempDir tmp;
+  auto r = test::runCli({"import", "panoptic", calib.parent_path().string(), "-o", (tmp / "pan").string(), "--cameras",
+                         "00_03,00_42", "-q"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("00_42"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(tmp / "pan"));
+
+  // Folders whose cameras the calibration does not know.
+  fs::create_directories(tmp / "rec" / "left");
+  fs::create_symlink(calib.parent_path() / "00_03" / "00_03_00004500.jpg", tmp / "rec" / "left" / "f_1.jpg");
+  r = test::runCli({"import", "folders", (tmp / "rec" / "left").string(), "--calibration", calib.string(), "-o",
+                    (tmp / "ds").string(), "-q"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("camera \"left\""), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not in the calibration"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(tmp / "ds"));
+
+  // With the right id it imports (one camera, one frame).
+  r = test::runCli({"import", "folders", (tmp / "rec" / "left").string(), "--camera-ids", "00_03", "--calibration",
+                    calib.string(), "-o", (tmp / "ds").string(), "-q"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(loadDataset(tmp / "ds").framesets.size(), 1u);
+}
+
+}  // namespace
+}  // namespace mvreid
