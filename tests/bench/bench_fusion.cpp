@@ -2,6 +2,7 @@
 // n = 2..8 views and k = 5, 10, 20 candidates per view. Candidates follow the simulated
 // detector's defaults (4 px noise, 10% left/right swaps, 5% outlier joints).
 
+#include <cmath>
 #include <random>
 
 #include <benchmark/benchmark.h>
@@ -52,9 +53,12 @@ void bruteArgs(benchmark::internal::Benchmark* b) {
     for (int k : {5, 10, 20})
       if (std::pow(k, n) <= 2e5) b->Args({n, k});
 }
+// The pruned search still visits a large share of the tuples on these instances (its pair bound
+// is about half the true error, see mre_search.hpp), so the largest spaces are left out.
 void prunedArgs(benchmark::internal::Benchmark* b) {
   for (int n = 2; n <= 8; ++n)
-    for (int k : {5, 10, 20}) b->Args({n, k});
+    for (int k : {5, 10, 20})
+      if (std::pow(k, n) <= 2e6) b->Args({n, k});
 }
 
 }  // namespace
