@@ -4,7 +4,6 @@
 #include <cfloat>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <thread>
 
 #include "util/error.hpp"
@@ -22,21 +21,7 @@ inline v8f load8(const float* p) {
 }
 inline float hsum(v8f v) { return ((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7])); }
 
-#define MVREID_CLONES __attribute__((target_clones("avx2", "default")))
-
-MVREID_CLONES float dotKernel(const float* a, const float* b, int n) {
-  v8f s0 = {}, s1 = {};
-  int i = 0;
-  for (; i + 16 <= n; i += 16) {
-    s0 += load8(a + i) * load8(b + i);
-    s1 += load8(a + i + 8) * load8(b + i + 8);
-  }
-  float s = hsum(s0 + s1);
-  for (; i < n; ++i) s += a[i] * b[i];
-  return s;
-}
-
-MVREID_CLONES float l2sqKernel(const float* a, const float* b, int n) {
+__attribute__((target_clones("avx2", "default"))) float l2sqKernel(const float* a, const float* b, int n) {
   v8f s0 = {}, s1 = {};
   int i = 0;
   for (; i + 16 <= n; i += 16) {
@@ -49,87 +34,77 @@ MVREID_CLONES float l2sqKernel(const float* a, const float* b, int n) {
   return s;
 }
 
-MVREID_CLONES float minSumKernel(const float* a, const float* b, int n) {
-  v8f s0 = {}, s1 = {};
-  int i = 0;
-  for (; i + 16 <= n; i += 16) {
-    const v8f a0 = load8(a + i), b0 = load8(b + i), a1 = load8(a + i + 8), b1 = load8(b + i + 8);
-    s0 += a0 < b0 ? a0 : b0;
-    s1 += a1 < b1 ? a1 : b1;
+struct Stats {
+  double sum = 0, var = 0, positive = 0;
+};
+
+Stats stats(const std::vector<float>& v) {
+  Stats s;
+  for (float x : v) {
+    s.sum += x;
+    if (std::abs(x) > DBL_EPSILON) s.positive += x;
   }
-  float s = hsum(s0 + s1);
-  for (; i < n; ++i) s += std::min(a[i], b[i]);
+  const double mean = v.empty() ? 0.0 : s.sum / static_cast<double>(v.size());
+  for (float x : v) s.var += (x - mean) * (x - mean);
   return s;
-}
-
-// sum (q - g)^2 w with w = 1/q where q > 0 and 0 elsewhere (compareHist's chi-square).
-MVREID_CLONES float chiKernel(const float* q, const float* w, const float* g, int n) {
-  v8f s0 = {}, s1 = {};
-  int i = 0;
-  for (; i + 16 <= n; i += 16) {
-    const v8f d0 = load8(q + i) - load8(g + i), d1 = load8(q + i + 8) - load8(g + i + 8);
-    s0 += d0 * d0 * load8(w + i);
-    s1 += d1 * d1 * load8(w + i + 8);
-  }
-  float s = hsum(s0 + s1);
-  for (; i < n; ++i) s += (q[i] - g[i]) * (q[i] - g[i]) * w[i];
-  return s;
-}
-
-// A descriptor in the form its distance is computed from.
-float prepare(DistanceKind kind, const std::vector<float>& in, float* out) {
-  const std::size_t n = in.size();
-  switch (kind) {
-    case DistanceKind::Correlation: {
-      double s = 0;
-      for (float v : in) s += v;
-      const double mean = n ? s / static_cast<double>(n) : 0.0;
-      double var = 0;
-      for (float v : in) var += (v - mean) * (v - mean);
-      const double inv = var > 0 ? 1.0 / std::sqrt(var) : 0.0;
-      for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<float>((in[i] - mean) * inv);
-      return static_cast<float>(var);
-    }
-    case DistanceKind::Bhattacharyya: {
-      double s = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        out[i] = std::sqrt(std::max(in[i], 0.f));
-        s += in[i];
-      }
-      return static_cast<float>(s);
-    }
-    default:
-      std::copy(in.begin(), in.end(), out);
-      return 0.f;
-  }
-}
-
-inline double pairDistance(DistanceKind kind, const float* q, const float* qw, float qs, const float* g, float gs,
-                           int n) {
-  switch (kind) {
-    case DistanceKind::Correlation: {
-      const double denom2 = static_cast<double>(qs) * gs;
-      return denom2 > DBL_EPSILON ? 1.0 - dotKernel(q, g, n) : 0.0;
-    }
-    case DistanceKind::Bhattacharyya: {
-      const double s = static_cast<double>(qs) * gs;
-      const double f = std::abs(s) > FLT_EPSILON ? 1.0 / std::sqrt(s) : 1.0;
-      return std::sqrt(std::max(1.0 - dotKernel(q, g, n) * f, 0.0));
-    }
-    case DistanceKind::Intersection: return 1.0 - minSumKernel(q, g, n);
-    case DistanceKind::ChiSquare: return chiKernel(q, qw, g, n);
-    case DistanceKind::Euclidean: return std::sqrt(l2sqKernel(q, g, n));
-  }
-  return 0.0;
 }
 
 }  // namespace
+
+// The query in the form the kernels read: per descriptor dense arrays (the raw values, or
+// square roots for Bhattacharyya; for chi-square 1/q and the mask q > 0 as a second array).
+struct Gallery::Query {
+  std::vector<Descriptor> desc;
+  std::vector<float> a, b;
+  Model model;
+};
+
+double Gallery::pair(const Query& q, std::size_t qi, const Descriptor& g) const {
+  const Descriptor& d = q.desc[qi];
+  const float* qa = q.a.data() + d.offset;
+  if (!sparse()) return std::sqrt(l2sqKernel(qa, data_.data() + g.offset, dim_));
+  const std::uint16_t* idx = index_.data() + g.offset;
+  const float* val = data_.data() + g.offset;
+  const std::uint32_t n = g.count;
+  switch (distance_) {
+    case DistanceKind::Correlation: {
+      // sum (q - mq)(g - mg) = sum q g - sq sg / n, and compareHist's flat-histogram rule.
+      const double denom2 = static_cast<double>(d.var) * g.var;
+      if (!(std::abs(denom2) > DBL_EPSILON)) return 0.0;
+      float dot = 0;
+      for (std::uint32_t k = 0; k < n; ++k) dot += qa[idx[k]] * val[k];
+      const double num = dot - static_cast<double>(d.sum) * g.sum / dim_;
+      return 1.0 - num / std::sqrt(denom2);
+    }
+    case DistanceKind::Intersection: {
+      float s = 0;
+      for (std::uint32_t k = 0; k < n; ++k) s += std::min(qa[idx[k]], val[k]);
+      return 1.0 - s;
+    }
+    case DistanceKind::Bhattacharyya: {
+      float s = 0;  // values are square roots on both sides
+      for (std::uint32_t k = 0; k < n; ++k) s += qa[idx[k]] * val[k];
+      const double p = static_cast<double>(d.sum) * g.sum;
+      const double f = std::abs(p) > FLT_EPSILON ? 1.0 / std::sqrt(p) : 1.0;
+      return std::sqrt(std::max(1.0 - s * f, 0.0));
+    }
+    case DistanceKind::ChiSquare: {
+      // sum_{q>0} (q - g)^2 / q = sum_{q>0} q + sum_g g (g / q - 2) over q > 0.
+      const float* qm = q.b.data() + d.offset;
+      float s = 0;
+      for (std::uint32_t k = 0; k < n; ++k) s += val[k] * (val[k] * qa[idx[k]] - 2.f * qm[idx[k]]);
+      return std::max(0.0, static_cast<double>(d.positive) + s);
+    }
+    case DistanceKind::Euclidean: break;
+  }
+  return 0.0;
+}
 
 void Gallery::reserve(std::size_t entries, std::size_t descriptorsPerEntry, int dimension) {
   entries_.reserve(entries);
   models_.reserve(entries);
   descriptors_.reserve(entries * descriptorsPerEntry);
-  data_.reserve(entries * descriptorsPerEntry * static_cast<std::size_t>(std::max(dimension, 0)));
+  if (!sparse()) data_.reserve(entries * descriptorsPerEntry * static_cast<std::size_t>(std::max(dimension, 0)));
 }
 
 int Gallery::add(int identity, const SkeletonSignature& model, std::string label) {
@@ -143,12 +118,29 @@ int Gallery::add(int identity, const SkeletonSignature& model, std::string label
       if (static_cast<int>(d.values.size()) != dim_)
         throw Error("", "gallery model \"" + label + "\"", "descriptor",
                     "length " + std::to_string(d.values.size()) + " but the gallery holds " + std::to_string(dim_));
+      if (sparse() && dim_ > 65536)
+        throw Error("", "gallery model \"" + label + "\"", "descriptor", "histograms above 65536 bins");
       Descriptor desc;
       desc.offset = data_.size();
       desc.view = d.view;
       desc.camera = d.camera;
-      data_.resize(data_.size() + static_cast<std::size_t>(dim_));
-      desc.scalar = prepare(distance_, d.values, data_.data() + desc.offset);
+      const Stats st = stats(d.values);
+      desc.sum = static_cast<float>(st.sum);
+      desc.var = static_cast<float>(st.var);
+      if (sparse()) {
+        for (int i = 0; i < dim_; ++i) {
+          const float v = d.values[static_cast<std::size_t>(i)];
+          if (v < 0)
+            throw Error("", "gallery model \"" + label + "\"", "descriptor", "histogram with a negative bin");
+          if (v == 0) continue;
+          index_.push_back(static_cast<std::uint16_t>(i));
+          data_.push_back(distance_ == DistanceKind::Bhattacharyya ? std::sqrt(v) : v);
+        }
+        desc.count = static_cast<std::uint32_t>(data_.size() - desc.offset);
+      } else {
+        data_.insert(data_.end(), d.values.begin(), d.values.end());
+        desc.count = static_cast<std::uint32_t>(dim_);
+      }
       descriptors_.push_back(desc);
     }
   }
@@ -158,11 +150,10 @@ int Gallery::add(int identity, const SkeletonSignature& model, std::string label
   return static_cast<int>(entries_.size()) - 1;
 }
 
-void Gallery::distanceRange(const std::vector<Descriptor>& qd, const std::vector<float>& qdata,
-                            const std::vector<float>& qweight, const Model& qm, MatchingStrategy strategy,
-                            const JointTheta& theta, std::size_t begin, std::size_t end, double* out) const {
+void Gallery::distanceRange(const Query& q, MatchingStrategy strategy, const JointTheta& theta, std::size_t begin,
+                            std::size_t end, double* out) const {
   constexpr double inf = std::numeric_limits<double>::infinity();
-  const int n = dim_;
+  const Model& qm = q.model;
   std::vector<double> acc, wacc;
   for (std::size_t e = begin; e < end; ++e) {
     const Model& gm = models_[e];
@@ -174,15 +165,8 @@ void Gallery::distanceRange(const std::vector<Descriptor>& qd, const std::vector
         const std::size_t g0 = gm.jointBegin[j], g1 = gm.jointBegin[j + 1];
         if (t <= 0 || q0 == q1 || g0 == g1) continue;
         double best = inf;
-        for (std::size_t qi = q0; qi < q1; ++qi) {
-          const Descriptor& a = qd[qi];
-          const float* qp = qdata.data() + a.offset;
-          const float* qw = qweight.empty() ? nullptr : qweight.data() + a.offset;
-          for (std::size_t gi = g0; gi < g1; ++gi) {
-            const Descriptor& b = descriptors_[gi];
-            best = std::min(best, pairDistance(distance_, qp, qw, a.scalar, data_.data() + b.offset, b.scalar, n));
-          }
-        }
+        for (std::size_t gi = g0; gi < g1; ++gi)
+          for (std::size_t qi = q0; qi < q1; ++qi) best = std::min(best, pair(q, qi, descriptors_[gi]));
         sum += t * best;
         weight += t;
       }
@@ -195,16 +179,14 @@ void Gallery::distanceRange(const std::vector<Descriptor>& qd, const std::vector
     for (int j = 0; j < kJointCount; ++j) {
       const double t = theta[static_cast<std::size_t>(j)];
       if (t <= 0) continue;
-      for (std::size_t qi = qm.jointBegin[j]; qi < qm.jointBegin[j + 1]; ++qi) {
-        const Descriptor& a = qd[qi];
-        const float* qp = qdata.data() + a.offset;
-        const float* qw = qweight.empty() ? nullptr : qweight.data() + a.offset;
-        for (std::size_t gi = gm.jointBegin[j]; gi < gm.jointBegin[j + 1]; ++gi) {
-          const Descriptor& b = descriptors_[gi];
+      for (std::size_t gi = gm.jointBegin[j]; gi < gm.jointBegin[j + 1]; ++gi) {
+        const Descriptor& b = descriptors_[gi];
+        for (std::size_t qi = qm.jointBegin[j]; qi < qm.jointBegin[j + 1]; ++qi) {
+          const Descriptor& a = q.desc[qi];
           if (strategy == MatchingStrategy::FsmSameCamera && a.camera != b.camera) continue;
           const std::size_t p = static_cast<std::size_t>(a.view) * static_cast<std::size_t>(gm.views) +
                                 static_cast<std::size_t>(b.view);
-          acc[p] += t * pairDistance(distance_, qp, qw, a.scalar, data_.data() + b.offset, b.scalar, n);
+          acc[p] += t * pair(q, qi, b);
           wacc[p] += t;
         }
       }
@@ -218,48 +200,54 @@ void Gallery::distanceRange(const std::vector<Descriptor>& qd, const std::vector
 
 std::vector<double> Gallery::distances(const SkeletonSignature& query, MatchingStrategy strategy,
                                        const JointTheta& theta, int threads) const {
-  // The query in the gallery's prepared form.
-  std::vector<Descriptor> qd;
-  std::vector<float> qdata, qweight;
-  Model qm;
-  qm.views = query.viewCount();
+  Query q;
+  q.model.views = query.viewCount();
   for (int j = 0; j < kJointCount; ++j) {
-    qm.jointBegin[j] = qd.size();
+    q.model.jointBegin[j] = q.desc.size();
     for (const SignatureDescriptor& d : query.joints[static_cast<std::size_t>(j)]) {
       if (dim_ != 0 && static_cast<int>(d.values.size()) != dim_)
         throw Error("", "query signature", "descriptor",
                     "length " + std::to_string(d.values.size()) + " but the gallery holds " + std::to_string(dim_));
       Descriptor desc;
-      desc.offset = qdata.size();
+      desc.offset = q.a.size();
       desc.view = d.view;
       desc.camera = d.camera;
-      qdata.resize(qdata.size() + d.values.size());
-      desc.scalar = prepare(distance_, d.values, qdata.data() + desc.offset);
-      if (distance_ == DistanceKind::ChiSquare) {
-        qweight.resize(qdata.size());
-        for (std::size_t i = 0; i < d.values.size(); ++i)
-          qweight[desc.offset + i] = std::abs(d.values[i]) > DBL_EPSILON ? 1.f / d.values[i] : 0.f;
+      const Stats st = stats(d.values);
+      desc.sum = static_cast<float>(st.sum);
+      desc.var = static_cast<float>(st.var);
+      desc.positive = static_cast<float>(st.positive);
+      for (float v : d.values) {
+        if (sparse() && v < 0) throw Error("", "query signature", "descriptor", "histogram with a negative bin");
+        if (distance_ == DistanceKind::Bhattacharyya) {
+          q.a.push_back(std::sqrt(v));
+        } else if (distance_ == DistanceKind::ChiSquare) {
+          const bool on = std::abs(v) > DBL_EPSILON;
+          q.a.push_back(on ? 1.f / v : 0.f);
+          q.b.push_back(on ? 1.f : 0.f);
+        } else {
+          q.a.push_back(v);
+        }
       }
-      qd.push_back(desc);
+      q.desc.push_back(desc);
     }
   }
-  qm.jointBegin[kJointCount] = qd.size();
+  q.model.jointBegin[kJointCount] = q.desc.size();
 
   std::vector<double> out(entries_.size(), std::numeric_limits<double>::infinity());
   const std::size_t n = entries_.size();
+  if (q.desc.empty() || dim_ == 0) return out;
   const int t = std::clamp(threads, 1, 64);
   if (t == 1 || n < 64) {
-    distanceRange(qd, qdata, qweight, qm, strategy, theta, 0, n, out.data());
+    distanceRange(q, strategy, theta, 0, n, out.data());
     return out;
   }
   std::vector<std::thread> workers;
   const std::size_t chunk = (n + static_cast<std::size_t>(t) - 1) / static_cast<std::size_t>(t);
   for (int k = 1; k < t; ++k) {
     const std::size_t b = std::min(n, chunk * static_cast<std::size_t>(k)), e = std::min(n, b + chunk);
-    if (b < e)
-      workers.emplace_back([&, b, e] { distanceRange(qd, qdata, qweight, qm, strategy, theta, b, e, out.data() + b); });
+    if (b < e) workers.emplace_back([&, b, e] { distanceRange(q, strategy, theta, b, e, out.data() + b); });
   }
-  distanceRange(qd, qdata, qweight, qm, strategy, theta, 0, std::min(n, chunk), out.data());
+  distanceRange(q, strategy, theta, 0, std::min(n, chunk), out.data());
   for (std::thread& w : workers) w.join();
   return out;
 }

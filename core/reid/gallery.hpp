@@ -1,10 +1,14 @@
 #pragma once
 // A gallery of model signatures (one or more per identity) and the fast matcher: the same
 // distances as signatureDistance (signature_matching.hpp), with every descriptor prepared
-// once for the chosen distance (centred and scaled for correlation, square roots for
-// Bhattacharyya), stored contiguously and compared with float SIMD kernels on several threads.
+// once for the chosen distance and stored contiguously, compared on several threads.
+// Histograms (the four histogram distances; values must be >= 0) are stored sparse, as
+// their non-zero bins: a joint patch of a few hundred pixels fills few of 512 bins, and
+// every histogram distance splits into a sum over the model's non-zero bins plus terms of
+// the query alone. SIFT/SURF (Euclidean) are stored dense and compared with SIMD kernels.
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -45,8 +49,11 @@ public:
                                  int threads = 1) const;
 
   struct Descriptor {
-    std::size_t offset = 0;  // into data_
-    float scalar = 0.f;      // correlation: centred sum of squares; Bhattacharyya: sum
+    std::size_t offset = 0;  // into data_ (dense) or index_/data_ (sparse)
+    std::uint32_t count = 0; // stored values (dimension when dense, non-zero bins when sparse)
+    float sum = 0.f;         // sum of the values
+    float var = 0.f;         // sum of squares about the mean (correlation)
+    float positive = 0.f;    // sum of the values above DBL_EPSILON (query side of chi-square)
     int view = 0;
     int camera = 0;
   };
@@ -57,9 +64,11 @@ public:
   };
 
 private:
-  void distanceRange(const std::vector<Descriptor>& qd, const std::vector<float>& qdata, const std::vector<float>& qweight,
-                     const Model& qmodel, MatchingStrategy strategy, const JointTheta& theta, std::size_t begin,
+  struct Query;
+  void distanceRange(const Query& query, MatchingStrategy strategy, const JointTheta& theta, std::size_t begin,
                      std::size_t end, double* out) const;
+  double pair(const Query& query, std::size_t qi, const Descriptor& g) const;
+  bool sparse() const { return distance_ != DistanceKind::Euclidean; }
 
   DistanceKind distance_;
   int dim_ = 0;
@@ -67,6 +76,7 @@ private:
   std::vector<Model> models_;
   std::vector<Descriptor> descriptors_;
   std::vector<float> data_;
+  std::vector<std::uint16_t> index_;  // sparse bin indices, parallel to data_
 };
 
 }  // namespace mvreid
