@@ -1,0 +1,114 @@
+// Crash safety of the annotation store: a child process edits and saves annotations in a
+// loop and is killed with SIGKILL at random moments; after every kill the file on disk must
+// parse and hold the last or the one-before-last saved state, never a torn file.
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <random>
+#include <thread>
+
+#include "dataset/annotations.hpp"
+#include "support/test_support.hpp"
+#include "util/error.hpp"
+
+using namespace mvreid;
+namespace fs = std::filesystem;
+
+namespace {
+
+// The state after edit n: joint n % 14 of person "p<n % 3>" moved, and the edit count in `source`.
+void applyEdit(Annotations& a, long n) {
+  JointAnnotation j;
+  j.x = static_cast<double>(n % 640);
+  j.y = static_cast<double>((n * 7) % 480);
+  j.visibility = n % 5 == 0 ? Visibility::Occluded : Visibility::Visible;
+  setJoint(a, static_cast<int>(n % 20), "cam" + std::to_string(n % 3), "p" + std::to_string(n % 3), static_cast<int>(n % 14), j);
+  a.source = "edit " + std::to_string(n);
+}
+
+long editCountOf(const Annotations& a) {
+  if (a.source.rfind("edit ", 0) != 0) return -1;
+  return std::stol(a.source.substr(5));
+}
+
+// Runs in the child: edit, save, report the saved edit count on the pipe; forever.
+[[noreturn]] void editLoop(const fs::path& file, int reportFd, long start) {
+  Annotations a = start > 0 ? loadAnnotations(file) : Annotations{};
+  for (long n = start + 1;; ++n) {
+    applyEdit(a, n);
+    saveAnnotations(a, file);
+    if (::write(reportFd, &n, sizeof n) != sizeof n) ::_exit(3);
+  }
+}
+
+}  // namespace
+
+TEST(AnnotationsKill, SigkillNeverLeavesATornFile) {
+  test::TempDir tmp;
+  const fs::path file = tmp / "annotations.json";
+  std::mt19937 rng(2024);
+  std::uniform_int_distribution<int> delayUs(1000, 30000);
+  const int kills = 900;
+  long lastSaved = 0;
+  int killedMidSave = 0;
+  for (int k = 0; k < kills; ++k) {
+    int fds[2];
+    ASSERT_EQ(::pipe(fds), 0);
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      ::close(fds[0]);
+      try {
+        editLoop(file, fds[1], lastSaved);
+      } catch (...) {
+        ::_exit(2);
+      }
+    }
+    ::close(fds[1]);
+    std::this_thread::sleep_for(std::chrono::microseconds(delayUs(rng)));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "child exited by itself with status " << WEXITSTATUS(status);
+    // Every report that reached the pipe is a save that completed.
+    long reported = lastSaved, n = 0;
+    while (::read(fds[0], &n, sizeof n) == sizeof n) reported = n;
+    ::close(fds[0]);
+
+    Annotations onDisk;
+    if (!fs::exists(file)) {
+      ASSERT_EQ(reported, 0) << "kill " << k << ": saves were reported but no file exists";
+      continue;
+    }
+    ASSERT_NO_THROW(onDisk = loadAnnotations(file)) << "kill " << k << ": torn file";
+    const long count = editCountOf(onDisk);
+    // The last reported save, or one more whose rename landed just before the kill.
+    ASSERT_TRUE(count == reported || count == reported + 1) << "kill " << k << ": file holds edit " << count
+                                                           << ", last reported save " << reported;
+    killedMidSave += count == reported + 1;
+    // The content is exactly the state after that many edits.
+    Annotations expected;
+    for (long e = 1; e <= count; ++e) applyEdit(expected, e);
+    ASSERT_EQ(annotationsToJson(onDisk), annotationsToJson(expected)) << "kill " << k;
+    lastSaved = count;
+    // No temporary files pile up beyond the one a killed save may leave.
+    int others = 0;
+    for (const auto& entry : fs::directory_iterator(tmp.path()))
+      if (entry.path() != file) {
+        ++others;
+        fs::remove(entry.path());
+      }
+    EXPECT_LE(others, 1) << "kill " << k;
+  }
+  // Each save fsyncs, so a child manages a few saves per life; enough lives must see saves.
+  EXPECT_GT(lastSaved, kills / 4) << "the child made too little progress to test anything";
+  RecordProperty("kills", kills);
+  RecordProperty("edits", static_cast<int>(lastSaved));
+  std::printf("%d kills, %ld edits saved, %d kills landed between rename and report\n", kills, lastSaved, killedMidSave);
+}
