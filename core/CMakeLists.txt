@@ -34,7 +34,7 @@ mvreid_core_module(eval       DEPENDS skeleton geometry util)
 mvreid_core_module(dataset    DEPENDS calibration geometry skeleton util LIBS ${MVREID_OPENCV} opencv_videoio)
 mvreid_core_module(fusion     DEPENDS geometry skeleton pose dataset eval util)
 mvreid_core_module(features   DEPENDS skeleton util LIBS ${MVREID_OPENCV} opencv_features2d)
-mvreid_core_module(reid       DEPENDS features skeleton eval dataset pose util)
+mvreid_core_module(reid       DEPENDS features skeleton eval dataset pose fusion util)
 mvreid_core_module(pipeline   DEPENDS pose fusion reid dataset eval util)
 
 # PUBLIC for a compiled module, INTERFACE while a module has no sources yet.

@@ -60,10 +60,16 @@ void runReid(const ReidCliOptions& o) {
 
   ViewSkeletons skeletons;
   std::string jointsSource;
+  int unidentified = 0;
   if (!o.results.empty()) {
-    throw Error(o.results, "", "--results",
-                "reading fused results is not available yet: the fusion results file format is not defined; "
-                "omit --results to use the ground-truth annotations");
+    const FusionResults results = loadFusionResults(o.results);
+    const auto annotationsPath = dataset.folder / kAnnotationsFileName;
+    std::optional<Annotations> annotations;
+    if (std::filesystem::exists(annotationsPath)) annotations = loadAnnotations(annotationsPath);
+    skeletons = skeletonsFromFusionResults(results, annotations ? &*annotations : nullptr, &unidentified);
+    jointsSource = "fused results (" + o.results + ", method " +
+                   std::string(fusionMethodName(results.options.method)) + ", detector " + results.detector +
+                   ", reprojected joints)";
   } else {
     const auto path = dataset.folder / kAnnotationsFileName;
     const Annotations annotations = loadAnnotations(path);
@@ -83,6 +89,7 @@ void runReid(const ReidCliOptions& o) {
                {"joints_source", jointsSource},
                {"gallery_framesets", galleryFramesets},
                {"observations", observations.size()},
+               {"unidentified_fused_people", unidentified},
                {"theta", theta},
                {"patch_fraction", o.patchFraction}};
 

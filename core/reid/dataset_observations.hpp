@@ -11,6 +11,7 @@
 
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
+#include "fusion/fusion_result_io.hpp"
 #include "reid/reid_evaluation.hpp"
 
 namespace mvreid {
@@ -20,6 +21,14 @@ using ViewSkeletons = std::map<std::tuple<int, std::string, std::string>, Skelet
 
 // Only joints annotated as visible (occluded joints would describe the occluder).
 ViewSkeletons skeletonsFromAnnotations(const Annotations& annotations);
+
+// The reprojected skeletons of fused results (§2.3), one per view. A fused person's identity
+// is the majority of the per-view source persons recorded by the fusion; without any, the
+// annotated person whose joints lie nearest to the reprojection (mean distance below a
+// quarter of the annotated skeleton's height) when `annotations` is given. People left
+// without identity are counted in `unidentified` and skipped.
+ViewSkeletons skeletonsFromFusionResults(const FusionResults& results, const Annotations* annotations,
+                                         int* unidentified = nullptr);
 
 // One observation per (frame-set, person) with at least one view; images are decoded once
 // per frame-set and camera. Views are in dataset camera order; PersonView::camera is the

@@ -80,5 +80,36 @@ TEST(DemoReid, CliPrintsMetricsAndTable) {
   EXPECT_NE(missing.err.find("frame-set 99"), std::string::npos);
 }
 
+TEST(DemoReid, CliUsesFusedResultsWhenGiven) {
+  test::TempDir dir;
+  const auto folder = (dir / "demo").string(), fused = (dir / "fused.json").string();
+  ASSERT_EQ(test::runCli({"demo", "--output", folder, "--framesets", "6", "--quiet"}).exitCode, 0);
+  const auto f = test::runCli({"fuse", "--dataset", folder, "--detector", "simulated", "--output", fused});
+  ASSERT_EQ(f.exitCode, 0) << f.err;
+  const auto r = test::runCli({"reid", "--dataset", folder, "--gallery", "0", "--results", fused});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NE(j["joints_source"].get<std::string>().find("fused results"), std::string::npos);
+  EXPECT_GT(j["queries"].get<int>(), 10);
+  EXPECT_GE(j["rank1"].get<double>(), 0.9);
+
+  // Identities recovered from the annotations when the results do not record them.
+  const FusionResults results = loadFusionResults(fused);
+  FusionResults anonymous = results;
+  for (auto& fs : anonymous.framesets)
+    for (auto& p : fs.people)
+      for (auto& s : p.sourcePerson) s.clear();
+  const Annotations annotations = loadAnnotations(std::filesystem::path(folder) / kAnnotationsFileName);
+  int unidentified = -1;
+  const ViewSkeletons named = skeletonsFromFusionResults(results, nullptr, &unidentified);
+  EXPECT_EQ(unidentified, 0);
+  const ViewSkeletons recovered = skeletonsFromFusionResults(anonymous, &annotations, &unidentified);
+  EXPECT_EQ(unidentified, 0);
+  EXPECT_EQ(recovered.size(), named.size());
+  for (const auto& [key, skeleton] : named) EXPECT_TRUE(recovered.count(key)) << std::get<2>(key);
+  EXPECT_TRUE(skeletonsFromFusionResults(anonymous, nullptr, &unidentified).empty());
+  EXPECT_GT(unidentified, 0);
+}
+
 }  // namespace
 }  // namespace mvreid
