@@ -1,6 +1,7 @@
 #include "pose/distance_transform.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #if defined(__x86_64__)
 #include <immintrin.h>
@@ -271,9 +272,10 @@ __attribute__((target("avx2"))) void maxRowsAvx2F(const float* in, int n, int w,
     }
   }
 }
+std::atomic<bool> g_forcePortableDt{false};
 bool haveAvx2Dt() {
   static const bool have = __builtin_cpu_supports("avx2");
-  return have;
+  return have && !g_forcePortableDt.load(std::memory_order_relaxed);
 }
 #endif
 
@@ -474,6 +476,14 @@ void bruteForceDistanceTransform(const double* score, int rows, int cols, const 
       Ix[static_cast<std::size_t>(j) * lenx + i] = bx;
       Iy[static_cast<std::size_t>(j) * lenx + i] = by;
     }
+}
+
+void forcePortableDistanceTransform(bool on) {
+#if defined(__x86_64__)
+  g_forcePortableDt = on;
+#else
+  (void)on;
+#endif
 }
 
 }  // namespace mvreid

@@ -50,6 +50,9 @@ void envelopeDistanceTransform(const double* score, int rows, int cols, const st
                                int offy, int lenx, int leny, int step, double* M, int32_t* Ix, int32_t* Iy,
                                DistanceTransformWorkspace& ws);
 
+// Use the portable loops even where AVX2 exists (to test them).
+void forcePortableDistanceTransform(bool on);
+
 // Brute-force evaluation of the same maximum (ties: smallest x, then smallest y), for tests.
 void bruteForceDistanceTransform(const double* score, int rows, int cols, const std::array<double, 4>& w, int offx,
                                  int offy, int lenx, int leny, int step, double* M, int32_t* Ix, int32_t* Iy);

@@ -1,6 +1,9 @@
 #include "pose/filter_responses.hpp"
 
+#include "pose/distance_transform.hpp"
+
 #include <algorithm>
+#include <atomic>
 #include <map>
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -127,13 +130,21 @@ __attribute__((target("avx2,fma"))) void blockAvx2(const KernelArgs& a) {
   }
 }
 
+std::atomic<bool> g_forcePortable{false};
 bool haveAvx2() {
   static const bool have = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return have;
+  return have && !g_forcePortable.load(std::memory_order_relaxed);
 }
 #endif
 
 }  // namespace
+
+void forcePortableKernels(bool on) {
+#ifdef MVREID_X86
+  g_forcePortable = on;
+#endif
+  forcePortableDistanceTransform(on);
+}
 
 const char* responseKernelName() {
 #ifdef MVREID_X86

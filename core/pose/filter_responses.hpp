@@ -47,6 +47,9 @@ std::vector<ResponseMap> computeResponses(const FeatureMap& features, const Pack
 // Straightforward double-precision reference (for tests).
 std::vector<double> referenceResponse(const FeatureMap& features, const PartsFilter& filter);
 
+// Use the portable kernels even where AVX2 exists (to test them), for responses and transforms.
+void forcePortableKernels(bool on);
+
 // Name of the kernel variant in use ("avx2-fma" or "portable").
 const char* responseKernelName();
 

@@ -1,9 +1,11 @@
 // Speed of the parts-based detector: the shared reference images, a 320x240 and a 640x480
 // image (a PARSE reference image resized), with 1 and 2 threads. Per-stage milliseconds are
-// reported as counters (pyramid, filters, messages, backtrack).
+// reported as counters (pyramid, filters, messages, backtrack; wall clock) with the process
+// CPU time (cpu_ms, all threads).
 
 #include <benchmark/benchmark.h>
 
+#include <ctime>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -58,8 +60,15 @@ void detect(benchmark::State& state, const std::string& name) {
   DetectOptions opt;
   opt.downscale = false;  // time the detector on the image as given
   opt.threads = static_cast<int>(state.range(0));
+  {
+    // Warm-up: worker threads and their buffers are created on first use.
+    auto c = det->detect(im, opt);
+    benchmark::DoNotOptimize(c);
+  }
   DetectionTimings sum;
+  double cpu = 0;
   for (auto _ : state) {
+    const std::clock_t c0 = std::clock();
     DetectionTimings t;
     auto c = det->detect(im, opt, &t);
     benchmark::DoNotOptimize(c);
@@ -67,12 +76,17 @@ void detect(benchmark::State& state, const std::string& name) {
     sum.filters += t.filters;
     sum.messages += t.messages;
     sum.backtrack += t.backtrack;
+    sum.total += t.total;
+    cpu += 1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["pyramid_ms"] = sum.pyramid / n;
   state.counters["filters_ms"] = sum.filters / n;
   state.counters["messages_ms"] = sum.messages / n;
   state.counters["backtrack_ms"] = sum.backtrack / n;
+  // CPU time of the whole process (all threads): on a shared machine the wall clock also
+  // counts time spent waiting for a core; cpu_ms is what the detection itself costs.
+  state.counters["cpu_ms"] = cpu / n;
   state.SetLabel(std::to_string(im.cols) + "x" + std::to_string(im.rows) + " " + responseKernelName());
 }
 
@@ -84,7 +98,7 @@ const bool registered = [] {
         ->Arg(2)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
-        ->MinTime(0.5);
+        ->Iterations(3);
   }
   return true;
 }();

@@ -12,7 +12,13 @@ struct Case {
 };
 
 // The fast transform, the original's envelope algorithm and a brute-force maximum agree.
-TEST(DistanceTransform, AgreesWithBruteForceAndEnvelope) {
+class DistanceTransform : public ::testing::TestWithParam<bool> {
+protected:
+  void SetUp() override { forcePortableDistanceTransform(GetParam()); }
+  void TearDown() override { forcePortableDistanceTransform(false); }
+};
+
+TEST_P(DistanceTransform, AgreesWithBruteForceAndEnvelope) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.5, 1.5), wq(0.005, 0.05), wl(-0.02, 0.02);
   const Case cases[] = {{20, 25, 0, 0, 25, 20, 1}, {17, 9, 3, -2, 9, 17, 1}, {30, 31, -4, 5, 12, 14, 2},
@@ -49,6 +55,52 @@ TEST(DistanceTransform, AgreesWithBruteForceAndEnvelope) {
     }
   }
 }
+
+// The message form (bias, running maximum over mixtures) in double and single precision.
+TEST_P(DistanceTransform, MessageMaximumOverMixtures) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.5, 1.5), wq(0.005, 0.05), wl(-0.02, 0.02);
+  const int rows = 19, cols = 27, n = rows * cols;
+  DistanceTransformWorkspace ws;
+  std::vector<double> msg(n), msgF(n), M(n), best(n);
+  std::vector<int32_t> ix(n), iy(n), ixF(n), iyF(n), Ix(n), Iy(n), bx(n), by(n);
+  std::vector<int8_t> ik(n), ikF(n), bk(n);
+  for (int m = 0; m < 4; ++m) {
+    std::vector<double> s(n);
+    for (auto& v : s) v = u(rng);
+    std::vector<float> sf(s.begin(), s.end());
+    for (auto& v : s) v = static_cast<double>(static_cast<float>(v));  // same inputs for both
+    const std::array<double, 4> w = {wq(rng), wl(rng), wq(rng), wl(rng)};
+    const double bias = u(rng) * 0.1;
+    shiftDistanceTransformMax(s.data(), rows, cols, w, 1, 2, cols, rows, 1, bias, m, m == 0, msg.data(), ix.data(),
+                              iy.data(), ik.data(), ws);
+    shiftDistanceTransformMaxF(sf.data(), rows, cols, w, 1, 2, cols, rows, 1, bias, m, m == 0, msgF.data(), ixF.data(),
+                               iyF.data(), ikF.data(), ws);
+    bruteForceDistanceTransform(s.data(), rows, cols, w, 1, 2, cols, rows, 1, M.data(), Ix.data(), Iy.data());
+    for (int i = 0; i < n; ++i) {
+      const double v = M[i] + bias;
+      if (m == 0 || v > best[i]) {
+        best[i] = v;
+        bx[i] = Ix[i];
+        by[i] = Iy[i];
+        bk[i] = static_cast<int8_t>(m);
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    ASSERT_NEAR(msg[i], best[i], 1e-12);
+    ASSERT_EQ(ix[i], bx[i]);
+    ASSERT_EQ(iy[i], by[i]);
+    ASSERT_EQ(ik[i], bk[i]);
+    ASSERT_NEAR(msgF[i], best[i], 1e-5);
+    ASSERT_EQ(ixF[i], bx[i]);
+    ASSERT_EQ(iyF[i], by[i]);
+    ASSERT_EQ(ikF[i], bk[i]);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, DistanceTransform, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "portable" : "native"; });
 
 }  // namespace
 }  // namespace mvreid

@@ -8,7 +8,13 @@ namespace mvreid {
 namespace {
 
 // The blocked float kernel against a plain double cross-correlation, filters of two sizes.
-TEST(FilterResponses, MatchReferenceCorrelation) {
+class FilterResponses : public ::testing::TestWithParam<bool> {
+protected:
+  void SetUp() override { forcePortableKernels(GetParam()); }
+  void TearDown() override { forcePortableKernels(false); }
+};
+
+TEST_P(FilterResponses, MatchReferenceCorrelation) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> u(0.0f, 0.3f), wu(-0.2f, 0.2f);
   FeatureMap f;
@@ -37,6 +43,9 @@ TEST(FilterResponses, MatchReferenceCorrelation) {
     for (std::size_t k = 0; k < ref.size(); ++k) ASSERT_NEAR(resp[i].data[k], ref[k], 1e-4) << "filter " << i;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Kernels, FilterResponses, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "portable" : "native"; });
 
 }  // namespace
 }  // namespace mvreid
