@@ -3,6 +3,8 @@
 
 #include "pose/parts_detector.hpp"
 
+#include "pose/filter_responses.hpp"
+
 #include <cstdio>
 #include <map>
 #include <sstream>
@@ -72,11 +74,9 @@ bool sameDetection(const PartsDetection& d, const Row& r, std::string* why = nul
   return true;
 }
 
-class PbdParity : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(PbdParity, MatchesOriginal) {
+// Every reference candidate above -1 and the NMS output of one reference image.
+void checkParity(const std::string& name) {
   MVREID_SHARED_FILE(modelPath, "models/PARSE_model.mat");
-  const std::string name = GetParam();
   MVREID_SHARED_FILE(png, "pbd-reference/" + name + ".png");
   MVREID_SHARED_FILE(allCsv, "pbd-reference/" + name + ".all.csv.gz");
   MVREID_SHARED_FILE(nmsCsv, "pbd-reference/" + name + ".nms.csv");
@@ -113,6 +113,17 @@ TEST_P(PbdParity, MatchesOriginal) {
     std::string why;
     EXPECT_TRUE(sameDetection(dets[pick[i]], refNms[i], &why)) << "NMS detection " << i << ": " << why;
   }
+}
+
+class PbdParity : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PbdParity, MatchesOriginal) { checkParity(GetParam()); }
+
+// The portable (non-AVX2) kernels keep parity too.
+TEST(PbdParityPortable, MatchesOriginal) {
+  forcePortableKernels(true);
+  checkParity("im0117");
+  forcePortableKernels(false);
 }
 
 INSTANTIATE_TEST_SUITE_P(Reference, PbdParity,
