@@ -237,38 +237,29 @@ __attribute__((target("avx2"))) void maxRowsAvx2(const double* in, int n, int w,
 }
 __attribute__((target("avx2"))) void maxRowsAvx2F(const float* in, int n, int w, double a, double b, int dshift,
                                                    int m, int dstep, double range, float* out, int32_t* arg) {
+  if (w < 8) return maxRowsPortableF(in, n, w, a, b, dshift, m, dstep, range, out, arg);
+  std::vector<float> costs(n);
   for (int i = 0; i < m; ++i) {
     const int q = dshift + i * dstep;
     const Window wnd = window(a, b, q, n, range);
+    for (int p = wnd.p0; p <= wnd.p1; ++p) costs[p] = static_cast<float>(cost(a, b, q - p));
     float* o = out + static_cast<std::size_t>(i) * w;
     int32_t* g = arg + static_cast<std::size_t>(i) * w;
-    int x = 0;
-    for (; x + 8 <= w; x += 8) {
-      __m256 best = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(cost(a, b, q - wnd.p0))),
+    // Groups of 8 lanes; the last one overlaps the previous so no lane is left to scalar code
+    // (overlapping lanes compute the same values twice).
+    for (int x0 = 0; x0 < w; x0 += 8) {
+      const int x = std::min(x0, w - 8);
+      __m256 best = _mm256_add_ps(_mm256_set1_ps(costs[wnd.p0]),
                                   _mm256_loadu_ps(in + static_cast<std::size_t>(wnd.p0) * w + x));
       __m256i bi = _mm256_set1_epi32(wnd.p0);
       for (int p = wnd.p0 + 1; p <= wnd.p1; ++p) {
-        const __m256 v = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(cost(a, b, q - p))),
-                                       _mm256_loadu_ps(in + static_cast<std::size_t>(p) * w + x));
+        const __m256 v = _mm256_add_ps(_mm256_broadcast_ss(&costs[p]), _mm256_loadu_ps(in + static_cast<std::size_t>(p) * w + x));
         const __m256 gt = _mm256_cmp_ps(v, best, _CMP_GT_OQ);
         best = _mm256_blendv_ps(best, v, gt);
         bi = _mm256_castps_si256(_mm256_blendv_ps(_mm256_castsi256_ps(bi), _mm256_castsi256_ps(_mm256_set1_epi32(p)), gt));
       }
       _mm256_storeu_ps(o + x, best);
       _mm256_storeu_si256(reinterpret_cast<__m256i*>(g + x), bi);
-    }
-    for (; x < w; ++x) {
-      float bv = static_cast<float>(cost(a, b, q - wnd.p0)) + in[static_cast<std::size_t>(wnd.p0) * w + x];
-      int bp = wnd.p0;
-      for (int p = wnd.p0 + 1; p <= wnd.p1; ++p) {
-        const float v = static_cast<float>(cost(a, b, q - p)) + in[static_cast<std::size_t>(p) * w + x];
-        if (v > bv) {
-          bv = v;
-          bp = p;
-        }
-      }
-      o[x] = bv;
-      g[x] = bp;
     }
   }
 }
