@@ -1,5 +1,7 @@
 #include "features/sift.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <opencv2/features2d.hpp>
@@ -10,17 +12,32 @@ namespace mvreid {
 std::vector<std::vector<float>> computeSift(const cv::Mat& image, const std::vector<SiftKeypoint>& keypoints) {
   std::vector<std::vector<float>> out;
   if (keypoints.empty()) return out;
+  // SIFT builds a Gaussian pyramid of the whole input: work on the region the keypoints need
+  // (the descriptor window reaches 6 * size * sqrt(2) * 5/8 from the centre; the margin also
+  // covers the pyramid's blur), which gives the same descriptors at a fraction of the cost.
+  float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f, reach = 0.f;
+  for (const SiftKeypoint& k : keypoints) {
+    x0 = std::min(x0, k.center.x), x1 = std::max(x1, k.center.x);
+    y0 = std::min(y0, k.center.y), y1 = std::max(y1, k.center.y);
+    reach = std::max(reach, 6.f * siftKeypointSize(k.patchSide) * 0.8839f);
+  }
+  const int margin = static_cast<int>(std::ceil(reach)) + 16;
+  const cv::Rect roi = cv::Rect(cv::Point(static_cast<int>(std::floor(x0)) - margin, static_cast<int>(std::floor(y0)) - margin),
+                                cv::Point(static_cast<int>(std::ceil(x1)) + margin + 1, static_cast<int>(std::ceil(y1)) + margin + 1)) &
+                       cv::Rect(0, 0, image.cols, image.rows);
+  const cv::Point2f shift = roi.empty() ? cv::Point2f() : cv::Point2f(static_cast<float>(roi.x), static_cast<float>(roi.y));
+  const cv::Mat region = roi.empty() ? image : image(roi);
   cv::Mat grey;
-  if (image.channels() == 3) {
-    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  if (region.channels() == 3) {
+    cv::cvtColor(region, grey, cv::COLOR_BGR2GRAY);
   } else {
-    grey = image;
+    grey = region;
   }
   if (grey.depth() != CV_8U) grey.convertTo(grey, CV_8U);
   std::vector<cv::KeyPoint> kps;
   kps.reserve(keypoints.size());
   for (std::size_t i = 0; i < keypoints.size(); ++i) {
-    cv::KeyPoint kp(keypoints[i].center, siftKeypointSize(keypoints[i].patchSide), 0.f);
+    cv::KeyPoint kp(keypoints[i].center - shift, siftKeypointSize(keypoints[i].patchSide), 0.f);
     kp.octave = 0;
     kp.class_id = static_cast<int>(i);  // to map rows back should OpenCV reorder or drop any
     kps.push_back(kp);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -97,6 +98,29 @@ TEST(Sift, OneDescriptorPerKeypointUnitScaled) {
     EXPECT_GT(n, 0.0);
   }
   EXPECT_GT(euclid(d[0], d[2]), 0.0);
+}
+
+}  // namespace
+}  // namespace mvreid
+
+namespace mvreid {
+namespace {
+
+// computeSift works on the region around the keypoints; a full-image cv::SIFT gives the same.
+TEST(Sift, EqualsOpenCvOnTheWholeImage) {
+  MVREID_SHARED_FILE(path, "data/parse/im0101.jpg");
+  const cv::Mat img = cv::imread(path.string(), cv::IMREAD_COLOR);
+  cv::Mat grey;
+  cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
+  const std::vector<SiftKeypoint> kps = {{{90.f, 95.f}, 24.f}, {{110.f, 120.f}, 18.f}, {{70.f, 60.f}, 30.f}};
+  const auto ours = computeSift(img, kps);
+  std::vector<cv::KeyPoint> cvk;
+  for (const auto& k : kps) cvk.emplace_back(k.center, siftKeypointSize(k.patchSide), 0.f);
+  cv::Mat ref;
+  cv::SIFT::create()->compute(grey, cvk, ref);
+  ASSERT_EQ(ref.rows, 3);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 128; ++c) EXPECT_NEAR(ours[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)], ref.at<float>(r, c), 1.0) << r << "," << c;
 }
 
 }  // namespace
