@@ -46,6 +46,7 @@ TEST_P(MalformedInput, FailsCleanlyNamingFileAndReason) {
     s = replaceAll(s, "{file}", file.string());
     s = replaceAll(s, "{out}", out.path().string());
     s = replaceAll(s, "{shared}", test::sharedRoot().string());
+    s = replaceAll(s, "{source}", test::sourceDir().string());
     args.push_back(s);
   }
   const auto r = test::runCli(args);
@@ -70,3 +71,17 @@ INSTANTIATE_TEST_SUITE_P(Corpus, MalformedInput, ::testing::ValuesIn(loadCases()
                              if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            return name;
                          });
+
+TEST(MalformedCorpus, TheValidBaseDatasetPasses) {
+  // The broken datasets and annotations are variants of this one: it must itself be accepted,
+  // or every case would fail for the wrong reason.
+  test::TempDir out;
+  const auto r = test::runCli({"export-coco", "--dataset", (test::sourceDir() / "tests/data/malformed/dataset/valid").string(),
+                               "--output", (out / "coco.json").string()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const Json coco = readJsonFile(out / "coco.json");
+  ASSERT_EQ(coco.at("annotations").size(), 1u);
+  ASSERT_GE(coco.at("images").size(), 1u);
+  EXPECT_EQ(coco.at("images")[0].at("width"), 64);
+  EXPECT_EQ(coco.at("images")[0].at("height"), 48);
+}
