@@ -53,7 +53,13 @@ std::string methodName(MatchingStrategy s, DescriptorKind d, DistanceKind dist) 
 
 void runReid(const ReidCliOptions& o) {
   const Dataset dataset = loadDataset(o.dataset);
-  std::vector<int> galleryFramesets = parseRange(o.gallery, "--gallery");
+  const GallerySelection gallery = parseGallerySelection(o.gallery, "--gallery");
+  std::vector<int> galleryFramesets = gallery.all;
+  for (const auto& [person, list] : gallery.perPerson) {
+    if (!dataset.findPerson(person))
+      throw Error(o.dataset, "person \"" + person + "\"", "--gallery", "no such person in the dataset");
+    galleryFramesets.insert(galleryFramesets.end(), list.begin(), list.end());
+  }
   for (int f : galleryFramesets)
     if (!dataset.findFrameSet(f))
       throw Error(o.dataset, "frame-set " + std::to_string(f), "--gallery", "no such frame-set in the dataset");
@@ -87,7 +93,7 @@ void runReid(const ReidCliOptions& o) {
   Json base = {{"dataset", dataset.folder.string()},
                {"synthetic", dataset.synthetic},
                {"joints_source", jointsSource},
-               {"gallery_framesets", galleryFramesets},
+               {"gallery", o.gallery},
                {"observations", observations.size()},
                {"unidentified_fused_people", unidentified},
                {"theta", theta},
@@ -110,7 +116,7 @@ void runReid(const ReidCliOptions& o) {
     descriptor.kind = *kind;
     const auto signatures = extractSignatures(observations, descriptor);
     MatchingOptions m{*strategy, dist, theta};
-    const ReidEvaluation ev = evaluateReid(observations, signatures, galleryFramesets, m, o.threads);
+    const ReidEvaluation ev = evaluateReid(observations, signatures, gallery, m, o.threads);
     Json out = base;
     out["descriptor"] = descriptorName(*kind);
     out["distance"] = distanceName(dist);
@@ -138,7 +144,7 @@ void runReid(const ReidCliOptions& o) {
     for (MatchingStrategy s : {MatchingStrategy::Spm, MatchingStrategy::Fsm, MatchingStrategy::FsmSameCamera}) {
       for (DistanceKind dist : allDistances()) {
         if (!distanceApplies(kind, dist)) continue;
-        const ReidEvaluation ev = evaluateReid(observations, signatures, galleryFramesets, {s, dist, theta}, o.threads);
+        const ReidEvaluation ev = evaluateReid(observations, signatures, gallery, {s, dist, theta}, o.threads);
         const std::string name = methodName(s, kind, dist);
         char line[160];
         std::snprintf(line, sizeof line, "%-40s%12.1f%10.3f%10.3f\n", name.c_str(), 100.0 * ev.metrics.rank1,
@@ -178,7 +184,7 @@ void setupReid(CLI::App& app) {
   auto o = std::make_shared<ReidCliOptions>();
   CLI::App* cmd = app.add_subcommand("reid", "Re-identification on a dataset: CMC, rank-1, nAUC, mAP (§4.2.2)");
   cmd->add_option("--dataset,-d", o->dataset, "Dataset folder (dataset.json, annotations.json)")->required();
-  cmd->add_option("--gallery,-g", o->gallery, "Frame-sets whose people form the gallery models, e.g. 0-2,7")
+  cmd->add_option("--gallery,-g", o->gallery, "Gallery models: frame-sets for everybody (0-2,7) or per person (p1=0,4;p2=3)")
       ->required();
   cmd->add_option("--descriptor", o->descriptor, "hist-rgb | hist-hsv | hist-rg | sift | surf | surf128");
   cmd->add_option("--distance", o->distance,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <set>
+#include <sstream>
 
 #include "util/error.hpp"
 
@@ -15,18 +16,78 @@ std::vector<SkeletonSignature> extractSignatures(const std::vector<PersonObserva
   return out;
 }
 
+bool GallerySelection::contains(int frameset, const std::string& person) const {
+  if (std::find(all.begin(), all.end(), frameset) != all.end()) return true;
+  const auto it = perPerson.find(person);
+  return it != perPerson.end() && std::find(it->second.begin(), it->second.end(), frameset) != it->second.end();
+}
+
+int GallerySelection::framesetCount() const {
+  std::set<int> s(all.begin(), all.end());
+  for (const auto& [person, list] : perPerson) s.insert(list.begin(), list.end());
+  return static_cast<int>(s.size());
+}
+
+namespace {
+std::vector<int> parseList(const std::string& text, const std::string& field) {
+  std::vector<int> out;
+  std::stringstream ss(text);
+  std::string part;
+  while (std::getline(ss, part, ',')) {
+    if (part.empty()) continue;
+    try {
+      const std::size_t dash = part.find('-', 1);
+      std::size_t used = 0;
+      if (dash == std::string::npos) {
+        out.push_back(std::stoi(part, &used));
+        if (used != part.size()) throw std::invalid_argument(part);
+      } else {
+        const int a = std::stoi(part.substr(0, dash)), b = std::stoi(part.substr(dash + 1));
+        if (b < a) throw std::invalid_argument(part);
+        for (int i = a; i <= b; ++i) out.push_back(i);
+      }
+    } catch (const std::exception&) {
+      throw Error("", "", field, "expected frame-sets like 0-4,7 but got \"" + part + "\"");
+    }
+  }
+  return out;
+}
+}  // namespace
+
+GallerySelection parseGallerySelection(const std::string& text, const std::string& field) {
+  GallerySelection g;
+  if (text.find('=') == std::string::npos) {
+    g.all = parseList(text, field);
+  } else {
+    std::stringstream ss(text);
+    std::string item;
+    while (std::getline(ss, item, ';')) {
+      if (item.empty()) continue;
+      const auto eq = item.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw Error("", "", field, "expected person=frame-sets (e.g. p1=0,4;p2=3) but got \"" + item + "\"");
+      auto& list = g.perPerson[item.substr(0, eq)];
+      const auto parsed = parseList(item.substr(eq + 1), field);
+      list.insert(list.end(), parsed.begin(), parsed.end());
+    }
+  }
+  if (g.framesetCount() == 0) throw Error("", "", field, "no gallery frame-set given");
+  return g;
+}
+
 ReidEvaluation evaluateReid(const std::vector<PersonObservation>& observations,
-                            const std::vector<SkeletonSignature>& signatures, const std::vector<int>& galleryFramesets,
+                            const std::vector<SkeletonSignature>& signatures, const GallerySelection& selection,
                             const MatchingOptions& matching, int threads) {
   if (signatures.size() != observations.size())
     throw Error("", "re-identification", "signatures", "one signature per observation expected");
-  const std::set<int> galleryFs(galleryFramesets.begin(), galleryFramesets.end());
+  std::set<int> galleryFs(selection.all.begin(), selection.all.end());
+  for (const auto& [person, list] : selection.perPerson) galleryFs.insert(list.begin(), list.end());
   ReidEvaluation ev;
   ev.galleryFramesets = static_cast<int>(galleryFs.size());
 
   std::map<std::string, SkeletonSignature> models;
   for (std::size_t i = 0; i < observations.size(); ++i)
-    if (galleryFs.count(observations[i].frameset) && !signatures[i].empty()) {
+    if (selection.contains(observations[i].frameset, observations[i].person) && !signatures[i].empty()) {
       SkeletonSignature& m = models[observations[i].person];
       m.kind = signatures[i].kind;
       m.merge(signatures[i]);

@@ -46,10 +46,31 @@ struct ReidRunOptions {
 std::vector<SkeletonSignature> extractSignatures(const std::vector<PersonObservation>& observations,
                                                  const DescriptorOptions& options);
 
-// Gallery = observations whose frame-set is in `galleryFramesets` (merged per person);
-// queries = all others. Throws Error if the gallery or the query set is empty.
+// Which observations form the gallery models: frame-sets for everybody, and/or hand-picked
+// frame-sets per person (§4.2.2). An observation is a model view when its frame-set is in
+// `all` or in `perPerson[its person]`.
+struct GallerySelection {
+  std::vector<int> all;
+  std::map<std::string, std::vector<int>> perPerson;
+  bool contains(int frameset, const std::string& person) const;
+  int framesetCount() const;
+};
+
+// Parses "0-2,7" (frame-sets for everybody) or "p1=0,4;p2=3" (per person, ';'-separated);
+// throws Error naming `field`.
+GallerySelection parseGallerySelection(const std::string& text, const std::string& field = "gallery");
+
+// Gallery = the selected observations, merged per person; queries = every observation of a
+// frame-set not in the gallery selection of anybody (a frame-set that supplies a model is
+// never a query). Throws Error if the gallery or the query set is empty.
 ReidEvaluation evaluateReid(const std::vector<PersonObservation>& observations,
-                            const std::vector<SkeletonSignature>& signatures, const std::vector<int>& galleryFramesets,
+                            const std::vector<SkeletonSignature>& signatures, const GallerySelection& gallery,
                             const MatchingOptions& matching, int threads = 2);
+inline ReidEvaluation evaluateReid(const std::vector<PersonObservation>& observations,
+                                   const std::vector<SkeletonSignature>& signatures,
+                                   const std::vector<int>& galleryFramesets, const MatchingOptions& matching,
+                                   int threads = 2) {
+  return evaluateReid(observations, signatures, GallerySelection{galleryFramesets, {}}, matching, threads);
+}
 
 }  // namespace mvreid

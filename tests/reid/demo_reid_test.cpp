@@ -6,6 +6,7 @@
 #include "dataset/synthetic_demo.hpp"
 #include "reid/dataset_observations.hpp"
 #include "support/test_support.hpp"
+#include "util/error.hpp"
 
 namespace mvreid {
 namespace {
@@ -46,6 +47,28 @@ TEST(DemoReid, SpmRgbHistogramCorrelationRank1AtLeast90Percent) {
   EXPECT_DOUBLE_EQ(ev.metrics.cmc.rate.back(), 1.0);
   // Queries are the other frame-sets only.
   for (const ReidQueryResult& q : ev.queries) EXPECT_NE(q.frameset, first);
+}
+
+TEST(DemoReid, HandPickedFrameSetsPerPerson) {
+  const auto observations = demoObservations();
+  DescriptorOptions d;
+  const auto signatures = extractSignatures(observations, d);
+  const auto& fs = scene().dataset.framesets;
+  const std::string text = "p1=" + std::to_string(fs[0].index) + ";p2=" + std::to_string(fs[1].index) +
+                           ";p3=" + std::to_string(fs[2].index) + ";p4=" + std::to_string(fs[3].index) + "," +
+                           std::to_string(fs[4].index);
+  const GallerySelection g = parseGallerySelection(text);
+  EXPECT_EQ(g.framesetCount(), 5);
+  EXPECT_TRUE(g.contains(fs[0].index, "p1"));
+  EXPECT_FALSE(g.contains(fs[0].index, "p2"));
+  const ReidEvaluation ev = evaluateReid(observations, signatures, g, MatchingOptions{});
+  EXPECT_EQ(ev.galleryIdentities.size(), 4u);
+  for (const ReidQueryResult& q : ev.queries)
+    for (int k = 0; k < 5; ++k) EXPECT_NE(q.frameset, fs[static_cast<std::size_t>(k)].index);
+  EXPECT_GE(ev.metrics.rank1, 0.9);
+  EXPECT_THROW(parseGallerySelection("p1=x"), Error);
+  EXPECT_THROW(parseGallerySelection("=3"), Error);
+  EXPECT_EQ(parseGallerySelection("0-2,7").all, (std::vector<int>{0, 1, 2, 7}));
 }
 
 TEST(DemoReid, CliPrintsMetricsAndTable) {
