@@ -158,3 +158,35 @@ TEST_F(FuseCli, InterruptLeavesAValidPartialFile) {
 
 }  // namespace
 }  // namespace mvreid
+
+namespace mvreid {
+namespace {
+
+// The real detector on one Panoptic frame-set (5 HD views): the pbd path end to end.
+TEST(FuseCliPbd, FusesPanopticWithThePartsDetector) {
+  MVREID_SHARED_FILE(source, "data/panoptic-demo/camera_parameters.json");
+  MVREID_SHARED_FILE(model, "models/PARSE_model.mat");
+  test::TempDir dir;
+  auto r = test::runCli({"import", "panoptic", source.parent_path().string(), "--output", (dir / "pan").string(),
+                         "--quiet"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string out = (dir / "fused.json").string();
+  r = test::runCli({"fuse", "--dataset", (dir / "pan").string(), "--method", "mre", "--flip", "--detector", "pbd",
+                    "--model", model.string(), "--framesets", "0", "--quiet", "--output", out});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const Json j = readJsonFile(out);
+  EXPECT_EQ(j["detector"], "pbd");
+  EXPECT_TRUE(j["complete"].get<bool>());
+  ASSERT_EQ(j["framesets"].size(), 1u);
+  const auto& people = j["framesets"][0]["people"];
+  ASSERT_GE(people.size(), 1u);
+  for (const auto& p : people) {
+    int used = 0;
+    for (const auto& [cam, view] : p["views"].items()) used += view["used"].get<bool>();
+    EXPECT_GE(used, 2);
+    EXPECT_FALSE(p["skeleton3d"]["neck"].is_null());
+  }
+}
+
+}  // namespace
+}  // namespace mvreid
