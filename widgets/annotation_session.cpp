@@ -1,5 +1,6 @@
 #include "annotation_session.hpp"
 
+#include <QCoreApplication>
 #include <QUndoCommand>
 
 #include "geometry/projection.hpp"
@@ -89,13 +90,13 @@ void AnnotationSession::setJoint(int frameset, const std::string& camera, const 
   auto& j = a.joints.at(static_cast<std::size_t>(joint));
   const Visibility vis = j.labelled() ? j.visibility : Visibility::Visible;
   j = JointAnnotation{pixel.x(), pixel.y(), vis};
-  edit(frameset, camera, person, a, tr("Place %1").arg(QString::fromUtf8(jointLabel(joint).data())));
+  edit(frameset, camera, person, a, tr("Place %1").arg(QCoreApplication::translate("joints", jointLabel(joint).data())));
 }
 
 void AnnotationSession::clearJoint(int frameset, const std::string& camera, const std::string& person, int joint) {
   PersonAnnotation a = current(frameset, camera, person);
   a.joints.at(static_cast<std::size_t>(joint)) = JointAnnotation{};
-  edit(frameset, camera, person, a, tr("Clear %1").arg(QString::fromUtf8(jointLabel(joint).data())));
+  edit(frameset, camera, person, a, tr("Clear %1").arg(QCoreApplication::translate("joints", jointLabel(joint).data())));
 }
 
 void AnnotationSession::toggleVisibility(int frameset, const std::string& camera, const std::string& person, int joint) {
@@ -103,7 +104,7 @@ void AnnotationSession::toggleVisibility(int frameset, const std::string& camera
   auto& j = a.joints.at(static_cast<std::size_t>(joint));
   if (!j.labelled()) return;
   j.visibility = j.visibility == Visibility::Visible ? Visibility::Occluded : Visibility::Visible;
-  edit(frameset, camera, person, a, tr("Toggle visibility of %1").arg(QString::fromUtf8(jointLabel(joint).data())));
+  edit(frameset, camera, person, a, tr("Toggle visibility of %1").arg(QCoreApplication::translate("joints", jointLabel(joint).data())));
 }
 
 void AnnotationSession::swapLeftRight(int frameset, const std::string& camera, const std::string& person) {
@@ -179,7 +180,7 @@ std::vector<ViewProposal> AnnotationSession::proposals(int frameset, const std::
 int AnnotationSession::acceptProposals(int frameset, const std::string& person, int joint) {
   const auto props = proposals(frameset, person, joint);
   if (props.empty()) return 0;
-  undo_.beginMacro(tr("Accept proposed %1").arg(QString::fromUtf8(jointLabel(joint).data())));
+  undo_.beginMacro(tr("Accept proposed %1").arg(QCoreApplication::translate("joints", jointLabel(joint).data())));
   for (const auto& p : props) {
     setJoint(frameset, dataset_->rig.cameras[p.camera].id, person, joint, p.proposal.pixel);
   }

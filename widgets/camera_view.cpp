@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QCoreApplication>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -148,7 +149,7 @@ void CameraView::paintEvent(QPaintEvent*) {
     QPen pen(QColor(255, 255, 255), 1.5, Qt::DashLine);
     p.setPen(pen);
     p.drawEllipse(w, 7.0, 7.0);
-    p.drawText(w + QPointF(9, -6), tr("%1 (%2 px)").arg(QString::fromUtf8(jointLabel(prop.joint).data()))
+    p.drawText(w + QPointF(9, -6), tr("%1 (%2 px)").arg(QCoreApplication::translate("joints", jointLabel(prop.joint).data()))
                                         .arg(prop.errorPx, 0, 'f', 1));
   }
 
@@ -156,7 +157,7 @@ void CameraView::paintEvent(QPaintEvent*) {
   p.drawRect(rect().adjusted(0, 0, -1, -1));
   p.setPen(Qt::white);
   QString label = name_;
-  if (armed_ >= 0) label += QStringLiteral("  \u2022  ") + QString::fromUtf8(jointLabel(armed_).data());
+  if (armed_ >= 0) label += QStringLiteral("  \u2022  ") + QCoreApplication::translate("joints", jointLabel(armed_).data());
   p.drawText(QRectF(6, 4, width() - 12, 20), Qt::AlignLeft | Qt::AlignVCenter, label);
 }
 
@@ -217,7 +218,7 @@ void CameraView::mouseMoveEvent(QMouseEvent* event) {
   } else if (button_ == Qt::NoButton) {
     const int j = jointNear(event->position());
     if (j >= 0) {
-      QToolTip::showText(event->globalPosition().toPoint(), QString::fromUtf8(jointLabel(j).data()), this);
+      QToolTip::showText(event->globalPosition().toPoint(), QCoreApplication::translate("joints", jointLabel(j).data()), this);
     } else {
       QToolTip::hideText();
     }

@@ -1,5 +1,6 @@
 #include "main_window.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include <QApplication>
@@ -28,6 +29,7 @@
 #include "geometry/projection.hpp"
 #include "widgets/annotation_session.hpp"
 #include "widgets/frameset_browser.hpp"
+#include "widgets/fusion_panel.hpp"
 #include "widgets/image_cache.hpp"
 #include "widgets/scene_builder.hpp"
 #include "widgets/scene_view.hpp"
@@ -40,6 +42,19 @@ namespace {
 QColor toQColor(scene::Rgb c) { return QColor(c.r, c.g, c.b); }
 
 constexpr int kMaxRecent = 8;
+constexpr double kDetectionRadiusPx = 30.0;  // §4.2.1's R
+
+// The core's joint labels (skeleton.cpp), marked here so lupdate collects them; shown through
+// QCoreApplication::translate("joints", jointLabel(j)).
+[[maybe_unused]] constexpr const char* kJointLabelsForTranslation[] = {
+    QT_TRANSLATE_NOOP("joints", "Head"),          QT_TRANSLATE_NOOP("joints", "Neck"),
+    QT_TRANSLATE_NOOP("joints", "Right shoulder"), QT_TRANSLATE_NOOP("joints", "Right elbow"),
+    QT_TRANSLATE_NOOP("joints", "Right wrist"),    QT_TRANSLATE_NOOP("joints", "Left shoulder"),
+    QT_TRANSLATE_NOOP("joints", "Left elbow"),     QT_TRANSLATE_NOOP("joints", "Left wrist"),
+    QT_TRANSLATE_NOOP("joints", "Right hip"),      QT_TRANSLATE_NOOP("joints", "Right knee"),
+    QT_TRANSLATE_NOOP("joints", "Right ankle"),    QT_TRANSLATE_NOOP("joints", "Left hip"),
+    QT_TRANSLATE_NOOP("joints", "Left knee"),      QT_TRANSLATE_NOOP("joints", "Left ankle"),
+};
 
 enum EditAction { ClearJoint, ToggleVisibility, SwapLeftRight, AcceptProposal };
 
@@ -143,6 +158,16 @@ void MainWindow::createDocks() {
   al->addWidget(jointList_);
   addDock("annotation", tr("Annotation"), annot, Qt::LeftDockWidgetArea);
 
+  fusion_ = new FusionPanel(this);
+  fusion_->setObjectName("fusion");
+  fusion_->setSelectionProvider([this] { return browser_->selectedFrameSets(); });
+  connect(fusion_, &FusionPanel::frameSetActivated, this, &MainWindow::setCurrentFrameSet);
+  connect(fusion_, &FusionPanel::finished, this, [this] {
+    refreshFrameSet();
+    refreshStates();
+  });
+  addDock("fusion", tr("Fusion"), fusion_, Qt::BottomDockWidgetArea);
+
   undoView_ = new QUndoView(session_->undoStack(), this);
   undoView_->setObjectName("history");
   auto* hist = addDock("history", tr("History"), undoView_, Qt::LeftDockWidgetArea);
@@ -243,6 +268,15 @@ void MainWindow::createActions() {
 
   QMenu* run = menuBar()->addMenu(tr("&Run"));
   run->setObjectName("runMenu");
+  QAction* fuse = run->addAction(tr("&Fusion on selected frame-sets"));
+  fuse->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  connect(fuse, &QAction::triggered, this, [this] {
+    showPanel("fusion");
+    fusion_->start();
+  });
+  QAction* stop = run->addAction(tr("&Cancel"));
+  stop->setShortcut(QKeySequence(Qt::Key_Escape));
+  connect(stop, &QAction::triggered, fusion_, &FusionPanel::cancel);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   QAction* keys = help->addAction(tr("&Keyboard shortcuts"));
@@ -324,6 +358,7 @@ bool MainWindow::openCalibration(const QString& path, const std::vector<std::str
     truth_ = {};
     frameset_ = -1;
     browser_->setDataset(nullptr);
+    fusion_->setDataset(nullptr, nullptr);
     personBox_->clear();
     showRig(rig, QFileInfo(path).fileName());
     statusBar()->showMessage(tr("Opened calibration %1").arg(path), 5000);
@@ -367,6 +402,7 @@ bool MainWindow::openDataset(const QString& folder, QString* error) {
     if (dataset_->isSynthetic()) title += QStringLiteral(" (") + QString::fromStdString(dataset_->synthetic) + ')';
     showRig(dataset_->rig, title);
     browser_->setDataset(dataset_.get());
+    fusion_->setDataset(dataset_.get(), &session_->annotations());
     refreshStates();
     frameset_ = -1;
     if (!dataset_->framesets.empty()) {
@@ -431,6 +467,11 @@ void MainWindow::rebuildViews() {
   for (auto* v : views_) v->setSelected(v->cameraIndex() == camera_);
 }
 
+const FrameSetFusionRecord* MainWindow::fusedRecord() const {
+  if (!fusion_ || !fusion_->output() || !fusion_->output()->error.isEmpty()) return nullptr;
+  return fusion_->output()->results.find(frameset_);
+}
+
 QString MainWindow::imagePathOf(int frameset, std::size_t camera) const {
   if (!dataset_) return {};
   const FrameSet* fs = dataset_->findFrameSet(frameset);
@@ -465,6 +506,19 @@ void MainWindow::refreshFrameSet() {
     const auto pi = std::find_if(dataset_->persons.begin(), dataset_->persons.end(),
                                  [&](const DatasetPerson& p) { return p.id == pose->person; });
     skeletons.push_back({pose->skeleton, static_cast<int>(pi - dataset_->persons.begin()), true});
+  }
+  if (const FrameSetFusionRecord* record = fusedRecord()) {
+    for (const auto& person : record->people) {
+      int identity = static_cast<int>(dataset_->persons.size()) + person.person;
+      for (const auto& src : person.sourcePerson) {
+        if (src.empty()) continue;
+        for (std::size_t i = 0; i < dataset_->persons.size(); ++i) {
+          if (dataset_->persons[i].id == src) identity = static_cast<int>(i);
+        }
+        break;
+      }
+      skeletons.push_back({person.pose.skeleton, identity, false});
+    }
   }
   scene_->setSkeletons(skeletons);
   refreshOverlays();
@@ -501,6 +555,31 @@ void MainWindow::refreshOverlays() {
       if (a->person == person_) continue;
       overlays.push_back({OverlayKind::GroundTruth, a->skeleton(), toQColor(scene::identityColor(personIndex(a->person))), false, std::nullopt});
     }
+    if (const FrameSetFusionRecord* record = fusedRecord()) {
+      for (const auto& person : record->people) {
+        if (c >= person.pose.reprojected.size()) continue;
+        const std::string& src = c < person.sourcePerson.size() ? person.sourcePerson[c] : std::string();
+        const QColor color = toQColor(scene::identityColor(src.empty() ? static_cast<int>(dataset_->persons.size()) + person.person
+                                                                        : personIndex(src)));
+        // Per joint: green within the detection radius of the annotation, red beyond.
+        std::optional<PerJoint<QColor>> jointColors;
+        if (const PersonAnnotation* truth = src.empty() ? nullptr : findAnnotation(ann, frameset_, cam, src)) {
+          PerJoint<QColor> jc;
+          const Skeleton2D& rp = person.pose.reprojected[c];
+          for (int j = 0; j < kJointCount; ++j) {
+            const auto& t = truth->joints[static_cast<std::size_t>(j)];
+            const auto& q = rp.joints[static_cast<std::size_t>(j)];
+            const bool near = t.labelled() && std::hypot(q.x() - t.x, q.y() - t.y) <= kDetectionRadiusPx;
+            jc[static_cast<std::size_t>(j)] = t.labelled() ? (near ? QColor(40, 220, 60) : QColor(235, 40, 40)) : color;
+          }
+          jointColors = jc;
+        }
+        overlays.push_back({OverlayKind::Fused, person.pose.reprojected[c], color, false, jointColors});
+        if (c < person.bestDetection.size() && person.bestDetection[c]) {
+          overlays.push_back({OverlayKind::Detection, *person.bestDetection[c], color.lighter(140), true, std::nullopt});
+        }
+      }
+    }
     views_[c]->setOverlays(std::move(overlays));
     std::optional<PersonAnnotation> mine;
     if (const PersonAnnotation* a = findAnnotation(ann, frameset_, cam, person_)) mine = *a;
@@ -517,6 +596,9 @@ void MainWindow::refreshStates() {
   if (!dataset_) return;
   std::map<int, FrameSetState> states;
   for (const auto& item : session_->annotations().items) states[item.frameset].annotatedViews++;
+  if (fusion_->output()) {
+    for (const auto& record : fusion_->output()->results.framesets) states[record.frameset].fused = true;
+  }
   browser_->setStates(states);
 }
 

@@ -31,6 +31,7 @@ class QUndoView;
 namespace mvreid {
 
 class AnnotationSession;
+struct FrameSetFusionRecord;
 class FrameSetBrowser;
 class FusionPanel;
 class ImageCache;
@@ -105,6 +106,7 @@ private:
   void showAbout();
   void showShortcuts();
   QString imagePathOf(int frameset, std::size_t camera) const;
+  const FrameSetFusionRecord* fusedRecord() const;
 
   std::unique_ptr<Dataset> dataset_;
   Rig rig_;

@@ -4,7 +4,12 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDeadlineTimer>
+#include <QIcon>
 #include <QImage>
+#include <QLibraryInfo>
+#include <QLocale>
+#include <QSettings>
+#include <QTranslator>
 #include <QSurfaceFormat>
 #include <QThread>
 #include <QWindow>
@@ -34,6 +39,23 @@ void settle(QWidget& window) {
   }
 }
 
+// The studio's catalogue and Qt's own, for --language, else the "language" setting, else the
+// system locale. English needs none.
+void installTranslators(QApplication& app, const QString& requested) {
+  QString language = requested;
+  if (language.isEmpty()) language = QSettings().value("language").toString();
+  if (language.isEmpty()) language = QLocale::system().name();
+  const QLocale locale(language);
+  auto* studio = new QTranslator(&app);
+  if (studio->load(locale, "mvreid", "_", ":/i18n")) {
+    QApplication::installTranslator(studio);
+  }
+  auto* qt = new QTranslator(&app);
+  if (qt->load(locale, "qtbase", "_", QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
+    QApplication::installTranslator(qt);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -42,6 +64,18 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName("mvreid");
   QApplication::setApplicationName("mvreid-studio");
   QApplication::setApplicationVersion(MVREID_VERSION);
+  QApplication::setWindowIcon(QIcon(":/mvreid/icons/mvreid-studio.svg"));
+  QApplication::setDesktopFileName("mvreid-studio");
+
+  // The language must be known before any translated text is built, so it is read from the
+  // arguments ahead of the parser (whose help text is translated too).
+  QString language;
+  const QStringList args = QApplication::arguments();
+  for (int i = 1; i < args.size(); ++i) {
+    if (args[i] == QLatin1String("--language") && i + 1 < args.size()) language = args[i + 1];
+    if (args[i].startsWith(QLatin1String("--language="))) language = args[i].mid(11);
+  }
+  installTranslators(app, language);
 
   QCommandLineParser parser;
   parser.setApplicationDescription(QApplication::translate("main", "mvreid studio: multi-view people re-identification"));
@@ -54,8 +88,9 @@ int main(int argc, char** argv) {
   const QCommandLineOption demoOpt("demo", QApplication::translate("main", "Open the built-in demo folder."), "folder");
   const QCommandLineOption screenshotOpt("screenshot", QApplication::translate("main", "Render into a PNG file and exit."), "png");
   const QCommandLineOption panelOpt("panel", QApplication::translate("main", "With --screenshot: only this panel (%1).").arg(mvreid::MainWindow::panelNames().join(", ")), "name");
+  const QCommandLineOption languageOpt("language", QApplication::translate("main", "User interface language (en, it); default: the system's."), "code");
   const QCommandLineOption sizeOpt("size", QApplication::translate("main", "Window size for --screenshot, WxH."), "WxH", "1280x800");
-  parser.addOptions({calibrationOpt, camerasOpt, datasetOpt, framesetOpt, demoOpt, screenshotOpt, panelOpt, sizeOpt});
+  parser.addOptions({calibrationOpt, camerasOpt, datasetOpt, framesetOpt, demoOpt, screenshotOpt, panelOpt, sizeOpt, languageOpt});
   parser.process(app);
 
   mvreid::MainWindow window;

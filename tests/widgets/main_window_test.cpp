@@ -2,7 +2,11 @@
 // the 3D ground truth, joints placed by synthetic mouse clicks, undo/redo, autosave content,
 // and the triangulated proposal at the core's projection.
 
+#include <QChartView>
+#include <QLineSeries>
 #include <QSettings>
+#include <QSignalSpy>
+#include <QTableWidget>
 #include <QStandardPaths>
 #include <QUndoStack>
 #include <QtTest>
@@ -11,7 +15,10 @@
 #include "geometry/projection.hpp"
 #include "geometry/triangulation.hpp"
 #include "widget_test_support.hpp"
+#include "fusion/fusion_evaluation.hpp"
 #include "widgets/annotation_session.hpp"
+#include "widgets/frameset_browser.hpp"
+#include "widgets/fusion_panel.hpp"
 #include "widgets/camera_view.hpp"
 #include "widgets/main_window.hpp"
 #include "widgets/scene_builder.hpp"
@@ -216,6 +223,45 @@ private slots:
     const QPointF expected = view->widgetToImage(QPointF(to));
     QVERIFY(std::hypot(moved.x - expected.x(), moved.y - expected.y()) < 1e-9);
     QVERIFY2(moved.x > bj.x, qPrintable(QString("joint %1 from %2 to %3 (click %4 -> %5)").arg(j0).arg(bj.x).arg(moved.x).arg(from.x()).arg(to.x())));
+  }
+
+  void fusionPanelMatchesTheCli() {
+    MainWindow w;
+    w.resize(1400, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openDataset(QString::fromStdString(demo_.string())));
+    std::vector<int> all;
+    for (const auto& fs : w.dataset()->framesets) all.push_back(fs.index);
+    w.browser()->selectFrameSets(all);
+    FusionPanel* panel = w.fusionPanel();
+    panel->setMethod(FusionMethod::MinimumReprojectionError);
+    QSignalSpy done(panel, &FusionPanel::finished);
+    panel->start();
+    QVERIFY(done.wait(60000));
+    QVERIFY(panel->output());
+    QVERIFY2(panel->output()->error.isEmpty(), qPrintable(panel->output()->error));
+    QCOMPARE(panel->table()->rowCount(), static_cast<int>(w.dataset()->framesets.size()));
+    QCOMPARE(panel->chart()->chart()->series().size(), 3);  // single camera, fused, MRE reprojection
+
+    const auto out = temp_->path() / "cli_results.json";
+    const auto cli = test::runCli({"fuse", "--dataset", demo_.string(), "--method", "mre", "--output", out.string(), "--quiet"});
+    QVERIFY2(cli.exitCode == 0, cli.err.c_str());
+    const PoseEvaluationReport expected =
+        evaluateFusionResults(loadAnnotations(demo_ / kAnnotationsFileName), {loadFusionResults(out)}).evaluation.report();
+    const PoseEvaluationReport& got = panel->output()->report;
+    QCOMPARE(got.pictures.size(), expected.pictures.size());
+    QVERIFY(!got.pictures.empty());
+    for (const auto& [name, values] : expected.perPictureErrorPx) {
+      const auto it = got.perPictureErrorPx.find(name);
+      QVERIFY2(it != got.perPictureErrorPx.end(), name.c_str());
+      QCOMPARE(it->second.size(), values.size());
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        QVERIFY((std::isnan(values[i]) && std::isnan(it->second[i])) || std::abs(values[i] - it->second[i]) < 1e-6);
+      }
+    }
+    // The fused overlay is now drawn in the views.
+    QVERIFY(w.cameraView(0)->overlayVisible(OverlayKind::Fused));
   }
 };
 

@@ -1,0 +1,64 @@
+# Builds the Debian package, unpacks it with dpkg -x into a temporary root and runs the
+# installed programs from there: `mvreid --version`, a demo dataset written by the installed
+# CLI, and the studio's screenshot mode on it.
+set(work "${BINARY_DIR}/check-package")
+file(REMOVE_RECURSE "${work}")
+file(MAKE_DIRECTORY "${work}")
+
+execute_process(COMMAND cpack -G DEB -B "${work}/out" --config "${BINARY_DIR}/CPackConfig.cmake"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "cpack failed (${rc}):\n${out}\n${err}")
+endif()
+file(GLOB debs "${work}/out/*.deb")
+list(LENGTH debs n)
+if(NOT n EQUAL 1)
+  message(FATAL_ERROR "expected one .deb in ${work}/out, found ${n}: ${debs}")
+endif()
+
+execute_process(COMMAND dpkg-deb --field "${debs}" Depends OUTPUT_VARIABLE depends RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0 OR NOT depends MATCHES "libc6")
+  message(FATAL_ERROR "package dependencies look wrong: '${depends}'")
+endif()
+if(GUI AND NOT depends MATCHES "libqt6widgets6")
+  message(FATAL_ERROR "package does not depend on Qt6 widgets: '${depends}'")
+endif()
+if(depends MATCHES "libqt5")
+  message(FATAL_ERROR "package depends on Qt5: '${depends}'")
+endif()
+
+set(root "${work}/root")
+execute_process(COMMAND dpkg -x "${debs}" "${root}" RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "dpkg -x failed")
+endif()
+
+execute_process(COMMAND "${root}/usr/bin/mvreid" --version OUTPUT_VARIABLE version RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0 OR NOT version MATCHES "${VERSION}")
+  message(FATAL_ERROR "installed mvreid --version failed (${rc}): '${version}'")
+endif()
+
+if(GUI)
+  foreach(f share/applications/mvreid-studio.desktop share/metainfo/io.github.mvreid.studio.metainfo.xml
+            share/icons/hicolor/scalable/apps/mvreid-studio.svg)
+    if(NOT EXISTS "${root}/usr/${f}")
+      message(FATAL_ERROR "package lacks /usr/${f}")
+    endif()
+  endforeach()
+  execute_process(COMMAND "${root}/usr/bin/mvreid" demo --output "${work}/demo" --framesets 2 --quiet
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "installed mvreid demo failed: ${err}")
+  endif()
+  execute_process(COMMAND "${root}/usr/bin/mvreid-studio" --dataset "${work}/demo" --frameset 1
+                          --screenshot "${work}/studio.png"
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT EXISTS "${work}/studio.png")
+    message(FATAL_ERROR "installed mvreid-studio --screenshot failed (${rc}): ${err}")
+  endif()
+  file(SIZE "${work}/studio.png" size)
+  if(size LESS 10000)
+    message(FATAL_ERROR "studio screenshot is suspiciously small (${size} bytes)")
+  endif()
+endif()
+message(STATUS "package ${debs} installs and runs")

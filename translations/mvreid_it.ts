@@ -1,0 +1,560 @@
+<?xml version='1.0' encoding='utf-8'?>
+<TS version="2.1" language="it_IT">
+<context>
+    <name>joints</name>
+    <message>
+        <source>Head</source>
+        <translation>Testa</translation>
+    </message>
+    <message>
+        <source>Neck</source>
+        <translation>Collo</translation>
+    </message>
+    <message>
+        <source>Right shoulder</source>
+        <translation>Spalla destra</translation>
+    </message>
+    <message>
+        <source>Right elbow</source>
+        <translation>Gomito destro</translation>
+    </message>
+    <message>
+        <source>Right wrist</source>
+        <translation>Polso destro</translation>
+    </message>
+    <message>
+        <source>Left shoulder</source>
+        <translation>Spalla sinistra</translation>
+    </message>
+    <message>
+        <source>Left elbow</source>
+        <translation>Gomito sinistro</translation>
+    </message>
+    <message>
+        <source>Left wrist</source>
+        <translation>Polso sinistro</translation>
+    </message>
+    <message>
+        <source>Right hip</source>
+        <translation>Anca destra</translation>
+    </message>
+    <message>
+        <source>Right knee</source>
+        <translation>Ginocchio destro</translation>
+    </message>
+    <message>
+        <source>Right ankle</source>
+        <translation>Caviglia destra</translation>
+    </message>
+    <message>
+        <source>Left hip</source>
+        <translation>Anca sinistra</translation>
+    </message>
+    <message>
+        <source>Left knee</source>
+        <translation>Ginocchio sinistro</translation>
+    </message>
+    <message>
+        <source>Left ankle</source>
+        <translation>Caviglia sinistra</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <source>mvreid studio: multi-view people re-identification</source>
+        <translation>mvreid studio: re-identificazione di persone multi-vista</translation>
+    </message>
+    <message>
+        <source>Show the cameras of a calibration file.</source>
+        <translation>Mostra le telecamere di un file di calibrazione.</translation>
+    </message>
+    <message>
+        <source>Only these camera ids (comma separated).</source>
+        <translation>Solo queste telecamere (identificativi separati da virgole).</translation>
+    </message>
+    <message>
+        <source>Open a dataset folder.</source>
+        <translation>Apre la cartella di un dataset.</translation>
+    </message>
+    <message>
+        <source>Show this frame-set index.</source>
+        <translation>Mostra il frame-set con questo indice.</translation>
+    </message>
+    <message>
+        <source>Open the built-in demo folder.</source>
+        <translation>Apre la cartella della demo integrata.</translation>
+    </message>
+    <message>
+        <source>Render into a PNG file and exit.</source>
+        <translation>Disegna in un file PNG ed esce.</translation>
+    </message>
+    <message>
+        <source>With --screenshot: only this panel (%1).</source>
+        <translation>Con --screenshot: solo questo pannello (%1).</translation>
+    </message>
+    <message>
+        <source>User interface language (en, it); default: the system's.</source>
+        <translation>Lingua dell'interfaccia (en, it); predefinita: quella del sistema.</translation>
+    </message>
+    <message>
+        <source>Window size for --screenshot, WxH.</source>
+        <translation>Dimensione della finestra per --screenshot, LxA.</translation>
+    </message>
+</context>
+<context>
+    <name>mvreid::AnnotationSession</name>
+    <message>
+        <source>Place %1</source>
+        <translation>Posiziona %1</translation>
+    </message>
+    <message>
+        <source>Clear %1</source>
+        <translation>Cancella %1</translation>
+    </message>
+    <message>
+        <source>Toggle visibility of %1</source>
+        <translation>Cambia la visibilità di %1</translation>
+    </message>
+    <message>
+        <source>Swap left and right</source>
+        <translation>Scambia sinistra e destra</translation>
+    </message>
+    <message numerus="yes">
+        <source>Copy %n annotation(s) from the previous frame-set</source>
+        <translation><numerusform>Copia %n annotazione dal frame-set precedente</numerusform><numerusform>Copia %n annotazioni dal frame-set precedente</numerusform></translation>
+    </message>
+    <message>
+        <source>Assign identity %1</source>
+        <translation>Assegna l'identità %1</translation>
+    </message>
+    <message>
+        <source>Accept proposed %1</source>
+        <translation>Accetta %1 proposto</translation>
+    </message>
+</context>
+<context>
+    <name>mvreid::CameraView</name>
+    <message>
+        <source>loading...</source>
+        <translation>caricamento...</translation>
+    </message>
+    <message>
+        <source>%1 (%2 px)</source>
+        <translation>%1 (%2 px)</translation>
+    </message>
+</context>
+<context>
+    <name>mvreid::FrameSetBrowser</name>
+    <message>
+        <source>Filter (index, state: annotated, fused, matched)</source>
+        <translation>Filtro (indice, stato: annotato, fuso, confrontato)</translation>
+    </message>
+    <message>
+        <source>Frame-set</source>
+        <translation>Frame-set</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Tempo (s)</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>Stato</translation>
+    </message>
+    <message numerus="yes">
+        <source>annotated (%n view(s))</source>
+        <translation><numerusform>annotato (%n vista)</numerusform><numerusform>annotato (%n viste)</numerusform></translation>
+    </message>
+    <message>
+        <source>fused</source>
+        <translation>fuso</translation>
+    </message>
+    <message>
+        <source>matched</source>
+        <translation>confrontato</translation>
+    </message>
+</context>
+<context>
+    <name>mvreid::FusionPanel</name>
+    <message>
+        <source>Best detections</source>
+        <translation>Migliori rilevamenti</translation>
+    </message>
+    <message>
+        <source>Parts-cluster centroids</source>
+        <translation>Centroidi dei gruppi di parti</translation>
+    </message>
+    <message>
+        <source>Minimum reprojection error (MRE)</source>
+        <translation>Minimo errore di riproiezione (MRE)</translation>
+    </message>
+    <message>
+        <source>Flip-aware (also try left/right exchanged)</source>
+        <translation>Con scambio (prova anche sinistra/destra scambiate)</translation>
+    </message>
+    <message>
+        <source>Robust (drop a dominating view)</source>
+        <translation>Robusto (scarta una vista dominante)</translation>
+    </message>
+    <message>
+        <source>Simulated (from the annotations)</source>
+        <translation>Simulato (dalle annotazioni)</translation>
+    </message>
+    <message>
+        <source>Parts-based detector (PBD)</source>
+        <translation>Rilevatore basato su parti (PBD)</translation>
+    </message>
+    <message>
+        <source>PARSE_model.mat</source>
+        <translation>PARSE_model.mat</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Sfoglia...</translation>
+    </message>
+    <message>
+        <source>Parts model</source>
+        <translation>Modello delle parti</translation>
+    </message>
+    <message>
+        <source>MATLAB models (*.mat)</source>
+        <translation>Modelli MATLAB (*.mat)</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Metodo</translation>
+    </message>
+    <message>
+        <source>Candidates per view (k)</source>
+        <translation>Candidati per vista (k)</translation>
+    </message>
+    <message>
+        <source>Detector</source>
+        <translation>Rilevatore</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Modello</translation>
+    </message>
+    <message>
+        <source>Run on selected frame-sets</source>
+        <translation>Esegui sui frame-set selezionati</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annulla</translation>
+    </message>
+    <message>
+        <source>Frame-set</source>
+        <translation>Frame-set</translation>
+    </message>
+    <message>
+        <source>PBD error (px)</source>
+        <translation>Errore PBD (px)</translation>
+    </message>
+    <message>
+        <source>Fused error (px)</source>
+        <translation>Errore fuso (px)</translation>
+    </message>
+    <message>
+        <source>MRE reprojection (px)</source>
+        <translation>Riproiezione MRE (px)</translation>
+    </message>
+    <message>
+        <source>The parts-based detector needs a model file.</source>
+        <translation>Il rilevatore basato su parti richiede un file di modello.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Running on %n frame-set(s)...</source>
+        <translation><numerusform>Esecuzione su %n frame-set...</numerusform><numerusform>Esecuzione su %n frame-set...</numerusform></translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Annullato.</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>Non riuscito: %1</translation>
+    </message>
+    <message>
+        <source>Pose error per picture (eq. 4.1)</source>
+        <translation>Errore di posa per immagine (eq. 4.1)</translation>
+    </message>
+    <message>
+        <source>Single-camera best detection</source>
+        <translation>Miglior rilevamento a telecamera singola</translation>
+    </message>
+    <message>
+        <source>Fused (%1)</source>
+        <translation>Fuso (%1)</translation>
+    </message>
+    <message>
+        <source>MRE reprojection error</source>
+        <translation>Errore di riproiezione MRE</translation>
+    </message>
+    <message>
+        <source>Picture</source>
+        <translation>Immagine</translation>
+    </message>
+    <message>
+        <source>Error (px)</source>
+        <translation>Errore (px)</translation>
+    </message>
+    <message>
+        <source>%1 pictures in %2 frame-set(s); mean pose error: single camera %3 px, fused %4 px</source>
+        <translation>%1 immagini in %2 frame-set; errore di posa medio: telecamera singola %3 px, fuso %4 px</translation>
+    </message>
+</context>
+<context>
+    <name>mvreid::MainWindow</name>
+    <message>
+        <source>mvreid studio</source>
+        <translation>mvreid studio</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Salvato %1</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>Salvataggio automatico non riuscito: %1</translation>
+    </message>
+    <message>
+        <source>Frame-sets</source>
+        <translation>Frame-set</translation>
+    </message>
+    <message>
+        <source>3D scene</source>
+        <translation>Scena 3D</translation>
+    </message>
+    <message>
+        <source>Person identity being annotated</source>
+        <translation>Identità della persona che si sta annotando</translation>
+    </message>
+    <message>
+        <source>Sequence mode (arm the next joint after placing)</source>
+        <translation>Modalità sequenza (dopo il posizionamento arma il giunto successivo)</translation>
+    </message>
+    <message>
+        <source>Person</source>
+        <translation>Persona</translation>
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation>Giunto</translation>
+    </message>
+    <message>
+        <source>Annotation</source>
+        <translation>Annotazione</translation>
+    </message>
+    <message>
+        <source>History</source>
+        <translation>Cronologia</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;File</translation>
+    </message>
+    <message>
+        <source>&amp;Open dataset...</source>
+        <translation>&amp;Apri dataset...</translation>
+    </message>
+    <message>
+        <source>Open dataset folder</source>
+        <translation>Apri la cartella del dataset</translation>
+    </message>
+    <message>
+        <source>Cannot open dataset</source>
+        <translation>Impossibile aprire il dataset</translation>
+    </message>
+    <message>
+        <source>Open &amp;calibration...</source>
+        <translation>Apri &amp;calibrazione...</translation>
+    </message>
+    <message>
+        <source>Open calibration</source>
+        <translation>Apri calibrazione</translation>
+    </message>
+    <message>
+        <source>Calibrations (*.json *.yaml *.yml *.txt);;All files (*)</source>
+        <translation>Calibrazioni (*.json *.yaml *.yml *.txt);;Tutti i file (*)</translation>
+    </message>
+    <message>
+        <source>Cannot open calibration</source>
+        <translation>Impossibile aprire la calibrazione</translation>
+    </message>
+    <message>
+        <source>Recent datasets</source>
+        <translation>Dataset recenti</translation>
+    </message>
+    <message>
+        <source>&amp;Save annotations</source>
+        <translation>&amp;Salva annotazioni</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Esci</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Modifica</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Annulla</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Ripeti</translation>
+    </message>
+    <message>
+        <source>&amp;Delete joint</source>
+        <translation>&amp;Elimina giunto</translation>
+    </message>
+    <message>
+        <source>Toggle &amp;visible/occluded</source>
+        <translation>Alterna &amp;visibile/occluso</translation>
+    </message>
+    <message>
+        <source>Swap &amp;left and right</source>
+        <translation>Scambia &amp;sinistra e destra</translation>
+    </message>
+    <message>
+        <source>&amp;Accept proposed joint</source>
+        <translation>A&amp;ccetta il giunto proposto</translation>
+    </message>
+    <message>
+        <source>&amp;Copy from previous frame-set</source>
+        <translation>&amp;Copia dal frame-set precedente</translation>
+    </message>
+    <message numerus="yes">
+        <source>Copied %n annotation(s)</source>
+        <translation><numerusform>Copiata %n annotazione</numerusform><numerusform>Copiate %n annotazioni</numerusform></translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Visualizza</translation>
+    </message>
+    <message>
+        <source>Best detection (PBD)</source>
+        <translation>Migliore rilevamento (PBD)</translation>
+    </message>
+    <message>
+        <source>Fused skeleton</source>
+        <translation>Scheletro fuso</translation>
+    </message>
+    <message>
+        <source>All candidates</source>
+        <translation>Tutti i candidati</translation>
+    </message>
+    <message>
+        <source>Ground truth</source>
+        <translation>Verità di riferimento</translation>
+    </message>
+    <message>
+        <source>&amp;Fit views</source>
+        <translation>&amp;Adatta le viste</translation>
+    </message>
+    <message>
+        <source>&amp;Reset 3D view</source>
+        <translation>&amp;Ripristina la vista 3D</translation>
+    </message>
+    <message>
+        <source>&amp;Next frame-set</source>
+        <translation>Frame-set &amp;successivo</translation>
+    </message>
+    <message>
+        <source>&amp;Previous frame-set</source>
+        <translation>Frame-set &amp;precedente</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>&amp;Esegui</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Aiuto</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard shortcuts</source>
+        <translation>&amp;Scorciatoie da tastiera</translation>
+    </message>
+    <message>
+        <source>&amp;About mvreid studio</source>
+        <translation>&amp;Informazioni su mvreid studio</translation>
+    </message>
+    <message>
+        <source>About mvreid studio</source>
+        <translation>Informazioni su mvreid studio</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;mvreid studio %1&lt;/b&gt;&lt;br&gt;People re-identification in calibrated multi-camera networks.&lt;br&gt;&lt;br&gt;Qt %2&lt;br&gt;VTK %3&lt;br&gt;PCL %4&lt;br&gt;OpenCV %5</source>
+        <translation>&lt;b&gt;mvreid studio %1&lt;/b&gt;&lt;br&gt;Re-identificazione di persone in reti di telecamere calibrate.&lt;br&gt;&lt;br&gt;Qt %2&lt;br&gt;VTK %3&lt;br&gt;PCL %4&lt;br&gt;OpenCV %5</translation>
+    </message>
+    <message>
+        <source>&lt;table&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Down, Right&lt;/b&gt;&lt;/td&gt;&lt;td&gt;next frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Up, Left&lt;/b&gt;&lt;/td&gt;&lt;td&gt;previous frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;place the armed joint&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;move a joint&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Delete&lt;/b&gt;&lt;/td&gt;&lt;td&gt;clear the armed joint in the current view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;V&lt;/b&gt;&lt;/td&gt;&lt;td&gt;toggle visible/occluded&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;M&lt;/b&gt;&lt;/td&gt;&lt;td&gt;swap left and right&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the proposed joint in the other views&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Z, Ctrl+Shift+Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;undo, redo&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Wheel, right drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;zoom, pan a view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F&lt;/b&gt;&lt;/td&gt;&lt;td&gt;fit the views&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Double click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;enlarge a view / back to the grid&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Home&lt;/b&gt;&lt;/td&gt;&lt;td&gt;reset the 3D view&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
+        <translation>&lt;table&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Pag giù, Destra&lt;/b&gt;&lt;/td&gt;&lt;td&gt;frame-set successivo&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Pag su, Sinistra&lt;/b&gt;&lt;/td&gt;&lt;td&gt;frame-set precedente&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Clic&lt;/b&gt;&lt;/td&gt;&lt;td&gt;posiziona il giunto armato&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Trascina&lt;/b&gt;&lt;/td&gt;&lt;td&gt;sposta un giunto&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Canc&lt;/b&gt;&lt;/td&gt;&lt;td&gt;cancella il giunto armato nella vista corrente&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;V&lt;/b&gt;&lt;/td&gt;&lt;td&gt;alterna visibile/occluso&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;M&lt;/b&gt;&lt;/td&gt;&lt;td&gt;scambia sinistra e destra&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accetta il giunto proposto nelle altre viste&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Z, Ctrl+Maiusc+Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;annulla, ripeti&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Rotellina, trascinamento destro&lt;/b&gt;&lt;/td&gt;&lt;td&gt;zoom, sposta una vista&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F&lt;/b&gt;&lt;/td&gt;&lt;td&gt;adatta le viste&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Doppio clic&lt;/b&gt;&lt;/td&gt;&lt;td&gt;ingrandisce una vista / torna alla griglia&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Home&lt;/b&gt;&lt;/td&gt;&lt;td&gt;ripristina la vista 3D&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</translation>
+    </message>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation>Scorciatoie da tastiera</translation>
+    </message>
+    <message>
+        <source>%1 - mvreid studio</source>
+        <translation>%1 - mvreid studio</translation>
+    </message>
+    <message>
+        <source>Opened calibration %1</source>
+        <translation>Aperta la calibrazione %1</translation>
+    </message>
+    <message>
+        <source>Opened dataset %1</source>
+        <translation>Aperto il dataset %1</translation>
+    </message>
+    <message>
+        <source>No demo dataset in %1 and no Panoptic demo calibration at %2</source>
+        <translation>Nessun dataset demo in %1 e nessuna calibrazione demo Panoptic in %2</translation>
+    </message>
+    <message>
+        <source>Cannot read image %1</source>
+        <translation>Impossibile leggere l'immagine %1</translation>
+    </message>
+    <message>
+        <source>Frame-set %1</source>
+        <translation>Frame-set %1</translation>
+    </message>
+    <message>
+        <source>No frame-set</source>
+        <translation>Nessun frame-set</translation>
+    </message>
+    <message>
+        <source>Camera %1</source>
+        <translation>Telecamera %1</translation>
+    </message>
+    <message>
+        <source>Mark %1 of %2</source>
+        <translation>Segna %1 di %2</translation>
+    </message>
+    <message>
+        <source>View</source>
+        <translation>Vista</translation>
+    </message>
+    <message numerus="yes">
+        <source>Accepted %n proposal(s)</source>
+        <translation><numerusform>Accettata %n proposta</numerusform><numerusform>Accettate %n proposte</numerusform></translation>
+    </message>
+    <message>
+        <source>Fusion</source>
+        <translation>Fusione</translation>
+    </message>
+    <message>
+        <source>&amp;Fusion on selected frame-sets</source>
+        <translation>&amp;Fusione sui frame-set selezionati</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Annulla</translation>
+    </message>
+</context>
+</TS>

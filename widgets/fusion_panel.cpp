@@ -1,0 +1,333 @@
+#include "fusion_panel.hpp"
+
+#include <cmath>
+#include <map>
+
+#include <QChart>
+#include <QChartView>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLineSeries>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QValueAxis>
+#include <QVBoxLayout>
+#include <QtConcurrent>
+
+#include "dataset/simulated_detector.hpp"
+#include "fusion/fusion_evaluation.hpp"
+#include "fusion/person_association.hpp"
+#include "pose/parts_detector.hpp"
+#include "pose/parts_model.hpp"
+
+namespace mvreid {
+
+FusionRunOutput runFusion(const Dataset& dataset, const Annotations& truth, const FusionRunRequest& request,
+                          const Progress& progress) {
+  FusionRunOutput out;
+  try {
+    FrameSetFusionOptions options;
+    options.fusion = request.fusion;
+    SimulatedDetectorOptions simulated;
+    simulated.k = request.fusion.k;
+    std::unique_ptr<PartsDetector> pbd;
+    DetectOptions detect;
+    FusionResults& results = out.results;
+    if (request.simulated) {
+      results.detector = kSimulatedDetectorName;
+      results.detectorOptions = simulatedDetectorOptionsToJson(simulated);
+    } else {
+      pbd = std::make_unique<PartsDetector>(readPartsModel(request.modelPath.toStdString()));
+      detect.topK = 200;
+      results.detector = "pbd";
+    }
+    results.dataset = dataset.name;
+    results.options = request.fusion;
+    results.cameras = dataset.cameras;
+    for (std::size_t i = 0; i < request.framesets.size(); ++i) {
+      progress.throwIfCancelled();
+      const FrameSet* fs = dataset.findFrameSet(request.framesets[i]);
+      if (!fs) continue;
+      progress(i, request.framesets.size(), "frame-set " + std::to_string(fs->index));
+      std::vector<ViewCandidates> candidates(dataset.cameras.size());
+      std::vector<std::vector<std::string>> owner(dataset.cameras.size());
+      for (std::size_t v = 0; v < dataset.cameras.size(); ++v) {
+        const std::string& cam = dataset.cameras[v];
+        if (request.simulated) {
+          for (auto& pc : simulateViewCandidatesByPerson(truth, fs->index, cam, simulated)) {
+            for (auto& c : pc.candidates) {
+              candidates[v].push_back(std::move(c));
+              owner[v].push_back(pc.person);
+            }
+          }
+        } else {
+          candidates[v] = pbd->detect(loadDatasetImage(dataset, *fs, cam), detect);
+        }
+      }
+      FrameSetFusionRecord record;
+      record.frameset = fs->index;
+      const auto fused = fuseFrameSet(dataset.rig, candidates, options);
+      for (std::size_t p = 0; p < fused.size(); ++p) {
+        FusedPersonRecord r = makePersonRecord(static_cast<int>(p), fused[p]);
+        for (std::size_t v = 0; v < owner.size(); ++v) {
+          const int c = fused[p].pose.chosen[v].index;
+          if (c >= 0 && c < static_cast<int>(owner[v].size())) r.sourcePerson[v] = owner[v][c];
+        }
+        record.people.push_back(std::move(r));
+      }
+      results.framesets.push_back(std::move(record));
+    }
+    results.complete = true;
+    progress(request.framesets.size(), request.framesets.size(), "evaluating");
+    out.report = evaluateFusionResults(truth, {results}).evaluation.report();
+  } catch (const Cancelled&) {
+    out.cancelled = true;
+  } catch (const std::exception& e) {
+    out.error = QString::fromStdString(e.what());
+  }
+  return out;
+}
+
+FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  auto* form = new QFormLayout();
+  method_ = new QComboBox(this);
+  method_->addItem(tr("Best detections"), QStringLiteral("best"));
+  method_->addItem(tr("Parts-cluster centroids"), QStringLiteral("centroid"));
+  method_->addItem(tr("Minimum reprojection error (MRE)"), QStringLiteral("mre"));
+  method_->setCurrentIndex(2);
+  k_ = new QSpinBox(this);
+  k_->setRange(1, 50);
+  k_->setValue(10);
+  flip_ = new QCheckBox(tr("Flip-aware (also try left/right exchanged)"), this);
+  robust_ = new QCheckBox(tr("Robust (drop a dominating view)"), this);
+  detector_ = new QComboBox(this);
+  detector_->addItem(tr("Simulated (from the annotations)"));
+  detector_->addItem(tr("Parts-based detector (PBD)"));
+  model_ = new QLineEdit(this);
+  model_->setPlaceholderText(tr("PARSE_model.mat"));
+  model_->setEnabled(false);
+  auto* browse = new QPushButton(tr("Browse..."), this);
+  browse->setEnabled(false);
+  connect(detector_, &QComboBox::currentIndexChanged, this, [this, browse](int i) {
+    model_->setEnabled(i == 1);
+    browse->setEnabled(i == 1);
+  });
+  connect(browse, &QPushButton::clicked, this, [this] {
+    const QString f = QFileDialog::getOpenFileName(this, tr("Parts model"), QString(), tr("MATLAB models (*.mat)"));
+    if (!f.isEmpty()) model_->setText(f);
+  });
+  auto* modelRow = new QHBoxLayout();
+  modelRow->addWidget(model_);
+  modelRow->addWidget(browse);
+  form->addRow(tr("Method"), method_);
+  form->addRow(tr("Candidates per view (k)"), k_);
+  form->addRow(QString(), flip_);
+  form->addRow(QString(), robust_);
+  form->addRow(tr("Detector"), detector_);
+  form->addRow(tr("Model"), modelRow);
+  layout->addLayout(form);
+
+  auto* buttons = new QHBoxLayout();
+  run_ = new QPushButton(tr("Run on selected frame-sets"), this);
+  cancel_ = new QPushButton(tr("Cancel"), this);
+  cancel_->setEnabled(false);
+  progress_ = new QProgressBar(this);
+  buttons->addWidget(run_);
+  buttons->addWidget(cancel_);
+  buttons->addWidget(progress_, 1);
+  layout->addLayout(buttons);
+  summary_ = new QLabel(this);
+  summary_->setWordWrap(true);
+  layout->addWidget(summary_);
+
+  auto* split = new QSplitter(Qt::Vertical, this);
+  table_ = new QTableWidget(this);
+  table_->setColumnCount(4);
+  table_->setHorizontalHeaderLabels({tr("Frame-set"), tr("PBD error (px)"), tr("Fused error (px)"), tr("MRE reprojection (px)")});
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  table_->verticalHeader()->hide();
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  connect(table_, &QTableWidget::cellClicked, this, [this](int row, int) {
+    emit frameSetActivated(table_->item(row, 0)->data(Qt::UserRole).toInt());
+  });
+  chart_ = new QChartView(this);
+  chart_->setObjectName("fusionChart");
+  chart_->setRenderHint(QPainter::Antialiasing);
+  chart_->setMinimumHeight(200);
+  split->addWidget(table_);
+  split->addWidget(chart_);
+  layout->addWidget(split, 1);
+
+  connect(run_, &QPushButton::clicked, this, &FusionPanel::start);
+  connect(cancel_, &QPushButton::clicked, this, &FusionPanel::cancel);
+  connect(&watcher_, &QFutureWatcher<FusionRunOutput>::finished, this, [this] {
+    output_ = watcher_.result();
+    showOutput();
+    emit finished();
+  });
+}
+
+FusionPanel::~FusionPanel() {
+  cancel();
+  watcher_.waitForFinished();
+}
+
+void FusionPanel::setDataset(const Dataset* dataset, const Annotations* truth) {
+  cancel();
+  watcher_.waitForFinished();
+  dataset_ = dataset;
+  truth_ = truth;
+  output_.reset();
+  table_->setRowCount(0);
+  chart_->setChart(new QChart());
+  summary_->clear();
+}
+
+void FusionPanel::setMethod(FusionMethod method) {
+  const int i = method_->findData(QString::fromUtf8(fusionMethodName(method).data()));
+  if (i >= 0) method_->setCurrentIndex(i);
+}
+
+FusionRunRequest FusionPanel::request() const {
+  FusionRunRequest r;
+  r.fusion.method = fusionMethodFromName(method_->currentData().toString().toStdString());
+  r.fusion.k = k_->value();
+  r.fusion.flipAware = flip_->isChecked();
+  r.fusion.robust = robust_->isChecked();
+  r.simulated = detector_->currentIndex() == 0;
+  r.modelPath = model_->text();
+  if (selection_) r.framesets = selection_();
+  if (r.framesets.empty() && dataset_) {
+    for (const auto& fs : dataset_->framesets) r.framesets.push_back(fs.index);
+  }
+  return r;
+}
+
+void FusionPanel::start() {
+  if (!dataset_ || !truth_ || running()) return;
+  const FusionRunRequest r = request();
+  if (!r.simulated && r.modelPath.isEmpty()) {
+    summary_->setText(tr("The parts-based detector needs a model file."));
+    return;
+  }
+  cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
+  progress_->setRange(0, static_cast<int>(r.framesets.size()));
+  progress_->setValue(0);
+  run_->setEnabled(false);
+  cancel_->setEnabled(true);
+  summary_->setText(tr("Running on %n frame-set(s)...", nullptr, static_cast<int>(r.framesets.size())));
+  // The worker sees copies, so the GUI may change the annotations meanwhile.
+  auto dataset = std::make_shared<Dataset>(*dataset_);
+  auto truth = std::make_shared<Annotations>(*truth_);
+  auto flag = cancelFlag_;
+  QPointer<QProgressBar> bar(progress_);
+  watcher_.setFuture(QtConcurrent::run([dataset, truth, r, flag, bar] {
+    Progress progress;
+    progress.cancel = flag.get();
+    progress.report = [bar](std::size_t done, std::size_t, const std::string&) {
+      QMetaObject::invokeMethod(bar, [bar, done] {
+        if (bar) bar->setValue(static_cast<int>(done));
+      }, Qt::QueuedConnection);
+    };
+    return runFusion(*dataset, *truth, r, progress);
+  }));
+}
+
+void FusionPanel::cancel() {
+  if (cancelFlag_) cancelFlag_->store(true);
+}
+
+void FusionPanel::waitForRun() {
+  watcher_.waitForFinished();
+  QCoreApplication::processEvents();
+}
+
+void FusionPanel::showOutput() {
+  run_->setEnabled(true);
+  cancel_->setEnabled(false);
+  if (!output_) return;
+  if (output_->cancelled) {
+    summary_->setText(tr("Cancelled."));
+    return;
+  }
+  if (!output_->error.isEmpty()) {
+    summary_->setText(tr("Failed: %1").arg(output_->error));
+    return;
+  }
+  progress_->setValue(progress_->maximum());
+  const PoseEvaluationReport& rep = output_->report;
+  const std::string fusedName = fusionSeriesName(output_->results);
+  // Per frame-set means of the per-picture series.
+  struct Sums {
+    double pbd = 0, fused = 0, mre = 0;
+    int npbd = 0, nfused = 0, nmre = 0;
+  };
+  std::map<int, Sums> rows;
+  auto seriesOf = [&](const std::string& name) -> const std::vector<double>* {
+    auto it = rep.perPictureErrorPx.find(name);
+    return it == rep.perPictureErrorPx.end() ? nullptr : &it->second;
+  };
+  const auto* pbd = seriesOf(kSingleCameraSeries);
+  const auto* fused = seriesOf(fusedName);
+  for (std::size_t i = 0; i < rep.pictures.size(); ++i) {
+    Sums& s = rows[rep.pictures[i].frameset];
+    if (pbd && i < pbd->size() && std::isfinite((*pbd)[i])) s.pbd += (*pbd)[i], ++s.npbd;
+    if (fused && i < fused->size() && std::isfinite((*fused)[i])) s.fused += (*fused)[i], ++s.nfused;
+    if (i < rep.reprojectionErrorPx.size() && std::isfinite(rep.reprojectionErrorPx[i])) s.mre += rep.reprojectionErrorPx[i], ++s.nmre;
+  }
+  table_->setRowCount(static_cast<int>(rows.size()));
+  int r = 0;
+  auto cell = [](double sum, int n) { return new QTableWidgetItem(n ? QString::number(sum / n, 'f', 1) : QStringLiteral("-")); };
+  for (const auto& [fs, s] : rows) {
+    auto* idx = new QTableWidgetItem(QString::number(fs));
+    idx->setData(Qt::UserRole, fs);
+    table_->setItem(r, 0, idx);
+    table_->setItem(r, 1, cell(s.pbd, s.npbd));
+    table_->setItem(r, 2, cell(s.fused, s.nfused));
+    table_->setItem(r, 3, cell(s.mre, s.nmre));
+    ++r;
+  }
+
+  auto* chart = new QChart();
+  chart->setTitle(tr("Pose error per picture (eq. 4.1)"));
+  auto addSeries = [&](const std::vector<double>* values, const QString& name, QColor color) {
+    if (!values) return;
+    auto* line = new QLineSeries(chart);
+    line->setName(name);
+    line->setColor(color);
+    for (std::size_t i = 0; i < values->size(); ++i) {
+      if (std::isfinite((*values)[i])) line->append(static_cast<double>(i + 1), (*values)[i]);
+    }
+    chart->addSeries(line);
+  };
+  addSeries(pbd, tr("Single-camera best detection"), QColor(31, 119, 180));
+  addSeries(fused, tr("Fused (%1)").arg(QString::fromStdString(fusedName)), QColor(214, 39, 40));
+  if (!rep.reprojectionErrorPx.empty()) addSeries(&rep.reprojectionErrorPx, tr("MRE reprojection error"), QColor(44, 160, 44));
+  chart->createDefaultAxes();
+  if (!chart->axes(Qt::Horizontal).isEmpty()) chart->axes(Qt::Horizontal).first()->setTitleText(tr("Picture"));
+  if (!chart->axes(Qt::Vertical).isEmpty()) chart->axes(Qt::Vertical).first()->setTitleText(tr("Error (px)"));
+  QChart* old = chart_->chart();
+  chart_->setChart(chart);
+  delete old;
+
+  const SeriesSummary* fs = rep.find(fusedName);
+  const SeriesSummary* single = rep.find(kSingleCameraSeries);
+  summary_->setText(tr("%1 pictures in %2 frame-set(s); mean pose error: single camera %3 px, fused %4 px")
+                        .arg(rep.pictures.size())
+                        .arg(output_->results.framesets.size())
+                        .arg(single ? single->meanTotalErrorPx : 0.0, 0, 'f', 1)
+                        .arg(fs ? fs->meanTotalErrorPx : 0.0, 0, 'f', 1));
+}
+
+}  // namespace mvreid
