@@ -1,6 +1,7 @@
 #include "fusion/mre_search.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -363,8 +364,12 @@ private:
       jb[j] *= scale_;
       remaining += jb[j];
     }
+    // Joints with the largest bound first: the cut comes after fewer eigen solves.
+    std::array<int, kJointCount> order;
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return jb[a] > jb[b]; });
     double value = 0.0;
-    for (int j = 0; j < kJointCount; ++j) {
+    for (int j : order) {
       value += jointError(p_, choice_, j, normals_[m_][j], observers_[m_][j]);
       remaining -= jb[j];
       if (value + std::max(0.0, remaining) > bestValue_) return;
