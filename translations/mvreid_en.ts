@@ -556,5 +556,168 @@
         <source>&amp;Cancel</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Matching</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&amp;Matching</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>mvreid::MatchingPanel</name>
+    <message>
+        <source>Descriptor default</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Skeleton parts matching (SPM)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Full skeleton matching (FSM)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>FSM, same camera</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Annotated skeletons</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Fused skeletons (last fusion run)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Gallery frame-sets, e.g. 0 or 0-2,5, or per person p1:0;p2:3</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Descriptors</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Distance</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Strategy</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Skeletons</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Gallery</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Theta</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Head</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Upper torso</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Arms</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Hands</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Lower torso</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Legs</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Feet</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>From detection rates</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Run matching</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Method</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Rank-1 (%)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>nAUC (%)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>mAP (%)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Queries</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Choose at least one descriptor.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Matching...</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>%n method(s) evaluated</source>
+        <translation><numerusform>%n method evaluated</numerusform><numerusform>%n methods evaluated</numerusform></translation>
+    </message>
+    <message>
+        <source>Cumulative matching characteristic</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Rank</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Recognition rate (%)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Frame-set</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Person</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>#%1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>absent</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 </TS>

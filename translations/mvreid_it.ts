@@ -556,5 +556,168 @@
         <source>&amp;Cancel</source>
         <translation>&amp;Annulla</translation>
     </message>
+    <message>
+        <source>Matching</source>
+        <translation>Confronto</translation>
+    </message>
+    <message>
+        <source>&amp;Matching</source>
+        <translation>&amp;Confronto</translation>
+    </message>
+</context>
+<context>
+    <name>mvreid::MatchingPanel</name>
+    <message>
+        <source>Descriptor default</source>
+        <translation>Predefinita del descrittore</translation>
+    </message>
+    <message>
+        <source>Skeleton parts matching (SPM)</source>
+        <translation>Confronto per parti dello scheletro (SPM)</translation>
+    </message>
+    <message>
+        <source>Full skeleton matching (FSM)</source>
+        <translation>Confronto dello scheletro intero (FSM)</translation>
+    </message>
+    <message>
+        <source>FSM, same camera</source>
+        <translation>FSM, stessa telecamera</translation>
+    </message>
+    <message>
+        <source>Annotated skeletons</source>
+        <translation>Scheletri annotati</translation>
+    </message>
+    <message>
+        <source>Fused skeletons (last fusion run)</source>
+        <translation>Scheletri fusi (ultima fusione)</translation>
+    </message>
+    <message>
+        <source>Gallery frame-sets, e.g. 0 or 0-2,5, or per person p1:0;p2:3</source>
+        <translation>Frame-set della galleria, ad es. 0 oppure 0-2,5, o per persona p1:0;p2:3</translation>
+    </message>
+    <message>
+        <source>Descriptors</source>
+        <translation>Descrittori</translation>
+    </message>
+    <message>
+        <source>Distance</source>
+        <translation>Distanza</translation>
+    </message>
+    <message>
+        <source>Strategy</source>
+        <translation>Strategia</translation>
+    </message>
+    <message>
+        <source>Skeletons</source>
+        <translation>Scheletri</translation>
+    </message>
+    <message>
+        <source>Gallery</source>
+        <translation>Galleria</translation>
+    </message>
+    <message>
+        <source>Theta</source>
+        <translation>Theta</translation>
+    </message>
+    <message>
+        <source>Head</source>
+        <translation>Testa</translation>
+    </message>
+    <message>
+        <source>Upper torso</source>
+        <translation>Busto superiore</translation>
+    </message>
+    <message>
+        <source>Arms</source>
+        <translation>Braccia</translation>
+    </message>
+    <message>
+        <source>Hands</source>
+        <translation>Mani</translation>
+    </message>
+    <message>
+        <source>Lower torso</source>
+        <translation>Busto inferiore</translation>
+    </message>
+    <message>
+        <source>Legs</source>
+        <translation>Gambe</translation>
+    </message>
+    <message>
+        <source>Feet</source>
+        <translation>Piedi</translation>
+    </message>
+    <message>
+        <source>From detection rates</source>
+        <translation>Dai tassi di rilevamento</translation>
+    </message>
+    <message>
+        <source>Run matching</source>
+        <translation>Esegui il confronto</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Metodo</translation>
+    </message>
+    <message>
+        <source>Rank-1 (%)</source>
+        <translation>Rango 1 (%)</translation>
+    </message>
+    <message>
+        <source>nAUC (%)</source>
+        <translation>nAUC (%)</translation>
+    </message>
+    <message>
+        <source>mAP (%)</source>
+        <translation>mAP (%)</translation>
+    </message>
+    <message>
+        <source>Queries</source>
+        <translation>Interrogazioni</translation>
+    </message>
+    <message>
+        <source>Choose at least one descriptor.</source>
+        <translation>Scegli almeno un descrittore.</translation>
+    </message>
+    <message>
+        <source>Matching...</source>
+        <translation>Confronto in corso...</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>Non riuscito: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n method(s) evaluated</source>
+        <translation><numerusform>%n metodo valutato</numerusform><numerusform>%n metodi valutati</numerusform></translation>
+    </message>
+    <message>
+        <source>Cumulative matching characteristic</source>
+        <translation>Caratteristica cumulativa di corrispondenza (CMC)</translation>
+    </message>
+    <message>
+        <source>Rank</source>
+        <translation>Rango</translation>
+    </message>
+    <message>
+        <source>Recognition rate (%)</source>
+        <translation>Tasso di riconoscimento (%)</translation>
+    </message>
+    <message>
+        <source>Frame-set</source>
+        <translation>Frame-set</translation>
+    </message>
+    <message>
+        <source>Person</source>
+        <translation>Persona</translation>
+    </message>
+    <message>
+        <source>#%1</source>
+        <translation>#%1</translation>
+    </message>
+    <message>
+        <source>absent</source>
+        <translation>assente</translation>
+    </message>
 </context>
 </TS>

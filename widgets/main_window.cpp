@@ -30,6 +30,8 @@
 #include "widgets/annotation_session.hpp"
 #include "widgets/frameset_browser.hpp"
 #include "widgets/fusion_panel.hpp"
+#include "widgets/matching_panel.hpp"
+#include "fusion/fusion_evaluation.hpp"
 #include "widgets/image_cache.hpp"
 #include "widgets/scene_builder.hpp"
 #include "widgets/scene_view.hpp"
@@ -145,6 +147,7 @@ void MainWindow::createDocks() {
   sequenceBox_->setChecked(sequence_);
   connect(sequenceBox_, &QCheckBox::toggled, this, &MainWindow::setSequenceMode);
   jointList_ = new QListWidget(annot);
+  jointList_->setObjectName("jointList");
   for (int j = 0; j < kJointCount; ++j) {
     jointList_->addItem(QCoreApplication::translate("joints", jointLabel(j).data()));
   }
@@ -165,8 +168,21 @@ void MainWindow::createDocks() {
   connect(fusion_, &FusionPanel::finished, this, [this] {
     refreshFrameSet();
     refreshStates();
+    const auto& out = fusion_->output();
+    if (out && out->error.isEmpty() && !out->cancelled) {
+      std::optional<std::array<double, kJointGroupCount>> rates;
+      if (const SeriesSummary* s = out->report.find(fusionSeriesName(out->results))) rates = s->theta;
+      matching_->setFusion(&out->results, rates);
+    }
   });
-  addDock("fusion", tr("Fusion"), fusion_, Qt::BottomDockWidgetArea);
+  auto* fusionDock = addDock("fusion", tr("Fusion"), fusion_, Qt::BottomDockWidgetArea);
+
+  matching_ = new MatchingPanel(this);
+  matching_->setObjectName("matching");
+  connect(matching_, &MatchingPanel::frameSetActivated, this, &MainWindow::setCurrentFrameSet);
+  auto* matchingDock = addDock("matching", tr("Matching"), matching_, Qt::BottomDockWidgetArea);
+  tabifyDockWidget(fusionDock, matchingDock);
+  fusionDock->raise();
 
   undoView_ = new QUndoView(session_->undoStack(), this);
   undoView_->setObjectName("history");
@@ -274,6 +290,12 @@ void MainWindow::createActions() {
     showPanel("fusion");
     fusion_->start();
   });
+  QAction* match = run->addAction(tr("&Matching"));
+  match->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_M));
+  connect(match, &QAction::triggered, this, [this] {
+    showPanel("matching");
+    matching_->start();
+  });
   QAction* stop = run->addAction(tr("&Cancel"));
   stop->setShortcut(QKeySequence(Qt::Key_Escape));
   connect(stop, &QAction::triggered, fusion_, &FusionPanel::cancel);
@@ -359,6 +381,7 @@ bool MainWindow::openCalibration(const QString& path, const std::vector<std::str
     frameset_ = -1;
     browser_->setDataset(nullptr);
     fusion_->setDataset(nullptr, nullptr);
+    matching_->setDataset(nullptr, nullptr);
     personBox_->clear();
     showRig(rig, QFileInfo(path).fileName());
     statusBar()->showMessage(tr("Opened calibration %1").arg(path), 5000);
@@ -403,6 +426,7 @@ bool MainWindow::openDataset(const QString& folder, QString* error) {
     showRig(dataset_->rig, title);
     browser_->setDataset(dataset_.get());
     fusion_->setDataset(dataset_.get(), &session_->annotations());
+    matching_->setDataset(dataset_.get(), &session_->annotations());
     refreshStates();
     frameset_ = -1;
     if (!dataset_->framesets.empty()) {

@@ -19,6 +19,7 @@
 #include "widgets/annotation_session.hpp"
 #include "widgets/frameset_browser.hpp"
 #include "widgets/fusion_panel.hpp"
+#include "widgets/matching_panel.hpp"
 #include "widgets/camera_view.hpp"
 #include "widgets/main_window.hpp"
 #include "widgets/scene_builder.hpp"
@@ -262,6 +263,46 @@ private slots:
     }
     // The fused overlay is now drawn in the views.
     QVERIFY(w.cameraView(0)->overlayVisible(OverlayKind::Fused));
+  }
+
+  void matchingDrawsCmc() {
+    MainWindow w;
+    w.resize(1400, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openDataset(QString::fromStdString(demo_.string())));
+    MatchingPanel* panel = w.matchingPanel();
+    panel->setDescriptors({DescriptorKind::HistHsv});
+    w.showPanel("matching");
+    QSignalSpy done(panel, &MatchingPanel::finished);
+    panel->start();
+    QVERIFY(done.wait(120000));
+    QVERIFY(panel->output());
+    QVERIFY2(panel->output()->error.isEmpty(), qPrintable(panel->output()->error));
+    QCOMPARE(panel->output()->methods.size(), std::size_t(1));
+    const ReidEvaluation& ev = panel->output()->methods.front().evaluation;
+    const auto& rate = ev.metrics.cmc.rate;
+    QCOMPARE(static_cast<int>(rate.size()), ev.metrics.galleryIdentities);
+    QVERIFY(ev.metrics.queries > 0);
+    for (std::size_t r = 1; r < rate.size(); ++r) QVERIFY(rate[r] >= rate[r - 1]);
+    QVERIFY(std::abs(rate.back() - 1.0) < 1e-12);
+    // The chart holds that curve and is drawn: the series colour appears in the panel's image.
+    const auto series = panel->chart()->chart()->series();
+    QCOMPARE(series.size(), 1);
+    auto* line = qobject_cast<QLineSeries*>(series.front());
+    QVERIFY(line);
+    QCOMPARE(line->count(), static_cast<int>(rate.size()));
+    for (int i = 0; i < line->count(); ++i) QVERIFY(std::abs(line->at(i).y() - 100.0 * rate[static_cast<std::size_t>(i)]) < 1e-9);
+    QTest::qWait(50);
+    const QImage image = panel->chart()->grab().toImage();
+    const QColor c = line->color();
+    int hits = 0;
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x)
+        if (test::colorNear(image.pixel(x, y), c.red(), c.green(), c.blue(), 30)) ++hits;
+    QVERIFY2(hits > 20, qPrintable(QString("CMC curve pixels: %1").arg(hits)));
+    QCOMPARE(panel->summary()->rowCount(), 1);
+    QCOMPARE(panel->rankings()->rowCount(), static_cast<int>(ev.queries.size()));
   }
 };
 

@@ -104,7 +104,7 @@ private slots:
       QStringList menus;
       for (QAction* a : w.menuBar()->actions()) menus << a->text();
       QVERIFY2(menus.contains("&Modifica") && menus.contains("&Aiuto"), qPrintable(menus.join(",")));
-      const auto* joints = w.findChild<QListWidget*>();
+      const auto* joints = w.findChild<QListWidget*>("jointList");
       QVERIFY(joints);
       QCOMPARE(joints->item(0)->text(), QString("Testa"));
       QCOMPARE(joints->item(13)->text(), QString("Caviglia sinistra"));

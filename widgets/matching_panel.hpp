@@ -1,0 +1,107 @@
+#pragma once
+// Matching panel (§3.3, §4.2.2): descriptors, distance, strategy (SPM, FSM), theta per joint
+// group (editable, or the detection rates of the last fusion run), the gallery frame-sets;
+// runs in the background over the annotated or fused skeletons, then shows the CMC curves of
+// the chosen descriptors, a Table 4.2-style summary and a ranking browser per query.
+
+#include <array>
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <QFutureWatcher>
+#include <QWidget>
+
+#include "dataset/annotations.hpp"
+#include "dataset/dataset.hpp"
+#include "features/descriptor.hpp"
+#include "fusion/fusion_result_io.hpp"
+#include "reid/reid_evaluation.hpp"
+#include "skeleton/skeleton.hpp"
+
+class QChartView;
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QListWidget;
+class QPushButton;
+class QTableWidget;
+
+namespace mvreid {
+
+struct MatchingRunRequest {
+  std::vector<DescriptorKind> descriptors;
+  std::optional<DistanceKind> distance;  // nullopt: each descriptor's default
+  MatchingStrategy strategy = MatchingStrategy::Spm;
+  std::array<double, kJointGroupCount> groupTheta = defaultGroupTheta();
+  std::string gallery = "0";  // parseGallerySelection syntax
+  bool useFusion = false;
+};
+
+struct MatchingMethodResult {
+  QString name;  // e.g. "hist-hsv / correlation / spm"
+  ReidEvaluation evaluation;
+};
+
+struct MatchingRunOutput {
+  std::vector<MatchingMethodResult> methods;
+  QString error;
+};
+
+// The work of one run, callable without GUI.
+MatchingRunOutput runMatching(const Dataset& dataset, const Annotations& annotations, const FusionResults* fusion,
+                              const MatchingRunRequest& request);
+
+class MatchingPanel : public QWidget {
+  Q_OBJECT
+public:
+  explicit MatchingPanel(QWidget* parent = nullptr);
+  ~MatchingPanel() override;
+
+  void setDataset(const Dataset* dataset, const Annotations* annotations);
+  // The last fusion results and their per-group detection rates (for theta), if any.
+  void setFusion(const FusionResults* results, std::optional<std::array<double, kJointGroupCount>> detectionRates);
+
+  MatchingRunRequest request() const;
+  void setDescriptors(const std::vector<DescriptorKind>& kinds);
+  void start();
+  bool running() const { return watcher_.isRunning(); }
+  void waitForRun();
+
+  const std::optional<MatchingRunOutput>& output() const { return output_; }
+  QChartView* chart() const { return chart_; }
+  QTableWidget* summary() const { return summary_; }
+  QTableWidget* rankings() const { return rankings_; }
+
+signals:
+  void finished();
+  void frameSetActivated(int index);
+
+private:
+  void showOutput();
+  void showRankings(int method);
+
+  const Dataset* dataset_ = nullptr;
+  const Annotations* annotations_ = nullptr;
+  const FusionResults* fusion_ = nullptr;
+  std::optional<std::array<double, kJointGroupCount>> rates_;
+  QListWidget* descriptors_;
+  QComboBox* distance_;
+  QComboBox* strategy_;
+  QComboBox* source_;
+  QLineEdit* gallery_;
+  QTableWidget* theta_;
+  QPushButton* thetaFromRates_;
+  QPushButton* run_;
+  QLabel* status_;
+  QChartView* chart_;
+  QTableWidget* summary_;
+  QComboBox* rankingMethod_;
+  QTableWidget* rankings_;
+  QFutureWatcher<MatchingRunOutput> watcher_;
+  std::optional<MatchingRunOutput> output_;
+};
+
+}  // namespace mvreid
