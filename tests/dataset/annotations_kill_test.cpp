@@ -53,7 +53,10 @@ TEST(AnnotationsKill, SigkillNeverLeavesATornFile) {
   test::TempDir tmp;
   const fs::path file = tmp / "annotations.json";
   std::mt19937 rng(2024);
-  std::uniform_int_distribution<int> delayUs(1000, 30000);
+  // The kill comes at a random moment after the child's first completed save, so every life
+  // makes progress however slow fsync is on a loaded machine, and kills land anywhere in the
+  // save cycle (mid-write, mid-fsync, mid-rename, between saves).
+  std::uniform_int_distribution<int> delayUs(0, 20000);
   const int kills = 900;
   long lastSaved = 0;
   int killedMidSave = 0;
@@ -71,21 +74,21 @@ TEST(AnnotationsKill, SigkillNeverLeavesATornFile) {
       }
     }
     ::close(fds[1]);
+    long first = 0;
+    ASSERT_EQ(::read(fds[0], &first, sizeof first), static_cast<ssize_t>(sizeof first)) << "kill " << k << ": child died before saving";
+    long reported = first;
     std::this_thread::sleep_for(std::chrono::microseconds(delayUs(rng)));
     ::kill(pid, SIGKILL);
     int status = 0;
     ::waitpid(pid, &status, 0);
     ASSERT_TRUE(WIFSIGNALED(status)) << "child exited by itself with status " << WEXITSTATUS(status);
     // Every report that reached the pipe is a save that completed.
-    long reported = lastSaved, n = 0;
+    long n = 0;
     while (::read(fds[0], &n, sizeof n) == sizeof n) reported = n;
     ::close(fds[0]);
 
     Annotations onDisk;
-    if (!fs::exists(file)) {
-      ASSERT_EQ(reported, 0) << "kill " << k << ": saves were reported but no file exists";
-      continue;
-    }
+    ASSERT_TRUE(fs::exists(file)) << "kill " << k << ": saves were reported but no file exists";
     ASSERT_NO_THROW(onDisk = loadAnnotations(file)) << "kill " << k << ": torn file";
     const long count = editCountOf(onDisk);
     // The last reported save, or one more whose rename landed just before the kill.
@@ -106,8 +109,7 @@ TEST(AnnotationsKill, SigkillNeverLeavesATornFile) {
       }
     EXPECT_LE(others, 1) << "kill " << k;
   }
-  // Each save fsyncs, so a child manages a few saves per life; enough lives must see saves.
-  EXPECT_GT(lastSaved, kills / 4) << "the child made too little progress to test anything";
+  EXPECT_GE(lastSaved, kills) << "every life saves at least once";
   RecordProperty("kills", kills);
   RecordProperty("edits", static_cast<int>(lastSaved));
   std::printf("%d kills, %ld edits saved, %d kills landed between rename and report\n", kills, lastSaved, killedMidSave);
