@@ -150,7 +150,7 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   summary_->setWordWrap(true);
   layout->addWidget(summary_);
 
-  auto* split = new QSplitter(Qt::Vertical, this);
+  auto* split = new QSplitter(Qt::Horizontal, this);
   table_ = new QTableWidget(this);
   table_->setColumnCount(4);
   table_->setHorizontalHeaderLabels({tr("Frame-set"), tr("PBD error (px)"), tr("Fused error (px)"), tr("MRE reprojection (px)")});
@@ -164,7 +164,7 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   chart_ = new QChartView(this);
   chart_->setObjectName("fusionChart");
   chart_->setRenderHint(QPainter::Antialiasing);
-  chart_->setMinimumHeight(200);
+  chart_->setMinimumHeight(140);
   split->addWidget(table_);
   split->addWidget(chart_);
   layout->addWidget(split, 1);

@@ -62,7 +62,7 @@ enum EditAction { ClearJoint, ToggleVisibility, SwapLeftRight, AcceptProposal };
 
 }  // namespace
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+MainWindow::MainWindow(QWidget* parent, bool restoreLayout) : QMainWindow(parent) {
   setObjectName("MainWindow");
   setWindowTitle(tr("mvreid studio"));
   setDockNestingEnabled(true);
@@ -96,15 +96,26 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->addPermanentWidget(statusTool_);
 
   resize(1280, 800);
-  resizeDocks({docks_["scene"]}, {440}, Qt::Horizontal);
-  QSettings settings;
-  restoreGeometry(settings.value("window/geometry").toByteArray());
-  restoreState(settings.value("window/state").toByteArray());
+  if (restoreLayout) {
+    QSettings settings;
+    restoreGeometry(settings.value("window/geometry").toByteArray());
+    layoutRestored_ = restoreState(settings.value("window/state").toByteArray());
+  }
   refreshStatus();
 }
 
 MainWindow::~MainWindow() {
   if (session_->hasUnsavedChanges()) session_->saveNow();
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  if (!layoutRestored_) {
+    // Default proportions, once the window has its size: views first, panels beside and below.
+    layoutRestored_ = true;
+    resizeDocks({docks_["scene"]}, {width() / 3}, Qt::Horizontal);
+    resizeDocks({docks_["fusion"]}, {height() / 3}, Qt::Vertical);
+  }
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

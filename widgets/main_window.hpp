@@ -41,7 +41,8 @@ class SceneView;
 class MainWindow : public QMainWindow {
   Q_OBJECT
 public:
-  explicit MainWindow(QWidget* parent = nullptr);
+  // `restoreLayout` false ignores the saved dock layout (reproducible screenshots).
+  explicit MainWindow(QWidget* parent = nullptr, bool restoreLayout = true);
   ~MainWindow() override;
 
   // Shows the cameras of a calibration file (optionally only `cameras`, in that order).
@@ -87,6 +88,7 @@ public:
 
 protected:
   void closeEvent(QCloseEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
 private:
   void createDocks();
@@ -116,6 +118,7 @@ private:
   std::string person_;
   int armed_ = 0;
   bool sequence_ = true;
+  bool layoutRestored_ = false;
   int enlarged_ = -1;
 
   AnnotationSession* session_ = nullptr;

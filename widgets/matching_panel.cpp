@@ -108,11 +108,11 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   buttons->addWidget(status_, 1);
   layout->addLayout(buttons);
 
-  auto* split = new QSplitter(Qt::Vertical, this);
+  auto* split = new QSplitter(Qt::Horizontal, this);
   chart_ = new QChartView(this);
   chart_->setObjectName("cmcChart");
   chart_->setRenderHint(QPainter::Antialiasing);
-  chart_->setMinimumHeight(200);
+  chart_->setMinimumHeight(140);
   summary_ = new QTableWidget(this);
   summary_->setColumnCount(5);
   summary_->setHorizontalHeaderLabels({tr("Method"), tr("Rank-1 (%)"), tr("nAUC (%)"), tr("mAP (%)"), tr("Queries")});

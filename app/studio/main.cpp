@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
   parser.addOptions({calibrationOpt, camerasOpt, datasetOpt, framesetOpt, demoOpt, screenshotOpt, panelOpt, sizeOpt, languageOpt});
   parser.process(app);
 
-  mvreid::MainWindow window;
+  mvreid::MainWindow window(nullptr, !parser.isSet(screenshotOpt));
   QString error;
   bool ok = true;
   if (parser.isSet(datasetOpt)) {
