@@ -164,6 +164,8 @@ IT = {
     "Recognition rate (%)": "Tasso di riconoscimento (%)",
     "#%1": "#%1",
     "absent": "assente",
+    "Before --screenshot: run fusion and/or matching (comma separated) on all frame-sets.":
+        "Prima di --screenshot: esegue fusione e/o confronto (separati da virgole) su tutti i frame-set.",
     "Head": "Testa",
     "Neck": "Collo",
     "Right shoulder": "Spalla destra",

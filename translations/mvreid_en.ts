@@ -101,6 +101,10 @@
         <source>Window size for --screenshot, WxH.</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Before --screenshot: run fusion and/or matching (comma separated) on all frame-sets.</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>mvreid::AnnotationSession</name>

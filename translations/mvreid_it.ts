@@ -101,6 +101,10 @@
         <source>Window size for --screenshot, WxH.</source>
         <translation>Dimensione della finestra per --screenshot, LxA.</translation>
     </message>
+    <message>
+        <source>Before --screenshot: run fusion and/or matching (comma separated) on all frame-sets.</source>
+        <translation>Prima di --screenshot: esegue fusione e/o confronto (separati da virgole) su tutti i frame-set.</translation>
+    </message>
 </context>
 <context>
     <name>mvreid::AnnotationSession</name>

@@ -14,7 +14,10 @@
 #include <QThread>
 #include <QWindow>
 
+#include "widgets/frameset_browser.hpp"
+#include "widgets/fusion_panel.hpp"
 #include "widgets/main_window.hpp"
+#include "widgets/matching_panel.hpp"
 #include "widgets/scene_view.hpp"
 
 namespace {
@@ -47,7 +50,8 @@ void installTranslators(QApplication& app, const QString& requested) {
   if (language.isEmpty()) language = QLocale::system().name();
   const QLocale locale(language);
   auto* studio = new QTranslator(&app);
-  if (studio->load(locale, "mvreid", "_", ":/i18n")) {
+  // English is the fallback: its catalogue only supplies the plural forms.
+  if (studio->load(locale, "mvreid", "_", ":/i18n") || studio->load(":/i18n/mvreid_en.qm")) {
     QApplication::installTranslator(studio);
   }
   auto* qt = new QTranslator(&app);
@@ -88,9 +92,10 @@ int main(int argc, char** argv) {
   const QCommandLineOption demoOpt("demo", QApplication::translate("main", "Open the built-in demo folder."), "folder");
   const QCommandLineOption screenshotOpt("screenshot", QApplication::translate("main", "Render into a PNG file and exit."), "png");
   const QCommandLineOption panelOpt("panel", QApplication::translate("main", "With --screenshot: only this panel (%1).").arg(mvreid::MainWindow::panelNames().join(", ")), "name");
+  const QCommandLineOption runOpt("run", QApplication::translate("main", "Before --screenshot: run fusion and/or matching (comma separated) on all frame-sets."), "what");
   const QCommandLineOption languageOpt("language", QApplication::translate("main", "User interface language (en, it); default: the system's."), "code");
   const QCommandLineOption sizeOpt("size", QApplication::translate("main", "Window size for --screenshot, WxH."), "WxH", "1280x800");
-  parser.addOptions({calibrationOpt, camerasOpt, datasetOpt, framesetOpt, demoOpt, screenshotOpt, panelOpt, sizeOpt, languageOpt});
+  parser.addOptions({calibrationOpt, camerasOpt, datasetOpt, framesetOpt, demoOpt, screenshotOpt, panelOpt, sizeOpt, languageOpt, runOpt});
   parser.process(app);
 
   mvreid::MainWindow window(nullptr, !parser.isSet(screenshotOpt));
@@ -134,6 +139,22 @@ int main(int argc, char** argv) {
     window.show();
     if (!panel.isEmpty()) window.showPanel(panel);
     settle(window);
+    for (const QString& what : parser.value(runOpt).split(',', Qt::SkipEmptyParts)) {
+      if (!window.dataset()) break;
+      std::vector<int> all;
+      for (const auto& fs : window.dataset()->framesets) all.push_back(fs.index);
+      window.browser()->selectFrameSets(all);
+      if (what == QLatin1String("fusion")) {
+        window.fusionPanel()->start();
+        window.fusionPanel()->waitForRun();
+      } else if (what == QLatin1String("matching")) {
+        window.matchingPanel()->start();
+        window.matchingPanel()->waitForRun();
+      } else {
+        qCritical("unknown --run %s (fusion, matching)", qPrintable(what));
+        return 2;
+      }
+    }
     window.waitForImages();
     settle(window);
     const QImage image = window.screenshot(panel);
