@@ -56,14 +56,14 @@ std::vector<int> parseList(const std::string& text, const std::string& field) {
 
 GallerySelection parseGallerySelection(const std::string& text, const std::string& field) {
   GallerySelection g;
-  if (text.find('=') == std::string::npos) {
+  if (text.find_first_of("=:") == std::string::npos) {
     g.all = parseList(text, field);
   } else {
     std::stringstream ss(text);
     std::string item;
     while (std::getline(ss, item, ';')) {
       if (item.empty()) continue;
-      const auto eq = item.find('=');
+      const auto eq = item.find_first_of("=:");
       if (eq == std::string::npos || eq == 0)
         throw Error("", "", field, "expected person=frame-sets (e.g. p1=0,4;p2=3) but got \"" + item + "\"");
       auto& list = g.perPerson[item.substr(0, eq)];

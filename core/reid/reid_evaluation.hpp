@@ -56,7 +56,8 @@ struct GallerySelection {
   int framesetCount() const;
 };
 
-// Parses "0-2,7" (frame-sets for everybody) or "p1=0,4;p2=3" (per person, ';'-separated);
+// Parses "0-2,7" (frame-sets for everybody) or "p1=0,4;p2=3" (per person, ';'-separated,
+// ":" accepted for "=");
 // throws Error naming `field`.
 GallerySelection parseGallerySelection(const std::string& text, const std::string& field = "gallery");
 

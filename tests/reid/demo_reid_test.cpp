@@ -69,6 +69,7 @@ TEST(DemoReid, HandPickedFrameSetsPerPerson) {
   EXPECT_THROW(parseGallerySelection("p1=x"), Error);
   EXPECT_THROW(parseGallerySelection("=3"), Error);
   EXPECT_EQ(parseGallerySelection("0-2,7").all, (std::vector<int>{0, 1, 2, 7}));
+  EXPECT_EQ(parseGallerySelection("p1:0;p2:3-4").perPerson.at("p2"), (std::vector<int>{3, 4}));
 }
 
 TEST(DemoReid, CliPrintsMetricsAndTable) {
