@@ -137,7 +137,7 @@ IT = {
     "FSM, same camera": "FSM, stessa telecamera",
     "Annotated skeletons": "Scheletri annotati",
     "Fused skeletons (last fusion run)": "Scheletri fusi (ultima fusione)",
-    "Gallery frame-sets, e.g. 0 or 0-2,5, or per person p1:0;p2:3": "Frame-set della galleria, ad es. 0 oppure 0-2,5, o per persona p1:0;p2:3",
+    "Gallery frame-sets, e.g. 0 or 0-2,5, or per person p1=0;p2=3": "Frame-set della galleria, ad es. 0 oppure 0-2,5, o per persona p1:0;p2:3",
     "Descriptors": "Descrittori",
     "Distance": "Distanza",
     "Strategy": "Strategia",

@@ -596,10 +596,6 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Gallery frame-sets, e.g. 0 or 0-2,5, or per person p1:0;p2:3</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>Descriptors</source>
         <translation type="unfinished" />
     </message>
@@ -721,6 +717,10 @@
     </message>
     <message>
         <source>absent</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Gallery frame-sets, e.g. 0 or 0-2,5, or per person p1=0;p2=3</source>
         <translation type="unfinished" />
     </message>
 </context>

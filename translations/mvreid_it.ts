@@ -596,10 +596,6 @@
         <translation>Scheletri fusi (ultima fusione)</translation>
     </message>
     <message>
-        <source>Gallery frame-sets, e.g. 0 or 0-2,5, or per person p1:0;p2:3</source>
-        <translation>Frame-set della galleria, ad es. 0 oppure 0-2,5, o per persona p1:0;p2:3</translation>
-    </message>
-    <message>
         <source>Descriptors</source>
         <translation>Descrittori</translation>
     </message>
@@ -722,6 +718,10 @@
     <message>
         <source>absent</source>
         <translation>assente</translation>
+    </message>
+    <message>
+        <source>Gallery frame-sets, e.g. 0 or 0-2,5, or per person p1=0;p2=3</source>
+        <translation>Frame-set della galleria, ad es. 0 oppure 0-2,5, o per persona p1:0;p2:3</translation>
     </message>
 </context>
 </TS>

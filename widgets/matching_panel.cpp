@@ -73,7 +73,7 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   source_->addItem(tr("Annotated skeletons"));
   source_->addItem(tr("Fused skeletons (last fusion run)"));
   gallery_ = new QLineEdit(QStringLiteral("0"), this);
-  gallery_->setToolTip(tr("Gallery frame-sets, e.g. 0 or 0-2,5, or per person p1:0;p2:3"));
+  gallery_->setToolTip(tr("Gallery frame-sets, e.g. 0 or 0-2,5, or per person p1=0;p2=3"));
   form->addRow(tr("Descriptors"), descriptors_);
   form->addRow(tr("Distance"), distance_);
   form->addRow(tr("Strategy"), strategy_);
