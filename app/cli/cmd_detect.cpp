@@ -6,12 +6,13 @@
 #include <iostream>
 #include <memory>
 
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/core.hpp>
 
 #include "cli/command.hpp"
 #include "pose/parts_detector.hpp"
 #include "skeleton/skeleton.hpp"
 #include "util/error.hpp"
+#include "util/image_file.hpp"
 
 namespace mvreid::cli {
 namespace {
@@ -52,10 +53,9 @@ void runDetect(const DetectCliOptions& o) {
 
   nlohmann::json out = nlohmann::json::array();
   for (const auto& path : o.images) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) throw Error(path, "", "", "cannot read image: no such file");
-    const cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
-    if (image.empty()) throw Error(path, "", "", "cannot read image: not a decodable image");
+    // Checked reading: a truncated JPEG, a 16-bit or grey image fails with the reason instead of
+    // being decoded into something the detector would silently run on.
+    const cv::Mat image = readColourImage(path);
     DetectionTimings t;
     std::vector<PartsDetection> dets;
     if (o.all && !o.downscale) {

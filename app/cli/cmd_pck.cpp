@@ -3,12 +3,13 @@
 #include <cstdio>
 #include <memory>
 
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/core.hpp>
 
 #include "cli/command.hpp"
 #include "pose/parse_evaluation.hpp"
 #include "pose/parts_detector.hpp"
 #include "util/error.hpp"
+#include "util/image_file.hpp"
 
 namespace mvreid::cli {
 namespace {
@@ -52,8 +53,9 @@ void runPck(const PckOptions& o) {
     char name[32];
     std::snprintf(name, sizeof name, "im%04d.jpg", id);
     const auto path = dir / name;
-    const cv::Mat image = cv::imread(path.string(), cv::IMREAD_COLOR);
-    if (image.empty()) throw Error(path.string(), "", "", "cannot read image");
+    // Grey images are accepted here (converted to colour), as the benchmark sets may hold some;
+    // truncated or undecodable ones fail with the reason.
+    const cv::Mat image = readColourImage(path, ImageReadOptions{.allowGrey = true});
     const auto cands = detector.detect(image, opt);
     truth.push_back(labels[id - 1]);
     if (cands.empty()) {
