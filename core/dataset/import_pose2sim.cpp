@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
@@ -45,9 +46,14 @@ Dataset importPose2Sim(const Pose2SimImportOptions& options, const fs::path& out
   const std::vector<int> jpeg = {cv::IMWRITE_JPEG_QUALITY, 95};
   std::vector<CameraStream> streams;
   double fpsUsed = 0;
+  // FFmpeg reports a damaged file on stderr on its own, beside our one message; keep it quiet
+  // unless the user asked for its log.
+  ::setenv("OPENCV_FFMPEG_LOGLEVEL", "0", 0);
   for (std::size_t c = 0; c < videos.size(); ++c) {
     cv::VideoCapture capture(videos[c].string(), cv::CAP_FFMPEG);
-    if (!capture.isOpened()) throw Error(videos[c].string(), "", "", "cannot open the video");
+    if (!capture.isOpened()) throw Error(videos[c].string(), "", "", "cannot open the video (truncated, or not a video file)");
+    const double listed = capture.get(cv::CAP_PROP_FRAME_COUNT);
+    int decoded = 0;
     double fps = capture.get(cv::CAP_PROP_FPS);
     if (!(fps > 0) || !std::isfinite(fps)) throw Error(videos[c].string(), "", "fps", "the video reports no frame rate");
     fpsUsed = fps;
@@ -58,6 +64,7 @@ Dataset importPose2Sim(const Pose2SimImportOptions& options, const fs::path& out
       progress.throwIfCancelled();
       if (options.maxFrames > 0 && static_cast<int>(s.frames.size()) >= options.maxFrames) break;
       if (!capture.read(frame) || frame.empty()) break;
+      ++decoded;
       if (i == 0) {
         // H.264 codes whole macroblocks and crops at the right/bottom edge; Qualisys reports the
         // coded size (e.g. 1088 for a 1080 wide video). Pixels keep their place, so the
@@ -83,6 +90,11 @@ Dataset importPose2Sim(const Pose2SimImportOptions& options, const fs::path& out
       s.frames.push_back({i / fps, rel});
     }
     if (s.frames.empty()) throw Error(videos[c].string(), "", "", "no frames could be decoded");
+    // A file cut short whose index survived opens and decodes until the data ends; importing the
+    // remainder would silently lose most of the recording.
+    if (options.maxFrames == 0 && listed > 0 && decoded < 0.95 * listed && listed - decoded >= 2)
+      throw Error(videos[c].string(), "", "", "video is truncated: decoded " + std::to_string(decoded) + " of the " +
+                                                  std::to_string(static_cast<long>(listed)) + " frames its index lists");
     streams.push_back(std::move(s));
     progress(c + 1, videos.size(), "decoding");
   }

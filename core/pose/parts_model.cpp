@@ -3,7 +3,10 @@
 #include <matio.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -22,6 +25,14 @@ void matioLog(int /*level*/, char* message) {
 void installMatioLogger() {
   static std::once_flag once;
   std::call_once(once, [] { Mat_LogInitFunc("mvreid", matioLog); });
+}
+
+// Integer-valued numbers without decimals in messages ("index 9", not "index 9.000000").
+std::string number(double x) {
+  if (x == std::floor(x) && std::abs(x) < 1e15) return std::to_string(static_cast<long long>(x));
+  std::ostringstream s;
+  s << x;
+  return s.str();
 }
 
 struct MatCloser {
@@ -105,7 +116,7 @@ public:
     std::vector<int> out;
     for (double x : numbers(v, path)) {
       if (x != std::floor(x) || x < 1 || x > static_cast<double>(limit))
-        fail(path, "index " + std::to_string(x) + " outside 1.." + std::to_string(limit));
+        fail(path, "index " + number(x) + " outside 1.." + std::to_string(limit));
       out.push_back(static_cast<int>(x) - 1);
     }
     return out;
@@ -117,6 +128,53 @@ private:
   std::string file_;
 };
 
+// A MATLAB 5 file is a 128-byte header followed by tagged elements (type, byte count); a file cut
+// short has an element claiming more bytes than remain. matio would read such a file partially
+// and report fields as missing, so the sizes are checked first. Returns "" when whole (or when
+// the file is not MATLAB 5 at all, left to matio).
+std::string mat5Truncation(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (bytes.size() < 128 || bytes.compare(0, 6, "MATLAB") != 0) return "";
+  // The endian indicator "MI" is written as a 16-bit number: "IM" in a little-endian file.
+  const bool swap = !(bytes[126] == 'I' && bytes[127] == 'M');
+  auto u32 = [&](std::size_t at) {
+    const auto b = [&](std::size_t i) { return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + i])); };
+    return swap ? (b(0) << 24) | (b(1) << 16) | (b(2) << 8) | b(3) : b(0) | (b(1) << 8) | (b(2) << 16) | (b(3) << 24);
+  };
+  std::size_t at = 128;
+  while (at < bytes.size()) {
+    if (bytes.size() - at < 8) return "is truncated (" + std::to_string(bytes.size()) + " bytes end inside an element header)";
+    const std::uint64_t size = u32(at + 4);
+    const std::uint64_t end = at + 8 + size;
+    if (end > bytes.size())
+      return "is truncated (an element at byte " + std::to_string(at) + " needs " + std::to_string(end) +
+             " bytes, the file has " + std::to_string(bytes.size()) + ")";
+    at = static_cast<std::size_t>(u32(at) == 14 ? (end + 7) / 8 * 8 : end);  // miMATRIX is padded to 8
+  }
+  return "";
+}
+
+// The parts whose parent chain starting at `start` comes back to itself ("2 -> 3 -> 2",
+// 1-based as in the file), or "" when the chain ends at the root or leaves the table.
+// Parents are 0-based with -1 for the root.
+std::string parentLoop(const std::vector<int>& parents, std::size_t start) {
+  std::vector<int> seen(parents.size(), -1);
+  std::vector<std::size_t> chain;
+  for (std::size_t k = start;;) {
+    if (seen[k] >= 0) {
+      std::string s;
+      for (std::size_t i = static_cast<std::size_t>(seen[k]); i < chain.size(); ++i) s += std::to_string(chain[i] + 1) + " -> ";
+      return s + std::to_string(k + 1);
+    }
+    seen[k] = static_cast<int>(chain.size());
+    chain.push_back(k);
+    const int p = parents[k];
+    if (p < 0 || p >= static_cast<int>(parents.size())) return "";
+    k = static_cast<std::size_t>(p);
+  }
+}
+
 }  // namespace
 
 PartsModel readPartsModel(const std::filesystem::path& path) {
@@ -127,6 +185,8 @@ PartsModel readPartsModel(const std::filesystem::path& path) {
   g_matioMessage.clear();
   std::unique_ptr<mat_t, MatCloser> mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
   if (!mat) r.fail("", "not a MATLAB .mat file");
+  // Named after the variable we need: a cut file cannot be trusted to hold it whole.
+  if (const std::string cut = mat5Truncation(path); !cut.empty()) r.fail("model", "the file " + cut);
   std::unique_ptr<matvar_t, VarFreer> modelVar(Mat_VarRead(mat.get(), "model"));
   if (!modelVar) {
     r.fail("model", g_matioMessage.empty() ? "is missing or unreadable (truncated file?)"
@@ -207,6 +267,21 @@ PartsModel readPartsModel(const std::filesystem::path& path) {
       if (!parts || parts->class_type != MAT_C_STRUCT) r.fail(cp, "expected a struct array of parts");
       const std::size_t np = Reader::count(parts);
       if (np == 0) r.fail(cp, "has no parts");
+      // A loop in the tree is reported as such (before the order check, whose message would
+      // only say that a parent comes later).
+      {
+        std::vector<int> parents(np);
+        for (std::size_t k = 0; k < np; ++k) {
+          const std::string p = cp + "(" + std::to_string(k + 1) + ")";
+          parents[k] = r.integer(r.field(parts, "parent", k, p), p + ".parent") - 1;
+        }
+        if (parents[0] != -1) r.fail(cp + "(1).parent", "the first part must be the root (parent 0)");
+        for (std::size_t k = 0; k < np; ++k) {
+          const std::string loop = parentLoop(parents, k);
+          if (!loop.empty())
+            r.fail(cp + "(" + std::to_string(k + 1) + ").parent", "the tree has a cycle (parent chain " + loop + ")");
+        }
+      }
       std::vector<PartsModelPart> comp;
       for (std::size_t k = 0; k < np; ++k) {
         const std::string p = cp + "(" + std::to_string(k + 1) + ")";
@@ -245,7 +320,7 @@ PartsModel readPartsModel(const std::filesystem::path& path) {
               for (int kk = 0; kk < K; ++kk) {
                 const double id = full && !(row && L == 1) ? x[static_cast<std::size_t>(kk) * L + l] : x[kk];
                 if (id != std::floor(id) || id < 0 || id > static_cast<double>(limit))
-                  r.fail(path, "index " + std::to_string(id) + " outside 0.." + std::to_string(limit));
+                  r.fail(path, "index " + number(id) + " outside 0.." + std::to_string(limit));
                 out[static_cast<std::size_t>(l) * K + kk] = static_cast<int>(id) - 1;
               }
             return out;
@@ -286,6 +361,14 @@ void validatePartsModel(const PartsModel& model) {
   if (model.components.empty()) fail("model.components", "is empty");
   for (std::size_t c = 0; c < model.components.size(); ++c) {
     const auto& comp = model.components[c];
+    std::vector<int> parents;
+    for (const auto& part : comp) parents.push_back(part.parent);
+    for (std::size_t k = 0; k < comp.size(); ++k) {
+      const std::string loop = parentLoop(parents, k);
+      if (!loop.empty())
+        fail("model.components{" + std::to_string(c + 1) + "}(" + std::to_string(k + 1) + ").parent",
+             "the tree has a cycle (parent chain " + loop + ")");
+    }
     for (std::size_t k = 0; k < comp.size(); ++k) {
       const auto& part = comp[k];
       const std::string p = "model.components{" + std::to_string(c + 1) + "}(" + std::to_string(k + 1) + ")";

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 
 #include "support/test_support.hpp"
 #include "util/json_file.hpp"
@@ -84,4 +85,35 @@ TEST(MalformedCorpus, TheValidBaseDatasetPasses) {
   ASSERT_GE(coco.at("images").size(), 1u);
   EXPECT_EQ(coco.at("images")[0].at("width"), 64);
   EXPECT_EQ(coco.at("images")[0].at("height"), 48);
+}
+
+TEST(MalformedCorpus, CoversEveryFormat) {
+  // The format of a case is its folder, and for calibrations the reader named by the file's prefix.
+  std::map<std::string, int> perFormat;
+  const auto cases = loadCases();
+  for (const auto& c : cases) {
+    const fs::path p(c.file);
+    std::string format = p.begin()->string();
+    if (format == "calibration") {
+      const std::string name = p.filename().string();
+      const std::string prefix = name.substr(0, name.find('_'));
+      for (const char* known : {"json", "opencv", "openptrack", "panoptic", "campus", "qualisys"})
+        if (prefix == known) format += "/" + prefix;
+    }
+    ++perFormat[format];
+  }
+  std::string summary;
+  for (const auto& [format, n] : perFormat) summary += format + "=" + std::to_string(n) + " ";
+  EXPECT_GE(cases.size(), 50u) << summary;
+  EXPECT_GE(perFormat.size(), 6u) << summary;
+  for (const char* required : {"calibration/json", "calibration/opencv", "calibration/openptrack", "calibration/panoptic",
+                               "calibration/campus", "calibration/qualisys", "dataset", "annotations", "model", "images", "video"})
+    EXPECT_GE(perFormat[required], 1) << required << " has no case; " << summary;
+}
+
+TEST(MalformedCorpus, TheValidTinyModelLoads) {
+  // The broken models are variants of this one; it must run, or the cases prove nothing.
+  MVREID_SHARED_FILE(png, "pbd-reference/im0110.png");
+  const auto r = test::runCli({"detect", "--model", (test::sourceDir() / "tests/data/malformed/model/valid_tiny.mat").string(), png.string()});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
 }

@@ -171,5 +171,23 @@ TEST(PartsModel, WrongFilterShapeIsNamed) {
   EXPECT_NE(e.find("5x5x31"), std::string::npos) << e;
 }
 
+TEST(PartsModel, ValidationRejectsACycleInTheTree) {
+  // Built in memory (not read from a file, whose reader already insists on parents first): the
+  // validation must still see a loop and name it rather than recurse forever.
+  const PartsModel good = readPartsModel(test::sourceDir() / "tests/data/malformed/model/valid_tiny.mat");
+  ASSERT_EQ(good.partCount(), 3);
+  EXPECT_NO_THROW(validatePartsModel(good));
+  PartsModel bad = good;
+  bad.components[0][1].parent = 2;  // part 2 -> part 3 -> part 2
+  try {
+    validatePartsModel(bad);
+    ADD_FAILURE() << "a cycle was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("components{1}(2).parent: the tree has a cycle (parent chain 2 -> 3 -> 2)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace mvreid
