@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "cli/command.hpp"
+#include "util/index_list.hpp"
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
 #include "dataset/simulated_detector.hpp"
@@ -74,7 +75,7 @@ void runFuse(const FuseOptions& o) {
   if (o.framesets.empty()) {
     for (const auto& f : dataset.framesets) selected.push_back(&f);
   } else {
-    for (int index : parseRange(o.framesets, "--framesets")) {
+    for (int index : parseIndexList(o.framesets, "--framesets")) {
       const FrameSet* f = dataset.findFrameSet(index);
       if (!f)
         throw Error((dataset.folder / kDatasetFileName).string(), "frame-set " + std::to_string(index), "--framesets",

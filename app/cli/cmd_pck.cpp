@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include "cli/command.hpp"
+#include "util/index_list.hpp"
 #include "pose/parse_evaluation.hpp"
 #include "pose/parts_detector.hpp"
 #include "util/error.hpp"
@@ -23,7 +24,7 @@ struct PckOptions {
 void runPck(const PckOptions& o) {
   std::vector<int> ids;
   if (!o.images.empty()) {
-    ids = parseRange(o.images, "--images");
+    ids = parseIndexList(o.images, "--images");
   } else if (o.split == "test") {
     for (int i = 101; i <= 305; ++i) ids.push_back(i);
   } else if (o.split == "train") {

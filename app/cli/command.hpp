@@ -26,8 +26,6 @@ struct CommandRegistrar {
 // Writes JSON to `output` (atomically) or to stdout when output is empty or "-".
 void emitJson(const nlohmann::json& json, const std::string& output);
 
-// Parses "0-4,7,9" into indices; throws Error naming the option.
-std::vector<int> parseRange(const std::string& text, const std::string& option);
 
 }  // namespace mvreid::cli
 

@@ -23,35 +23,6 @@ void emitJson(const nlohmann::json& json, const std::string& output) {
   }
 }
 
-std::vector<int> parseRange(const std::string& text, const std::string& option) {
-  std::vector<int> out;
-  std::size_t pos = 0;
-  while (pos <= text.size()) {
-    const std::size_t comma = text.find(',', pos);
-    const std::string part = text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
-    if (!part.empty()) {
-      try {
-        const std::size_t dash = part.find('-', 1);
-        std::size_t used = 0;
-        if (dash == std::string::npos) {
-          out.push_back(std::stoi(part, &used));
-          if (used != part.size()) throw std::invalid_argument(part);
-        } else {
-          const int a = std::stoi(part.substr(0, dash));
-          const int b = std::stoi(part.substr(dash + 1));
-          if (b < a) throw std::invalid_argument(part);
-          for (int i = a; i <= b; ++i) out.push_back(i);
-        }
-      } catch (const std::exception&) {
-        throw Error("", "", option, "expected a list like 0-4,7 but got \"" + part + "\"");
-      }
-    }
-    if (comma == std::string::npos) break;
-    pos = comma + 1;
-  }
-  return out;
-}
-
 }  // namespace mvreid::cli
 
 int main(int argc, char** argv) {

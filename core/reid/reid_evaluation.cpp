@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "util/error.hpp"
+#include "util/index_list.hpp"
 
 namespace mvreid {
 
@@ -28,36 +29,11 @@ int GallerySelection::framesetCount() const {
   return static_cast<int>(s.size());
 }
 
-namespace {
-std::vector<int> parseList(const std::string& text, const std::string& field) {
-  std::vector<int> out;
-  std::stringstream ss(text);
-  std::string part;
-  while (std::getline(ss, part, ',')) {
-    if (part.empty()) continue;
-    try {
-      const std::size_t dash = part.find('-', 1);
-      std::size_t used = 0;
-      if (dash == std::string::npos) {
-        out.push_back(std::stoi(part, &used));
-        if (used != part.size()) throw std::invalid_argument(part);
-      } else {
-        const int a = std::stoi(part.substr(0, dash)), b = std::stoi(part.substr(dash + 1));
-        if (b < a) throw std::invalid_argument(part);
-        for (int i = a; i <= b; ++i) out.push_back(i);
-      }
-    } catch (const std::exception&) {
-      throw Error("", "", field, "expected frame-sets like 0-4,7 but got \"" + part + "\"");
-    }
-  }
-  return out;
-}
-}  // namespace
 
 GallerySelection parseGallerySelection(const std::string& text, const std::string& field) {
   GallerySelection g;
   if (text.find_first_of("=:") == std::string::npos) {
-    g.all = parseList(text, field);
+    g.all = parseIndexList(text, field);
   } else {
     std::stringstream ss(text);
     std::string item;
@@ -67,7 +43,7 @@ GallerySelection parseGallerySelection(const std::string& text, const std::strin
       if (eq == std::string::npos || eq == 0)
         throw Error("", "", field, "expected person=frame-sets (e.g. p1=0,4;p2=3) but got \"" + item + "\"");
       auto& list = g.perPerson[item.substr(0, eq)];
-      const auto parsed = parseList(item.substr(eq + 1), field);
+      const auto parsed = parseIndexList(item.substr(eq + 1), field);
       list.insert(list.end(), parsed.begin(), parsed.end());
     }
   }
