@@ -177,3 +177,23 @@ TEST(PckCli, MatchesOriginalDetectionsOnReferenceImages) {
 }
 
 }  // namespace
+
+// The whole PARSE test split (images 101-305). Yang & Ramanan (PAMI 2013) report an average
+// PCK@0.1 of 72.9 for their detector on it; a port with parity lands near that (OpenCV's JPEG
+// decoding may differ slightly from MATLAB's), and a wrong port would not.
+TEST(PckCli, FullTestSplitNearThePublishedAccuracy) {
+  MVREID_SHARED_FILE(model, "models/PARSE_model.mat");
+  MVREID_SHARED_FILE(parse, "data/parse/labels.mat");
+  const auto r = runCli({"pck", "--model", model.string(), "--parse", parse.parent_path().string(), "--split", "test"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["images"].get<int>(), 205);
+  const double pck01 = j["pck"]["alpha_0.1"]["mean"].get<double>();
+  const double pck02 = j["pck"]["alpha_0.2"]["mean"].get<double>();
+  EXPECT_NEAR(pck01, 0.729, 0.03);
+  EXPECT_GE(pck02, pck01);
+  // Head and shoulders are found far more reliably than wrists, as in the paper.
+  const auto& per = j["pck"]["alpha_0.1"]["per_joint"];
+  EXPECT_GT(per["head_top"].get<double>(), per["right_wrist"].get<double>() + 0.2);
+  EXPECT_GT(per["left_shoulder"].get<double>(), per["left_wrist"].get<double>() + 0.2);
+}
