@@ -14,22 +14,23 @@ namespace {
 // 8 float lanes; GCC/Clang lower this to AVX where the clone allows it, else to SSE pairs.
 typedef float v8f __attribute__((vector_size(32)));
 
-inline v8f load8(const float* p) {
-  v8f v;
-  __builtin_memcpy(&v, p, sizeof(v));
-  return v;
-}
-inline float hsum(v8f v) { return ((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7])); }
-
+// No helper functions take or return v8f: clang rejects 256-bit vector arguments in the
+// "default" clone, whose ABI has no AVX.
 __attribute__((target_clones("avx2", "default"))) float l2sqKernel(const float* a, const float* b, int n) {
   v8f s0 = {}, s1 = {};
   int i = 0;
   for (; i + 16 <= n; i += 16) {
-    const v8f d0 = load8(a + i) - load8(b + i), d1 = load8(a + i + 8) - load8(b + i + 8);
+    v8f a0, b0, a1, b1;
+    __builtin_memcpy(&a0, a + i, sizeof a0);
+    __builtin_memcpy(&b0, b + i, sizeof b0);
+    __builtin_memcpy(&a1, a + i + 8, sizeof a1);
+    __builtin_memcpy(&b1, b + i + 8, sizeof b1);
+    const v8f d0 = a0 - b0, d1 = a1 - b1;
     s0 += d0 * d0;
     s1 += d1 * d1;
   }
-  float s = hsum(s0 + s1);
+  const v8f t = s0 + s1;
+  float s = ((t[0] + t[1]) + (t[2] + t[3])) + ((t[4] + t[5]) + (t[6] + t[7]));
   for (; i < n; ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
   return s;
 }
