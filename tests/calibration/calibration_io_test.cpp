@@ -57,6 +57,18 @@ std::pair<Eigen::Vector3d, std::vector<double>> axesMeetingPoint(const Rig& rig)
   return {X, dist};
 }
 
+// The point projects inside every camera's image.
+void expectInsideEveryImage(const Rig& rig, const Eigen::Vector3d& X) {
+  for (const auto& c : rig.cameras) {
+    const auto px = projectPoint(c, X);
+    ASSERT_TRUE(px) << c.id;
+    EXPECT_GT(px->x(), 0) << c.id;
+    EXPECT_LT(px->x(), c.width) << c.id;
+    EXPECT_GT(px->y(), 0) << c.id;
+    EXPECT_LT(px->y(), c.height) << c.id;
+  }
+}
+
 std::string errorOf(const std::function<void()>& f) {
   try {
     f();
@@ -194,15 +206,7 @@ TEST(PanopticCalibration, CamerasLookIntoTheDomeAtMetreScale) {
   }
   const auto [X, dist] = axesMeetingPoint(rig);
   for (double d : dist) EXPECT_LT(d, 1.0);
-  // The meeting point projects into every image.
-  for (const auto& c : rig.cameras) {
-    const auto px = projectPoint(c, X);
-    ASSERT_TRUE(px);
-    EXPECT_GT(px->x(), 0);
-    EXPECT_LT(px->x(), c.width);
-    EXPECT_GT(px->y(), 0);
-    EXPECT_LT(px->y(), c.height);
-  }
+  expectInsideEveryImage(rig, X);
 }
 
 TEST(QualisysCalibration, CamerasLookIntoTheCaptureVolume) {
@@ -221,14 +225,7 @@ TEST(QualisysCalibration, CamerasLookIntoTheCaptureVolume) {
     }
     const auto [X, dist] = axesMeetingPoint(rig);
     for (double d : dist) EXPECT_LT(d, 0.5);
-    for (const auto& c : rig.cameras) {
-      const auto px = projectPoint(c, X);
-      ASSERT_TRUE(px);
-      EXPECT_GT(px->x(), 0);
-      EXPECT_LT(px->x(), c.width);
-      EXPECT_GT(px->y(), 0);
-      EXPECT_LT(px->y(), c.height);
-    }
+    expectInsideEveryImage(rig, X);
   }
 }
 
