@@ -19,6 +19,31 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// The symmetric 4x4 normal matrix of one joint as its upper triangle, row by row: the search adds
+// millions of them and ten doubles are all it needs.
+constexpr int kPacked = 10;
+using PackedNormal = std::array<double, kPacked>;
+constexpr int kRowStart[4] = {0, 4, 7, 9};  // packed index of (i, i)
+
+inline double packedAt(const double* A, int i, int j) {
+  if (i > j) std::swap(i, j);
+  return A[kRowStart[i] + j - i];
+}
+
+// Pinhole projection K [R | t] of a view without distortion, or the camera itself otherwise.
+struct ViewProjection {
+  double P[3][4] = {};
+  const Camera* camera = nullptr;
+  bool distorted = false;
+
+  Eigen::Vector2d operator()(const Eigen::Vector3d& X) const {
+    if (distorted) return projectPointUnchecked(*camera, X);
+    const double w = P[2][0] * X[0] + P[2][1] * X[1] + P[2][2] * X[2] + P[2][3];
+    return {(P[0][0] * X[0] + P[0][1] * X[1] + P[0][2] * X[2] + P[0][3]) / w,
+            (P[1][0] * X[0] + P[1][1] * X[1] + P[1][2] * X[2] + P[1][3]) / w};
+  }
+};
+
 double smallestSingularValue2(const Eigen::Matrix2d& M) {
   Eigen::JacobiSVD<Eigen::Matrix2d> svd(M);
   return svd.singularValues()(1);
@@ -31,8 +56,9 @@ struct Problem {
   std::vector<std::size_t> views;  // rig camera of each active view
   std::vector<int> counts;         // candidates per active view
   int m = 0;                       // active views
+  std::vector<ViewProjection> projection;
   // Flattened [view][candidate][joint].
-  std::vector<std::vector<Eigen::Matrix4d>> Q;
+  std::vector<std::vector<PackedNormal>> Q;
   std::vector<std::vector<Eigen::Vector2d>> pixel;
   std::vector<std::vector<char>> valid;
   std::vector<std::vector<Eigen::Vector3d>> worldRay;
@@ -51,16 +77,23 @@ Problem buildProblem(const Rig& rig, const std::vector<std::vector<Skeleton2D>>&
     if (!perView[v].empty()) p.views.push_back(v);
   p.m = static_cast<int>(p.views.size());
   p.Q.resize(p.m);
+  p.projection.resize(p.m);
   p.pixel.resize(p.m);
   p.valid.resize(p.m);
   p.worldRay.resize(p.m);
   for (int a = 0; a < p.m; ++a) {
     const Camera& cam = rig.cameras[p.views[a]];
     const Matrix34d pose = cam.extrinsics();
+    ViewProjection& proj = p.projection[a];
+    proj.camera = &cam;
+    proj.distorted = cam.hasDistortion();
+    const Matrix34d P = cam.K * pose;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) proj.P[r][c] = P(r, c);
     const auto& cands = perView[p.views[a]];
     p.counts.push_back(static_cast<int>(cands.size()));
     const std::size_t size = cands.size() * kJointCount;
-    p.Q[a].assign(size, Eigen::Matrix4d::Zero());
+    p.Q[a].assign(size, PackedNormal{});
     p.pixel[a].assign(size, Eigen::Vector2d::Zero());
     p.valid[a].assign(size, 0);
     p.worldRay[a].assign(size, Eigen::Vector3d::Zero());
@@ -73,7 +106,8 @@ Problem buildProblem(const Rig& rig, const std::vector<std::vector<Skeleton2D>>&
         // Same arithmetic as TriangulationNormal::add, so sums match triangulateSkeletons.
         TriangulationNormal single;
         single.add(pose, ray);
-        p.Q[a][i] = single.A;
+        for (int r = 0, q = 0; r < 4; ++r)
+          for (int c = r; c < 4; ++c) p.Q[a][i][q++] = single.A(r, c);
         p.pixel[a][i] = cands[c].joints[j];
         p.valid[a][i] = 1;
         p.worldRay[a][i] = cam.R.transpose() * ray;
@@ -82,68 +116,52 @@ Problem buildProblem(const Rig& rig, const std::vector<std::vector<Skeleton2D>>&
   return p;
 }
 
-// The null vector of the normal matrix, as TriangulationNormal::solve finds it, but by inverse
-// iteration from the affine solution (X_4 = 1): the search solves millions of these and the
-// smallest eigenvalue is well separated whenever the rays nearly meet. Falls back to the
-// eigen decomposition when the iteration does not settle.
-std::optional<Eigen::Vector3d> solveNormal(const Eigen::Matrix4d& A) {
-  const double scale = A.trace();
+// The eigenvector of the smallest eigenvalue of A = [B b; b^T c], as TriangulationNormal::solve
+// finds it, without the 4x4 eigen decomposition (the search solves millions of these): with
+// y = (X, 1), alternate X = -(B - lambda I)^-1 b and lambda = the Rayleigh quotient of y, from the
+// affine solution (lambda = 0). A fixed point is an eigenpair with B - lambda I positive definite;
+// by interlacing only the smallest eigenvalue of A lies below every eigenvalue of B, so it is the
+// wanted one. Settles in 2-3 steps when the rays nearly meet; otherwise the eigen decomposition.
+std::optional<Eigen::Vector3d> solveNormal(const double* A) {
+  // Packed upper triangle: a00 a01 a02 a03 a11 a12 a13 a22 a23 a33.
+  const double scale = A[0] + A[4] + A[7] + A[9];
   if (!(scale > 0) || !std::isfinite(scale)) return std::nullopt;
-  // Cholesky of A + eps I by hand: Eigen's generic LLT is several times slower at this size.
-  double L[4][4] = {};
-  bool ok = true;
-  for (int i = 0; i < 4 && ok; ++i)
-    for (int j = 0; j <= i; ++j) {
-      double sum = A(i, j) + (i == j ? 1e-13 * scale : 0.0);
-      for (int q = 0; q < j; ++q) sum -= L[i][q] * L[j][q];
-      if (i == j) {
-        if (!(sum > 0)) {
-          ok = false;
-          break;
-        }
-        L[i][i] = std::sqrt(sum);
-      } else {
-        L[i][j] = sum / L[j][j];
-      }
-    }
-  if (ok) {
-    double y[4] = {0, 0, 0, 1}, prev[4] = {0, 0, 0, 1};
-    for (int it = 0; it < 12; ++it) {
-      double z[4];
-      for (int i = 0; i < 4; ++i) {
-        double sum = y[i];
-        for (int q = 0; q < i; ++q) sum -= L[i][q] * z[q];
-        z[i] = sum / L[i][i];
-      }
-      for (int i = 3; i >= 0; --i) {
-        double sum = z[i];
-        for (int q = i + 1; q < 4; ++q) sum -= L[q][i] * y[q];
-        y[i] = sum / L[i][i];
-      }
-      const double norm = std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2] + y[3] * y[3]);
-      if (!(norm > 0) || !std::isfinite(norm)) break;
-      double dot = 0.0;
-      for (int i = 0; i < 4; ++i) dot += (y[i] /= norm) * prev[i];
-      if (dot < 0)
-        for (double& v : y) v = -v;
-      double change = 0.0;
-      for (int i = 0; i < 4; ++i) change += (y[i] - prev[i]) * (y[i] - prev[i]);
-      for (int i = 0; i < 4; ++i) prev[i] = y[i];
-      if (it >= 1 && change < 1e-22) {
-        if (!(std::abs(y[3]) > 1e-12)) return std::nullopt;
-        const Eigen::Vector3d p(y[0] / y[3], y[1] / y[3], y[2] / y[3]);
-        if (!p.allFinite()) return std::nullopt;
-        return p;
-      }
-    }
+  double lambda = 0.0, x0 = 0.0, x1 = 0.0, x2 = 0.0;
+  for (int it = 0; it < 8; ++it) {
+    // Cholesky of B - lambda I.
+    const double b00 = A[0] - lambda;
+    if (!(b00 > 0)) break;
+    const double l00 = std::sqrt(b00), i00 = 1.0 / l00;
+    const double l10 = A[1] * i00, l20 = A[2] * i00;
+    const double d11 = A[4] - lambda - l10 * l10;
+    if (!(d11 > 0)) break;
+    const double i11 = 1.0 / std::sqrt(d11);
+    const double l21 = (A[5] - l20 * l10) * i11;
+    const double d22 = A[7] - lambda - l20 * l20 - l21 * l21;
+    if (!(d22 > 0)) break;
+    const double i22 = 1.0 / std::sqrt(d22);
+    const double z0 = -A[3] * i00, z1 = (-A[6] - l10 * z0) * i11, z2 = (-A[8] - l20 * z0 - l21 * z1) * i22;
+    const double y2 = z2 * i22, y1 = (z1 - l21 * y2) * i11, y0 = (z0 - l10 * y1 - l20 * y2) * i00;
+    const double norm2 = y0 * y0 + y1 * y1 + y2 * y2 + 1.0;
+    if (!(norm2 < 1e24)) return std::nullopt;  // a point at infinity, as the eigen solver rejects it
+    const double num = y0 * (A[0] * y0 + A[1] * y1 + A[2] * y2 + A[3]) + y1 * (A[1] * y0 + A[4] * y1 + A[5] * y2 + A[6]) +
+                       y2 * (A[2] * y0 + A[5] * y1 + A[7] * y2 + A[8]) + (A[3] * y0 + A[6] * y1 + A[8] * y2 + A[9]);
+    const double next = num / norm2;
+    const double change = (y0 - x0) * (y0 - x0) + (y1 - x1) * (y1 - x1) + (y2 - x2) * (y2 - x2);
+    x0 = y0;
+    x1 = y1;
+    x2 = y2;
+    if (it >= 1 && std::abs(next - lambda) <= 1e-15 * scale && change <= 1e-24 * norm2) return Eigen::Vector3d(x0, x1, x2);
+    lambda = next;
   }
   TriangulationNormal normal;
-  normal.A = A;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) normal.A(i, j) = packedAt(A, i, j);
   return normal.solve();
 }
 
 // Error of one joint given its accumulated normal matrix and the chosen candidates.
-double jointError(const Problem& p, const std::vector<int>& choice, int j, const Eigen::Matrix4d& A, int observers) {
+double jointError(const Problem& p, const std::vector<int>& choice, int j, const double* A, int observers) {
   if (observers < 2) return 0.0;
   const auto X = solveNormal(A);
   if (!X) return kFailedJointPenaltyPx * observers;
@@ -151,7 +169,7 @@ double jointError(const Problem& p, const std::vector<int>& choice, int j, const
   for (int a = 0; a < p.m; ++a) {
     const std::size_t i = p.at(choice[a], j);
     if (!p.valid[a][i]) continue;
-    e += (projectPointUnchecked(p.rig->cameras[p.views[a]], *X) - p.pixel[a][i]).norm();
+    e += (p.projection[a](*X) - p.pixel[a][i]).norm();
   }
   return e;
 }
@@ -159,15 +177,15 @@ double jointError(const Problem& p, const std::vector<int>& choice, int j, const
 double fullObjective(const Problem& p, const std::vector<int>& choice) {
   double total = 0.0;
   for (int j = 0; j < kJointCount; ++j) {
-    Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
+    PackedNormal A{};
     int observers = 0;
     for (int a = 0; a < p.m; ++a) {
       const std::size_t i = p.at(choice[a], j);
       if (!p.valid[a][i]) continue;
-      A += p.Q[a][i];
+      for (int q = 0; q < kPacked; ++q) A[q] += p.Q[a][i][q];
       ++observers;
     }
-    total += jointError(p, choice, j, A, observers);
+    total += jointError(p, choice, j, A.data(), observers);
   }
   return total;
 }
@@ -196,7 +214,6 @@ MreSearchResult bruteForce(const Problem& p) {
 class PrunedSearch {
 public:
   explicit PrunedSearch(const Problem& p) : p_(p), m_(p.m) {
-    scale_ = 1.0 / (m_ - 1);
     std::vector<double> g(m_);
     for (int a = 0; a < m_; ++a) g[a] = pixelsPerRadianLowerBound(p.rig->cameras[p.views[a]]);
     pairIndex_.assign(m_ * m_, -1);
@@ -205,9 +222,11 @@ public:
         pairIndex_[a * m_ + b] = static_cast<int>(pairs_.size());
         pairs_.push_back({a, b});
       }
-    jointBound_.resize(pairs_.size());
-    pairBound_.resize(pairs_.size());
-    for (std::size_t q = 0; q < pairs_.size(); ++q) {
+    // Raw per-joint pair bounds m_ab,j(ca, cb).
+    const std::size_t P = pairs_.size();
+    jointBound_.resize(P);
+    pairBound_.resize(P);
+    for (std::size_t q = 0; q < P; ++q) {
       const auto [a, b] = pairs_[q];
       const Eigen::Vector3d Ca = p.rig->cameras[p.views[a]].centre();
       const Eigen::Vector3d Cb = p.rig->cameras[p.views[b]].centre();
@@ -215,10 +234,8 @@ public:
       const Eigen::Vector3d base = baselineLength > 0 ? Eigen::Vector3d((Cb - Ca) / baselineLength) : Eigen::Vector3d::Zero();
       const int ka = p.counts[a], kb = p.counts[b];
       jointBound_[q].assign(static_cast<std::size_t>(ka) * kb * kJointCount, 0.0);
-      pairBound_[q].assign(static_cast<std::size_t>(ka) * kb, 0.0);
       for (int ca = 0; ca < ka; ++ca)
-        for (int cb = 0; cb < kb; ++cb) {
-          double sum = 0.0;
+        for (int cb = 0; cb < kb; ++cb)
           for (int j = 0; j < kJointCount; ++j) {
             const std::size_t ia = p.at(ca, j), ib = p.at(cb, j);
             if (!p.valid[a][ia] || !p.valid[b][ib] || baselineLength == 0) continue;
@@ -230,12 +247,21 @@ public:
             if (det > 0 && sa > 0 && sb > 0)
               lb = std::min(g[b] * std::asin(std::min(1.0, det / sa)), g[a] * std::asin(std::min(1.0, det / sb)));
             // A hair below the closed form so rounding can never cut the optimum.
-            lb = std::max(0.0, lb * (1.0 - 1e-9) - 1e-9);
-            jointBound_[q][(static_cast<std::size_t>(ca) * kb + cb) * kJointCount + j] = lb;
-            sum += lb;
+            jointBound_[q][(static_cast<std::size_t>(ca) * kb + cb) * kJointCount + j] =
+                std::max(0.0, lb * (1.0 - 1e-9) - 1e-9);
           }
-          pairBound_[q][static_cast<std::size_t>(ca) * kb + cb] = sum;
-        }
+    }
+    // Pair weights lambda_ab,j (a fractional matching per joint: the weights of every view sum to
+    // at most 1, see the header), then the weighted bounds and their sums over the joints.
+    const auto lambda = pairWeights();
+    for (std::size_t q = 0; q < P; ++q) {
+      const int ka = p.counts[pairs_[q].first], kb = p.counts[pairs_[q].second];
+      pairBound_[q].assign(static_cast<std::size_t>(ka) * kb, 0.0);
+      for (std::size_t ab = 0; ab < pairBound_[q].size(); ++ab) {
+        double sum = 0.0;
+        for (int j = 0; j < kJointCount; ++j) sum += jointBound_[q][ab * kJointCount + j] *= lambda[q][j];
+        pairBound_[q][ab] = sum;
+      }
     }
     // S_b[c] = sum over later views b' of min over their candidates of M_bb'(c, .).
     suffix_.resize(m_);
@@ -254,7 +280,7 @@ public:
     acc_.assign(m_ + 1, std::vector<std::vector<double>>(m_));
     for (int d = 0; d <= m_; ++d)
       for (int b = 0; b < m_; ++b) acc_[d][b].assign(p.counts[b], 0.0);
-    normals_.assign(m_ + 1, std::vector<Eigen::Matrix4d>(kJointCount, Eigen::Matrix4d::Zero()));
+    normals_.assign(m_ + 1, std::vector<PackedNormal>(kJointCount, PackedNormal{}));
     observers_.assign(m_ + 1, std::vector<int>(kJointCount, 0));
     choice_.assign(m_, 0);
   }
@@ -299,6 +325,46 @@ private:
     bestValue_ = value;
   }
 
+  // Per joint, weights with sum_b lambda_ab <= 1 for every view a: first w_ab / max(W_a, W_b)
+  // (w_ab: the pair's mean raw bound over candidates, W_a = sum_b w_ab), then the leftover of
+  // both views given to the pairs in order of decreasing w_ab. Any such weights keep the bound
+  // valid; informative pairs (epipolar lines across the errors) get more of each view.
+  std::vector<PerJoint<double>> pairWeights() const {
+    const std::size_t P = pairs_.size();
+    std::vector<PerJoint<double>> lambda(P);
+    for (int j = 0; j < kJointCount; ++j) {
+      std::vector<double> w(P, 0.0), W(m_, 0.0), used(m_, 0.0);
+      for (std::size_t q = 0; q < P; ++q) {
+        const auto& row = jointBound_[q];
+        double sum = 0.0;
+        for (std::size_t i = j; i < row.size(); i += kJointCount) sum += row[i];
+        w[q] = sum / static_cast<double>(row.size() / kJointCount);
+        W[pairs_[q].first] += w[q];
+        W[pairs_[q].second] += w[q];
+      }
+      for (std::size_t q = 0; q < P; ++q) {
+        const auto [a, b] = pairs_[q];
+        const double l = w[q] > 0 ? w[q] / std::max(W[a], W[b]) : 0.0;
+        lambda[q][j] = l;
+        used[a] += l;
+        used[b] += l;
+      }
+      std::vector<std::size_t> order(P);
+      std::iota(order.begin(), order.end(), 0);
+      std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return w[x] > w[y]; });
+      for (std::size_t q : order) {
+        const auto [a, b] = pairs_[q];
+        const double extra = std::max(0.0, std::min(1.0 - used[a], 1.0 - used[b]));
+        lambda[q][j] += extra;
+        used[a] += extra;
+        used[b] += extra;
+      }
+      // Rounding of the sums above must never let a view count more than once.
+      for (std::size_t q = 0; q < P; ++q) lambda[q][j] *= 1.0 - 1e-12;
+    }
+    return lambda;
+  }
+
   double pair(int a, int ca, int b, int cb) const {
     const int q = pairIndex_[a * m_ + b];
     return pairBound_[q][static_cast<std::size_t>(ca) * p_.counts[b] + cb];
@@ -333,12 +399,12 @@ private:
         }
         bound += mn;
       }
-      if (bound * scale_ > bestValue_) continue;
+      if (bound > bestValue_) continue;
       choice_[d] = c;
       for (int j = 0; j < kJointCount; ++j) {
         const std::size_t i = p_.at(c, j);
         if (p_.valid[d][i]) {
-          normals_[d + 1][j] = normals_[d][j] + p_.Q[d][i];
+          for (int q = 0; q < kPacked; ++q) normals_[d + 1][j][q] = normals_[d][j][q] + p_.Q[d][i][q];
           observers_[d + 1][j] = observers_[d][j] + 1;
         } else {
           normals_[d + 1][j] = normals_[d][j];
@@ -360,17 +426,14 @@ private:
           &jointBound_[q][(static_cast<std::size_t>(choice_[a]) * p_.counts[b] + choice_[b]) * kJointCount];
       for (int j = 0; j < kJointCount; ++j) jb[j] += row[j];
     }
-    for (int j = 0; j < kJointCount; ++j) {
-      jb[j] *= scale_;
-      remaining += jb[j];
-    }
+    for (int j = 0; j < kJointCount; ++j) remaining += jb[j];
     // Joints with the largest bound first: the cut comes after fewer eigen solves.
     std::array<int, kJointCount> order;
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](int a, int b) { return jb[a] > jb[b]; });
     double value = 0.0;
     for (int j : order) {
-      value += jointError(p_, choice_, j, normals_[m_][j], observers_[m_][j]);
+      value += jointError(p_, choice_, j, normals_[m_][j].data(), observers_[m_][j]);
       remaining -= jb[j];
       if (value + std::max(0.0, remaining) > bestValue_) return;
     }
@@ -382,14 +445,13 @@ private:
 
   const Problem& p_;
   int m_;
-  double scale_ = 1.0;
   std::vector<std::pair<int, int>> pairs_;
   std::vector<int> pairIndex_;
   std::vector<std::vector<double>> jointBound_;  // [pair][(ca*kb+cb)*14 + j]
   std::vector<std::vector<double>> pairBound_;   // [pair][ca*kb+cb], summed over joints
   std::vector<std::vector<double>> suffix_;      // [view][candidate]
   std::vector<std::vector<std::vector<double>>> acc_;  // [depth][view][candidate]
-  std::vector<std::vector<Eigen::Matrix4d>> normals_;  // [depth][joint]
+  std::vector<std::vector<PackedNormal>> normals_;  // [depth][joint]
   std::vector<std::vector<int>> observers_;            // [depth][joint]
   std::vector<int> choice_, best_;
   double bestValue_ = kInf;
