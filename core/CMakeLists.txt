@@ -29,7 +29,7 @@ mvreid_core_module(util       LIBS Eigen3::Eigen nlohmann_json::nlohmann_json Th
 mvreid_core_module(geometry   DEPENDS util LIBS ${MVREID_OPENCV} opencv_calib3d)
 mvreid_core_module(calibration DEPENDS geometry util LIBS ${MVREID_OPENCV})
 mvreid_core_module(skeleton   DEPENDS util)
-mvreid_core_module(pose       DEPENDS skeleton util LIBS ${MVREID_OPENCV} PkgConfig::MATIO)
+mvreid_core_module(pose       DEPENDS skeleton util LIBS ${MVREID_OPENCV} PkgConfig::MATIO ZLIB::ZLIB)
 mvreid_core_module(eval       DEPENDS skeleton geometry util)
 mvreid_core_module(dataset    DEPENDS calibration geometry skeleton util LIBS ${MVREID_OPENCV} opencv_videoio)
 mvreid_core_module(fusion     DEPENDS geometry skeleton pose dataset eval util)

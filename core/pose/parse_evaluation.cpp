@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <memory>
 
+#include "pose/mat5_structure.hpp"
 #include "util/error.hpp"
 
 namespace mvreid {
@@ -33,6 +34,7 @@ std::vector<ParsePose> readParseLabels(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(file, "", "", "cannot open: no such file");
   std::unique_ptr<mat_t, int (*)(mat_t*)> mat(Mat_Open(file.c_str(), MAT_ACC_RDONLY), Mat_Close);
   if (!mat) throw Error(file, "", "", "not a MATLAB .mat file");
+  if (const std::string bad = mat5StructureProblem(path); !bad.empty()) throw Error(file, "", "ptsAll", "the file " + bad);
   std::unique_ptr<matvar_t, void (*)(matvar_t*)> v(Mat_VarRead(mat.get(), "ptsAll"), Mat_VarFree);
   if (!v) throw Error(file, "", "ptsAll", "is missing or unreadable");
   if (v->class_type != MAT_C_DOUBLE || v->isComplex || v->rank < 2 || v->dims[0] != kParseJointCount ||

@@ -11,6 +11,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "pose/mat5_structure.hpp"
 #include "util/error.hpp"
 
 namespace mvreid {
@@ -128,33 +129,6 @@ private:
   std::string file_;
 };
 
-// A MATLAB 5 file is a 128-byte header followed by tagged elements (type, byte count); a file cut
-// short has an element claiming more bytes than remain. matio would read such a file partially
-// and report fields as missing, so the sizes are checked first. Returns "" when whole (or when
-// the file is not MATLAB 5 at all, left to matio).
-std::string mat5Truncation(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (bytes.size() < 128 || bytes.compare(0, 6, "MATLAB") != 0) return "";
-  // The endian indicator "MI" is written as a 16-bit number: "IM" in a little-endian file.
-  const bool swap = !(bytes[126] == 'I' && bytes[127] == 'M');
-  auto u32 = [&](std::size_t at) {
-    const auto b = [&](std::size_t i) { return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + i])); };
-    return swap ? (b(0) << 24) | (b(1) << 16) | (b(2) << 8) | b(3) : b(0) | (b(1) << 8) | (b(2) << 16) | (b(3) << 24);
-  };
-  std::size_t at = 128;
-  while (at < bytes.size()) {
-    if (bytes.size() - at < 8) return "is truncated (" + std::to_string(bytes.size()) + " bytes end inside an element header)";
-    const std::uint64_t size = u32(at + 4);
-    const std::uint64_t end = at + 8 + size;
-    if (end > bytes.size())
-      return "is truncated (an element at byte " + std::to_string(at) + " needs " + std::to_string(end) +
-             " bytes, the file has " + std::to_string(bytes.size()) + ")";
-    at = static_cast<std::size_t>(u32(at) == 14 ? (end + 7) / 8 * 8 : end);  // miMATRIX is padded to 8
-  }
-  return "";
-}
-
 // The parts whose parent chain starting at `start` comes back to itself ("2 -> 3 -> 2",
 // 1-based as in the file), or "" when the chain ends at the root or leaves the table.
 // Parents are 0-based with -1 for the root.
@@ -186,7 +160,7 @@ PartsModel readPartsModel(const std::filesystem::path& path) {
   std::unique_ptr<mat_t, MatCloser> mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
   if (!mat) r.fail("", "not a MATLAB .mat file");
   // Named after the variable we need: a cut file cannot be trusted to hold it whole.
-  if (const std::string cut = mat5Truncation(path); !cut.empty()) r.fail("model", "the file " + cut);
+  if (const std::string bad = mat5StructureProblem(path); !bad.empty()) r.fail("model", "the file " + bad);
   std::unique_ptr<matvar_t, VarFreer> modelVar(Mat_VarRead(mat.get(), "model"));
   if (!modelVar) {
     r.fail("model", g_matioMessage.empty() ? "is missing or unreadable (truncated file?)"
