@@ -283,6 +283,7 @@ public:
     normals_.assign(m_ + 1, std::vector<PackedNormal>(kJointCount, PackedNormal{}));
     observers_.assign(m_ + 1, std::vector<int>(kJointCount, 0));
     choice_.assign(m_, 0);
+    order_.resize(m_);
   }
 
   MreSearchResult run() {
@@ -365,11 +366,6 @@ private:
     return lambda;
   }
 
-  double pair(int a, int ca, int b, int cb) const {
-    const int q = pairIndex_[a * m_ + b];
-    return pairBound_[q][static_cast<std::size_t>(ca) * p_.counts[b] + cb];
-  }
-
   void dfs(int d, double assigned) {
     if (d == m_) {
       leaf();
@@ -377,7 +373,8 @@ private:
     }
     const int k = p_.counts[d];
     const auto& accD = acc_[d][d];
-    std::vector<int> order(k);
+    std::vector<int>& order = order_[d];
+    order.resize(k);
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](int x, int y) {
       return accD[x] + suffix_[d][x] < accD[y] + suffix_[d][y];
@@ -453,6 +450,7 @@ private:
   std::vector<std::vector<std::vector<double>>> acc_;  // [depth][view][candidate]
   std::vector<std::vector<PackedNormal>> normals_;  // [depth][joint]
   std::vector<std::vector<int>> observers_;            // [depth][joint]
+  std::vector<std::vector<int>> order_;  // [depth]: candidates in the order they are tried
   std::vector<int> choice_, best_;
   double bestValue_ = kInf;
   std::size_t evaluated_ = 0;

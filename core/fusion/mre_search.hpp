@@ -13,11 +13,19 @@
 //     shrinks angles). Minimising the sum of the two angles over the pencil of planes (a sum
 //     of concave functions between breakpoints) gives min(g_b asin(|det|/s_a), g_a asin(|det|/s_b))
 //     with det = det(r_a, r_b, baseline) and s_v = |r_v x baseline|;
-//   * every view lies in n-1 pairs, so sum_v d_v(X) >= (1/(n-1)) sum_{a<b} m_ab;
+//   * for weights lambda_ab >= 0 with sum_b lambda_ab <= 1 for every view a (a fractional
+//     matching; 1/(n-1) for all pairs is one), sum_v d_v(X) >= sum_v sum_b lambda_vb d_v(X)
+//     = sum_{a<b} lambda_ab (d_a + d_b) >= sum_{a<b} lambda_ab m_ab. The weights are chosen per
+//     joint from the pairs' mean bounds, fixed before the search;
 //   * for a partial tuple, the pairs with an unassigned view are bounded by their minimum over
 //     that view's candidates.
 // The bound is exact for distortion-free cameras; with lens distortion g_v also carries the
 // smallest stretch of the distortion over the image (with a margin), sampled on a grid.
+// Pairs see only the error across epipolar lines, so on rigs with level baselines (cameras
+// around a room at one height) the bound stays near half the true error. Not a valid bound: the
+// error of the triangulation of the assigned views alone. The algebraic triangulation does not
+// minimise their pixel sum, and the point of a completed tuple can lower it. What is valid,
+// min over X of the assigned views' pixel sum, has no cheap certified value.
 
 #include <cstddef>
 #include <vector>

@@ -47,6 +47,22 @@ TEST(MreSearch, PrunedEqualsBruteForceOnRandomInstances) {
   }
 }
 
+TEST(MreSearch, PrunedEqualsBruteForceWithSixToEightViews) {
+  std::mt19937 rng(4711);
+  std::uniform_int_distribution<int> views(6, 8), ks(1, 3);
+  for (int trial = 0; trial < 40; ++trial) {
+    Rig rig = circleRig(views(rng), 3.0 + trial % 4, 0.17 * trial);
+    if (trial % 4 == 0)
+      for (auto& c : rig.cameras) c.distortion = {-0.1, 0.02, 0.0005, 0.0, 0.0};
+    auto perView = randomInstance(rig, ks(rng), rng, 2.0 + trial % 5);
+    if (trial % 3 == 0) perView[trial % perView.size()].clear();  // a view without candidates
+    const auto brute = searchMinimumReprojectionError(rig, perView, MreSearchMode::BruteForce);
+    const auto pruned = searchMinimumReprojectionError(rig, perView, MreSearchMode::Pruned);
+    ASSERT_EQ(brute.choice, pruned.choice) << "trial " << trial;
+    ASSERT_NEAR(brute.objectivePx, pruned.objectivePx, 1e-9 * (1 + brute.objectivePx)) << "trial " << trial;
+  }
+}
+
 TEST(MreSearch, ObjectiveIsTheSummedReprojectionErrorOfTheTuple) {
   std::mt19937 rng(7);
   const Rig rig = circleRig(4);
