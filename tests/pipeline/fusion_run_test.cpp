@@ -1,0 +1,177 @@
+// The shared fusion run on the synthetic demo with the simulated detector, checked against the
+// demo's 2D annotations and 3D ground truth; cancellation and bad input against the file left.
+
+#include "pipeline/fusion_run.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "dataset/ground_truth.hpp"
+#include "dataset/synthetic_demo.hpp"
+#include "fusion/fusion_evaluation.hpp"
+#include "support/test_support.hpp"
+#include "util/error.hpp"
+
+namespace mvreid {
+namespace {
+
+namespace fs = std::filesystem;
+
+class FusionRunTest : public ::testing::Test {
+protected:
+  static void SetUpTestSuite() {
+    dir_ = new test::TempDir();
+    DemoOptions demo;
+    demo.framesets = 4;
+    writeDemoDataset(folder(), demo);
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+  static fs::path folder() { return dir_->path() / "demo"; }
+  static fs::path outputPath(const std::string& name) { return dir_->path() / name; }
+
+  static FusionRunOptions mre() {
+    FusionRunOptions o;
+    o.fusion.fusion.method = FusionMethod::MinimumReprojectionError;
+    o.fusion.fusion.flipAware = true;
+    o.fusion.fusion.k = 6;
+    return o;
+  }
+
+private:
+  static test::TempDir* dir_;
+};
+test::TempDir* FusionRunTest::dir_ = nullptr;
+
+TEST_F(FusionRunTest, MreOnTheDemoBeatsTheSingleCameraAndLandsOnThe3dTruth) {
+  const Dataset dataset = loadDataset(folder());
+  FusionRunOptions o = mre();
+  o.output = outputPath("mre.json");
+  std::vector<int> seen;
+  std::vector<std::size_t> reported;
+  Progress progress;
+  progress.report = [&](std::size_t done, std::size_t total, const std::string&) {
+    EXPECT_EQ(total, dataset.framesets.size());
+    reported.push_back(done);
+  };
+  const FusionRun run = fuseDataset(dataset, o, progress, nullptr, [&](const FrameSetFusionRecord& r) {
+    seen.push_back(r.frameset);
+  });
+  EXPECT_FALSE(run.cancelled);
+  ASSERT_TRUE(run.results.complete);
+  EXPECT_EQ(run.results.detector, kSimulatedDetectorName);
+  ASSERT_EQ(run.results.framesets.size(), dataset.framesets.size());
+  EXPECT_EQ(reported, (std::vector<std::size_t>{0, 1, 2, 3, 4}));
+  for (std::size_t i = 0; i < dataset.framesets.size(); ++i) EXPECT_EQ(seen[i], dataset.framesets[i].index);
+
+  // The file holds the same run.
+  const FusionResults saved = loadFusionResults(o.output);
+  EXPECT_TRUE(saved.complete);
+  ASSERT_EQ(saved.framesets.size(), run.results.framesets.size());
+  EXPECT_EQ(run.people(), [&] {
+    std::size_t n = 0;
+    for (const auto& f : saved.framesets) n += f.people.size();
+    return n;
+  }());
+
+  // Against the 2D annotations: MRE's mean joint error below the single camera's best detection.
+  const Annotations truth = loadAnnotations(folder() / kAnnotationsFileName);
+  const auto report = evaluateFusionResults(truth, {saved}).evaluation.report(30.0);
+  const SeriesSummary* single = report.find(kSingleCameraSeries);
+  const SeriesSummary* fused = report.find("mre+flip");
+  ASSERT_NE(single, nullptr);
+  ASSERT_NE(fused, nullptr);
+  EXPECT_GT(fused->poses, 0);
+  EXPECT_LT(fused->meanJointErrorPx, single->meanJointErrorPx);
+
+  // Against the 3D truth: each fused person whose views all came from one demo person is within
+  // a few centimetres of that person on average over the joints.
+  const GroundTruth3D gt = loadGroundTruth3D(folder() / kGroundTruthFileName);
+  int compared = 0;
+  for (const auto& f : saved.framesets)
+    for (const auto& p : f.people) {
+      std::set<std::string> sources;
+      for (const auto& s : p.sourcePerson)
+        if (!s.empty()) sources.insert(s);
+      if (sources.size() != 1) continue;
+      const PersonPose3D* t = gt.find(f.frameset, *sources.begin());
+      ASSERT_NE(t, nullptr);
+      double sum = 0.0;
+      int n = 0;
+      for (int j = 0; j < kJointCount; ++j)
+        if (p.pose.skeleton.valid[j] && t->skeleton.valid[j]) {
+          sum += (p.pose.skeleton.joints[j] - t->skeleton.joints[j]).norm();
+          ++n;
+        }
+      ASSERT_GT(n, 0);
+      EXPECT_LT(sum / n, 0.10) << "frame-set " << f.frameset << " person " << *sources.begin();
+      ++compared;
+    }
+  EXPECT_GE(compared, static_cast<int>(saved.framesets.size()));
+}
+
+TEST_F(FusionRunTest, AnnotationsInMemoryGiveTheSameRunAsTheFile) {
+  const Dataset dataset = loadDataset(folder());
+  const Annotations truth = loadAnnotations(folder() / kAnnotationsFileName);
+  FusionRunOptions o = mre();
+  o.fusion.fusion.method = FusionMethod::BestDetections;
+  o.framesets = {dataset.framesets[1].index};
+  const FusionRun fromFile = fuseDataset(dataset, o);
+  const FusionRun fromMemory = fuseDataset(dataset, o, {}, &truth);
+  EXPECT_EQ(fusionResultsToJson(fromFile.results), fusionResultsToJson(fromMemory.results));
+  ASSERT_EQ(fromFile.results.framesets.size(), 1u);
+  EXPECT_EQ(fromFile.results.framesets[0].frameset, dataset.framesets[1].index);
+}
+
+TEST_F(FusionRunTest, CancellingLeavesAValidPartialFile) {
+  const Dataset dataset = loadDataset(folder());
+  FusionRunOptions o = mre();
+  o.output = outputPath("cancelled.json");
+  std::atomic<bool> cancel{false};
+  Progress progress;
+  progress.cancel = &cancel;
+  // Cancel as the third frame-set starts: two are done and saved.
+  progress.report = [&](std::size_t done, std::size_t, const std::string&) {
+    if (done == 2) cancel.store(true);
+  };
+  const FusionRun run = fuseDataset(dataset, o, progress);
+  EXPECT_TRUE(run.cancelled);
+  EXPECT_FALSE(run.results.complete);
+  EXPECT_EQ(run.selected, dataset.framesets.size());
+  ASSERT_EQ(run.results.framesets.size(), 2u);
+  const FusionResults saved = loadFusionResults(o.output);
+  EXPECT_FALSE(saved.complete);
+  ASSERT_EQ(saved.framesets.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(saved.framesets[i].frameset, dataset.framesets[i].index);
+    EXPECT_FALSE(saved.framesets[i].people.empty());
+  }
+}
+
+TEST_F(FusionRunTest, BadInputThrowsAndWritesNothing) {
+  const Dataset dataset = loadDataset(folder());
+  FusionRunOptions o = mre();
+  o.output = outputPath("never.json");
+  o.framesets = {dataset.framesets[0].index, 999};
+  EXPECT_THROW(fuseDataset(dataset, o), Error);
+  o.framesets.clear();
+  o.fusion.fusion.k = 0;
+  EXPECT_THROW(fuseDataset(dataset, o), Error);
+  o.fusion.fusion.k = 5;
+  o.detector = FusionDetector::Pbd;
+  EXPECT_THROW(fuseDataset(dataset, o), Error);  // no model
+  o.model = outputPath("missing_model.mat");
+  EXPECT_THROW(fuseDataset(dataset, o), Error);
+  EXPECT_FALSE(fs::exists(o.output));
+  EXPECT_THROW(fusionDetectorFromName("openpose"), Error);
+  EXPECT_EQ(fusionDetectorFromName("pbd"), FusionDetector::Pbd);
+}
+
+}  // namespace
+}  // namespace mvreid
