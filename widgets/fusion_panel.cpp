@@ -23,11 +23,8 @@
 #include <QVBoxLayout>
 #include <QtConcurrent>
 
-#include "dataset/simulated_detector.hpp"
 #include "fusion/fusion_evaluation.hpp"
-#include "fusion/person_association.hpp"
-#include "pose/parts_detector.hpp"
-#include "pose/parts_model.hpp"
+#include "pipeline/fusion_run.hpp"
 
 namespace mvreid {
 
@@ -35,60 +32,17 @@ FusionRunOutput runFusion(const Dataset& dataset, const Annotations& truth, cons
                           const Progress& progress) {
   FusionRunOutput out;
   try {
-    FrameSetFusionOptions options;
-    options.fusion = request.fusion;
-    SimulatedDetectorOptions simulated;
-    simulated.k = request.fusion.k;
-    std::unique_ptr<PartsDetector> pbd;
-    DetectOptions detect;
-    FusionResults& results = out.results;
-    if (request.simulated) {
-      results.detector = kSimulatedDetectorName;
-      results.detectorOptions = simulatedDetectorOptionsToJson(simulated);
-    } else {
-      pbd = std::make_unique<PartsDetector>(readPartsModel(request.modelPath.toStdString()));
-      detect.topK = 200;
-      results.detector = "pbd";
-    }
-    results.dataset = dataset.name;
-    results.options = request.fusion;
-    results.cameras = dataset.cameras;
-    for (std::size_t i = 0; i < request.framesets.size(); ++i) {
-      progress.throwIfCancelled();
-      const FrameSet* fs = dataset.findFrameSet(request.framesets[i]);
-      if (!fs) continue;
-      progress(i, request.framesets.size(), "frame-set " + std::to_string(fs->index));
-      std::vector<ViewCandidates> candidates(dataset.cameras.size());
-      std::vector<std::vector<std::string>> owner(dataset.cameras.size());
-      for (std::size_t v = 0; v < dataset.cameras.size(); ++v) {
-        const std::string& cam = dataset.cameras[v];
-        if (request.simulated) {
-          for (auto& pc : simulateViewCandidatesByPerson(truth, fs->index, cam, simulated)) {
-            for (auto& c : pc.candidates) {
-              candidates[v].push_back(std::move(c));
-              owner[v].push_back(pc.person);
-            }
-          }
-        } else {
-          candidates[v] = pbd->detect(loadDatasetImage(dataset, *fs, cam), detect);
-        }
-      }
-      FrameSetFusionRecord record;
-      record.frameset = fs->index;
-      const auto fused = fuseFrameSet(dataset.rig, candidates, options);
-      for (std::size_t p = 0; p < fused.size(); ++p) {
-        FusedPersonRecord r = makePersonRecord(static_cast<int>(p), fused[p]);
-        for (std::size_t v = 0; v < owner.size(); ++v) {
-          const int c = fused[p].pose.chosen[v].index;
-          if (c >= 0 && c < static_cast<int>(owner[v].size())) r.sourcePerson[v] = owner[v][c];
-        }
-        record.people.push_back(std::move(r));
-      }
-      results.framesets.push_back(std::move(record));
-    }
-    results.complete = true;
-    progress(request.framesets.size(), request.framesets.size(), "evaluating");
-    out.report = evaluateFusionResults(truth, {results}).evaluation.report();
+    FusionRunOptions options;
+    options.fusion.fusion = request.fusion;
+    options.detector = request.simulated ? FusionDetector::Simulated : FusionDetector::Pbd;
+    options.model = request.modelPath.toStdString();
+    options.framesets = request.framesets;
+    FusionRun run = fuseDataset(dataset, options, progress, &truth);
+    out.results = std::move(run.results);
+    out.cancelled = run.cancelled;
+    if (out.cancelled) return out;
+    progress(run.selected, run.selected, "evaluating");
+    out.report = evaluateFusionResults(truth, {out.results}).evaluation.report();
   } catch (const Cancelled&) {
     out.cancelled = true;
   } catch (const std::exception& e) {

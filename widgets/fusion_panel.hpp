@@ -47,7 +47,8 @@ struct FusionRunOutput {
   bool cancelled = false;
 };
 
-// The work of one run (also what `mvreid fuse` + `mvreid eval` compute), callable without GUI.
+// The work of one run: fuseDataset (core/pipeline, the run of `mvreid fuse`) on the panel's
+// annotations, then the evaluation of `mvreid eval-pose`; callable without GUI.
 FusionRunOutput runFusion(const Dataset& dataset, const Annotations& truth, const FusionRunRequest& request,
                           const Progress& progress);
 
