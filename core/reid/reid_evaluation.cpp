@@ -51,6 +51,21 @@ GallerySelection parseGallerySelection(const std::string& text, const std::strin
   return g;
 }
 
+std::map<std::string, SkeletonSignature> galleryModels(const std::vector<PersonObservation>& observations,
+                                                       const std::vector<SkeletonSignature>& signatures,
+                                                       const GallerySelection& selection,
+                                                       std::map<std::string, std::vector<int>>* used) {
+  std::map<std::string, SkeletonSignature> models;
+  for (std::size_t i = 0; i < observations.size() && i < signatures.size(); ++i)
+    if (selection.contains(observations[i].frameset, observations[i].person) && !signatures[i].empty()) {
+      SkeletonSignature& m = models[observations[i].person];
+      m.kind = signatures[i].kind;
+      m.merge(signatures[i]);
+      if (used) (*used)[observations[i].person].push_back(static_cast<int>(i));
+    }
+  return models;
+}
+
 ReidEvaluation evaluateReid(const std::vector<PersonObservation>& observations,
                             const std::vector<SkeletonSignature>& signatures, const GallerySelection& selection,
                             const MatchingOptions& matching, int threads) {
@@ -61,13 +76,8 @@ ReidEvaluation evaluateReid(const std::vector<PersonObservation>& observations,
   ReidEvaluation ev;
   ev.galleryFramesets = static_cast<int>(galleryFs.size());
 
-  std::map<std::string, SkeletonSignature> models;
-  for (std::size_t i = 0; i < observations.size(); ++i)
-    if (selection.contains(observations[i].frameset, observations[i].person) && !signatures[i].empty()) {
-      SkeletonSignature& m = models[observations[i].person];
-      m.kind = signatures[i].kind;
-      m.merge(signatures[i]);
-    }
+  std::map<std::string, std::vector<int>> used;
+  const std::map<std::string, SkeletonSignature> models = galleryModels(observations, signatures, selection, &used);
   if (models.empty())
     throw Error("", "re-identification", "gallery", "no person with descriptors in the gallery frame-sets");
 
@@ -76,6 +86,7 @@ ReidEvaluation evaluateReid(const std::vector<PersonObservation>& observations,
   for (const auto& [person, model] : models) {
     identityIndex[person] = static_cast<int>(ev.galleryIdentities.size());
     ev.galleryIdentities.push_back(person);
+    ev.galleryObservations.push_back(used[person]);
     gallery.add(identityIndex[person], model, person);
   }
 
@@ -90,6 +101,7 @@ ReidEvaluation evaluateReid(const std::vector<PersonObservation>& observations,
     ReidQueryResult res;
     res.frameset = o.frameset;
     res.person = o.person;
+    res.observation = static_cast<int>(i);
     for (const GalleryMatch& m : ranked) {
       qr.rankedIdentities.push_back(m.identity);
       res.top.push_back(ev.galleryIdentities[static_cast<std::size_t>(m.identity)]);

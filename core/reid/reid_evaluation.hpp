@@ -23,6 +23,7 @@ struct PersonObservation {
 struct ReidQueryResult {
   int frameset = 0;
   std::string person;
+  int observation = -1;          // index into the observations evaluated
   int rank = 0;                  // 1-based rank of the true identity, 0 if absent from the gallery
   std::vector<std::string> top;  // identities by increasing distance
   std::vector<double> distances;
@@ -31,6 +32,8 @@ struct ReidQueryResult {
 struct ReidEvaluation {
   ReidMetrics metrics;
   std::vector<std::string> galleryIdentities;
+  // Per gallery identity (same order): the observations merged into its model.
+  std::vector<std::vector<int>> galleryObservations;
   std::vector<ReidQueryResult> queries;
   int galleryFramesets = 0;
 };
@@ -60,6 +63,13 @@ struct GallerySelection {
 // ":" accepted for "=");
 // throws Error naming `field`.
 GallerySelection parseGallerySelection(const std::string& text, const std::string& field = "gallery");
+
+// The gallery models: per person, the union of its selected observations' signatures (empty
+// signatures skipped); `used` receives the observation indices merged into each model.
+std::map<std::string, SkeletonSignature> galleryModels(const std::vector<PersonObservation>& observations,
+                                                       const std::vector<SkeletonSignature>& signatures,
+                                                       const GallerySelection& selection,
+                                                       std::map<std::string, std::vector<int>>* used = nullptr);
 
 // Gallery = the selected observations, merged per person; queries = every observation of a
 // frame-set not in the gallery selection of anybody (a frame-set that supplies a model is

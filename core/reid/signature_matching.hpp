@@ -33,4 +33,18 @@ struct MatchingOptions {
 double signatureDistance(const SkeletonSignature& query, const SkeletonSignature& model,
                          const MatchingOptions& options);
 
+// The same distance split per joint: total = the sum of `contribution` over the joints that
+// were compared (theta_j d_j / sum of the compared theta), `jointDistance` the d_j itself
+// (SPM: the best descriptor pair of the joint; FSM: the joint's distance in the chosen view
+// pair). Joints not compared hold NaN in both.
+struct DistanceBreakdown {
+  double total = 0.0;  // +infinity when nothing is comparable
+  PerJoint<double> contribution{};
+  PerJoint<double> jointDistance{};
+  int queryView = -1, modelView = -1;  // FSM: the view pair of the minimum (-1 for SPM)
+};
+
+DistanceBreakdown signatureDistanceBreakdown(const SkeletonSignature& query, const SkeletonSignature& model,
+                                             const MatchingOptions& options);
+
 }  // namespace mvreid

@@ -1,5 +1,7 @@
 // Re-identification on the built-in synthetic demo (distinct clothing, ground-truth identities).
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -70,6 +72,48 @@ TEST(DemoReid, HandPickedFrameSetsPerPerson) {
   EXPECT_THROW(parseGallerySelection("=3"), Error);
   EXPECT_EQ(parseGallerySelection("0-2,7").all, (std::vector<int>{0, 1, 2, 7}));
   EXPECT_EQ(parseGallerySelection("p1:0;p2:3-4").perPerson.at("p2"), (std::vector<int>{3, 4}));
+}
+
+TEST(DemoReid, BreakdownSumsToTheRankedDistances) {
+  const auto observations = demoObservations();
+  DescriptorOptions d;
+  d.kind = DescriptorKind::HistHsv;
+  const auto signatures = extractSignatures(observations, d);
+  const auto& fs = scene().dataset.framesets;
+  const GallerySelection g = parseGallerySelection("p1=" + std::to_string(fs[2].index) + ";p2=0;p3=0;p4=0");
+  for (MatchingStrategy strategy : {MatchingStrategy::Spm, MatchingStrategy::Fsm}) {
+    MatchingOptions m;
+    m.strategy = strategy;
+    const ReidEvaluation ev = evaluateReid(observations, signatures, g, m);
+    // The models are exactly the selected observations.
+    ASSERT_EQ(ev.galleryObservations.size(), ev.galleryIdentities.size());
+    for (std::size_t i = 0; i < ev.galleryIdentities.size(); ++i) {
+      ASSERT_FALSE(ev.galleryObservations[i].empty());
+      for (int o : ev.galleryObservations[i]) {
+        EXPECT_EQ(observations[static_cast<std::size_t>(o)].person, ev.galleryIdentities[i]);
+        EXPECT_TRUE(g.contains(observations[static_cast<std::size_t>(o)].frameset, ev.galleryIdentities[i]));
+      }
+    }
+    const auto models = galleryModels(observations, signatures, g);
+    int checked = 0;
+    for (const ReidQueryResult& q : ev.queries) {
+      ASSERT_GE(q.observation, 0);
+      EXPECT_EQ(observations[static_cast<std::size_t>(q.observation)].frameset, q.frameset);
+      EXPECT_EQ(observations[static_cast<std::size_t>(q.observation)].person, q.person);
+      for (std::size_t k = 0; k < q.top.size(); ++k) {
+        const DistanceBreakdown b =
+            signatureDistanceBreakdown(signatures[static_cast<std::size_t>(q.observation)], models.at(q.top[k]), m);
+        double sum = 0;
+        for (double c : b.contribution)
+          if (!std::isnan(c)) sum += c;
+        // The gallery stores float descriptors: agreement to float precision.
+        EXPECT_NEAR(sum, q.distances[k], 1e-4) << strategyName(strategy) << " " << q.person << " vs " << q.top[k];
+        EXPECT_NEAR(b.total, sum, 1e-12);
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 100);
+  }
 }
 
 TEST(DemoReid, CliPrintsMetricsAndTable) {

@@ -96,6 +96,41 @@ TEST(SignatureMatching, SameCameraFsmOnlyPairsEqualCameras) {
   EXPECT_NEAR(signatureDistance(query(), f, options(MatchingStrategy::FsmSameCamera)), 3.0, 1e-12);
 }
 
+TEST(SignatureMatching, BreakdownByHand) {
+  // SPM: joint 0 best pair 1, joint 1 best pair 1; contributions theta_j d_j / 1.5.
+  const DistanceBreakdown spm = signatureDistanceBreakdown(query(), model(), options(MatchingStrategy::Spm));
+  EXPECT_NEAR(spm.total, 1.0, 1e-12);
+  EXPECT_NEAR(spm.jointDistance[0], 1.0, 1e-12);
+  EXPECT_NEAR(spm.jointDistance[1], 1.0, 1e-12);
+  EXPECT_NEAR(spm.contribution[0], 1.0 / 1.5, 1e-12);
+  EXPECT_NEAR(spm.contribution[1], 0.5 / 1.5, 1e-12);
+  EXPECT_TRUE(std::isnan(spm.contribution[2]));  // theta 0
+  EXPECT_TRUE(std::isnan(spm.contribution[5]));  // not described
+  EXPECT_EQ(spm.queryView, -1);
+  // FSM: the pair (1,1) gives the minimum (1 + 0.5 * 1) / 1.5.
+  const DistanceBreakdown fsm = signatureDistanceBreakdown(query(), model(), options(MatchingStrategy::Fsm));
+  EXPECT_NEAR(fsm.total, 1.0, 1e-12);
+  EXPECT_EQ(fsm.queryView, 1);
+  EXPECT_EQ(fsm.modelView, 1);
+  EXPECT_NEAR(fsm.jointDistance[0], 1.0, 1e-12);
+  EXPECT_NEAR(fsm.jointDistance[1], 1.0, 1e-12);
+  EXPECT_NEAR(fsm.contribution[0], 1.0 / 1.5, 1e-12);
+  EXPECT_NEAR(fsm.contribution[1], 0.5 / 1.5, 1e-12);
+  // Same camera: only the pair (0,0), joint 1 at distance 3 there.
+  EXPECT_NEAR(signatureDistanceBreakdown(query(), model(), options(MatchingStrategy::FsmSameCamera)).jointDistance[1], 3.0,
+              1e-12);
+  // Same camera: only pair (0,0), total (1 + 0.5 * 3) / 1.5.
+  const DistanceBreakdown same = signatureDistanceBreakdown(query(), model(), options(MatchingStrategy::FsmSameCamera));
+  EXPECT_NEAR(same.total, 2.5 / 1.5, 1e-12);
+  EXPECT_NEAR(same.contribution[0] + same.contribution[1], same.total, 1e-12);
+  // Nothing comparable: infinite total, no contribution.
+  SkeletonSignature none;
+  none.add(5, 0, 0, {1, 1});
+  const DistanceBreakdown empty = signatureDistanceBreakdown(query(), none, options(MatchingStrategy::Fsm));
+  EXPECT_TRUE(std::isinf(empty.total));
+  for (double c : empty.contribution) EXPECT_TRUE(std::isnan(c));
+}
+
 TEST(SignatureMatching, GalleryAgreesOnHandExample) {
   Gallery g(DistanceKind::Euclidean);
   g.add(7, model(), "D");
