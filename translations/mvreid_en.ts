@@ -568,6 +568,62 @@
         <source>&amp;Matching</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Identity to give the current person's annotation</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Assign identity</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Give the current annotation the chosen identity (I)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>in every view</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Assign in every view of the frame-set, not only the current one</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Identity</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Assign &amp;identity</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>No dataset open</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Choose an identity to assign</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The annotation already has identity %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>No annotation of %1 to assign</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 is already annotated in camera %2</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Assign identity %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>Assigned identity %1 in %n view(s)</source>
+        <translation><numerusform>Assigned identity %1 in %n view</numerusform><numerusform>Assigned identity %1 in %n views</numerusform></translation>
+    </message>
 </context>
 <context>
     <name>mvreid::MatchingPanel</name>
@@ -721,6 +777,37 @@
     </message>
     <message>
         <source>Gallery frame-sets, e.g. 0 or 0-2,5, or per person p1=0;p2=3</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Per person...</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Pick the model frame-sets of each person</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Checked: that frame-set supplies the person's gallery model</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Query %1 in frame-set %2: rank %3</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Query %1 in frame-set %2: not in the gallery</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>mvreid::RankingBrowser</name>
+    <message>
+        <source>Select a query to see its ranking.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&lt;tr&gt;&lt;th&gt;Joint&lt;/th&gt;&lt;th&gt;distance&lt;/th&gt;&lt;th&gt;share&lt;/th&gt;&lt;/tr&gt;</source>
         <translation type="unfinished" />
     </message>
 </context>

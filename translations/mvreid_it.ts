@@ -568,6 +568,62 @@
         <source>&amp;Matching</source>
         <translation>&amp;Confronto</translation>
     </message>
+    <message>
+        <source>Identity to give the current person's annotation</source>
+        <translation>Identità da dare all'annotazione della persona corrente</translation>
+    </message>
+    <message>
+        <source>Assign identity</source>
+        <translation>Assegna identità</translation>
+    </message>
+    <message>
+        <source>Give the current annotation the chosen identity (I)</source>
+        <translation>Dà all'annotazione corrente l'identità scelta (I)</translation>
+    </message>
+    <message>
+        <source>in every view</source>
+        <translation>in ogni vista</translation>
+    </message>
+    <message>
+        <source>Assign in every view of the frame-set, not only the current one</source>
+        <translation>Assegna in ogni vista del frame-set, non solo in quella corrente</translation>
+    </message>
+    <message>
+        <source>Identity</source>
+        <translation>Identità</translation>
+    </message>
+    <message>
+        <source>Assign &amp;identity</source>
+        <translation>Assegna &amp;identità</translation>
+    </message>
+    <message>
+        <source>No dataset open</source>
+        <translation>Nessun dataset aperto</translation>
+    </message>
+    <message>
+        <source>Choose an identity to assign</source>
+        <translation>Scegli un'identità da assegnare</translation>
+    </message>
+    <message>
+        <source>The annotation already has identity %1</source>
+        <translation>L'annotazione ha già l'identità %1</translation>
+    </message>
+    <message>
+        <source>No annotation of %1 to assign</source>
+        <translation>Nessuna annotazione di %1 da assegnare</translation>
+    </message>
+    <message>
+        <source>%1 is already annotated in camera %2</source>
+        <translation>%1 è già annotato nella telecamera %2</translation>
+    </message>
+    <message>
+        <source>Assign identity %1</source>
+        <translation>Assegna l'identità %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Assigned identity %1 in %n view(s)</source>
+        <translation><numerusform>Identità %1 assegnata in %n vista</numerusform><numerusform>Identità %1 assegnata in %n viste</numerusform></translation>
+    </message>
 </context>
 <context>
     <name>mvreid::MatchingPanel</name>
@@ -722,6 +778,37 @@
     <message>
         <source>Gallery frame-sets, e.g. 0 or 0-2,5, or per person p1=0;p2=3</source>
         <translation>Frame-set della galleria, ad es. 0 oppure 0-2,5, o per persona p1:0;p2:3</translation>
+    </message>
+    <message>
+        <source>Per person...</source>
+        <translation>Per persona...</translation>
+    </message>
+    <message>
+        <source>Pick the model frame-sets of each person</source>
+        <translation>Scegli i frame-set modello di ogni persona</translation>
+    </message>
+    <message>
+        <source>Checked: that frame-set supplies the person's gallery model</source>
+        <translation>Selezionato: quel frame-set fornisce il modello della persona nella galleria</translation>
+    </message>
+    <message>
+        <source>Query %1 in frame-set %2: rank %3</source>
+        <translation>Interrogazione %1 nel frame-set %2: rango %3</translation>
+    </message>
+    <message>
+        <source>Query %1 in frame-set %2: not in the gallery</source>
+        <translation>Interrogazione %1 nel frame-set %2: assente dalla galleria</translation>
+    </message>
+</context>
+<context>
+    <name>mvreid::RankingBrowser</name>
+    <message>
+        <source>Select a query to see its ranking.</source>
+        <translation>Seleziona un'interrogazione per vederne la classifica.</translation>
+    </message>
+    <message>
+        <source>&lt;tr&gt;&lt;th&gt;Joint&lt;/th&gt;&lt;th&gt;distance&lt;/th&gt;&lt;th&gt;share&lt;/th&gt;&lt;/tr&gt;</source>
+        <translation>&lt;tr&gt;&lt;th&gt;Giunto&lt;/th&gt;&lt;th&gt;distanza&lt;/th&gt;&lt;th&gt;quota&lt;/th&gt;&lt;/tr&gt;</translation>
     </message>
 </context>
 </TS>

@@ -88,7 +88,8 @@ void CameraView::resizeEvent(QResizeEvent*) {
 
 void CameraView::drawSkeleton(QPainter& p, const Skeleton2D& s, const QColor& color, bool dashed,
                               const std::optional<PerJoint<QColor>>& jointColors, double radius) const {
-  QPen bone(color, 2.0);
+  // Small discs (candidates) get thin bones.
+  QPen bone(color, radius > 0.0 && radius < 3.0 ? 1.0 : 2.0);
   if (dashed) bone.setStyle(Qt::DashLine);
   p.setPen(bone);
   for (const auto& [a, b] : skeletonBones()) {

@@ -11,14 +11,17 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QKeySequence>
 #include <QLabel>
 #include <QListWidget>
+#include <QPushButton>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTextBrowser>
+#include <QUndoStack>
 #include <QUndoView>
 #include <QVBoxLayout>
 #include <opencv2/core/version.hpp>
@@ -28,6 +31,7 @@
 #include "calibration/calibration_io.hpp"
 #include "geometry/projection.hpp"
 #include "widgets/annotation_session.hpp"
+#include "widgets/candidate_source.hpp"
 #include "widgets/frameset_browser.hpp"
 #include "widgets/fusion_panel.hpp"
 #include "widgets/matching_panel.hpp"
@@ -68,6 +72,10 @@ MainWindow::MainWindow(QWidget* parent, bool restoreLayout) : QMainWindow(parent
   setDockNestingEnabled(true);
   session_ = new AnnotationSession(this);
   images_ = new ImageCache(this);
+  candidates_ = new CandidateSource(this);
+  connect(candidates_, &CandidateSource::ready, this, [this](int fs) {
+    if (fs == frameset_) refreshOverlays();
+  });
   connect(images_, &ImageCache::imageReady, this, &MainWindow::onImageReady);
   connect(session_, &AnnotationSession::changed, this, [this](int fs) {
     if (fs == frameset_) refreshOverlays();
@@ -170,6 +178,25 @@ void MainWindow::createDocks() {
   al->addWidget(sequenceBox_);
   al->addWidget(new QLabel(tr("Joint"), annot));
   al->addWidget(jointList_);
+  auto* assignRow = new QHBoxLayout();
+  assignBox_ = new QComboBox(annot);
+  assignBox_->setObjectName("assignIdentity");
+  assignBox_->setToolTip(tr("Identity to give the current person's annotation"));
+  auto* assign = new QPushButton(tr("Assign identity"), annot);
+  assign->setObjectName("assignButton");
+  assign->setToolTip(tr("Give the current annotation the chosen identity (I)"));
+  assignAllViews_ = new QCheckBox(tr("in every view"), annot);
+  assignAllViews_->setToolTip(tr("Assign in every view of the frame-set, not only the current one"));
+  connect(assign, &QPushButton::clicked, this, [this] {
+    QString error;
+    if (!assignIdentity(assignBox_->currentData().toString().toStdString(), assignAllViews_->isChecked(), &error))
+      statusBar()->showMessage(error, 5000);
+  });
+  assignRow->addWidget(assignBox_, 1);
+  assignRow->addWidget(assign);
+  al->addWidget(new QLabel(tr("Identity"), annot));
+  al->addLayout(assignRow);
+  al->addWidget(assignAllViews_);
   addDock("annotation", tr("Annotation"), annot, Qt::LeftDockWidgetArea);
 
   fusion_ = new FusionPanel(this);
@@ -252,6 +279,15 @@ void MainWindow::createActions() {
   addEdit(tr("Toggle &visible/occluded"), QKeySequence(Qt::Key_V), ToggleVisibility);
   addEdit(tr("Swap &left and right"), QKeySequence(Qt::Key_M), SwapLeftRight);
   addEdit(tr("&Accept proposed joint"), QKeySequence(Qt::Key_A), AcceptProposal);
+  QAction* assignAct = edit->addAction(tr("Assign &identity"));
+  assignAct->setShortcut(QKeySequence(Qt::Key_I));
+  assignAct->setShortcutContext(Qt::WindowShortcut);
+  connect(assignAct, &QAction::triggered, this, [this] {
+    QString error;
+    if (!assignIdentity(assignBox_->currentData().toString().toStdString(), assignAllViews_->isChecked(), &error))
+      statusBar()->showMessage(error, 5000);
+  });
+  addAction(assignAct);
   QAction* copyPrev = edit->addAction(tr("&Copy from previous frame-set"));
   copyPrev->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C));
   connect(copyPrev, &QAction::triggered, this, [this] {
@@ -274,6 +310,8 @@ void MainWindow::createActions() {
     a->setChecked(k != static_cast<int>(OverlayKind::Candidates));
     connect(a, &QAction::toggled, this, [this, k](bool on) {
       for (auto* v : views_) v->setOverlayVisible(static_cast<OverlayKind>(k), on);
+      // Candidates are only computed while they are shown.
+      if (k == static_cast<int>(OverlayKind::Candidates)) refreshOverlays();
     });
     overlayActions_.push_back(a);
   }
@@ -429,7 +467,10 @@ bool MainWindow::openDataset(const QString& folder, QString* error) {
         personBox_->addItem(QString::fromStdString(p.name.empty() ? p.id : p.name), QString::fromStdString(p.id));
       }
       if (personBox_->count() == 0) personBox_->addItem(QStringLiteral("p1"), QStringLiteral("p1"));
+      assignBox_->clear();
+      for (int i = 0; i < personBox_->count(); ++i) assignBox_->addItem(personBox_->itemText(i), personBox_->itemData(i));
     }
+    candidates_->clear();
     person_ = personBox_->itemData(0).toString().toStdString();
 
     QString title = QString::fromStdString(dataset_->name.empty() ? dir.filename().string() : dataset_->name);
@@ -583,6 +624,15 @@ void MainWindow::refreshOverlays() {
     }
     return 0;
   };
+  std::optional<std::vector<ViewCandidateSet>> candidateSets;
+  if (overlayActions_[static_cast<std::size_t>(OverlayKind::Candidates)]->isChecked()) {
+    const FusionRunRequest request = fusion_->request();
+    CandidateSpec spec;
+    spec.simulated = request.simulated;
+    spec.k = request.fusion.k;
+    spec.modelPath = request.modelPath;
+    candidateSets = candidates_->candidates(*dataset_, ann, frameset_, spec);
+  }
   for (std::size_t c = 0; c < views_.size(); ++c) {
     const std::string& cam = rig_.cameras[c].id;
     std::vector<OverlaySkeleton> overlays;
@@ -613,6 +663,15 @@ void MainWindow::refreshOverlays() {
         if (c < person.bestDetection.size() && person.bestDetection[c]) {
           overlays.push_back({OverlayKind::Detection, *person.bestDetection[c], color.lighter(140), true, std::nullopt});
         }
+      }
+    }
+    if (candidateSets && c < candidateSets->size()) {
+      const ViewCandidateSet& set = (*candidateSets)[c];
+      for (std::size_t i = 0; i < set.candidates.size(); ++i) {
+        // Faint: every candidate of the detector, under the other overlays.
+        QColor color = i < set.owner.size() ? toQColor(scene::identityColor(personIndex(set.owner[i]))) : QColor(210, 230, 255);
+        color.setAlpha(110);
+        overlays.insert(overlays.begin(), {OverlayKind::Candidates, set.candidates[i].skeleton, color, false, std::nullopt});
       }
     }
     views_[c]->setOverlays(std::move(overlays));
@@ -675,6 +734,35 @@ void MainWindow::armJoint(int joint) {
 void MainWindow::setSequenceMode(bool on) {
   sequence_ = on;
   if (sequenceBox_->isChecked() != on) sequenceBox_->setChecked(on);
+}
+
+bool MainWindow::assignIdentity(const std::string& person, bool everyView, QString* error) {
+  auto fail = [error](const QString& message) {
+    if (error) *error = message;
+    return false;
+  };
+  if (!dataset_ || frameset_ < 0 || camera_ >= static_cast<int>(rig_.cameras.size())) return fail(tr("No dataset open"));
+  if (person.empty()) return fail(tr("Choose an identity to assign"));
+  if (person == person_) return fail(tr("The annotation already has identity %1").arg(QString::fromStdString(person)));
+  std::vector<std::string> cams;
+  for (std::size_t c = 0; c < rig_.cameras.size(); ++c) {
+    if (!everyView && static_cast<int>(c) != camera_) continue;
+    if (findAnnotation(session_->annotations(), frameset_, rig_.cameras[c].id, person_)) cams.push_back(rig_.cameras[c].id);
+  }
+  if (cams.empty()) return fail(tr("No annotation of %1 to assign").arg(QString::fromStdString(person_)));
+  for (const std::string& cam : cams) {
+    if (findAnnotation(session_->annotations(), frameset_, cam, person)) {
+      return fail(tr("%1 is already annotated in camera %2").arg(QString::fromStdString(person), QString::fromStdString(cam)));
+    }
+  }
+  QUndoStack* undo = session_->undoStack();
+  undo->beginMacro(tr("Assign identity %1").arg(QString::fromStdString(person)));
+  for (const std::string& cam : cams) session_->assignIdentity(frameset_, cam, person_, person);
+  undo->endMacro();
+  setCurrentPerson(person);
+  statusBar()->showMessage(tr("Assigned identity %1 in %n view(s)", nullptr, static_cast<int>(cams.size()))
+                               .arg(QString::fromStdString(person)), 3000);
+  return true;
 }
 
 void MainWindow::onJointPlaced(int camera, int joint, QPointF pixel) {

@@ -35,6 +35,7 @@ struct FrameSetFusionRecord;
 class FrameSetBrowser;
 class FusionPanel;
 class ImageCache;
+class CandidateSource;
 class MatchingPanel;
 class SceneView;
 
@@ -74,6 +75,10 @@ public:
   void armJoint(int joint);
   int armedJoint() const { return armed_; }
   void setSequenceMode(bool on);
+  // Gives the current person's annotation in the current view (or in every view of the
+  // frame-set) the identity `person` (one undo step) and continues with that identity.
+  // Returns false with the reason in `error` (nothing to assign, identity taken).
+  bool assignIdentity(const std::string& person, bool everyView, QString* error = nullptr);
 
   // Blocks until the current frame-set's images are decoded and shown (tests, screenshots).
   void waitForImages();
@@ -132,6 +137,9 @@ private:
   std::vector<CameraView*> views_;
   QListWidget* jointList_ = nullptr;
   QComboBox* personBox_ = nullptr;
+  QComboBox* assignBox_ = nullptr;
+  QCheckBox* assignAllViews_ = nullptr;
+  CandidateSource* candidates_ = nullptr;
   QCheckBox* sequenceBox_ = nullptr;
   QUndoView* undoView_ = nullptr;
   std::map<QString, QDockWidget*> docks_;

@@ -1,5 +1,8 @@
 #include "matching_panel.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
@@ -16,9 +19,37 @@
 #include <QVBoxLayout>
 #include <QtConcurrent>
 
+#include <QScrollArea>
+#include <QToolButton>
+#include <opencv2/imgproc.hpp>
+
 #include "reid/dataset_observations.hpp"
+#include "widgets/ranking_browser.hpp"
 
 namespace mvreid {
+
+QImage personCrop(const cv::Mat& image, const Skeleton2D& skeleton, int height) {
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (int j = 0; j < kJointCount; ++j) {
+    if (!skeleton.valid[static_cast<std::size_t>(j)]) continue;
+    const auto& q = skeleton.joints[static_cast<std::size_t>(j)];
+    x0 = std::min(x0, q.x()), x1 = std::max(x1, q.x()), y0 = std::min(y0, q.y()), y1 = std::max(y1, q.y());
+  }
+  if (image.empty() || x0 > x1 || height <= 0) return {};
+  // The joints span from the head's centre to the ankles: pad for the head top, the feet and the arms.
+  const double h = std::max(y1 - y0, 8.0);
+  const double cx = (x0 + x1) / 2, half = std::max((x1 - x0) / 2 + 0.1 * h, 0.22 * h);
+  const cv::Rect box = cv::Rect(cv::Point(static_cast<int>(std::floor(cx - half)), static_cast<int>(std::floor(y0 - 0.15 * h))),
+                                cv::Point(static_cast<int>(std::ceil(cx + half)), static_cast<int>(std::ceil(y1 + 0.08 * h)))) &
+                       cv::Rect(0, 0, image.cols, image.rows);
+  if (box.width < 2 || box.height < 2) return {};
+  cv::Mat scaled;
+  const double f = double(height) / box.height;
+  cv::resize(image(box), scaled, cv::Size(std::max(1, static_cast<int>(std::lround(box.width * f))), height), 0, 0,
+             f < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+  if (scaled.type() != CV_8UC3) return {};
+  return QImage(scaled.data, scaled.cols, scaled.rows, static_cast<qsizetype>(scaled.step), QImage::Format_BGR888).copy();
+}
 
 MatchingRunOutput runMatching(const Dataset& dataset, const Annotations& annotations, const FusionResults* fusion,
                               const MatchingRunRequest& request) {
@@ -28,6 +59,12 @@ MatchingRunOutput runMatching(const Dataset& dataset, const Annotations& annotat
                                                                 : skeletonsFromAnnotations(annotations);
     const auto observations = observationsFromSkeletons(dataset, skeletons);
     const GallerySelection gallery = parseGallerySelection(request.gallery);
+    out.crops.reserve(observations.size());
+    for (const PersonObservation& o : observations) {
+      std::vector<QImage> views;
+      for (const PersonView& v : o.views) views.push_back(personCrop(v.image, v.skeleton));
+      out.crops.push_back(std::move(views));
+    }
     MatchingOptions matching;
     matching.strategy = request.strategy;
     for (int j = 0; j < kJointCount; ++j) {
@@ -43,6 +80,15 @@ MatchingRunOutput runMatching(const Dataset& dataset, const Annotations& annotat
                    .arg(QString::fromUtf8(descriptorName(kind).data()), QString::fromUtf8(distanceName(matching.distance).data()),
                         QString::fromUtf8(strategyName(matching.strategy).data()));
       m.evaluation = evaluateReid(observations, signatures, gallery, matching);
+      const auto models = galleryModels(observations, signatures, gallery);
+      for (const ReidQueryResult& q : m.evaluation.queries) {
+        std::vector<DistanceBreakdown> top;
+        for (std::size_t k = 0; k < q.top.size() && k < static_cast<std::size_t>(kRankingTopK); ++k) {
+          top.push_back(signatureDistanceBreakdown(signatures[static_cast<std::size_t>(q.observation)],
+                                                   models.at(q.top[k]), matching));
+        }
+        m.breakdowns.push_back(std::move(top));
+      }
       out.methods.push_back(std::move(m));
     }
   } catch (const std::exception& e) {
@@ -73,13 +119,33 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   source_->addItem(tr("Annotated skeletons"));
   source_->addItem(tr("Fused skeletons (last fusion run)"));
   gallery_ = new QLineEdit(QStringLiteral("0"), this);
+  gallery_->setObjectName("gallery");
   gallery_->setToolTip(tr("Gallery frame-sets, e.g. 0 or 0-2,5, or per person p1=0;p2=3"));
+  connect(gallery_, &QLineEdit::editingFinished, this, &MatchingPanel::pickerFromGallery);
+  pickGallery_ = new QToolButton(this);
+  pickGallery_->setText(tr("Per person..."));
+  pickGallery_->setToolTip(tr("Pick the model frame-sets of each person"));
+  pickGallery_->setCheckable(true);
+  pickGallery_->setChecked(true);
+  auto* galleryRow = new QHBoxLayout();
+  galleryRow->addWidget(gallery_, 1);
+  galleryRow->addWidget(pickGallery_);
   form->addRow(tr("Descriptors"), descriptors_);
   form->addRow(tr("Distance"), distance_);
   form->addRow(tr("Strategy"), strategy_);
   form->addRow(tr("Skeletons"), source_);
-  form->addRow(tr("Gallery"), gallery_);
+  form->addRow(tr("Gallery"), galleryRow);
   top->addLayout(form, 1);
+
+  galleryTable_ = new QTableWidget(this);
+  galleryTable_->setObjectName("galleryPicker");
+  galleryTable_->setToolTip(tr("Checked: that frame-set supplies the person's gallery model"));
+  galleryTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  galleryTable_->horizontalHeader()->setDefaultSectionSize(34);
+  galleryTable_->setMinimumWidth(180);
+  connect(galleryTable_, &QTableWidget::itemChanged, this, &MatchingPanel::galleryFromPicker);
+  connect(pickGallery_, &QToolButton::toggled, galleryTable_, &QWidget::setVisible);
+  top->addWidget(galleryTable_, 1);
 
   auto* thetaBox = new QVBoxLayout();
   theta_ = new QTableWidget(kJointGroupCount, 1, this);
@@ -125,9 +191,21 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   rankingMethod_ = new QComboBox(rankBox);
   rankings_ = new QTableWidget(rankBox);
   rankings_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  rankings_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  rankings_->setSelectionMode(QAbstractItemView::SingleSelection);
   rankings_->verticalHeader()->hide();
+  browser_ = new RankingBrowser(rankBox);
+  auto* browserScroll = new QScrollArea(rankBox);
+  browserScroll->setWidget(browser_);
+  browserScroll->setWidgetResizable(false);
+  browserScroll->setMinimumHeight(120);
+  auto* rankSplit = new QSplitter(Qt::Vertical, rankBox);
+  rankSplit->addWidget(rankings_);
+  rankSplit->addWidget(browserScroll);
+  rankSplit->setStretchFactor(1, 1);
   rl->addWidget(rankingMethod_);
-  rl->addWidget(rankings_);
+  rl->addWidget(rankSplit, 1);
+  connect(rankings_, &QTableWidget::currentCellChanged, this, [this](int row, int, int, int) { showQuery(row); });
   connect(rankingMethod_, &QComboBox::currentIndexChanged, this, &MatchingPanel::showRankings);
   connect(rankings_, &QTableWidget::cellClicked, this, [this](int row, int) {
     emit frameSetActivated(rankings_->item(row, 0)->data(Qt::UserRole).toInt());
@@ -156,6 +234,28 @@ void MatchingPanel::setDataset(const Dataset* dataset, const Annotations* annota
   summary_->setRowCount(0);
   rankings_->setRowCount(0);
   rankingMethod_->clear();
+  browser_->setQuery(std::nullopt);
+  {
+    QSignalBlocker block(galleryTable_);
+    galleryTable_->clear();
+    const int persons = dataset_ ? static_cast<int>(dataset_->persons.size()) : 0;
+    const int framesets = dataset_ ? static_cast<int>(dataset_->framesets.size()) : 0;
+    galleryTable_->setRowCount(persons);
+    galleryTable_->setColumnCount(framesets);
+    QStringList rows, cols;
+    for (int r = 0; r < persons; ++r) rows << QString::fromStdString(dataset_->persons[static_cast<std::size_t>(r)].id);
+    for (int c = 0; c < framesets; ++c) cols << QString::number(dataset_->framesets[static_cast<std::size_t>(c)].index);
+    galleryTable_->setVerticalHeaderLabels(rows);
+    galleryTable_->setHorizontalHeaderLabels(cols);
+    for (int r = 0; r < persons; ++r)
+      for (int c = 0; c < framesets; ++c) {
+        auto* item = new QTableWidgetItem();
+        item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
+        item->setCheckState(Qt::Unchecked);
+        galleryTable_->setItem(r, c, item);
+      }
+  }
+  pickerFromGallery();
   QChart* old = chart_->chart();
   chart_->setChart(new QChart());
   delete old;
@@ -283,6 +383,106 @@ void MatchingPanel::showRankings(int method) {
       rankings_->setItem(r, 3 + k, item);
     }
   }
+  if (rankings_->rowCount() > 0) {
+    rankings_->setCurrentCell(0, 0);
+    showQuery(0);
+  } else {
+    browser_->setQuery(std::nullopt);
+  }
+}
+
+void MatchingPanel::showQuery(int row) {
+  const int method = rankingMethod_->currentIndex();
+  if (!output_ || method < 0 || method >= static_cast<int>(output_->methods.size())) {
+    browser_->setQuery(std::nullopt);
+    return;
+  }
+  const MatchingMethodResult& m = output_->methods[static_cast<std::size_t>(method)];
+  if (row < 0 || row >= static_cast<int>(m.evaluation.queries.size())) {
+    browser_->setQuery(std::nullopt);
+    return;
+  }
+  const ReidQueryResult& q = m.evaluation.queries[static_cast<std::size_t>(row)];
+  auto cropsOf = [this](int observation) -> const std::vector<QImage>* {
+    if (observation < 0 || observation >= static_cast<int>(output_->crops.size())) return nullptr;
+    return &output_->crops[static_cast<std::size_t>(observation)];
+  };
+  RankingBrowserQuery bq;
+  bq.title = q.rank > 0 ? tr("Query %1 in frame-set %2: rank %3").arg(QString::fromStdString(q.person)).arg(q.frameset).arg(q.rank)
+                        : tr("Query %1 in frame-set %2: not in the gallery").arg(QString::fromStdString(q.person)).arg(q.frameset);
+  if (const auto* crops = cropsOf(q.observation)) bq.crops = *crops;
+  const auto& breakdowns = m.breakdowns[static_cast<std::size_t>(row)];
+  for (std::size_t k = 0; k < breakdowns.size() && k < q.top.size(); ++k) {
+    RankingBrowserEntry e;
+    e.identity = QString::fromStdString(q.top[k]);
+    e.distance = q.distances[k];
+    e.right = q.top[k] == q.person;
+    e.contribution = breakdowns[k].contribution;
+    e.jointDistance = breakdowns[k].jointDistance;
+    // The thumbnail: the identity's first gallery observation, its first view with a crop.
+    const auto& ids = m.evaluation.galleryIdentities;
+    const auto it = std::find(ids.begin(), ids.end(), q.top[k]);
+    if (it != ids.end()) {
+      for (int o : m.evaluation.galleryObservations[static_cast<std::size_t>(it - ids.begin())]) {
+        if (const auto* crops = cropsOf(o)) {
+          for (const QImage& c : *crops)
+            if (!c.isNull()) {
+              e.thumbnail = c;
+              break;
+            }
+        }
+        if (!e.thumbnail.isNull()) break;
+      }
+    }
+    bq.entries.push_back(std::move(e));
+  }
+  browser_->setQuery(std::move(bq));
+}
+
+void MatchingPanel::setGallery(const QString& text) {
+  gallery_->setText(text);
+  pickerFromGallery();
+}
+
+void MatchingPanel::galleryFromPicker() {
+  // Everybody on the same frame-sets: the short form; otherwise person=frame-sets.
+  std::vector<QStringList> perRow;
+  for (int r = 0; r < galleryTable_->rowCount(); ++r) {
+    QStringList list;
+    for (int c = 0; c < galleryTable_->columnCount(); ++c)
+      if (galleryTable_->item(r, c) && galleryTable_->item(r, c)->checkState() == Qt::Checked)
+        list << galleryTable_->horizontalHeaderItem(c)->text();
+    perRow.push_back(list);
+  }
+  const bool same = !perRow.empty() && std::all_of(perRow.begin(), perRow.end(), [&](const QStringList& l) { return l == perRow.front(); });
+  QString text;
+  if (same) {
+    text = perRow.front().join(',');
+  } else {
+    QStringList parts;
+    for (int r = 0; r < galleryTable_->rowCount(); ++r)
+      if (!perRow[static_cast<std::size_t>(r)].isEmpty())
+        parts << galleryTable_->verticalHeaderItem(r)->text() + '=' + perRow[static_cast<std::size_t>(r)].join(',');
+    text = parts.join(';');
+  }
+  gallery_->setText(text);
+}
+
+void MatchingPanel::pickerFromGallery() {
+  std::optional<GallerySelection> selection;
+  try {
+    selection = parseGallerySelection(gallery_->text().toStdString());
+  } catch (const std::exception& e) {
+    status_->setText(QString::fromStdString(e.what()));
+    return;
+  }
+  QSignalBlocker block(galleryTable_);
+  for (int r = 0; r < galleryTable_->rowCount(); ++r)
+    for (int c = 0; c < galleryTable_->columnCount(); ++c) {
+      const std::string person = galleryTable_->verticalHeaderItem(r)->text().toStdString();
+      const int fs = galleryTable_->horizontalHeaderItem(c)->text().toInt();
+      galleryTable_->item(r, c)->setCheckState(selection->contains(fs, person) ? Qt::Checked : Qt::Unchecked);
+    }
 }
 
 }  // namespace mvreid

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <QFutureWatcher>
+#include <QImage>
 #include <QWidget>
 
 #include "dataset/annotations.hpp"
@@ -19,6 +20,7 @@
 #include "features/descriptor.hpp"
 #include "fusion/fusion_result_io.hpp"
 #include "reid/reid_evaluation.hpp"
+#include "reid/signature_matching.hpp"
 #include "skeleton/skeleton.hpp"
 
 class QChartView;
@@ -28,6 +30,7 @@ class QLineEdit;
 class QListWidget;
 class QPushButton;
 class QTableWidget;
+class QToolButton;
 
 namespace mvreid {
 
@@ -40,15 +43,26 @@ struct MatchingRunRequest {
   bool useFusion = false;
 };
 
+inline constexpr int kRankingTopK = 5;  // gallery identities shown per query
+
 struct MatchingMethodResult {
   QString name;  // e.g. "hist-hsv / correlation / spm"
   ReidEvaluation evaluation;
+  // Per query (evaluation.queries order), the per-joint split of its top-k distances.
+  std::vector<std::vector<DistanceBreakdown>> breakdowns;
 };
 
 struct MatchingRunOutput {
   std::vector<MatchingMethodResult> methods;
+  // Per observation (the order ReidQueryResult::observation and galleryObservations index),
+  // the person's crop in each of its views.
+  std::vector<std::vector<QImage>> crops;
   QString error;
 };
+
+// The person's box in one view (the valid joints' bounds, padded), cut out and scaled to
+// `height` pixels; null if no joint is valid.
+QImage personCrop(const cv::Mat& image, const Skeleton2D& skeleton, int height = 96);
 
 // The work of one run, callable without GUI.
 MatchingRunOutput runMatching(const Dataset& dataset, const Annotations& annotations, const FusionResults* fusion,
@@ -74,6 +88,12 @@ public:
   QChartView* chart() const { return chart_; }
   QTableWidget* summary() const { return summary_; }
   QTableWidget* rankings() const { return rankings_; }
+  class RankingBrowser* rankingBrowser() const { return browser_; }
+  // Persons x frame-sets, checked = that frame-set supplies the person's gallery model.
+  QTableWidget* galleryPicker() const { return galleryTable_; }
+  void setGallery(const QString& text);
+  // Shows query `row` of the current method in the ranking browser.
+  void showQuery(int row);
 
 signals:
   void finished();
@@ -82,6 +102,8 @@ signals:
 private:
   void showOutput();
   void showRankings(int method);
+  void galleryFromPicker();
+  void pickerFromGallery();
 
   const Dataset* dataset_ = nullptr;
   const Annotations* annotations_ = nullptr;
@@ -100,6 +122,9 @@ private:
   QTableWidget* summary_;
   QComboBox* rankingMethod_;
   QTableWidget* rankings_;
+  QTableWidget* galleryTable_;
+  QToolButton* pickGallery_;
+  class RankingBrowser* browser_;
   QFutureWatcher<MatchingRunOutput> watcher_;
   std::optional<MatchingRunOutput> output_;
 };

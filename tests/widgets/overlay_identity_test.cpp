@@ -1,0 +1,192 @@
+// Camera views on the generated demo: the "all candidates" overlay draws every candidate of the
+// simulated detector (core's simulateViewCandidates) at its joints and nothing elsewhere, and
+// identity assignment (shortcut I, button, every view) is one undoable edit.
+
+#include <QAction>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QPushButton>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QUndoStack>
+#include <QtTest>
+
+#include "dataset/simulated_detector.hpp"
+#include "dataset/synthetic_demo.hpp"
+#include "widget_test_support.hpp"
+#include "widgets/annotation_session.hpp"
+#include "widgets/camera_view.hpp"
+#include "widgets/fusion_panel.hpp"
+#include "widgets/main_window.hpp"
+
+using namespace mvreid;
+
+namespace {
+
+QAction* overlayAction(MainWindow& w, const QString& text) {
+  for (QAction* a : w.findChildren<QAction*>())
+    if (a->text() == text) return a;
+  return nullptr;
+}
+
+// Same annotations, in any order (undo puts a removed one back at the end).
+bool sameAnnotations(const Annotations& a, const Annotations& b) {
+  if (a.items.size() != b.items.size()) return false;
+  for (const PersonAnnotation& item : a.items) {
+    const PersonAnnotation* other = findAnnotation(b, item.frameset, item.camera, item.person);
+    if (!other || !(*other == item)) return false;
+  }
+  return true;
+}
+
+int difference(QRgb a, QRgb b) {
+  return std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b));
+}
+
+}  // namespace
+
+class OverlayIdentityTest : public QObject {
+  Q_OBJECT
+  std::unique_ptr<test::TempDir> temp_;
+  std::filesystem::path demo_;
+
+private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    QSettings().clear();
+    temp_ = std::make_unique<test::TempDir>();
+    demo_ = temp_->path() / "demo";
+    DemoOptions options;
+    options.framesets = 2;
+    writeDemoDataset(demo_, options);
+  }
+
+  void allCandidatesDrawnAtCandidatePositions() {
+    MainWindow w;
+    w.resize(1400, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openDataset(QString::fromStdString(demo_.string())));
+    w.waitForImages();
+    QAction* candidates = overlayAction(w, "All candidates");
+    QAction* truth = overlayAction(w, "Ground truth");
+    QVERIFY(candidates && truth);
+    QVERIFY(!candidates->isChecked());  // off by default
+    truth->setChecked(false);
+    w.setCurrentPerson("nobody");  // no editable annotation on top either
+    QTest::qWait(30);
+    const int fs = w.currentFrameSet();
+    CameraView* view = w.cameraView(0);
+    const Camera& cam = w.rig().cameras[0];
+    const QImage off = view->grab().toImage().convertToFormat(QImage::Format_RGB32);
+    candidates->setChecked(true);
+    QVERIFY(view->overlayVisible(OverlayKind::Candidates));
+    QTest::qWait(30);
+    const QImage on = view->grab().toImage().convertToFormat(QImage::Format_RGB32);
+    QCOMPARE(on.size(), off.size());
+
+    // The fusion panel's detector: simulated with its k.
+    SimulatedDetectorOptions options;
+    options.k = w.fusionPanel()->request().fusion.k;
+    const ViewCandidates expected = simulateViewCandidates(w.session()->annotations(), fs, cam.id, options);
+    QVERIFY(expected.size() >= 10);
+    int checked = 0, changed = 0;
+    QRectF drawn;
+    for (const PoseCandidate& c : expected) {
+      for (int j = 0; j < kJointCount; ++j) {
+        if (!c.skeleton.valid[static_cast<std::size_t>(j)]) continue;
+        const auto& q = c.skeleton.joints[static_cast<std::size_t>(j)];
+        const QPointF at = view->imageToWidget(QPointF(q.x(), q.y()));
+        drawn |= QRectF(at - QPointF(1, 1), at + QPointF(1, 1));
+        if (q.x() < 0 || q.y() < 0 || q.x() >= cam.width || q.y() >= cam.height) continue;
+        ++checked;
+        if (test::countNear(on, at, 1, [&](QRgb) { return true; }) > 0) {
+          const QPoint p = at.toPoint();
+          if (difference(on.pixel(p), off.pixel(p)) > 20) ++changed;
+        }
+      }
+    }
+    QVERIFY(checked > 100);
+    QVERIFY2(changed >= 0.95 * checked, qPrintable(QString("%1 of %2 candidate joints drawn").arg(changed).arg(checked)));
+    // Nothing drawn away from the candidates (beyond the bounds of their joints).
+    const QRect outside = drawn.adjusted(-4, -4, 4, 4).toAlignedRect();
+    int strays = 0;
+    for (int y = 30; y < on.height(); y += 3)
+      for (int x = 0; x < on.width(); x += 3)
+        if (!outside.contains(x, y) && difference(on.pixel(x, y), off.pixel(x, y)) > 0) ++strays;
+    QCOMPARE(strays, 0);
+    // Off again: the view is as before.
+    candidates->setChecked(false);
+    QTest::qWait(30);
+    QCOMPARE(view->grab().toImage().convertToFormat(QImage::Format_RGB32), off);
+  }
+
+  void identityAssignmentIsOneUndoableEdit() {
+    const auto dir = temp_->path() / "assign";
+    std::filesystem::copy(demo_, dir, std::filesystem::copy_options::recursive);
+    std::filesystem::remove(dir / kAnnotationsFileName);
+    MainWindow w;
+    w.resize(1400, 900);
+    w.show();
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    QVERIFY(w.openDataset(QString::fromStdString(dir.string())));
+    const int fs = w.currentFrameSet();
+    const auto& persons = w.dataset()->persons;
+    QVERIFY(persons.size() >= 3);
+    const std::string a = persons[0].id, b = persons[1].id, c = persons[2].id;
+    const std::string cam0 = w.rig().cameras[0].id, cam1 = w.rig().cameras[1].id;
+    // Joints of `a` in two views, of `c` in the second.
+    w.session()->setJoint(fs, cam0, a, 0, QPointF(100, 80));
+    w.session()->setJoint(fs, cam0, a, 1, QPointF(102, 110));
+    w.session()->setJoint(fs, cam1, a, 0, QPointF(300, 90));
+    w.session()->setJoint(fs, cam1, c, 0, QPointF(400, 90));
+    const Annotations before = w.session()->annotations();
+    const int steps = w.session()->undoStack()->count();
+
+    // Shortcut I: the current view only.
+    w.setCurrentPerson(a);
+    w.setCurrentCamera(0);
+    auto* box = w.findChild<QComboBox*>("assignIdentity");
+    QVERIFY(box);
+    box->setCurrentIndex(box->findData(QString::fromStdString(b)));
+    QTest::keyClick(&w, Qt::Key_I);
+    const Annotations& ann = w.session()->annotations();
+    QVERIFY(!findAnnotation(ann, fs, cam0, a));
+    const PersonAnnotation* moved = findAnnotation(ann, fs, cam0, b);
+    QVERIFY(moved);
+    QCOMPARE(moved->joints, findAnnotation(before, fs, cam0, a)->joints);
+    QVERIFY(findAnnotation(ann, fs, cam1, a));  // the other view keeps its identity
+    QCOMPARE(w.currentPerson(), b);
+    QCOMPARE(w.session()->undoStack()->count(), steps + 1);
+    w.session()->undoStack()->undo();
+    QVERIFY(sameAnnotations(w.session()->annotations(), before));
+    w.session()->undoStack()->redo();
+    QVERIFY(findAnnotation(w.session()->annotations(), fs, cam0, b));
+    w.session()->undoStack()->undo();
+
+    // The button, in every view: refused while `c` is annotated in the second view...
+    w.setCurrentPerson(a);
+    box->setCurrentIndex(box->findData(QString::fromStdString(c)));
+    QString error;
+    QVERIFY(!w.assignIdentity(c, true, &error));
+    QVERIFY(error.contains(QString::fromStdString(c)));
+    QVERIFY(sameAnnotations(w.session()->annotations(), before));
+    // ...and done in both views with `b`, as one step.
+    box->setCurrentIndex(box->findData(QString::fromStdString(b)));
+    for (QCheckBox* check : w.findChildren<QCheckBox*>())
+      if (check->text() == "in every view") check->setChecked(true);
+    auto* button = w.findChild<QPushButton*>("assignButton");
+    QVERIFY(button);
+    QTest::mouseClick(button, Qt::LeftButton);
+    QVERIFY(!findAnnotation(w.session()->annotations(), fs, cam0, a));
+    QVERIFY(!findAnnotation(w.session()->annotations(), fs, cam1, a));
+    QCOMPARE(findAnnotation(w.session()->annotations(), fs, cam1, b)->joints, findAnnotation(before, fs, cam1, a)->joints);
+    QCOMPARE(w.session()->undoStack()->count(), steps + 1);
+    w.session()->undoStack()->undo();
+    QVERIFY(sameAnnotations(w.session()->annotations(), before));
+  }
+};
+
+QTEST_MAIN(OverlayIdentityTest)
+#include "overlay_identity_test.moc"
