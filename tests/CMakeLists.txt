@@ -34,6 +34,9 @@ if(MVREID_BUILD_GUI)
     add_executable(${name} ${src})
     set_target_properties(${name} PROPERTIES AUTOMOC ON)
     target_link_libraries(${name} PRIVATE mvreid_widgets mvreid_test_support Qt6::Test)
+    # The studio binary itself, for tests that run it in a child process.
+    target_compile_definitions(${name} PRIVATE MVREID_STUDIO_PATH="$<TARGET_FILE:mvreid-studio>")
+    add_dependencies(${name} mvreid-studio)
     add_test(NAME widgets.${name} COMMAND ${name})
     set_tests_properties(widgets.${name} PROPERTIES LABELS gui
       ENVIRONMENT "QT_QPA_PLATFORM=xcb;MVREID_CLI=$<TARGET_FILE:mvreid>")

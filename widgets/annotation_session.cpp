@@ -50,7 +50,7 @@ void AnnotationSession::close() {
 
 void AnnotationSession::touched(int frameset) {
   dirty_ = true;
-  autosave_.start();
+  if (!autosave_.isActive()) autosave_.start();
   emit changed(frameset);
 }
 

@@ -55,7 +55,10 @@ public:
   // Writes now (also called by the autosave timer). Returns false and emits saveFailed on error.
   bool saveNow();
   bool hasUnsavedChanges() const { return dirty_; }
+  // The autosave runs this long after the first unsaved change (not the last: a stream of
+  // edits must not postpone it), so at most about this much work is lost to a crash.
   static constexpr int kAutosaveDelayMs = 1000;
+  void setAutosaveDelay(int ms) { autosave_.setInterval(ms); }
 
 signals:
   void changed(int frameset);

@@ -12,7 +12,15 @@
 #include <QTranslator>
 #include <QSurfaceFormat>
 #include <QThread>
+#include <QTimer>
 #include <QWindow>
+
+#include <chrono>
+#include <memory>
+#include <cstdio>
+
+#include "widgets/annotation_session.hpp"
+#include "widgets/selftest_edits.hpp"
 
 #include "widgets/frameset_browser.hpp"
 #include "widgets/fusion_panel.hpp"
@@ -60,6 +68,41 @@ void installTranslators(QApplication& app, const QString& requested) {
   }
 }
 
+// Test only (the studio kill test): places joints through the annotation session one after
+// another, autosaving as the user's edits do, and reports each edit and each completed save on
+// stdout ("edit n t", "saved n t", t = steady clock in ns), until the process is killed.
+int runSelftestEditLoop(mvreid::MainWindow& window, long start, int autosaveMs) {
+  mvreid::AnnotationSession* session = window.session();
+  if (!window.dataset() || !session->isOpen()) {
+    std::fprintf(stderr, "--selftest-edit-loop needs --dataset\n");
+    return 2;
+  }
+  if (autosaveMs > 0) session->setAutosaveDelay(autosaveMs);
+  auto now = [] {
+    return static_cast<long long>(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count());
+  };
+  auto edits = std::make_shared<long>(start);
+  QObject::connect(session, &mvreid::AnnotationSession::saved, &window, [edits, now](const QString&) {
+    std::printf("saved %ld %lld\n", *edits, now());
+    std::fflush(stdout);
+  });
+  auto* timer = new QTimer(&window);
+  timer->setInterval(5);
+  QObject::connect(timer, &QTimer::timeout, &window, [&window, session, edits, now] {
+    const long n = *edits + 1;
+    const mvreid::SelftestEdit e = mvreid::selftestEdit(*window.dataset(), n);
+    session->setJoint(e.frameset, e.camera, e.person, e.joint, QPointF(e.x, e.y));
+    *edits = n;
+    std::printf("edit %ld %lld\n", n, now());
+    std::fflush(stdout);
+  });
+  timer->start();
+  std::printf("ready %ld %lld\n", start, now());
+  std::fflush(stdout);
+  return QApplication::exec();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -96,9 +139,16 @@ int main(int argc, char** argv) {
   const QCommandLineOption languageOpt("language", QApplication::translate("main", "User interface language (en, it); default: the system's."), "code");
   const QCommandLineOption sizeOpt("size", QApplication::translate("main", "Window size for --screenshot, WxH."), "WxH", "1280x800");
   parser.addOptions({calibrationOpt, camerasOpt, datasetOpt, framesetOpt, demoOpt, screenshotOpt, panelOpt, sizeOpt, languageOpt, runOpt});
+  // Test only, hidden from --help: see runSelftestEditLoop.
+  QCommandLineOption selftestOpt(QStringLiteral("selftest-edit-loop"), QString(), QStringLiteral("edits-done"));
+  selftestOpt.setFlags(QCommandLineOption::HiddenFromHelp);
+  QCommandLineOption selftestAutosaveOpt(QStringLiteral("selftest-autosave-ms"), QString(), QStringLiteral("ms"));
+  selftestAutosaveOpt.setFlags(QCommandLineOption::HiddenFromHelp);
+  parser.addOptions({selftestOpt, selftestAutosaveOpt});
   parser.process(app);
 
-  mvreid::MainWindow window(nullptr, !parser.isSet(screenshotOpt));
+  const bool selftest = parser.isSet(selftestOpt);
+  mvreid::MainWindow window(nullptr, !parser.isSet(screenshotOpt) && !selftest);
   QString error;
   bool ok = true;
   if (parser.isSet(datasetOpt)) {
@@ -124,6 +174,10 @@ int main(int argc, char** argv) {
     } else {
       window.setCurrentFrameSet(index);
     }
+  }
+  if (selftest) {
+    if (!ok) return 1;
+    return runSelftestEditLoop(window, parser.value(selftestOpt).toLong(), parser.value(selftestAutosaveOpt).toInt());
   }
   const QString panel = parser.value(panelOpt);
   if (!panel.isEmpty() && !mvreid::MainWindow::panelNames().contains(panel)) {

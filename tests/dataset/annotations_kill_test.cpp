@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "dataset/annotations.hpp"
+#include "support/kill_check.hpp"
 #include "support/test_support.hpp"
 #include "util/error.hpp"
 
@@ -78,36 +79,29 @@ TEST(AnnotationsKill, SigkillNeverLeavesATornFile) {
     ASSERT_EQ(::read(fds[0], &first, sizeof first), static_cast<ssize_t>(sizeof first)) << "kill " << k << ": child died before saving";
     long reported = first;
     std::this_thread::sleep_for(std::chrono::microseconds(delayUs(rng)));
-    ::kill(pid, SIGKILL);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    ASSERT_TRUE(WIFSIGNALED(status)) << "child exited by itself with status " << WEXITSTATUS(status);
+    ASSERT_TRUE(test::killAndReap(pid)) << "kill " << k << ": the child exited by itself";
     // Every report that reached the pipe is a save that completed.
     long n = 0;
     while (::read(fds[0], &n, sizeof n) == sizeof n) reported = n;
     ::close(fds[0]);
 
-    Annotations onDisk;
-    ASSERT_TRUE(fs::exists(file)) << "kill " << k << ": saves were reported but no file exists";
-    ASSERT_NO_THROW(onDisk = loadAnnotations(file)) << "kill " << k << ": torn file";
-    const long count = editCountOf(onDisk);
-    // The last reported save, or one more whose rename landed just before the kill.
-    ASSERT_TRUE(count == reported || count == reported + 1) << "kill " << k << ": file holds edit " << count
-                                                           << ", last reported save " << reported;
+    // The file is exactly the state after the last reported save, or after one more whose
+    // rename landed just before the kill.
+    std::vector<Annotations> expected(2);
+    for (long e = 1; e <= reported; ++e) applyEdit(expected[0], e);
+    expected[1] = expected[0];
+    applyEdit(expected[1], reported + 1);
+    const test::SavedStateMatch match = test::matchSavedState(file, expected);
+    ASSERT_TRUE(match.index) << "kill " << k << " (last reported save " << reported << "): " << match.error;
+    const long count = reported + static_cast<long>(*match.index);
+    ASSERT_EQ(editCountOf(loadAnnotations(file)), count);
     killedMidSave += count == reported + 1;
-    // The content is exactly the state after that many edits.
-    Annotations expected;
-    for (long e = 1; e <= count; ++e) applyEdit(expected, e);
-    ASSERT_EQ(annotationsToJson(onDisk), annotationsToJson(expected)) << "kill " << k;
     lastSaved = count;
     // No temporary files pile up beyond the one a killed save may leave.
+    EXPECT_LE(test::removeSaveTemporaries(file), 1) << "kill " << k;
     int others = 0;
-    for (const auto& entry : fs::directory_iterator(tmp.path()))
-      if (entry.path() != file) {
-        ++others;
-        fs::remove(entry.path());
-      }
-    EXPECT_LE(others, 1) << "kill " << k;
+    for (const auto& entry : fs::directory_iterator(tmp.path())) others += entry.path() != file;
+    EXPECT_EQ(others, 0) << "kill " << k;
   }
   EXPECT_GE(lastSaved, kills) << "every life saves at least once";
   RecordProperty("kills", kills);
