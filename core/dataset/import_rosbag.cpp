@@ -13,8 +13,8 @@
 #ifdef MVREID_HAVE_ROSBAG
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
-#include <sensor_msgs/CameraInfo.h>
-#include <sensor_msgs/Image.h>
+
+#include "dataset/ros_messages.hpp"
 #endif
 
 namespace mvreid {
@@ -47,23 +47,8 @@ bool rosbagImportAvailable() { return true; }
 
 namespace {
 
-// The generated message headers and ROS's serialisers spell their member types through
-// Allocator::rebind, which C++20 removed from std::allocator; an allocator that keeps rebind
-// gives the same members and the same wire format.
-template <class T>
-struct RebindAllocator : std::allocator<T> {
-  using value_type = T;
-  RebindAllocator() noexcept = default;
-  template <class U>
-  RebindAllocator(const RebindAllocator<U>&) noexcept {}
-  template <class U>
-  struct rebind {
-    using other = RebindAllocator<U>;
-  };
-};
-using MessageAllocator = RebindAllocator<void>;
-using ImageMessage = sensor_msgs::Image_<MessageAllocator>;
-using CameraInfoMessage = sensor_msgs::CameraInfo_<MessageAllocator>;
+using rosmsg::CameraInfoMessage;
+using rosmsg::ImageMessage;
 
 cv::Mat imageFromMessage(const ImageMessage& m, const std::string& where) {
   const std::string enc(m.encoding.begin(), m.encoding.end());

@@ -7,8 +7,8 @@
 
 #ifdef MVREID_HAVE_ROSBAG
 #include <rosbag/bag.h>
-#include <sensor_msgs/CameraInfo.h>
-#include <sensor_msgs/Image.h>
+
+#include "dataset/ros_messages.hpp"
 #endif
 
 namespace mvreid {
@@ -24,20 +24,8 @@ TEST(RosbagImport, CameraIdsFromTopics) {
 
 #ifdef MVREID_HAVE_ROSBAG
 
-// Same trick as the importer: message types whose allocator still has rebind (C++20).
-template <class T>
-struct RebindAllocator : std::allocator<T> {
-  using value_type = T;
-  RebindAllocator() noexcept = default;
-  template <class U>
-  RebindAllocator(const RebindAllocator<U>&) noexcept {}
-  template <class U>
-  struct rebind {
-    using other = RebindAllocator<U>;
-  };
-};
-using ImageMessage = sensor_msgs::Image_<RebindAllocator<void>>;
-using CameraInfoMessage = sensor_msgs::CameraInfo_<RebindAllocator<void>>;
+using rosmsg::CameraInfoMessage;
+using rosmsg::ImageMessage;
 
 // Writes cam1 (bgr8) and cam2 (rgb8) at 10 Hz for 1 s, cam2 3 ms late; colour encodes the frame.
 void writeBag(const fs::path& path, bool withInfo2) {

@@ -11,26 +11,15 @@
 #include "geometry/projection.hpp"
 #include "pose/pose_candidate.hpp"
 #include "skeleton/skeleton.hpp"
+#include "support/look_at_camera.hpp"
 
 namespace mvreid::test {
 
-// A camera at `centre` looking at `target`, z up in the world, image y down.
 inline Camera lookAtCamera(const std::string& id, const Eigen::Vector3d& centre, const Eigen::Vector3d& target,
                            double focal = 500.0, int width = 640, int height = 480) {
-  Camera c;
-  c.id = id;
-  c.width = width;
-  c.height = height;
-  c.K << focal, 0, width / 2.0 - 0.5, 0, focal, height / 2.0 - 0.5, 0, 0, 1;
-  const Eigen::Vector3d z = (target - centre).normalized();
-  const Eigen::Vector3d up(0, 0, 1);
-  const Eigen::Vector3d y = -(up - up.dot(z) * z).normalized();
-  const Eigen::Vector3d x = y.cross(z);
-  c.R.row(0) = x.transpose();
-  c.R.row(1) = y.transpose();
-  c.R.row(2) = z.transpose();
-  c.t = -c.R * centre;
-  return c;
+  Eigen::Matrix3d K;
+  K << focal, 0, width / 2.0 - 0.5, 0, focal, height / 2.0 - 0.5, 0, 0, 1;
+  return lookAtCamera(id, centre, target, K, width, height);
 }
 
 // n cameras evenly on a circle of `radius` metres at 2 m height, phase-shifted by `phase`.

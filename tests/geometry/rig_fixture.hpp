@@ -7,25 +7,16 @@
 
 #include "geometry/camera.hpp"
 #include "geometry/rotation.hpp"
+#include "support/look_at_camera.hpp"
 
 namespace mvreid::test {
 
-// A camera at `centre` looking at `target` with world z up (OpenCV frame: y down in the image).
+// The geometry tests' camera: non-square pixels and an off-centre principal point.
 inline Camera lookAtCamera(const std::string& id, const Eigen::Vector3d& centre, const Eigen::Vector3d& target,
                            double f = 800, int w = 1280, int h = 720) {
-  Camera c;
-  c.id = id;
-  c.width = w;
-  c.height = h;
-  c.K << f, 0, w / 2.0 - 0.5, 0, f * 1.01, h / 2.0 + 0.25, 0, 0, 1;
-  const Eigen::Vector3d z = (target - centre).normalized();
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
-  const Eigen::Vector3d y = z.cross(x);
-  c.R.row(0) = x.transpose();
-  c.R.row(1) = y.transpose();
-  c.R.row(2) = z.transpose();
-  c.t = -c.R * centre;
-  return c;
+  Eigen::Matrix3d K;
+  K << f, 0, w / 2.0 - 0.5, 0, f * 1.01, h / 2.0 + 0.25, 0, 0, 1;
+  return lookAtCamera(id, centre, target, K, w, h);
 }
 
 inline Rig circleRig(int n, double radius = 5.0, bool distorted = true) {
