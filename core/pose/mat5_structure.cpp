@@ -224,12 +224,35 @@ class Walker {
 
 }  // namespace
 
+namespace {
+
+// The header's version and endian indicator: "MI" written as a 16-bit number reads "IM" in a
+// little-endian file, and the version 0x0100 then reads 00 01.
+enum class Mat5Order { None, Little, Big };
+
+Mat5Order mat5Order(std::string_view header) {
+  if (header.size() < 128) return Mat5Order::None;
+  const std::string_view tail = header.substr(124, 4);
+  if (tail == std::string_view("\x00\x01IM", 4)) return Mat5Order::Little;
+  if (tail == std::string_view("\x01\x00MI", 4)) return Mat5Order::Big;
+  return Mat5Order::None;
+}
+
+}  // namespace
+
+bool isMat5File(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char header[128];
+  if (!in.read(header, sizeof header)) return false;
+  return mat5Order(std::string_view(header, sizeof header)) != Mat5Order::None;
+}
+
 std::string mat5StructureProblem(const std::filesystem::path& path, const Mat5Limits& limits) {
   std::ifstream in(path, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (bytes.size() < 128 || bytes.compare(0, 6, "MATLAB") != 0) return "";  // matio names these itself
-  // The endian indicator "MI" is written as a 16-bit number: "IM" in a little-endian file.
-  const bool swap = !(bytes[126] == 'I' && bytes[127] == 'M');
+  const Mat5Order order = mat5Order(bytes);
+  if (order == Mat5Order::None) return "is not a MATLAB 5 file (no version-5 header)";
+  const bool swap = order == Mat5Order::Big;
   Walker w(swap, limits);
   w.file(bytes);
   return w.problem();

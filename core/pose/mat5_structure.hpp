@@ -16,6 +16,11 @@ struct Mat5Limits {
   int maxDepth = 32;
 };
 
+// Whether the file starts with a MATLAB 5 header (version 0x0100, either byte order): the
+// only format the walk below understands. Checked before matio opens anything, since matio
+// reads other bytes as a headerless MATLAB 4 file and can spend minutes on them.
+bool isMat5File(const std::filesystem::path& path);
+
 // "" when the file is a structurally sound MATLAB 5 file, else why not, phrased to follow
 // "the file " (e.g. "is truncated (...)", "declares a 1e12-element array in 40 bytes").
 std::string mat5StructureProblem(const std::filesystem::path& path, const Mat5Limits& limits = {});

@@ -32,6 +32,7 @@ std::vector<ParsePose> readParseLabels(const std::filesystem::path& path) {
   const std::string file = path.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(file, "", "", "cannot open: no such file");
+  if (!isMat5File(path)) throw Error(file, "", "", "not a MATLAB .mat file (a MATLAB 5 header is expected)");
   std::unique_ptr<mat_t, int (*)(mat_t*)> mat(Mat_Open(file.c_str(), MAT_ACC_RDONLY), Mat_Close);
   if (!mat) throw Error(file, "", "", "not a MATLAB .mat file");
   if (const std::string bad = mat5StructureProblem(path); !bad.empty()) throw Error(file, "", "ptsAll", "the file " + bad);

@@ -157,6 +157,7 @@ PartsModel readPartsModel(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) r.fail("", "cannot open: no such file");
   g_matioMessage.clear();
+  if (!isMat5File(path)) r.fail("", "not a MATLAB .mat file (a MATLAB 5 header is expected, as -v6/-v7 write)");
   std::unique_ptr<mat_t, MatCloser> mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
   if (!mat) r.fail("", "not a MATLAB .mat file");
   // Named after the variable we need: a cut file cannot be trusted to hold it whole.

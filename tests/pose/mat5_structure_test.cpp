@@ -154,5 +154,24 @@ TEST(Mat5Structure, NamesATruncatedFile) {
   EXPECT_NE(mat5StructureProblem(p).find("is truncated (an element at byte 128 needs"), std::string::npos);
 }
 
+TEST(Mat5Structure, TellsMatlab5FromMatlab4) {
+  test::TempDir dir;
+  const auto v5 = dir.path() / "v5.mat";
+  writeEveryClass(v5, MAT_COMPRESSION_NONE);
+  EXPECT_TRUE(isMat5File(v5));
+
+  const auto v4 = dir.path() / "v4.mat";
+  mat_t* mat = Mat_CreateVer(v4.c_str(), nullptr, MAT_FT_MAT4);
+  ASSERT_NE(mat, nullptr);
+  std::size_t d23[2] = {2, 3};
+  double six[6] = {1, 2, 3, 4, 5, 6};
+  matvar_t* v = Mat_VarCreate("numbers", MAT_C_DOUBLE, MAT_T_DOUBLE, 2, d23, six, 0);
+  ASSERT_EQ(Mat_VarWrite(mat, v, MAT_COMPRESSION_NONE), 0);
+  Mat_VarFree(v);
+  Mat_Close(mat);
+  EXPECT_FALSE(isMat5File(v4));
+  EXPECT_NE(mat5StructureProblem(v4), "");
+}
+
 }  // namespace
 }  // namespace mvreid
