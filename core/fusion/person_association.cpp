@@ -72,36 +72,61 @@ double diagonal(const Camera& c) {
   return d > 0 ? d : 1000.0;
 }
 
-// Consistency of a group of views: error fraction, or +inf if implausible.
-double groupError(const Rig& rig, const std::vector<std::pair<std::size_t, Anchors>>& group,
-                  const AssociationOptions& o) {
+// A hypothesis as the association sees it.
+struct Node {
+  std::size_t view;
+  int hypothesis;
+  Anchors anchors;
+  double heightPx;  // joint box height of the seed
+};
+
+struct GroupFit {
+  bool ok = false;
+  double errorFraction = std::numeric_limits<double>::infinity();  // mean over views, / diagonal
   std::array<std::optional<Eigen::Vector3d>, kAnchors> X;
-  double sum = 0.0;
-  int count = 0;
+};
+
+// Triangulates the anchors of a group (at most one node per view) and checks it: every view's
+// mean anchor error within both tolerances, points in front of the cameras, a plausible torso.
+GroupFit fitGroup(const Rig& rig, const std::vector<Node>& nodes, const std::vector<int>& group,
+                  const AssociationOptions& o) {
+  GroupFit fit;
   for (int i = 0; i < kAnchors; ++i) {
     TriangulationNormal normal;
     int views = 0;
-    for (const auto& [v, a] : group)
-      if (a[i]) {
-        normal.add(rig.cameras[v].extrinsics(), pixelToRay(rig.cameras[v], *a[i]));
-        ++views;
-      }
-    if (views < 2) continue;
-    X[i] = normal.solve();
-    if (!X[i]) return std::numeric_limits<double>::infinity();
-    for (const auto& [v, a] : group) {
-      if (!a[i]) continue;
-      if (!(depthInCamera(rig.cameras[v], *X[i]) > 0)) return std::numeric_limits<double>::infinity();
-      sum += (projectPointUnchecked(rig.cameras[v], *X[i]) - *a[i]).norm() / diagonal(rig.cameras[v]);
-      ++count;
+    for (int g : group) {
+      const Node& n = nodes[g];
+      if (!n.anchors[i]) continue;
+      normal.add(rig.cameras[n.view].extrinsics(), pixelToRay(rig.cameras[n.view], *n.anchors[i]));
+      ++views;
     }
+    if (views >= 2) fit.X[i] = normal.solve();
   }
   // The neck and the hip centre fix the torso; without them the group is not a person.
-  if (!X[1] || !X[3] || count == 0) return std::numeric_limits<double>::infinity();
-  const double torso = (*X[1] - *X[3]).norm();
-  if (torso < o.minTorsoLength || torso > o.maxTorsoLength) return std::numeric_limits<double>::infinity();
-  if (X[0] && (*X[0] - *X[1]).norm() > 0.6) return std::numeric_limits<double>::infinity();
-  return sum / count;
+  if (!fit.X[1] || !fit.X[3]) return fit;
+  const double torso = (*fit.X[1] - *fit.X[3]).norm();
+  if (torso < o.minTorsoLength || torso > o.maxTorsoLength) return fit;
+  if (fit.X[0] && (*fit.X[0] - *fit.X[1]).norm() > 0.6) return fit;
+  double sum = 0.0;
+  for (int g : group) {
+    const Node& n = nodes[g];
+    const Camera& cam = rig.cameras[n.view];
+    double px = 0.0;
+    int count = 0;
+    for (int i = 0; i < kAnchors; ++i) {
+      if (!n.anchors[i] || !fit.X[i]) continue;
+      if (!(depthInCamera(cam, *fit.X[i]) > 0)) return fit;
+      px += (projectPointUnchecked(cam, *fit.X[i]) - *n.anchors[i]).norm();
+      ++count;
+    }
+    if (count == 0) return fit;
+    px /= count;
+    if (px > o.maxErrorFraction * diagonal(cam) || px > o.maxErrorHeightFraction * n.heightPx) return fit;
+    sum += px / diagonal(cam);
+  }
+  fit.ok = true;
+  fit.errorFraction = sum / group.size();
+  return fit;
 }
 
 }  // namespace
@@ -149,88 +174,134 @@ std::vector<PersonHypothesis> groupCandidates(const ViewCandidates& candidates, 
   return out;
 }
 
+int effectiveMinViews(const AssociationOptions& options, std::size_t cameras) {
+  if (options.minViews > 0) return options.minViews;
+  return cameras >= 4 ? 3 : 2;
+}
+
 std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewCandidates>& candidates,
                                          const std::vector<std::vector<PersonHypothesis>>& hypotheses,
                                          const AssociationOptions& o) {
   const std::size_t n = rig.cameras.size();
   if (candidates.size() != n || hypotheses.size() != n)
     throw Error("", "", "candidates", "expected one candidate list and one hypothesis list per camera");
-  // Every hypothesis is a node; groups are sets of nodes with at most one per view.
-  struct Node {
-    std::size_t view;
-    int hypothesis;
-    Anchors anchors;
-  };
+  const int minViews = std::max(2, effectiveMinViews(o, n));
   std::vector<Node> nodes;
   for (std::size_t v = 0; v < n; ++v)
-    for (std::size_t h = 0; h < hypotheses[v].size(); ++h)
-      nodes.push_back({v, static_cast<int>(h), anchorsOf(candidates[v][hypotheses[v][h].seed()].skeleton)});
+    for (std::size_t h = 0; h < hypotheses[v].size(); ++h) {
+      const auto& seed = candidates[v][hypotheses[v][h].seed()].skeleton;
+      const Box box = jointBox(seed);
+      nodes.push_back({v, static_cast<int>(h), anchorsOf(seed), box.empty ? 0.0 : box.y2 - box.y1});
+    }
+  std::vector<std::vector<int>> byView(n);
+  for (std::size_t i = 0; i < nodes.size(); ++i) byView[nodes[i].view].push_back(static_cast<int>(i));
 
-  struct Edge {
-    double error;
-    int a, b;
+  // Error of one node against triangulated anchors, in fractions of its tolerances (<= 1 agrees).
+  auto agreement = [&](const GroupFit& fit, int node) {
+    const Node& nd = nodes[node];
+    const Camera& cam = rig.cameras[nd.view];
+    double px = 0.0;
+    int count = 0;
+    for (int i = 0; i < kAnchors; ++i) {
+      if (!nd.anchors[i] || !fit.X[i]) continue;
+      if (!(depthInCamera(cam, *fit.X[i]) > 0)) return std::numeric_limits<double>::infinity();
+      px += (projectPointUnchecked(cam, *fit.X[i]) - *nd.anchors[i]).norm();
+      ++count;
+    }
+    if (count < 2) return std::numeric_limits<double>::infinity();
+    px /= count;
+    return std::max(px / (o.maxErrorFraction * diagonal(cam)), px / (o.maxErrorHeightFraction * nd.heightPx));
   };
-  std::vector<Edge> edges;
+
+  struct Proposal {
+    std::vector<int> nodes;  // sorted
+    GroupFit fit;
+  };
+  auto consistent = [&](const std::vector<int>& group) {
+    return fitGroup(rig, nodes, group, o);
+  };
+  // Grows a group by the best agreeing hypothesis of every other view, best first.
+  auto grow = [&](std::vector<int> group, GroupFit fit) {
+    for (;;) {
+      double bestScore = 1.0;
+      int best = -1;
+      for (std::size_t v = 0; v < n; ++v) {
+        bool seen = false;
+        for (int g : group) seen = seen || nodes[g].view == v;
+        if (seen) continue;
+        for (int c : byView[v]) {
+          const double a = agreement(fit, c);
+          if (a <= bestScore) {
+            bestScore = a;
+            best = c;
+          }
+        }
+      }
+      if (best < 0) break;
+      std::vector<int> bigger = group;
+      bigger.push_back(best);
+      GroupFit f = consistent(bigger);
+      if (!f.ok) break;
+      group = std::move(bigger);
+      fit = std::move(f);
+    }
+    std::sort(group.begin(), group.end());
+    return Proposal{std::move(group), std::move(fit)};
+  };
+
+  std::vector<Proposal> proposals;
   for (std::size_t a = 0; a < nodes.size(); ++a)
     for (std::size_t b = a + 1; b < nodes.size(); ++b) {
       if (nodes[a].view == nodes[b].view) continue;
-      const double e = groupError(rig, {{nodes[a].view, nodes[a].anchors}, {nodes[b].view, nodes[b].anchors}}, o);
-      if (e <= o.maxErrorFraction) edges.push_back({e, static_cast<int>(a), static_cast<int>(b)});
+      const std::vector<int> pair = {static_cast<int>(a), static_cast<int>(b)};
+      GroupFit fit = consistent(pair);
+      if (!fit.ok) continue;
+      Proposal p = grow(pair, std::move(fit));
+      if (static_cast<int>(p.nodes.size()) < minViews) continue;
+      bool known = false;
+      for (const auto& q : proposals) known = known || q.nodes == p.nodes;
+      if (!known) proposals.push_back(std::move(p));
     }
-  std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) { return x.error < y.error; });
 
-  std::vector<int> groupOf(nodes.size());
-  std::iota(groupOf.begin(), groupOf.end(), 0);
-  std::vector<std::vector<int>> groups(nodes.size());
-  for (std::size_t i = 0; i < nodes.size(); ++i) groups[i] = {static_cast<int>(i)};
-  std::vector<double> groupErr(nodes.size(), 0.0);
-  for (const Edge& e : edges) {
-    const int ga = groupOf[e.a], gb = groupOf[e.b];
-    if (ga == gb) continue;
-    bool clash = false;
-    for (int x : groups[ga])
-      for (int y : groups[gb]) clash = clash || nodes[x].view == nodes[y].view;
-    if (clash) continue;
-    std::vector<std::pair<std::size_t, Anchors>> merged;
-    for (int x : groups[ga]) merged.push_back({nodes[x].view, nodes[x].anchors});
-    for (int y : groups[gb]) merged.push_back({nodes[y].view, nodes[y].anchors});
-    const double err = groupError(rig, merged, o);
-    if (!(err <= o.maxErrorFraction)) continue;
-    for (int y : groups[gb]) {
-      groupOf[y] = ga;
-      groups[ga].push_back(y);
-    }
-    groups[gb].clear();
-    groupErr[ga] = err;
-  }
-  // Groups by size; a smaller group whose torso sits where a larger one's does is the same person
-  // split by the per-view grouping, and is dropped.
-  std::vector<std::size_t> bySize(groups.size());
-  std::iota(bySize.begin(), bySize.end(), 0);
-  std::stable_sort(bySize.begin(), bySize.end(),
-                   [&](std::size_t a, std::size_t b) { return groups[a].size() > groups[b].size(); });
+  auto better = [](const Proposal& x, const Proposal& y) {
+    return x.nodes.size() != y.nodes.size() ? x.nodes.size() > y.nodes.size()
+                                            : x.fit.errorFraction < y.fit.errorFraction;
+  };
+  std::vector<bool> taken(nodes.size(), false);
   std::vector<Eigen::Vector3d> necks;
   std::vector<PersonTrack> out;
-  for (std::size_t g : bySize) {
-    if (groups[g].size() < 2) continue;
-    TriangulationNormal normal;
-    int views = 0;
-    for (int x : groups[g])
-      if (nodes[x].anchors[1]) {
-        normal.add(rig.cameras[nodes[x].view].extrinsics(), pixelToRay(rig.cameras[nodes[x].view], *nodes[x].anchors[1]));
-        ++views;
-      }
-    const auto neck = views >= 2 ? normal.solve() : std::nullopt;
-    if (!neck) continue;
+  while (!proposals.empty()) {
+    const auto it = std::min_element(proposals.begin(), proposals.end(), better);
+    Proposal p = std::move(*it);
+    proposals.erase(it);
     bool duplicate = false;
-    for (const auto& other : necks) duplicate = duplicate || (other - *neck).norm() < o.minPersonDistance;
+    for (const auto& other : necks) duplicate = duplicate || (other - *p.fit.X[1]).norm() < o.minPersonDistance;
     if (duplicate) continue;
-    necks.push_back(*neck);
+    necks.push_back(*p.fit.X[1]);
+    for (int g : p.nodes) taken[g] = true;
     PersonTrack t;
     t.hypothesis.assign(n, -1);
-    for (int x : groups[g]) t.hypothesis[nodes[x].view] = nodes[x].hypothesis;
-    t.errorFraction = groupErr[g];
+    for (int g : p.nodes) t.hypothesis[nodes[g].view] = nodes[g].hypothesis;
+    t.errorFraction = p.fit.errorFraction;
+    t.anchors = p.fit.X;
     out.push_back(std::move(t));
+    // The others lose the hypotheses just taken.
+    std::vector<Proposal> rest;
+    for (auto& q : proposals) {
+      std::vector<int> kept;
+      for (int g : q.nodes)
+        if (!taken[g]) kept.push_back(g);
+      if (static_cast<int>(kept.size()) < minViews) continue;
+      if (kept.size() != q.nodes.size()) {
+        q.fit = consistent(kept);
+        if (!q.fit.ok) continue;
+        q.nodes = std::move(kept);
+      }
+      bool known = false;
+      for (const auto& r : rest) known = known || r.nodes == q.nodes;
+      if (!known) rest.push_back(std::move(q));
+    }
+    proposals.swap(rest);
   }
   std::stable_sort(out.begin(), out.end(), [](const PersonTrack& a, const PersonTrack& b) {
     return a.viewCount() != b.viewCount() ? a.viewCount() > b.viewCount() : a.errorFraction < b.errorFraction;
@@ -246,17 +317,63 @@ std::vector<FusedPerson> fuseFrameSet(const Rig& rig, const std::vector<ViewCand
                 "expected candidates for " + std::to_string(n) + " cameras but got " + std::to_string(candidates.size()));
   std::vector<std::vector<PersonHypothesis>> hypotheses(n);
   for (std::size_t v = 0; v < n; ++v) hypotheses[v] = groupCandidates(candidates[v], options.grouping);
-  std::vector<FusedPerson> people;
-  for (const PersonTrack& track : associatePeople(rig, candidates, hypotheses, options.association)) {
-    FusedPerson p;
-    p.track = track;
-    p.candidates.resize(n);
-    p.members.resize(n);
+  const auto tracks = associatePeople(rig, candidates, hypotheses, options.association);
+  // Per view and person: candidate indices (hypothesis members first, then regathered ones).
+  std::vector<std::vector<std::vector<int>>> members(tracks.size(), std::vector<std::vector<int>>(n));
+  for (std::size_t p = 0; p < tracks.size(); ++p)
+    for (std::size_t v = 0; v < n; ++v)
+      if (tracks[p].hypothesis[v] >= 0) members[p][v] = hypotheses[v][tracks[p].hypothesis[v]].members;
+  if (options.regather) {
+    const AssociationOptions& o = options.association;
     for (std::size_t v = 0; v < n; ++v) {
-      if (track.hypothesis[v] < 0) continue;
-      p.members[v] = hypotheses[v][track.hypothesis[v]].members;
-      for (int c : p.members[v]) p.candidates[v].push_back(candidates[v][c]);
+      const Camera& cam = rig.cameras[v];
+      std::vector<bool> member(candidates[v].size(), false);
+      for (const auto& m : members)
+        for (int c : m[v]) member[c] = true;
+      for (std::size_t c = 0; c < candidates[v].size(); ++c) {
+        if (member[c]) continue;
+        const auto& s = candidates[v][c].skeleton;
+        const Anchors a = anchorsOf(s);
+        const Box box = jointBox(s);
+        if (box.empty) continue;
+        double best = 1.0;
+        int owner = -1;
+        for (std::size_t p = 0; p < tracks.size(); ++p) {
+          double px = 0.0;
+          int count = 0;
+          bool behind = false;
+          for (int i = 0; i < kAnchors; ++i) {
+            if (!a[i] || !tracks[p].anchors[i]) continue;
+            if (!(depthInCamera(cam, *tracks[p].anchors[i]) > 0)) behind = true;
+            px += (projectPointUnchecked(cam, *tracks[p].anchors[i]) - *a[i]).norm();
+            ++count;
+          }
+          if (behind || count < 3) continue;
+          px /= count;
+          const double score = std::max(px / (o.maxErrorFraction * diagonal(cam)),
+                                        px / (o.maxErrorHeightFraction * (box.y2 - box.y1)));
+          if (score <= best) {
+            best = score;
+            owner = static_cast<int>(p);
+          }
+        }
+        if (owner >= 0) members[owner][v].push_back(static_cast<int>(c));
+      }
     }
+    // Best score first, as fusion's top-k expects.
+    for (auto& m : members)
+      for (std::size_t v = 0; v < n; ++v)
+        std::stable_sort(m[v].begin(), m[v].end(),
+                         [&](int x, int y) { return candidates[v][x].score > candidates[v][y].score; });
+  }
+  std::vector<FusedPerson> people;
+  for (std::size_t t = 0; t < tracks.size(); ++t) {
+    FusedPerson p;
+    p.track = tracks[t];
+    p.candidates.resize(n);
+    p.members = std::move(members[t]);
+    for (std::size_t v = 0; v < n; ++v)
+      for (int c : p.members[v]) p.candidates[v].push_back(candidates[v][c]);
     p.pose = fusePose(rig, p.candidates, options.fusion);
     // Report choices as indices of the full per-view lists.
     for (std::size_t v = 0; v < n; ++v)
