@@ -284,6 +284,7 @@ public:
     observers_.assign(m_ + 1, std::vector<int>(kJointCount, 0));
     choice_.assign(m_, 0);
     order_.resize(m_);
+    jointAcc_.assign(m_ + 1, PerJoint<double>{});
   }
 
   MreSearchResult run() {
@@ -398,6 +399,14 @@ private:
       }
       if (bound > bestValue_) continue;
       choice_[d] = c;
+      // Per-joint bounds of the pairs within the assigned views, for the leaf's early cut.
+      PerJoint<double>& jb = jointAcc_[d + 1];
+      jb = jointAcc_[d];
+      for (int a = 0; a < d; ++a) {
+        const int q = pairIndex_[a * m_ + d];
+        const double* row = &jointBound_[q][(static_cast<std::size_t>(choice_[a]) * k + c) * kJointCount];
+        for (int j = 0; j < kJointCount; ++j) jb[j] += row[j];
+      }
       for (int j = 0; j < kJointCount; ++j) {
         const std::size_t i = p_.at(c, j);
         if (p_.valid[d][i]) {
@@ -415,14 +424,8 @@ private:
   void leaf() {
     ++evaluated_;
     // Per-joint bounds of this tuple let the exact evaluation stop as soon as it cannot win.
-    PerJoint<double> jb{};
+    const PerJoint<double>& jb = jointAcc_[m_];
     double remaining = 0.0;
-    for (std::size_t q = 0; q < pairs_.size(); ++q) {
-      const auto [a, b] = pairs_[q];
-      const double* row =
-          &jointBound_[q][(static_cast<std::size_t>(choice_[a]) * p_.counts[b] + choice_[b]) * kJointCount];
-      for (int j = 0; j < kJointCount; ++j) jb[j] += row[j];
-    }
     for (int j = 0; j < kJointCount; ++j) remaining += jb[j];
     // Joints with the largest bound first: the cut comes after fewer eigen solves.
     std::array<int, kJointCount> order;
@@ -450,6 +453,7 @@ private:
   std::vector<std::vector<std::vector<double>>> acc_;  // [depth][view][candidate]
   std::vector<std::vector<PackedNormal>> normals_;  // [depth][joint]
   std::vector<std::vector<int>> observers_;            // [depth][joint]
+  std::vector<PerJoint<double>> jointAcc_;  // [depth]: per joint, pair bounds of the assigned views
   std::vector<std::vector<int>> order_;  // [depth]: candidates in the order they are tried
   std::vector<int> choice_, best_;
   double bestValue_ = kInf;
