@@ -13,4 +13,14 @@ if(MVREID_BUILD_GUI)
   mvreid_warnings(mvreid-studio)
   target_link_libraries(mvreid-studio PRIVATE mvreid_widgets)
   install(TARGETS mvreid-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+  # The README's screenshots: `cmake --build <build> --target docs-screenshots` renders the
+  # studio on a fresh demo into docs/screenshots/ (commit the PNGs it changes).
+  add_custom_target(docs-screenshots
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:mvreid> -DSTUDIO=$<TARGET_FILE:mvreid-studio>
+            -DWORK=${CMAKE_BINARY_DIR}/docs-demo -DOUT=${CMAKE_SOURCE_DIR}/docs/screenshots
+            -P ${CMAKE_SOURCE_DIR}/cmake/DocsScreenshots.cmake
+    DEPENDS mvreid mvreid-studio
+    COMMENT "Rendering the studio screenshots of the README"
+    VERBATIM)
 endif()

@@ -376,6 +376,7 @@ void MainWindow::showShortcuts() {
                           "<tr><td><b>V</b></td><td>toggle visible/occluded</td></tr>"
                           "<tr><td><b>M</b></td><td>swap left and right</td></tr>"
                           "<tr><td><b>A</b></td><td>accept the proposed joint in the other views</td></tr>"
+                          "<tr><td><b>I</b></td><td>assign the chosen identity to the current annotation</td></tr>"
                           "<tr><td><b>Ctrl+Z, Ctrl+Shift+Z</b></td><td>undo, redo</td></tr>"
                           "<tr><td><b>Wheel, right drag</b></td><td>zoom, pan a view</td></tr>"
                           "<tr><td><b>F</b></td><td>fit the views</td></tr>"
@@ -797,10 +798,12 @@ QStringList MainWindow::panelNames() {
           QStringLiteral("fusion"), QStringLiteral("matching")};
 }
 
-void MainWindow::showPanel(const QString& panel) {
+void MainWindow::showPanel(const QString& panel, bool enlarge) {
   if (auto it = docks_.find(panel); it != docks_.end()) {
     it->second->show();
     it->second->raise();
+    // Screenshots of a result panel below the views: give it most of the height.
+    if (enlarge && dockWidgetArea(it->second) == Qt::BottomDockWidgetArea) resizeDocks({it->second}, {height() * 3 / 5}, Qt::Vertical);
   }
 }
 

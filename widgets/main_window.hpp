@@ -86,8 +86,9 @@ public:
   // Renders the whole window, or one panel by name, into an image.
   QImage screenshot(const QString& panel = {});
   static QStringList panelNames();
-  // Raises the dock of a panel so it is visible (used by --panel).
-  void showPanel(const QString& panel);
+  // Raises the dock of a panel so it is visible; `enlarge` (--panel) also gives a panel below
+  // the views most of the window's height.
+  void showPanel(const QString& panel, bool enlarge = false);
 
   static QStringList recentDatasets();
 

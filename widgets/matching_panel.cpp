@@ -99,7 +99,7 @@ MatchingRunOutput runMatching(const Dataset& dataset, const Annotations& annotat
 
 MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
-  auto* top = new QHBoxLayout();
+  auto* top = new QVBoxLayout();
   auto* form = new QFormLayout();
   descriptors_ = new QListWidget(this);
   for (DescriptorKind k : allDescriptors()) {
@@ -135,17 +135,17 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Strategy"), strategy_);
   form->addRow(tr("Skeletons"), source_);
   form->addRow(tr("Gallery"), galleryRow);
-  top->addLayout(form, 1);
+  top->addLayout(form);
 
   galleryTable_ = new QTableWidget(this);
   galleryTable_->setObjectName("galleryPicker");
   galleryTable_->setToolTip(tr("Checked: that frame-set supplies the person's gallery model"));
   galleryTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   galleryTable_->horizontalHeader()->setDefaultSectionSize(34);
-  galleryTable_->setMinimumWidth(180);
+  galleryTable_->setMinimumHeight(130);
   connect(galleryTable_, &QTableWidget::itemChanged, this, &MatchingPanel::galleryFromPicker);
   connect(pickGallery_, &QToolButton::toggled, galleryTable_, &QWidget::setVisible);
-  top->addWidget(galleryTable_, 1);
+  top->addWidget(galleryTable_);
 
   auto* thetaBox = new QVBoxLayout();
   theta_ = new QTableWidget(kJointGroupCount, 1, this);
@@ -156,6 +156,8 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
     theta_->setItem(g, 0, new QTableWidgetItem(QString::number(defaultGroupTheta()[static_cast<std::size_t>(g)], 'f', 2)));
   }
   theta_->horizontalHeader()->setStretchLastSection(true);
+  theta_->verticalHeader()->setDefaultSectionSize(24);
+  theta_->setMinimumHeight(kJointGroupCount * 24 + 30);
   thetaFromRates_ = new QPushButton(tr("From detection rates"), this);
   thetaFromRates_->setEnabled(false);
   connect(thetaFromRates_, &QPushButton::clicked, this, [this] {
@@ -165,14 +167,23 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   thetaBox->addWidget(theta_);
   thetaBox->addWidget(thetaFromRates_);
   top->addLayout(thetaBox);
-  layout->addLayout(top);
+  auto* settings = new QWidget(this);
+  auto* settingsLayout = new QVBoxLayout(settings);
+  settingsLayout->setContentsMargins(0, 0, 0, 0);
 
   auto* buttons = new QHBoxLayout();
   run_ = new QPushButton(tr("Run matching"), this);
   status_ = new QLabel(this);
   buttons->addWidget(run_);
   buttons->addWidget(status_, 1);
-  layout->addLayout(buttons);
+  settingsLayout->addLayout(buttons);
+  settingsLayout->addLayout(top);
+  settingsLayout->addStretch(1);
+  auto* settingsScroll = new QScrollArea(this);
+  settingsScroll->setWidget(settings);
+  settingsScroll->setWidgetResizable(true);
+  settingsScroll->setFrameShape(QFrame::NoFrame);
+  settingsScroll->setMinimumWidth(360);
 
   auto* split = new QSplitter(Qt::Horizontal, this);
   chart_ = new QChartView(this);
@@ -199,10 +210,11 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   browserScroll->setWidget(browser_);
   browserScroll->setWidgetResizable(false);
   browserScroll->setMinimumHeight(120);
-  auto* rankSplit = new QSplitter(Qt::Vertical, rankBox);
+  auto* rankSplit = new QSplitter(Qt::Horizontal, rankBox);
   rankSplit->addWidget(rankings_);
   rankSplit->addWidget(browserScroll);
-  rankSplit->setStretchFactor(1, 1);
+  rankSplit->setStretchFactor(0, 1);
+  rankSplit->setStretchFactor(1, 2);
   rl->addWidget(rankingMethod_);
   rl->addWidget(rankSplit, 1);
   connect(rankings_, &QTableWidget::currentCellChanged, this, [this](int row, int, int, int) { showQuery(row); });
@@ -212,8 +224,20 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   });
   split->addWidget(chart_);
   split->addWidget(summary_);
-  split->addWidget(rankBox);
-  layout->addWidget(split, 1);
+  split->setStretchFactor(0, 1);
+  split->setStretchFactor(1, 1);
+  // Settings on the left (scrolling); on the right the curves and the summary above the rankings.
+  auto* results = new QSplitter(Qt::Vertical, this);
+  results->addWidget(split);
+  results->addWidget(rankBox);
+  results->setStretchFactor(0, 2);
+  results->setStretchFactor(1, 3);
+  auto* outer = new QSplitter(Qt::Horizontal, this);
+  outer->addWidget(settingsScroll);
+  outer->addWidget(results);
+  outer->setStretchFactor(0, 0);
+  outer->setStretchFactor(1, 1);
+  layout->addWidget(outer, 1);
 
   connect(run_, &QPushButton::clicked, this, &MatchingPanel::start);
   connect(&watcher_, &QFutureWatcher<MatchingRunOutput>::finished, this, [this] {

@@ -14,10 +14,10 @@ namespace {
 
 constexpr int kMargin = 6;
 constexpr int kTitle = 18;
-constexpr int kThumb = 96;     // thumbnail and crop height
-constexpr int kColumn = 76;    // entry column width
+constexpr int kThumb = 80;     // thumbnail and crop height
+constexpr int kColumn = 64;    // entry column width
 constexpr int kGap = 8;
-constexpr int kText = 18;
+constexpr int kText = 32;  // two lines: rank and identity, distance
 
 // A front view of the 14 joints in a unit box (the person's right on the viewer's left).
 constexpr double kTemplate[kJointCount][2] = {
@@ -107,8 +107,8 @@ void RankingBrowser::paintEvent(QPaintEvent*) {
     p.fillRect(inner, QColor(30, 30, 30));
     if (!e.thumbnail.isNull()) p.drawImage(fitted(e.thumbnail, inner), e.thumbnail);
     p.setPen(palette().color(QPalette::WindowText));
-    p.drawText(QRect(frame.x(), frame.bottom() + 1, kColumn + kGap, kText), Qt::AlignLeft | Qt::AlignVCenter,
-               QStringLiteral("%1. %2  %3").arg(i + 1).arg(e.identity).arg(e.distance, 0, 'f', 3));
+    p.drawText(QRect(frame.x() - kGap / 2, frame.bottom() + 1, kColumn + kGap, kText), Qt::AlignHCenter | Qt::AlignVCenter,
+               QStringLiteral("%1. %2\n%3").arg(i + 1).arg(e.identity).arg(e.distance, 0, 'f', 3));
 
     const QRect box = skeletonRect(i).adjusted(6, 6, -6, -6);
     auto at = [&box](int j) {
@@ -126,7 +126,7 @@ void RankingBrowser::paintEvent(QPaintEvent*) {
         continue;
       }
       // Disc area proportional to the joint's share of the distance.
-      const double r = maxShare > 0 ? 1.5 + 7.0 * std::sqrt(c / maxShare) : 1.5;
+      const double r = maxShare > 0 ? 1.5 + 4.5 * std::sqrt(c / maxShare) : 1.5;
       p.setPen(Qt::NoPen);
       p.setBrush(QColor(245, 150, 30));
       p.drawEllipse(at(j), r, r);

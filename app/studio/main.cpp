@@ -191,7 +191,7 @@ int main(int argc, char** argv) {
       window.resize(wh[0].toInt(), wh[1].toInt());
     }
     window.show();
-    if (!panel.isEmpty()) window.showPanel(panel);
+    if (!panel.isEmpty()) window.showPanel(panel, true);
     settle(window);
     for (const QString& what : parser.value(runOpt).split(',', Qt::SkipEmptyParts)) {
       if (!window.dataset()) break;
