@@ -66,9 +66,14 @@ Dataset importPose2Sim(const Pose2SimImportOptions& options, const fs::path& out
       if (!capture.read(frame) || frame.empty()) break;
       ++decoded;
       if (i == 0) {
-        // H.264 codes whole macroblocks and crops at the right/bottom edge; Qualisys reports the
-        // coded size (e.g. 1088 for a 1080 wide video). Pixels keep their place, so the
-        // calibration holds with the decoded size; larger differences are a wrong calibration.
+        // The calibration describes the cameras' full sensor (Qualisys fov 0..1087 x 0..1919),
+        // while a video may have been cut before encoding: in the Pose2Sim demo cam01/cam02 are
+        // 1080 wide (H.264 coded 1088 with an 8-column crop signalled at the right, i.e. the
+        // encoder was given 1080-wide frames), cam03/cam04 the full 1088. The file cannot tell
+        // where the 8 columns went; we keep the pixel grid (columns removed at the right/bottom,
+        // the codec's convention), which is off by at most the size difference in x if they were
+        // removed elsewhere (8 px here, under 1% of the width), and record it in dataset.json.
+        // Larger differences are a wrong calibration.
         Camera& cam = rig.cameras[c];
         if (frame.cols != cam.width || frame.rows != cam.height) {
           if (std::abs(frame.cols - cam.width) > 16 || std::abs(frame.rows - cam.height) > 16)
@@ -77,7 +82,7 @@ Dataset importPose2Sim(const Pose2SimImportOptions& options, const fs::path& out
                             " but the calibration says " + std::to_string(cam.width) + "x" + std::to_string(cam.height));
           sizeNotes[cameras[c]] = "calibration " + std::to_string(cam.width) + "x" + std::to_string(cam.height) +
                                   ", video " + std::to_string(frame.cols) + "x" + std::to_string(frame.rows) +
-                                  " (codec crop at the right/bottom edge)";
+                                  " (pixel grid kept: the missing columns/rows taken as cut at the right/bottom)";
           cam.width = frame.cols;
           cam.height = frame.rows;
         }

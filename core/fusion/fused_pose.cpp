@@ -46,11 +46,17 @@ double FusedPose::meanErrorPx() const {
 }
 
 FusedPose triangulateSkeletons(const Rig& rig, const std::vector<Skeleton2D>& observed, const std::vector<bool>& use) {
+  return triangulateSkeletons(rig, observed, use, {});
+}
+
+FusedPose triangulateSkeletons(const Rig& rig, const std::vector<Skeleton2D>& observed, const std::vector<bool>& use,
+                               const std::vector<PerJoint<bool>>& excluded) {
   const std::size_t n = rig.cameras.size();
   if (observed.size() != n)
     throw Error("", "", "observations",
                 "expected one skeleton per camera (" + std::to_string(n) + ") but got " + std::to_string(observed.size()));
   if (!use.empty() && use.size() != n) throw Error("", "", "views", "expected one flag per camera");
+  if (!excluded.empty() && excluded.size() != n) throw Error("", "", "views", "expected one exclusion mask per camera");
   FusedPose out;
   out.observed = observed;
   out.reprojected.assign(n, Skeleton2D{});
@@ -74,7 +80,7 @@ FusedPose triangulateSkeletons(const Rig& rig, const std::vector<Skeleton2D>& ob
     TriangulationNormal normal;
     int views = 0;
     for (std::size_t v = 0; v < n; ++v) {
-      if (!out.viewUsed[v] || !observed[v].valid[j]) continue;
+      if (!out.viewUsed[v] || !observed[v].valid[j] || (!excluded.empty() && excluded[v][j])) continue;
       normal.add(poses[v], pixelToRay(rig.cameras[v], observed[v].joints[j]));
       ++views;
     }

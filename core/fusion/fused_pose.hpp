@@ -54,5 +54,9 @@ struct FusedPose {
 // `use` (empty = all) selects the views that enter triangulation, the others are only measured.
 FusedPose triangulateSkeletons(const Rig& rig, const std::vector<Skeleton2D>& observed,
                                const std::vector<bool>& use = {});
+// The same with some (view, joint) observations left out of triangulation (`excluded[v][j]`,
+// empty = none); they are still measured against the triangulated joint.
+FusedPose triangulateSkeletons(const Rig& rig, const std::vector<Skeleton2D>& observed, const std::vector<bool>& use,
+                               const std::vector<PerJoint<bool>>& excluded);
 
 }  // namespace mvreid

@@ -158,6 +158,9 @@ FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
   out.options.k = fusion.value("k", out.options.k);
   out.options.flipAware = fusion.value("flip_aware", false);
   out.options.robust = fusion.value("robust", false);
+  out.options.robustJoints = fusion.value("robust_joints", false);
+  out.options.robustRatio = fusion.value("robust_ratio", out.options.robustRatio);
+  out.options.robustMinErrorPx = fusion.value("robust_min_error_px", out.options.robustMinErrorPx);
   const Json& cameras = r.require(json, "cameras");
   if (!cameras.is_array()) r.fail("cameras", "expected an array of camera ids");
   for (const auto& c : cameras) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "geometry/projection.hpp"
+#include "geometry/triangulation.hpp"
 #include "util/error.hpp"
 
 namespace mvreid {
@@ -95,7 +97,8 @@ Json fusionOptionsToJson(const FusionOptions& o) {
             {"flip_aware", o.flipAware},
             {"robust", o.robust},
             {"search", o.search == MreSearchMode::Pruned ? "pruned" : "brute_force"}};
-  if (o.robust) {
+  if (o.robustJoints) j["robust_joints"] = true;
+  if (o.robust || o.robustJoints) {
     j["robust_ratio"] = o.robustRatio;
     j["robust_min_error_px"] = o.robustMinErrorPx;
   }
@@ -168,8 +171,56 @@ FusedPose fuseMinimumReprojectionError(const Rig& rig, const std::vector<ViewCan
   return searchAndTriangulate(rig, views, search, FusionMethod::MinimumReprojectionError);
 }
 
-FusedPose fusePose(const Rig& rig, const std::vector<ViewCandidates>& candidates, const FusionOptions& o) {
-  checkViews(rig, candidates);
+namespace {
+
+// Per joint: the observation the other views disagree with most, left out when it dominates.
+FusedPose dropDominatingJointViews(const Rig& rig, const FusedPose& pose, const FusionOptions& o) {
+  const std::size_t n = pose.viewCount();
+  std::vector<PerJoint<bool>> excluded(n, PerJoint<bool>{});
+  bool any = false;
+  std::vector<Matrix34d> poses(n);
+  for (std::size_t v = 0; v < n; ++v) poses[v] = rig.cameras[v].extrinsics();
+  for (int j = 0; j < kJointCount; ++j) {
+    std::vector<std::size_t> views;
+    for (std::size_t v = 0; v < n; ++v)
+      if (pose.viewUsed[v] && pose.observed[v].valid[j]) views.push_back(v);
+    if (views.size() < 3) continue;
+    std::size_t worst = n;
+    double worstRatio = 0.0, worstError = 0.0;
+    std::vector<double> others;
+    for (std::size_t drop : views) {
+      TriangulationNormal normal;
+      for (std::size_t v : views)
+        if (v != drop) normal.add(poses[v], pixelToRay(rig.cameras[v], pose.observed[v].joints[j]));
+      const auto X = normal.solve();
+      if (!X) continue;
+      const double self = (projectPointUnchecked(rig.cameras[drop], *X) - pose.observed[drop].joints[j]).norm();
+      others.clear();
+      for (std::size_t v : views)
+        if (v != drop) others.push_back((projectPointUnchecked(rig.cameras[v], *X) - pose.observed[v].joints[j]).norm());
+      std::nth_element(others.begin(), others.begin() + others.size() / 2, others.end());
+      const double ratio = self / std::max(others[others.size() / 2], 1e-3);
+      if (std::isfinite(self) && ratio > worstRatio) {
+        worstRatio = ratio;
+        worstError = self;
+        worst = drop;
+      }
+    }
+    if (worst < n && worstRatio > o.robustRatio && worstError > o.robustMinErrorPx) {
+      excluded[worst][j] = true;
+      any = true;
+    }
+  }
+  if (!any) return pose;
+  FusedPose out = triangulateSkeletons(rig, pose.observed, pose.viewUsed, excluded);
+  out.method = pose.method;
+  out.chosen = pose.chosen;
+  out.tuplesEvaluated = pose.tuplesEvaluated;
+  out.tuplesTotal = pose.tuplesTotal;
+  return out;
+}
+
+FusedPose fusePoseViews(const Rig& rig, const std::vector<ViewCandidates>& candidates, const FusionOptions& o) {
   auto run = [&](const std::vector<ViewCandidates>& c) {
     switch (o.method) {
       case FusionMethod::BestDetections: return fuseBestDetections(rig, c, o.flipAware);
@@ -220,6 +271,14 @@ FusedPose fusePose(const Rig& rig, const std::vector<ViewCandidates>& candidates
   out.tuplesEvaluated = pose.tuplesEvaluated + again.tuplesEvaluated;
   out.tuplesTotal = again.tuplesTotal;
   return out;
+}
+
+}  // namespace
+
+FusedPose fusePose(const Rig& rig, const std::vector<ViewCandidates>& candidates, const FusionOptions& o) {
+  checkViews(rig, candidates);
+  FusedPose pose = fusePoseViews(rig, candidates, o);
+  return o.robustJoints ? dropDominatingJointViews(rig, pose, o) : pose;
 }
 
 }  // namespace mvreid

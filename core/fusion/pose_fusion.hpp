@@ -24,6 +24,10 @@ struct FusionOptions {
   // views' and robustMinErrorPx.
   double robustRatio = 3.0;
   double robustMinErrorPx = 5.0;
+  // Per joint seen in >= 3 views: leave out the one view that dominates that joint's error (same
+  // ratio and minimum as above), e.g. an ankle the detector put on the knee of a person whose
+  // legs leave the image. The view still counts for the other joints.
+  bool robustJoints = false;
   MreSearchMode search = MreSearchMode::Pruned;
 };
 
