@@ -45,6 +45,7 @@ public:
   const QImage& image() const { return image_; }
 
   void setOverlays(std::vector<OverlaySkeleton> overlays);
+  const std::vector<OverlaySkeleton>& overlays() const { return overlays_; }
   void setOverlayVisible(OverlayKind kind, bool visible);
   bool overlayVisible(OverlayKind kind) const { return visible_[static_cast<int>(kind)]; }
   // The editable annotation of the current person in this view (drawn on top, draggable).

@@ -3,6 +3,7 @@
 #include <QtConcurrent>
 
 #include "dataset/simulated_detector.hpp"
+#include "pipeline/fusion_run.hpp"
 #include "pose/parts_detector.hpp"
 #include "pose/parts_model.hpp"
 
@@ -70,7 +71,7 @@ std::optional<std::vector<ViewCandidateSet>> CandidateSource::candidates(const D
       if (!detector) detector = std::make_shared<PartsDetector>(readPartsModel(path.toStdString()));
       r.detector = detector;
       DetectOptions detect;
-      detect.topK = 200;  // as the fusion run asks
+      detect.topK = FusionRunOptions{}.pbdCandidates;  // as many as a fusion run keeps
       const FrameSet* fs = ds->findFrameSet(frameset);
       for (const std::string& cam : ds->cameras) {
         ViewCandidateSet set;

@@ -5,6 +5,7 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
@@ -13,6 +14,8 @@
 
 #include "dataset/simulated_detector.hpp"
 #include "dataset/synthetic_demo.hpp"
+#include "pose/parts_detector.hpp"
+#include "pose/parts_model.hpp"
 #include "widget_test_support.hpp"
 #include "widgets/annotation_session.hpp"
 #include "widgets/camera_view.hpp"
@@ -119,6 +122,54 @@ private slots:
     candidates->setChecked(false);
     QTest::qWait(30);
     QCOMPARE(view->grab().toImage().convertToFormat(QImage::Format_RGB32), off);
+  }
+
+  void partsDetectorCandidatesComeFromTheDetector() {
+    MVREID_QT_SHARED_FILE(model, "models/PARSE_model.mat");
+    MainWindow w;
+    w.resize(1200, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openDataset(QString::fromStdString(demo_.string())));
+    // The fusion panel set to the parts-based detector with the shared model.
+    QComboBox* detector = nullptr;
+    for (QComboBox* box : w.fusionPanel()->findChildren<QComboBox*>())
+      if (box->findText("Parts-based detector (PBD)") >= 0) detector = box;
+    QVERIFY(detector);
+    detector->setCurrentIndex(detector->findText("Parts-based detector (PBD)"));
+    QLineEdit* path = nullptr;
+    for (QLineEdit* edit : w.fusionPanel()->findChildren<QLineEdit*>())
+      if (edit->placeholderText() == "PARSE_model.mat") path = edit;
+    QVERIFY(path);
+    path->setText(QString::fromStdString(model.string()));
+    QVERIFY(!w.fusionPanel()->request().simulated);
+
+    overlayAction(w, "All candidates")->setChecked(true);
+    auto candidatesIn = [&w](std::size_t v) {
+      std::vector<Skeleton2D> out;
+      for (const OverlaySkeleton& o : w.cameraView(v)->overlays())
+        if (o.kind == OverlayKind::Candidates) out.push_back(o.skeleton);
+      return out;
+    };
+    // Detected in the background, then drawn.
+    QTRY_VERIFY_WITH_TIMEOUT(!candidatesIn(0).empty(), 60000);
+    const FrameSet* fs = w.dataset()->findFrameSet(w.currentFrameSet());
+    DetectOptions options;
+    options.topK = 200;
+    for (std::size_t v = 0; v < w.cameraViewCount(); ++v) {
+      const ViewCandidates expected =
+          PartsDetector(readPartsModel(model.string())).detect(loadDatasetImage(*w.dataset(), *fs, w.rig().cameras[v].id), options);
+      const auto drawn = candidatesIn(v);
+      QCOMPARE(drawn.size(), expected.size());
+      // The overlay lists them in reverse (the best drawn last, on top).
+      for (std::size_t i = 0; i < expected.size(); ++i) {
+        const Skeleton2D& d = drawn[drawn.size() - 1 - i];
+        for (int j = 0; j < kJointCount; ++j) {
+          QCOMPARE(d.valid[static_cast<std::size_t>(j)], expected[i].skeleton.valid[static_cast<std::size_t>(j)]);
+          QVERIFY((d.joints[static_cast<std::size_t>(j)] - expected[i].skeleton.joints[static_cast<std::size_t>(j)]).norm() < 1e-9);
+        }
+      }
+    }
   }
 
   void identityAssignmentIsOneUndoableEdit() {
