@@ -151,6 +151,20 @@ void AnnotationSession::assignIdentity(int frameset, const std::string& camera, 
   undo_.endMacro();
 }
 
+void AnnotationSession::annotateFromSkeleton(int frameset, const std::string& camera, const std::string& person,
+                                             const Skeleton2D& skeleton) {
+  PersonAnnotation a;
+  a.frameset = frameset;
+  a.camera = camera;
+  a.person = person;
+  for (int j = 0; j < kJointCount; ++j) {
+    if (!skeleton.valid[static_cast<std::size_t>(j)]) continue;
+    const auto& q = skeleton.joints[static_cast<std::size_t>(j)];
+    a.joints[static_cast<std::size_t>(j)] = JointAnnotation{q.x(), q.y(), Visibility::Visible};
+  }
+  edit(frameset, camera, person, a, tr("Annotate %1 from a detection").arg(QString::fromStdString(person)));
+}
+
 std::vector<ViewProposal> AnnotationSession::proposals(int frameset, const std::string& person, int joint) const {
   std::vector<ViewProposal> out;
   if (!dataset_ || joint < 0 || joint >= kJointCount) return out;

@@ -45,6 +45,8 @@ public:
   // Copies every annotation of `from` that `to` lacks (one undo step); returns how many.
   int copyFromFrameSet(int from, int to);
   void assignIdentity(int frameset, const std::string& camera, const std::string& person, const std::string& newPerson);
+  // Annotates `person` in one view with a detection's valid joints (as visible); one undo step.
+  void annotateFromSkeleton(int frameset, const std::string& camera, const std::string& person, const Skeleton2D& skeleton);
   // Accepts the proposals of one joint in every view lacking it (one undo step); returns how many.
   int acceptProposals(int frameset, const std::string& person, int joint);
 

@@ -39,8 +39,47 @@ void CameraView::setImage(const QImage& image) {
 }
 
 void CameraView::setOverlays(std::vector<OverlaySkeleton> overlays) {
+  // Keep the picked detection if the new list still holds it.
+  std::optional<Skeleton2D> picked;
+  if (picked_ >= 0 && picked_ < static_cast<int>(overlays_.size())) picked = overlays_[static_cast<std::size_t>(picked_)].skeleton;
   overlays_ = std::move(overlays);
+  picked_ = -1;
+  if (picked) {
+    for (std::size_t i = 0; i < overlays_.size() && picked_ < 0; ++i) {
+      const Skeleton2D& s = overlays_[i].skeleton;
+      bool same = true;
+      for (int j = 0; j < kJointCount && same; ++j)
+        same = s.valid[static_cast<std::size_t>(j)] == picked->valid[static_cast<std::size_t>(j)] &&
+               (!s.valid[static_cast<std::size_t>(j)] || s.joints[static_cast<std::size_t>(j)] == picked->joints[static_cast<std::size_t>(j)]);
+      if (same) picked_ = static_cast<int>(i);
+    }
+  }
   update();
+}
+
+void CameraView::clearPickedOverlay() {
+  picked_ = -1;
+  update();
+}
+
+int CameraView::overlayNear(QPointF widgetPoint) const {
+  int best = -1;
+  double bestD = kPickRadiusPx;
+  for (std::size_t i = 0; i < overlays_.size(); ++i) {
+    const OverlaySkeleton& o = overlays_[i];
+    if (!visible_[static_cast<int>(o.kind)] || o.kind == OverlayKind::GroundTruth) continue;
+    for (int j = 0; j < kJointCount; ++j) {
+      if (!o.skeleton.valid[static_cast<std::size_t>(j)]) continue;
+      const auto& q = o.skeleton.joints[static_cast<std::size_t>(j)];
+      const QPointF d = imageToWidget({q.x(), q.y()}) - widgetPoint;
+      // Later overlays are drawn on top: they win ties.
+      if (const double dist = std::hypot(d.x(), d.y()); dist <= bestD) {
+        bestD = dist;
+        best = static_cast<int>(i);
+      }
+    }
+  }
+  return best;
 }
 
 void CameraView::setOverlayVisible(OverlayKind kind, bool visible) {
@@ -130,6 +169,12 @@ void CameraView::paintEvent(QPaintEvent*) {
     drawSkeleton(p, o.skeleton, o.color, o.dashed, o.jointColors, o.kind == OverlayKind::Candidates ? 2.0 : 3.5);
   }
 
+  if (picked_ >= 0 && picked_ < static_cast<int>(overlays_.size())) {
+    const OverlaySkeleton& o = overlays_[static_cast<std::size_t>(picked_)];
+    drawSkeleton(p, o.skeleton, QColor(255, 255, 255), false, std::nullopt, 4.5);
+    drawSkeleton(p, o.skeleton, o.color, false, o.jointColors, 3.0);
+  }
+
   if (annotation_) {
     const Skeleton2D sk = annotation_->skeleton();
     drawSkeleton(p, sk, annotationColor_, false, std::nullopt, 0.0);
@@ -194,6 +239,15 @@ void CameraView::mousePressEvent(QMouseEvent* event) {
   lastMouse_ = event->position().toPoint();
   button_ = event->button();
   emit activated(camera_);
+  if (button_ == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier)) {
+    // Shift+click picks a detection instead of placing or moving a joint.
+    button_ = Qt::NoButton;
+    picked_ = overlayNear(event->position());
+    update();
+    if (picked_ >= 0) emit detectionPicked(camera_, overlays_[static_cast<std::size_t>(picked_)].skeleton);
+    event->accept();
+    return;
+  }
   if (button_ == Qt::LeftButton) {
     dragJoint_ = jointNear(event->position());
     if (dragJoint_ >= 0) {

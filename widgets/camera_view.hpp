@@ -53,6 +53,9 @@ public:
   void setProposals(std::vector<JointProposal> proposals);
   void setArmedJoint(int joint) { armed_ = joint; }
   void setSelected(bool selected);
+  // The detection (overlay index) picked with Shift+click, drawn highlighted; -1 for none.
+  int pickedOverlay() const { return picked_; }
+  void clearPickedOverlay();
 
   // Image pixel (0-based, pixel centres at integers) <-> widget coordinates.
   QPointF imageToWidget(QPointF pixel) const;
@@ -65,6 +68,8 @@ signals:
   void jointMoved(int camera, int joint, QPointF from, QPointF to);
   void activated(int camera);
   void enlargeRequested(int camera);
+  // Shift+click near a joint of a shown detection, candidate or fused skeleton.
+  void detectionPicked(int camera, const Skeleton2D& skeleton);
 
 protected:
   void paintEvent(QPaintEvent* event) override;
@@ -79,6 +84,7 @@ private:
   void drawSkeleton(QPainter& p, const Skeleton2D& s, const QColor& color, bool dashed,
                     const std::optional<PerJoint<QColor>>& jointColors, double radius) const;
   int jointNear(QPointF widgetPoint) const;
+  int overlayNear(QPointF widgetPoint) const;
   QSize contentSize() const;
 
   int camera_;
@@ -91,6 +97,7 @@ private:
   QColor annotationColor_ = Qt::white;
   std::vector<JointProposal> proposals_;
   int armed_ = -1;
+  int picked_ = -1;
   bool selected_ = false;
   bool fitted_ = true;
   double scale_ = 1.0;

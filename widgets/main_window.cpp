@@ -377,6 +377,7 @@ void MainWindow::showShortcuts() {
                           "<tr><td><b>M</b></td><td>swap left and right</td></tr>"
                           "<tr><td><b>A</b></td><td>accept the proposed joint in the other views</td></tr>"
                           "<tr><td><b>I</b></td><td>assign the chosen identity to the current annotation</td></tr>"
+                          "<tr><td><b>Shift+click</b></td><td>pick a detection (then I makes it an annotation)</td></tr>"
                           "<tr><td><b>Ctrl+Z, Ctrl+Shift+Z</b></td><td>undo, redo</td></tr>"
                           "<tr><td><b>Wheel, right drag</b></td><td>zoom, pan a view</td></tr>"
                           "<tr><td><b>F</b></td><td>fit the views</td></tr>"
@@ -532,6 +533,7 @@ void MainWindow::rebuildViews() {
     v->setArmedJoint(dataset_ ? armed_ : -1);
     connect(v, &CameraView::jointPlaced, this, &MainWindow::onJointPlaced);
     connect(v, &CameraView::jointMoved, this, &MainWindow::onJointMoved);
+    connect(v, &CameraView::detectionPicked, this, &MainWindow::onDetectionPicked);
     connect(v, &CameraView::activated, this, &MainWindow::setCurrentCamera);
     connect(v, &CameraView::enlargeRequested, this, [this](int cam) {
       enlarged_ = enlarged_ == cam ? -1 : cam;
@@ -559,6 +561,8 @@ QString MainWindow::imagePathOf(int frameset, std::size_t camera) const {
 void MainWindow::setCurrentFrameSet(int index) {
   if (!dataset_ || index == frameset_ || !dataset_->findFrameSet(index)) return;
   frameset_ = index;
+  picked_.reset();
+  for (auto* v : views_) v->clearPickedOverlay();
   browser_->setCurrentFrameSet(index);
   refreshFrameSet();
 }
@@ -744,6 +748,19 @@ bool MainWindow::assignIdentity(const std::string& person, bool everyView, QStri
   };
   if (!dataset_ || frameset_ < 0 || camera_ >= static_cast<int>(rig_.cameras.size())) return fail(tr("No dataset open"));
   if (person.empty()) return fail(tr("Choose an identity to assign"));
+  const std::string& current = rig_.cameras[static_cast<std::size_t>(camera_)].id;
+  if (picked_ && picked_->frameset == frameset_ && picked_->camera == camera_) {
+    // A picked detection becomes the annotation of that identity in its view.
+    if (findAnnotation(session_->annotations(), frameset_, current, person)) {
+      return fail(tr("%1 is already annotated in camera %2").arg(QString::fromStdString(person), QString::fromStdString(current)));
+    }
+    session_->annotateFromSkeleton(frameset_, current, person, picked_->skeleton);
+    picked_.reset();
+    views_[static_cast<std::size_t>(camera_)]->clearPickedOverlay();
+    setCurrentPerson(person);
+    statusBar()->showMessage(tr("Assigned identity %1 in %n view(s)", nullptr, 1).arg(QString::fromStdString(person)), 3000);
+    return true;
+  }
   if (person == person_) return fail(tr("The annotation already has identity %1").arg(QString::fromStdString(person)));
   std::vector<std::string> cams;
   for (std::size_t c = 0; c < rig_.cameras.size(); ++c) {
@@ -764,6 +781,15 @@ bool MainWindow::assignIdentity(const std::string& person, bool everyView, QStri
   statusBar()->showMessage(tr("Assigned identity %1 in %n view(s)", nullptr, static_cast<int>(cams.size()))
                                .arg(QString::fromStdString(person)), 3000);
   return true;
+}
+
+void MainWindow::onDetectionPicked(int camera, const Skeleton2D& skeleton) {
+  if (!dataset_ || frameset_ < 0) return;
+  for (auto* v : views_)
+    if (v->cameraIndex() != camera) v->clearPickedOverlay();
+  picked_ = PickedDetection{frameset_, camera, skeleton};
+  setCurrentCamera(camera);
+  statusBar()->showMessage(tr("Detection picked: choose its identity and press I"), 5000);
 }
 
 void MainWindow::onJointPlaced(int camera, int joint, QPointF pixel) {

@@ -75,9 +75,10 @@ public:
   void armJoint(int joint);
   int armedJoint() const { return armed_; }
   void setSequenceMode(bool on);
-  // Gives the current person's annotation in the current view (or in every view of the
-  // frame-set) the identity `person` (one undo step) and continues with that identity.
-  // Returns false with the reason in `error` (nothing to assign, identity taken).
+  // Gives the identity `person` to the detection picked (Shift+click) in the current view,
+  // which becomes its annotation there, or else to the current person's annotation in the
+  // current view (or in every view of the frame-set); one undo step, then continues with
+  // that identity. Returns false with the reason in `error` (nothing to assign, identity taken).
   bool assignIdentity(const std::string& person, bool everyView, QString* error = nullptr);
 
   // Blocks until the current frame-set's images are decoded and shown (tests, screenshots).
@@ -109,6 +110,7 @@ private:
   void updateRecentMenu();
   void onJointPlaced(int camera, int joint, QPointF pixel);
   void onJointMoved(int camera, int joint, QPointF from, QPointF to);
+  void onDetectionPicked(int camera, const Skeleton2D& skeleton);
   void onImageReady(const QString& path, const QImage& image);
   void editCurrentJoint(int action);
   void showAbout();
@@ -126,6 +128,11 @@ private:
   bool sequence_ = true;
   bool layoutRestored_ = false;
   int enlarged_ = -1;
+  struct PickedDetection {
+    int frameset = -1, camera = -1;
+    Skeleton2D skeleton;
+  };
+  std::optional<PickedDetection> picked_;
 
   AnnotationSession* session_ = nullptr;
   ImageCache* images_ = nullptr;

@@ -1,6 +1,7 @@
 // Camera views on the generated demo: the "all candidates" overlay draws every candidate of the
-// simulated detector (core's simulateViewCandidates) at its joints and nothing elsewhere, and
-// identity assignment (shortcut I, button, every view) is one undoable edit.
+// simulated detector (core's simulateViewCandidates) at its joints and nothing elsewhere (and
+// the parts-based detector's own candidates), and identity assignment (shortcut I, button,
+// every view, a detection picked with Shift+click) is one undoable edit.
 
 #include <QAction>
 #include <QCheckBox>
@@ -8,6 +9,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QStandardPaths>
 #include <QUndoStack>
 #include <QtTest>
@@ -170,6 +172,74 @@ private slots:
         }
       }
     }
+  }
+
+  void pickedDetectionBecomesAnAnnotation() {
+    const auto dir = temp_->path() / "pick";
+    std::filesystem::copy(demo_, dir, std::filesystem::copy_options::recursive);
+    MainWindow w;
+    w.resize(1400, 900);
+    w.show();
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    QVERIFY(w.openDataset(QString::fromStdString(dir.string())));
+    const int fs = w.currentFrameSet();
+    const std::string cam0 = w.rig().cameras[0].id;
+    // Person x loses its annotation in the first view; another person's candidates are shown.
+    const std::string x = annotationsInView(w.session()->annotations(), fs, cam0).front()->person;
+    for (int j = 0; j < kJointCount; ++j) w.session()->clearJoint(fs, cam0, x, j);
+    QVERIFY(!findAnnotation(w.session()->annotations(), fs, cam0, x));
+    overlayAction(w, "All candidates")->setChecked(true);
+    overlayAction(w, "Ground truth")->setChecked(false);
+    w.setCurrentPerson("nobody");
+    QTest::qWait(30);
+    CameraView* view = w.cameraView(0);
+    const OverlaySkeleton* target = nullptr;
+    for (const OverlaySkeleton& o : view->overlays())
+      if (o.kind == OverlayKind::Candidates) target = &o;
+    QVERIFY(target);
+    int j0 = 0;
+    while (!target->skeleton.valid[static_cast<std::size_t>(j0)]) ++j0;
+    const auto& q = target->skeleton.joints[static_cast<std::size_t>(j0)];
+    const QPoint click = view->imageToWidget(QPointF(q.x(), q.y())).toPoint();
+
+    QSignalSpy picked(view, &CameraView::detectionPicked);
+    const std::size_t before = w.session()->annotations().items.size();
+    QTest::mouseClick(view, Qt::LeftButton, Qt::ShiftModifier, click);
+    QCOMPARE(picked.count(), 1);
+    QCOMPARE(w.session()->annotations().items.size(), before);  // picking edits nothing
+    QVERIFY(view->pickedOverlay() >= 0);
+    const Skeleton2D chosen = view->overlays()[static_cast<std::size_t>(view->pickedOverlay())].skeleton;
+    QCOMPARE(view->overlays()[static_cast<std::size_t>(view->pickedOverlay())].kind, OverlayKind::Candidates);
+    // The picked candidate has a joint under the click.
+    double nearest = 1e9;
+    for (int j = 0; j < kJointCount; ++j)
+      if (chosen.valid[static_cast<std::size_t>(j)]) {
+        const auto& c = chosen.joints[static_cast<std::size_t>(j)];
+        const QPointF d = view->imageToWidget(QPointF(c.x(), c.y())) - QPointF(click);
+        nearest = std::min(nearest, std::hypot(d.x(), d.y()));
+      }
+    QVERIFY(nearest <= 8.0);
+
+    auto* box = w.findChild<QComboBox*>("assignIdentity");
+    box->setCurrentIndex(box->findData(QString::fromStdString(x)));
+    const int steps = w.session()->undoStack()->count();
+    QTest::keyClick(&w, Qt::Key_I);
+    const PersonAnnotation* made = findAnnotation(w.session()->annotations(), fs, cam0, x);
+    QVERIFY(made);
+    for (int j = 0; j < kJointCount; ++j) {
+      const auto& ja = made->joints[static_cast<std::size_t>(j)];
+      QCOMPARE(ja.labelled(), chosen.valid[static_cast<std::size_t>(j)]);
+      if (!ja.labelled()) continue;
+      QCOMPARE(ja.visibility, Visibility::Visible);
+      QCOMPARE(ja.x, chosen.joints[static_cast<std::size_t>(j)].x());
+      QCOMPARE(ja.y, chosen.joints[static_cast<std::size_t>(j)].y());
+    }
+    QCOMPARE(w.currentPerson(), x);
+    QCOMPARE(w.session()->undoStack()->count(), steps + 1);
+    QCOMPARE(view->pickedOverlay(), -1);
+    w.session()->undoStack()->undo();
+    QVERIFY(!findAnnotation(w.session()->annotations(), fs, cam0, x));
   }
 
   void identityAssignmentIsOneUndoableEdit() {
