@@ -178,8 +178,6 @@ FusedPose dropDominatingJointViews(const Rig& rig, const FusedPose& pose, const 
   const std::size_t n = pose.viewCount();
   std::vector<PerJoint<bool>> excluded(n, PerJoint<bool>{});
   bool any = false;
-  std::vector<Matrix34d> poses(n);
-  for (std::size_t v = 0; v < n; ++v) poses[v] = rig.cameras[v].extrinsics();
   for (int j = 0; j < kJointCount; ++j) {
     std::vector<std::size_t> views;
     for (std::size_t v = 0; v < n; ++v)
@@ -189,11 +187,15 @@ FusedPose dropDominatingJointViews(const Rig& rig, const FusedPose& pose, const 
     double worstRatio = 0.0, worstError = 0.0;
     std::vector<double> others;
     for (std::size_t drop : views) {
-      TriangulationNormal normal;
+      // The others must triangulate properly on their own (rays not near parallel, the point in
+      // front of every camera, the left-out one included), or two views would fling it away.
+      std::vector<Observation> obs;
       for (std::size_t v : views)
-        if (v != drop) normal.add(poses[v], pixelToRay(rig.cameras[v], pose.observed[v].joints[j]));
-      const auto X = normal.solve();
-      if (!X) continue;
+        if (v != drop) obs.push_back({v, pose.observed[v].joints[j]});
+      const TriangulatedPoint t = triangulate(rig, obs, {.minRayAngleDeg = 2.0});
+      if (!t) continue;
+      const std::optional<Eigen::Vector3d> X = t.point;
+      if (!(depthInCamera(rig.cameras[drop], *X) > 0)) continue;
       const double self = (projectPointUnchecked(rig.cameras[drop], *X) - pose.observed[drop].joints[j]).norm();
       others.clear();
       for (std::size_t v : views)
