@@ -25,7 +25,7 @@ endif()
 set(shots
   "studio|2|1280x800|fusion|-"
   "views|2|1280x800|-|views"
-  "fusion|2|1280x900|fusion|fusion"
+  "fusion|2|1280x1150|fusion|fusion"
   "matching|2|1400x1350|fusion,matching|matching")
 foreach(shot ${shots})
   string(REPLACE "|" ";" f "${shot}")

@@ -118,12 +118,14 @@ MainWindow::~MainWindow() {
 
 void MainWindow::showEvent(QShowEvent* event) {
   QMainWindow::showEvent(event);
-  if (!layoutRestored_) {
-    // Default proportions, once the window has its size: views first, panels beside and below.
-    layoutRestored_ = true;
-    resizeDocks({docks_["scene"]}, {width() / 3}, Qt::Horizontal);
-    resizeDocks({docks_["fusion"]}, {height() / 3}, Qt::Vertical);
-  }
+  if (!layoutRestored_) applyDefaultProportions();
+}
+
+void MainWindow::applyDefaultProportions() {
+  // Once the window has its size: views first, panels beside and below.
+  layoutRestored_ = true;
+  resizeDocks({docks_["scene"]}, {width() / 3}, Qt::Horizontal);
+  resizeDocks({docks_["fusion"]}, {height() / 3}, Qt::Vertical);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -829,6 +831,7 @@ void MainWindow::showPanel(const QString& panel, bool enlarge) {
     it->second->show();
     it->second->raise();
     // Screenshots of a result panel below the views: give it most of the height.
+    if (enlarge && !layoutRestored_) applyDefaultProportions();  // not later, over this
     if (enlarge && dockWidgetArea(it->second) == Qt::BottomDockWidgetArea) resizeDocks({it->second}, {height() * 3 / 5}, Qt::Vertical);
   }
 }

@@ -99,6 +99,7 @@ protected:
 
 private:
   void createDocks();
+  void applyDefaultProportions();
   void createActions();
   void showRig(const Rig& rig, const QString& title);
   void rebuildViews();
