@@ -29,6 +29,13 @@ include(cmake/Dependencies.cmake)
 if(MVREID_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Mesa unloads its software GL driver at exit, so LeakSanitizer sees the driver's live
+  # allocations as leaks from an unknown module; kept loaded, they stay reachable. Tests that
+  # render add this to their environment.
+  find_file(MVREID_MESA_SWRAST swrast_dri.so PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri NO_DEFAULT_PATH)
+  if(MVREID_MESA_SWRAST)
+    set(MVREID_RENDER_TEST_ENV "LD_PRELOAD=${MVREID_MESA_SWRAST}")
+  endif()
 endif()
 if(MVREID_FUZZ)
   # Coverage instrumentation everywhere; only the fuzz targets link libFuzzer's main.
