@@ -42,13 +42,8 @@ class MainWindowTest : public QObject {
 
 private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QSettings().clear();
     temp_ = std::make_unique<test::TempDir>();
-    demo_ = temp_->path() / "demo";
-    DemoOptions options;
-    options.framesets = 3;
-    writeDemoDataset(demo_, options);
+    demo_ = test::freshSettingsAndDemo(*temp_, 3);
     blank_ = temp_->path() / "blank";
     std::filesystem::copy(demo_, blank_, std::filesystem::copy_options::recursive);
     std::filesystem::remove(blank_ / kAnnotationsFileName);

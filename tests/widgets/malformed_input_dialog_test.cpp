@@ -102,13 +102,8 @@ class MalformedInputDialogTest : public QObject {
 
 private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QSettings().clear();
     temp_ = std::make_unique<test::TempDir>();
-    demo_ = temp_->path() / "demo";
-    DemoOptions options;
-    options.framesets = 3;
-    writeDemoDataset(demo_, options);
+    demo_ = test::freshSettingsAndDemo(*temp_, 3);
   }
 
   void datasetDialogShowsTheCliMessageAndKeepsTheOpenDataset() {

@@ -32,13 +32,8 @@ class MatchingPanelTest : public QObject {
 
 private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QSettings().clear();
     temp_ = std::make_unique<test::TempDir>();
-    demo_ = temp_->path() / "demo";
-    DemoOptions options;
-    options.framesets = 4;
-    writeDemoDataset(demo_, options);
+    demo_ = test::freshSettingsAndDemo(*temp_, 4);
   }
 
   void rankingBrowserShowsTopKWithRightWrongAndBreakdown() {

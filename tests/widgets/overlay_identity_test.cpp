@@ -57,13 +57,8 @@ class OverlayIdentityTest : public QObject {
 
 private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QSettings().clear();
     temp_ = std::make_unique<test::TempDir>();
-    demo_ = temp_->path() / "demo";
-    DemoOptions options;
-    options.framesets = 2;
-    writeDemoDataset(demo_, options);
+    demo_ = test::freshSettingsAndDemo(*temp_, 2);
   }
 
   void allCandidatesDrawnAtCandidatePositions() {

@@ -11,9 +11,12 @@
 #include <QColor>
 #include <QImage>
 #include <QPoint>
+#include <QSettings>
+#include <QStandardPaths>
 #include <QString>
 #include <QtTest>
 
+#include "dataset/synthetic_demo.hpp"
 #include "support/test_support.hpp"
 
 // Declares `var` as the path of a shared file, or skips the test (fails it when CI requires
@@ -49,6 +52,18 @@ inline int countNear(const QImage& image, QPointF centre, int radius, const std:
     }
   }
   return count;
+}
+
+// A widget test's start: settings in Qt's test location, cleared (no layout or recent
+// datasets from an earlier run), and a fresh demo of `framesets` frame-sets in `temp`.
+inline std::filesystem::path freshSettingsAndDemo(const TempDir& temp, int framesets) {
+  QStandardPaths::setTestModeEnabled(true);
+  QSettings().clear();
+  const std::filesystem::path demo = temp.path() / "demo";
+  DemoOptions options;
+  options.framesets = framesets;
+  writeDemoDataset(demo, options);
+  return demo;
 }
 
 }  // namespace mvreid::test
