@@ -1,4 +1,5 @@
-# Runs a libFuzzer binary for RUNS executions over a fresh copy of its seeds (files or folders).
+# Runs a libFuzzer binary for RUNS executions over a fresh copy of its seeds (files or folders),
+# with a fixed seed so that every CI run makes the same executions.
 # A missing shared seed fails when MVREID_REQUIRE_SHARED=1, as the tests do.
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
@@ -30,7 +31,7 @@ foreach(seed ${SEEDS})
   endforeach()
 endforeach()
 message(STATUS "${count} seeds")
-execute_process(COMMAND "${FUZZER}" -runs=${RUNS} -max_len=131072 -timeout=20 -rss_limit_mb=4096 "${WORK}"
+execute_process(COMMAND "${FUZZER}" -runs=${RUNS} -seed=1 -max_len=131072 -timeout=20 -rss_limit_mb=4096 "${WORK}"
                 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "${FUZZER} found a failure (exit ${rc}); the crashing input is in the working directory")
