@@ -107,22 +107,14 @@ Rig readRig(const fs::path& path, const CalibrationReadOptions& options) {
   CalibrationFormat format = options.format;
   if (format == CalibrationFormat::Auto) format = detectCalibrationFormat(path);
   Rig rig;
-  try {
-    switch (format) {
-      case CalibrationFormat::Json: rig = readRigJson(path); break;
-      case CalibrationFormat::OpenCv: rig = readRigOpenCv(path); break;
-      case CalibrationFormat::OpenPTrack: rig = readRigOpenPTrack(path); break;
-      case CalibrationFormat::Panoptic: rig = readRigPanoptic(path); break;
-      case CalibrationFormat::Campus: rig = readRigCampus(path); break;
-      case CalibrationFormat::Qualisys: rig = readRigQualisys(path); break;
-      case CalibrationFormat::Auto: break;
-    }
-  } catch (const Error&) {
-    throw;
-  } catch (const std::exception& e) {
-    // OpenCV's YAML parser lets standard exceptions out on some broken files (a fuzz finding:
-    // std::length_error from a shuffled OpenPTrack file); they are still the file's fault.
-    throw Error(path.string(), "", "", std::string("cannot be parsed (") + e.what() + ")");
+  switch (format) {
+    case CalibrationFormat::Json: rig = readRigJson(path); break;
+    case CalibrationFormat::OpenCv: rig = readRigOpenCv(path); break;
+    case CalibrationFormat::OpenPTrack: rig = readRigOpenPTrack(path); break;
+    case CalibrationFormat::Panoptic: rig = readRigPanoptic(path); break;
+    case CalibrationFormat::Campus: rig = readRigCampus(path); break;
+    case CalibrationFormat::Qualisys: rig = readRigQualisys(path); break;
+    case CalibrationFormat::Auto: break;
   }
   if (!options.cameras.empty()) {
     for (const auto& id : options.cameras)

@@ -34,6 +34,12 @@ cv::FileStorage openStorage(const fs::path& path) {
     return fs;
   } catch (const cv::Exception& e) {
     throw Error(path.string(), "", "", "not valid YAML: " + openCvReason(e));
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    // The parser lets standard exceptions out on some broken files (a fuzz finding:
+    // std::length_error from a shuffled OpenPTrack file).
+    throw Error(path.string(), "", "", std::string("not valid YAML (the parser failed: ") + e.what() + ")");
   }
 }
 
