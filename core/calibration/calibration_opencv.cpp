@@ -52,10 +52,11 @@ cv::Mat readMatrix(const cv::FileNode& node, const std::string& file, const std:
     if (node.isMap() && !node["data"].empty() && node["dt"].empty()) {
       std::vector<double> data;
       node["data"] >> data;
-      int r = static_cast<int>(node["rows"].real()), c = static_cast<int>(node["cols"].real());
-      if (r * c != static_cast<int>(data.size()))
+      const double r = node["rows"].real(), c = node["cols"].real();
+      // Compared as doubles: a rows or cols beyond int must be an error, not an overflow.
+      if (!(r >= 1 && c >= 1) || r != std::floor(r) || c != std::floor(c) || r * c != static_cast<double>(data.size()))
         throw Error(file, item, field, "rows x cols does not match the data length");
-      m = cv::Mat(data, true).reshape(1, r);
+      m = cv::Mat(data, true).reshape(1, static_cast<int>(r));
     } else if (node.isSeq()) {
       std::vector<double> data;
       node >> data;
@@ -91,7 +92,9 @@ Eigen::Matrix3d toEigen3(const cv::Mat& m) {
 int readInt(const cv::FileNode& node, const std::string& file, const std::string& item, const std::string& field) {
   if (node.empty() || node.isNone()) throw Error(file, item, field, "missing");
   if (!node.isInt() && !node.isReal()) throw Error(file, item, field, "expected a number");
-  return static_cast<int>(node.real());
+  const double v = node.real();
+  if (!(v >= -2147483648.0 && v <= 2147483647.0) || v != std::floor(v)) throw Error(file, item, field, "expected an integer");
+  return static_cast<int>(v);
 }
 
 double readReal(const cv::FileNode& node, const std::string& file, const std::string& item, const std::string& field) {
