@@ -43,6 +43,12 @@ cv::FileStorage openStorage(const fs::path& path) {
   }
 }
 
+constexpr double kIntMax = 2147483647.0;
+
+// Whether a number read as double is a whole number in [lo, hi]: checked before converting to
+// int, where a value out of range would be undefined behaviour (a fuzz finding: 1.8e308).
+bool isWholeIn(double v, double lo, double hi) { return v >= lo && v <= hi && v == std::floor(v); }
+
 // A matrix node: !!opencv-matrix, a ROS-style {rows, cols, data} map, or a plain sequence.
 cv::Mat readMatrix(const cv::FileNode& node, const std::string& file, const std::string& item, const std::string& field,
                    int rows, int cols) {
@@ -53,8 +59,7 @@ cv::Mat readMatrix(const cv::FileNode& node, const std::string& file, const std:
       std::vector<double> data;
       node["data"] >> data;
       const double r = node["rows"].real(), c = node["cols"].real();
-      // Compared as doubles: a rows or cols beyond int must be an error, not an overflow.
-      if (!(r >= 1 && c >= 1) || r != std::floor(r) || c != std::floor(c) || r * c != static_cast<double>(data.size()))
+      if (!isWholeIn(r, 1, kIntMax) || !isWholeIn(c, 1, kIntMax) || r * c != static_cast<double>(data.size()))
         throw Error(file, item, field, "rows x cols does not match the data length");
       m = cv::Mat(data, true).reshape(1, static_cast<int>(r));
     } else if (node.isSeq()) {
@@ -93,7 +98,7 @@ int readInt(const cv::FileNode& node, const std::string& file, const std::string
   if (node.empty() || node.isNone()) throw Error(file, item, field, "missing");
   if (!node.isInt() && !node.isReal()) throw Error(file, item, field, "expected a number");
   const double v = node.real();
-  if (!(v >= -2147483648.0 && v <= 2147483647.0) || v != std::floor(v)) throw Error(file, item, field, "expected an integer");
+  if (!isWholeIn(v, -kIntMax - 1, kIntMax)) throw Error(file, item, field, "expected an integer");
   return static_cast<int>(v);
 }
 
