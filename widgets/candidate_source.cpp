@@ -70,8 +70,7 @@ std::optional<std::vector<ViewCandidateSet>> CandidateSource::candidates(const D
     try {
       if (!detector) detector = std::make_shared<PartsDetector>(readPartsModel(path.toStdString()));
       r.detector = detector;
-      DetectOptions detect;
-      detect.topK = FusionRunOptions{}.pbdCandidates;  // as many as a fusion run keeps
+      const DetectOptions detect = FusionRunOptions{}.pbd;  // as a fusion run detects
       const FrameSet* fs = ds->findFrameSet(frameset);
       for (const std::string& cam : ds->cameras) {
         ViewCandidateSet set;

@@ -49,7 +49,9 @@ struct FuseOptions {
   bool flip = false, robust = false, quiet = false;
   double noise = 4.0, swap = 0.1, outlier = 0.05;
   std::uint64_t seed = 1;
-  int candidates = 200;
+  DetectOptions pbd = FusionRunOptions{}.pbd;
+  double nms = -1.0;  // < 0: no suppression
+  std::vector<std::string> pbdOptionsGiven;  // pbd options on the command line, for the check
 };
 
 void runFuse(const FuseOptions& o) {
@@ -60,7 +62,11 @@ void runFuse(const FuseOptions& o) {
   run.fusion.fusion.robust = o.robust;
   run.detector = fusionDetectorFromName(o.detector, "--detector");
   run.model = o.model;
-  run.pbdCandidates = o.candidates;
+  if (run.detector != FusionDetector::Pbd && !o.pbdOptionsGiven.empty())
+    throw Error("", "", o.pbdOptionsGiven.front(), "applies to --detector pbd only");
+  run.pbd = o.pbd;
+  run.pbd.nms = o.nms >= 0;
+  if (run.pbd.nms) run.pbd.nmsOverlap = o.nms;
   run.simulated.noisePixels = o.noise;
   run.simulated.swapProbability = o.swap;
   run.simulated.outlierProbability = o.outlier;
@@ -103,7 +109,14 @@ void setupFuse(CLI::App& app) {
   cmd->add_flag("--robust", o->robust, "Drop a view whose error dominates (3 or more views)");
   cmd->add_option("--detector", o->detector, "pbd | simulated")->capture_default_str();
   cmd->add_option("--model", o->model, "Parts model (.mat) for --detector pbd");
-  cmd->add_option("--candidates", o->candidates, "pbd: candidates kept per view before grouping")->capture_default_str();
+  // The detector's options, named as in `mvreid detect`.
+  std::vector<CLI::Option*> pbdOptions{
+      cmd->add_option("--candidates", o->pbd.topK, "pbd: candidates kept per view before grouping")->capture_default_str(),
+      cmd->add_option("--threshold", o->pbd.threshold, "pbd: root score threshold")->capture_default_str(),
+      cmd->add_option("--nms", o->nms, "pbd: non-maximum suppression with this overlap (the original uses 0.1)"),
+      cmd->add_option("--target-width", o->pbd.targetWidth, "pbd: downscale target width")->capture_default_str(),
+      cmd->add_option("--target-height", o->pbd.targetHeight, "pbd: downscale target height")->capture_default_str(),
+      cmd->add_option("--threads", o->pbd.threads, "pbd: detection threads")->capture_default_str()};
   cmd->add_option("--noise", o->noise, "simulated: pixel noise (standard deviation)")->capture_default_str();
   cmd->add_option("--swap", o->swap, "simulated: left/right swap probability")->capture_default_str();
   cmd->add_option("--outlier", o->outlier, "simulated: outlier probability per joint")->capture_default_str();
@@ -111,7 +124,12 @@ void setupFuse(CLI::App& app) {
   cmd->add_option("--framesets", o->framesets, "Frame-set indices, e.g. 0-4,7 (default all)");
   cmd->add_option("--output,-o", o->output, "Results file (JSON)")->required();
   cmd->add_flag("--quiet,-q", o->quiet, "No progress bar on stderr");
-  cmd->callback([o] { runFuse(*o); });
+  cmd->callback([o, pbdOptions] {
+    o->pbdOptionsGiven.clear();
+    for (const CLI::Option* opt : pbdOptions)
+      if (opt->count() > 0) o->pbdOptionsGiven.push_back(opt->get_name());
+    runFuse(*o);
+  });
 }
 
 }  // namespace

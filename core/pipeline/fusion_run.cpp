@@ -1,5 +1,6 @@
 #include "pipeline/fusion_run.hpp"
 
+#include <cmath>
 #include <memory>
 #include <optional>
 
@@ -36,8 +37,16 @@ FusionDetector fusionDetectorFromName(std::string_view name, const std::string& 
 
 void checkFusionRunOptions(const FusionRunOptions& options) {
   if (options.fusion.fusion.k < 1) throw Error("", "", "--k", "expected at least 1 candidate per view");
-  if (options.detector == FusionDetector::Pbd && options.model.empty())
-    throw Error("", "", "--model", "--detector pbd needs --model MODEL.mat");
+  if (options.detector != FusionDetector::Pbd) return;
+  if (options.model.empty()) throw Error("", "", "--model", "--detector pbd needs --model MODEL.mat");
+  const DetectOptions& d = options.pbd;
+  if (d.topK < 1) throw Error("", "", "--candidates", "expected at least 1 candidate per view");
+  if (!(d.targetWidth >= 16) || !(d.targetHeight >= 16) || !std::isfinite(d.targetWidth) || !std::isfinite(d.targetHeight))
+    throw Error("", "", "--target-width", "expected a detection size of at least 16x16 pixels");
+  if (d.nms && !(d.nmsOverlap > 0 && d.nmsOverlap <= 1))
+    throw Error("", "", "--nms", "expected an overlap in (0, 1] but got " + std::to_string(d.nmsOverlap));
+  if (!std::isfinite(d.threshold)) throw Error("", "", "--threshold", "expected a finite root score threshold");
+  if (d.threads < 1) throw Error("", "", "--threads", "expected at least 1 thread");
 }
 
 std::size_t FusionRun::people() const {
@@ -73,13 +82,14 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, c
     results.detectorOptions = simulatedDetectorOptionsToJson(simulation);
   } else {
     pbd = std::make_unique<PartsDetector>(readPartsModel(options.model.string()));
-    detect.topK = options.pbdCandidates;
+    detect = options.pbd;
     results.detector = "pbd";
     results.detectorOptions = {{"model", options.model.filename().string()},
-                               {"candidates", options.pbdCandidates},
+                               {"candidates", detect.topK},
                                {"threshold", detect.threshold},
                                {"target_width", detect.targetWidth},
-                               {"target_height", detect.targetHeight}};
+                               {"target_height", detect.targetHeight},
+                               {"nms", detect.nms ? Json(detect.nmsOverlap) : Json()}};
   }
   results.dataset = dataset.name.empty() ? dataset.folder.filename().string() : dataset.name;
   if (dataset.isSynthetic()) results.dataset += " (" + dataset.synthetic + ")";

@@ -17,6 +17,7 @@
 #include "dataset/simulated_detector.hpp"
 #include "fusion/fusion_result_io.hpp"
 #include "fusion/person_association.hpp"
+#include "pose/parts_detector.hpp"
 #include "util/progress.hpp"
 
 namespace mvreid {
@@ -31,7 +32,9 @@ struct FusionRunOptions {
   FusionDetector detector = FusionDetector::Simulated;
   SimulatedDetectorOptions simulated;  // noise, swaps, outliers, seed; its k is fusion.fusion.k
   std::filesystem::path model;         // parts model (.mat) of the pbd detector
-  int pbdCandidates = 200;             // pbd: candidates kept per view before grouping
+  // pbd: detection per view. Many candidates without suppression by default, so grouping sees
+  // the candidates around each person; NMS (the original uses 0.1) keeps one per person instead.
+  DetectOptions pbd{.topK = 200};
   std::vector<int> framesets;          // frame-set indices; empty = every frame-set
   std::filesystem::path output;        // results file; empty = nothing written
 };
@@ -43,7 +46,8 @@ struct FusionRun {
   std::size_t people() const;
 };
 
-// Throws Error for options no run can use (k < 1, the pbd detector without a model).
+// Throws Error for options no run can use (k < 1, the pbd detector without a model, detection
+// sizes, overlap or candidate counts out of range), naming the CLI option.
 void checkFusionRunOptions(const FusionRunOptions& options);
 
 // Reports (frame-sets done, selected, "frame-set N") before each frame-set and (selected,

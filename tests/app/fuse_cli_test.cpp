@@ -4,14 +4,19 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <thread>
 
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 
 #include "dataset/dataset.hpp"
+#include "pose/parts_detector.hpp"
+#include "pose/parts_model.hpp"
+#include "skeleton/skeleton.hpp"
 #include "support/test_support.hpp"
 #include "util/json_file.hpp"
 
@@ -162,8 +167,10 @@ TEST_F(FuseCli, InterruptLeavesAValidPartialFile) {
 namespace mvreid {
 namespace {
 
-// The real detector on one Panoptic frame-set (5 HD views): the pbd path end to end.
-TEST(FuseCliPbd, FusesPanopticWithThePartsDetector) {
+// The real detector on one Panoptic frame-set (5 HD views): the pbd path end to end, with the
+// detection options of the real-data tests. Every person's best detection in every view must be
+// one of the candidates the library's detector returns for that image with the same options.
+TEST(FuseCliPbd, FusesPanopticWithThePartsDetectorsOptions) {
   MVREID_SHARED_FILE(source, "data/panoptic-demo/camera_parameters.json");
   MVREID_SHARED_FILE(model, "models/PARSE_model.mat");
   test::TempDir dir;
@@ -172,20 +179,71 @@ TEST(FuseCliPbd, FusesPanopticWithThePartsDetector) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const std::string out = (dir / "fused.json").string();
   r = test::runCli({"fuse", "--dataset", (dir / "pan").string(), "--method", "mre", "--flip", "--detector", "pbd",
-                    "--model", model.string(), "--framesets", "0", "--quiet", "--output", out});
+                    "--model", model.string(), "--framesets", "0", "--target-width", "426", "--target-height", "240",
+                    "--nms", "0.1", "--candidates", "10", "--quiet", "--output", out});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const Json j = readJsonFile(out);
   EXPECT_EQ(j["detector"], "pbd");
+  EXPECT_EQ(j["detector_options"]["nms"].get<double>(), 0.1);
+  EXPECT_EQ(j["detector_options"]["candidates"].get<int>(), 10);
+  EXPECT_EQ(j["detector_options"]["target_width"].get<double>(), 426.0);
   EXPECT_TRUE(j["complete"].get<bool>());
   ASSERT_EQ(j["framesets"].size(), 1u);
   const auto& people = j["framesets"][0]["people"];
   ASSERT_GE(people.size(), 1u);
+
+  const Dataset d = loadDataset(dir / "pan");
+  const PartsDetector detector(readPartsModel(model.string()));
+  DetectOptions detect;
+  detect.targetWidth = 426;
+  detect.targetHeight = 240;
+  detect.nms = true;
+  detect.nmsOverlap = 0.1;
+  detect.topK = 10;
+  std::map<std::string, ViewCandidates> candidates;
+  for (const auto& cam : d.cameras) {
+    candidates[cam] = detector.detect(loadDatasetImage(d, d.framesets[0], cam), detect);
+    EXPECT_LE(candidates[cam].size(), 10u);
+  }
+  int checked = 0;
   for (const auto& p : people) {
     int used = 0;
-    for (const auto& [cam, view] : p["views"].items()) used += view["used"].get<bool>();
+    for (const auto& [cam, view] : p["views"].items()) {
+      used += view["used"].get<bool>();
+      if (!view.contains("best_detection")) continue;
+      double nearest = 1e9;
+      for (const auto& c : candidates.at(cam)) {
+        double worst = 0.0;
+        for (int jt = 0; jt < kJointCount; ++jt) {
+          const Json& xy = view["best_detection"][std::string(jointName(jt))];
+          if (xy.is_null()) continue;
+          worst = std::max(worst, (Eigen::Vector2d(xy[0].get<double>(), xy[1].get<double>()) - c.skeleton.joints[jt]).norm());
+        }
+        nearest = std::min(nearest, worst);
+      }
+      EXPECT_LT(nearest, 1e-3) << cam;
+      ++checked;
+    }
     EXPECT_GE(used, 2);
     EXPECT_FALSE(p["skeleton3d"]["neck"].is_null());
   }
+  EXPECT_GE(checked, 2);
+}
+
+// Detector options belong to the pbd detector and must be in range.
+TEST_F(FuseCli, RejectsDetectorOptionsThatCannotApply) {
+  const std::string out = (dir() / "never.json").string();
+  auto r = runCli({"fuse", "--dataset", demo(), "--nms", "0.1", "--output", out});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("--nms"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--detector pbd only"), std::string::npos) << r.err;
+  r = runCli({"fuse", "--dataset", demo(), "--detector", "pbd", "--model", "m.mat", "--nms", "1.5", "--output", out});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("--nms"), std::string::npos) << r.err;
+  r = runCli({"fuse", "--dataset", demo(), "--detector", "pbd", "--model", "m.mat", "--target-height", "4", "--output", out});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("--target-width"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace
