@@ -3,6 +3,7 @@
 // progress bar on stderr. Ctrl-C cancels it between views; the results file, rewritten after
 // every frame-set, stays valid ("complete": false).
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -11,6 +12,7 @@
 
 #include "cli/command.hpp"
 #include "dataset/dataset.hpp"
+#include "fusion/floor_plane.hpp"
 #include "fusion/fusion_result_io.hpp"
 #include "pipeline/fusion_run.hpp"
 #include "util/error.hpp"
@@ -41,6 +43,23 @@ void drawProgress(std::size_t done, std::size_t total, const std::string& label)
   std::cerr << "\rfuse [" << std::string(filled, '#') << std::string(width - filled, '.') << "] " << done << "/"
             << total << " " << label << "   " << std::flush;
   if (done == total) std::cerr << "\n";
+}
+
+// A check that needs no ground truth: the floor under all fused people (up from the people
+// themselves) and their statures above it.
+nlohmann::json floorSummary(const FusionResults& results) {
+  std::vector<Skeleton3D> people;
+  for (const auto& f : results.framesets)
+    for (const auto& p : f.people) people.push_back(p.pose.skeleton);
+  const auto floor = estimateFloorPlane(people);
+  if (!floor) return nullptr;
+  std::vector<double> statures;
+  for (const auto& s : people) statures.push_back(statureAbove(*floor, s));
+  std::sort(statures.begin(), statures.end());
+  return {{"normal", {floor->normal.x(), floor->normal.y(), floor->normal.z()}},
+          {"offset_m", floor->offset},
+          {"ankles", floor->support},
+          {"stature_m", {{"min", statures.front()}, {"median", statures[statures.size() / 2]}, {"max", statures.back()}}}};
 }
 
 struct FuseOptions {
@@ -95,6 +114,7 @@ void runFuse(const FuseOptions& o) {
             {"method", o.method},
             {"framesets", done.results.framesets.size()},
             {"people", done.people()},
+            {"floor", floorSummary(done.results)},
             {"seconds", seconds}},
            "-");
 }

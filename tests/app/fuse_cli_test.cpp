@@ -1,6 +1,7 @@
 // mvreid fuse and eval-pose on the built-in demo with the simulated detector.
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -50,6 +51,17 @@ TEST_F(FuseCli, FusesEveryFrameSetAndEvaluates) {
   auto r = runCli({"fuse", "--dataset", demo(), "--method", "mre", "--flip", "--output", out});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.err.find("fuse ["), std::string::npos);  // the progress bar
+  // The floor from the fused people alone: the demo's floor is z = 0, the standing ankle 0.04 H
+  // above it and swinging ones up to about 0.2 m (the plane is that of the ankles near the
+  // floor); its people are 1.53-1.88 m tall (H) with the head joint at H.
+  const Json summary = Json::parse(r.out);
+  ASSERT_TRUE(summary["floor"].is_object()) << r.out;
+  const Json& floor = summary["floor"];
+  EXPECT_GT(floor["normal"][2].get<double>(), std::cos(5 * M_PI / 180));
+  EXPECT_GT(floor["offset_m"].get<double>(), -0.16);
+  EXPECT_LT(floor["offset_m"].get<double>(), -0.02);
+  EXPECT_GT(floor["stature_m"]["min"].get<double>(), 0.9 * 1.53 * 0.96);
+  EXPECT_LT(floor["stature_m"]["max"].get<double>(), 1.1 * 1.88);
   const Json j = readJsonFile(out);
   EXPECT_EQ(j["schema"], "mvreid.fusion_results");
   EXPECT_EQ(j["detector"], "simulated");

@@ -8,8 +8,8 @@
 //     people (the foreground). A view "sees" a fused person when its reprojected joints fall
 //     on the foreground;
 //   * the floor: Panoptic's world has y pointing down (gravity, data README), so the floor
-//     plane fitted to the fused ankles must have a normal along y, and heights are measured
-//     along that normal.
+//     plane under the fused ankles (core's estimateFloorPlane) must have a normal along y, and
+//     heights are measured along that normal.
 
 #include <algorithm>
 #include <chrono>
@@ -23,6 +23,7 @@
 
 #include "dataset/dataset.hpp"
 #include "dataset/importers.hpp"
+#include "fusion/floor_plane.hpp"
 #include "fusion/person_association.hpp"
 #include "pose/parts_detector.hpp"
 #include "pose/parts_model.hpp"
@@ -102,53 +103,6 @@ bool torsoHit(const std::pair<int, int>& h) { return h.first >= 5 && h.second >=
 // joints lie on the foreground.
 bool viewHit(const std::pair<int, int>& h) { return h.first >= 10 && h.second >= 0.75 * h.first; }
 
-struct Plane {
-  Eigen::Vector3d normal;  // unit, pointing up (against gravity: world -y for Panoptic)
-  double offset = 0;       // normal . X + offset = signed height above the plane
-  double height(const Eigen::Vector3d& X) const { return normal.dot(X) + offset; }
-};
-
-// The floor: level (normal = world -y, gravity) at the height where the fused ankles are densest
-// (the level within +-0.1 m holding most of them): feet stand on the floor, while ankles the
-// detector put on a knee or on another body scatter above it.
-Plane levelFloor(const std::vector<Eigen::Vector3d>& pts) {
-  Plane pl{Eigen::Vector3d(0, -1, 0), 0.0};
-  int best = -1;
-  for (const auto& a : pts) {
-    int count = 0;
-    double sum = 0.0;
-    for (const auto& b : pts)
-      if (std::abs(b.y() - a.y()) <= 0.1) {
-        ++count;
-        sum += b.y();
-      }
-    if (count > best) {
-      best = count;
-      pl.offset = sum / count;  // height = offset - y
-    }
-  }
-  return pl;
-}
-
-// Least-squares plane through the points within `band` of `level`, normal pointing up.
-Plane fitPlane(const std::vector<Eigen::Vector3d>& pts, const Plane& level, double band) {
-  std::vector<Eigen::Vector3d> p;
-  for (const auto& x : pts)
-    if (std::abs(level.height(x)) <= band) p.push_back(x);
-  if (p.size() < 3) return level;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& x : p) mean += x;
-  mean /= static_cast<double>(p.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& x : p) cov += (x - mean) * (x - mean).transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
-  Plane pl;
-  pl.normal = es.eigenvectors().col(0);
-  if (pl.normal.dot(level.normal) < 0) pl.normal = -pl.normal;
-  pl.offset = -pl.normal.dot(mean);
-  return pl;
-}
-
 TEST(PanopticRealData, PeoplePerFrameSetStandOnALevelFloor) {
   MVREID_SHARED_FILE(source, "data/panoptic-demo/camera_parameters.json");
   MVREID_SHARED_FILE(modelPath, "models/PARSE_model.mat");
@@ -194,36 +148,35 @@ TEST(PanopticRealData, PeoplePerFrameSetStandOnALevelFloor) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("detection + fusion of %zu images: %.1f s\n", d.framesets.size() * d.cameras.size(), seconds);
 
-  // The floor: every fused ankle of every frame-set (the rig and the studio do not move).
-  std::vector<Eigen::Vector3d> ankles;
-  for (const auto& fp : found)
-    for (Joint j : {Joint::RightAnkle, Joint::LeftAnkle})
-      if (fp.person.pose.skeleton.valid[static_cast<int>(j)])
-        ankles.push_back(fp.person.pose.skeleton.joints[static_cast<int>(j)]);
-  ASSERT_GE(ankles.size(), 6u);
-  const Plane floor = levelFloor(ankles);
-  // The ankles near that level, fitted freely: they must form a level plane themselves.
-  const Plane fitted = fitPlane(ankles, floor, 0.15);
-  const double tiltDeg = std::acos(std::min(1.0, fitted.normal.dot(floor.normal))) * 180.0 / M_PI;
-  int nearFloor = 0;
-  for (const auto& a : ankles) nearFloor += std::abs(floor.height(a)) <= 0.15;
-  std::printf("floor: world y = %.3f m (densest level of %zu ankles, %d within 0.15 m); plane fitted to those: "
-              "normal (%.3f %.3f %.3f), %.1f deg from world -y\n",
-              floor.offset, ankles.size(), nearFloor, fitted.normal.x(), fitted.normal.y(), fitted.normal.z(), tiltDeg);
+  // The floor under every fused person of every frame-set (the rig and the studio do not move),
+  // level along gravity (world -y) first. Fitted freely to the ankles near that level, it must
+  // be level itself; found from the people alone (no gravity given), it must agree.
+  std::vector<Skeleton3D> skeletons;
+  for (const auto& fp : found) skeletons.push_back(fp.person.pose.skeleton);
+  const Eigen::Vector3d gravityUp(0, -1, 0);
+  const auto fitted = estimateFloorPlane(skeletons, gravityUp);
+  ASSERT_TRUE(fitted);
+  const auto fromPeople = estimateFloorPlane(skeletons);
+  ASSERT_TRUE(fromPeople);
+  const auto degrees = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::acos(std::clamp(a.dot(b), -1.0, 1.0)) * 180.0 / M_PI;
+  };
+  const double tiltDeg = degrees(fitted->normal, gravityUp);
+  std::printf("floor: %d ankles near it, normal (%.3f %.3f %.3f), %.1f deg from world -y; from the people alone "
+              "%.1f deg from world -y, %d ankles\n",
+              fitted->support, fitted->normal.x(), fitted->normal.y(), fitted->normal.z(), tiltDeg,
+              degrees(fromPeople->normal, gravityUp), fromPeople->support);
   // Gravity is world +y: the plane of the feet must be level.
+  EXPECT_GE(fitted->support, 6);
   EXPECT_LT(tiltDeg, 10.0);
+  EXPECT_LT(degrees(fromPeople->normal, gravityUp), 10.0);
+  const FloorPlane& floor = *fitted;
 
   int good = 0;
   for (std::size_t i = 0; i < found.size(); ++i) {
     const auto& p = found[i].person;
     const auto& s = p.pose.skeleton;
-    double top = -1e9, bottom = 1e9;
-    for (int j = 0; j < kJointCount; ++j)
-      if (s.valid[j]) {
-        top = std::max(top, floor.height(s.joints[j]));
-        bottom = std::min(bottom, floor.height(s.joints[j]));
-      }
-    const double stature = top - bottom;
+    const double stature = statureAbove(floor, s);
     const double headHeight = floor.height(s.joints[static_cast<int>(Joint::Head)]);
     const double ankleR = floor.height(s.joints[static_cast<int>(Joint::RightAnkle)]);
     const double ankleL = floor.height(s.joints[static_cast<int>(Joint::LeftAnkle)]);

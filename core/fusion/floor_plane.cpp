@@ -1,0 +1,109 @@
+#include "fusion/floor_plane.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
+namespace mvreid {
+namespace {
+
+std::vector<Eigen::Vector3d> ankles(const std::vector<Skeleton3D>& people) {
+  std::vector<Eigen::Vector3d> out;
+  for (const auto& s : people)
+    for (Joint j : {Joint::RightAnkle, Joint::LeftAnkle}) {
+      const int i = static_cast<int>(j);
+      if (s.valid[i] && s.joints[i].allFinite()) out.push_back(s.joints[i]);
+    }
+  return out;
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector3d> estimateUpDirection(const std::vector<Skeleton3D>& people) {
+  const int neck = static_cast<int>(Joint::Neck), ra = static_cast<int>(Joint::RightAnkle),
+            la = static_cast<int>(Joint::LeftAnkle);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int count = 0;
+  for (const auto& s : people) {
+    if (!s.valid[neck] || !(s.valid[ra] || s.valid[la])) continue;
+    Eigen::Vector3d feet = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (int a : {ra, la})
+      if (s.valid[a]) {
+        feet += s.joints[a];
+        ++n;
+      }
+    const Eigen::Vector3d d = s.joints[neck] - feet / n;
+    if (!d.allFinite() || d.norm() <= 0) continue;
+    sum += d.normalized();
+    ++count;
+  }
+  if (count == 0 || sum.norm() <= 0) return std::nullopt;
+  return Eigen::Vector3d(sum.normalized());
+}
+
+std::optional<FloorPlane> estimateFloorPlane(const std::vector<Skeleton3D>& people, std::optional<Eigen::Vector3d> up,
+                                             const FloorOptions& options) {
+  if (!up) up = estimateUpDirection(people);
+  if (!up || !up->allFinite() || up->norm() <= 0) return std::nullopt;
+  const Eigen::Vector3d u = up->normalized();
+  const std::vector<Eigen::Vector3d> pts = ankles(people);
+  const double band = options.bandMetres;
+
+  // The level band holding the most ankles (ties: the lower one, where the feet are).
+  std::vector<double> h;
+  for (const auto& p : pts) h.push_back(u.dot(p));
+  std::sort(h.begin(), h.end());
+  int best = 0;
+  double level = 0.0;
+  for (std::size_t i = 0, end = 0; i < h.size(); ++i) {
+    while (end < h.size() && h[end] <= h[i] + 2 * band) ++end;
+    const int count = static_cast<int>(end - i);
+    if (count > best) {
+      best = count;
+      double sum = 0.0;
+      for (std::size_t k = i; k < end; ++k) sum += h[k];
+      level = sum / count;
+    }
+  }
+  if (best < options.minSupport) return std::nullopt;
+
+  FloorPlane floor;
+  floor.normal = u;
+  floor.offset = -level;
+  std::vector<Eigen::Vector3d> near;
+  for (const auto& p : pts)
+    if (std::abs(floor.height(p)) <= band) near.push_back(p);
+  floor.support = static_cast<int>(near.size());
+  if (floor.support < std::max(3, options.minSupport)) return floor;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : near) mean += p;
+  mean /= static_cast<double>(near.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : near) cov += (p - mean) * (p - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+  // Ankles along one line (a single person, or people in a row) leave the plane's tilt about
+  // that line open: then the level plane stays.
+  if (!(es.eigenvalues()(1) > 1e-6 * std::max(1e-12, es.eigenvalues()(2)))) {
+    floor.offset = -u.dot(mean);
+    return floor;
+  }
+  Eigen::Vector3d n = es.eigenvectors().col(0);
+  if (n.dot(u) < 0) n = -n;
+  floor.normal = n;
+  floor.offset = -n.dot(mean);
+  return floor;
+}
+
+double statureAbove(const FloorPlane& floor, const Skeleton3D& skeleton) {
+  double top = -INFINITY, bottom = INFINITY;
+  for (int j = 0; j < kJointCount; ++j)
+    if (skeleton.valid[j]) {
+      top = std::max(top, floor.height(skeleton.joints[j]));
+      bottom = std::min(bottom, floor.height(skeleton.joints[j]));
+    }
+  return top >= bottom ? top - bottom : 0.0;
+}
+
+}  // namespace mvreid
