@@ -51,11 +51,8 @@ private slots:
 
   void groundTruthOverlayAtProjectedJoints() {
     MainWindow w;
-    w.resize(1400, 900);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
     QString error;
-    QVERIFY2(w.openDataset(QString::fromStdString(demo_.string()), &error), qPrintable(error));
+    QVERIFY2(test::showWithDataset(w, demo_, &error), qPrintable(error));
     QCOMPARE(w.cameraViewCount(), w.rig().cameras.size());
     const int fs = w.dataset()->framesets[1].index;
     w.setCurrentFrameSet(fs);
@@ -223,10 +220,8 @@ private slots:
 
   void fusionPanelMatchesTheCli() {
     MainWindow w;
-    w.resize(1400, 900);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY(w.openDataset(QString::fromStdString(demo_.string())));
+    QString error;
+    QVERIFY2(test::showWithDataset(w, demo_, &error), qPrintable(error));
     std::vector<int> all;
     for (const auto& fs : w.dataset()->framesets) all.push_back(fs.index);
     w.browser()->selectFrameSets(all);
@@ -262,10 +257,8 @@ private slots:
 
   void matchingDrawsCmc() {
     MainWindow w;
-    w.resize(1400, 900);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY(w.openDataset(QString::fromStdString(demo_.string())));
+    QString error;
+    QVERIFY2(test::showWithDataset(w, demo_, &error), qPrintable(error));
     MatchingPanel* panel = w.matchingPanel();
     panel->setDescriptors({DescriptorKind::HistHsv});
     w.showPanel("matching");

@@ -38,10 +38,8 @@ private slots:
 
   void rankingBrowserShowsTopKWithRightWrongAndBreakdown() {
     MainWindow w;
-    w.resize(1400, 900);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY(w.openDataset(QString::fromStdString(demo_.string())));
+    QString error;
+    QVERIFY2(test::showWithDataset(w, demo_, &error), qPrintable(error));
     MatchingPanel* panel = w.matchingPanel();
     w.showPanel("matching");
     panel->setDescriptors({DescriptorKind::HistHsv});
@@ -98,10 +96,8 @@ private slots:
 
   void galleryPickerReachesTheGallerySelection() {
     MainWindow w;
-    w.resize(1400, 900);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY(w.openDataset(QString::fromStdString(demo_.string())));
+    QString error;
+    QVERIFY2(test::showWithDataset(w, demo_, &error), qPrintable(error));
     MatchingPanel* panel = w.matchingPanel();
     QTableWidget* picker = panel->galleryPicker();
     const auto& persons = w.dataset()->persons;

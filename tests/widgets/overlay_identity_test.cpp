@@ -63,10 +63,8 @@ private slots:
 
   void allCandidatesDrawnAtCandidatePositions() {
     MainWindow w;
-    w.resize(1400, 900);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY(w.openDataset(QString::fromStdString(demo_.string())));
+    QString error;
+    QVERIFY2(test::showWithDataset(w, demo_, &error), qPrintable(error));
     w.waitForImages();
     QAction* candidates = overlayAction(w, "All candidates");
     QAction* truth = overlayAction(w, "Ground truth");
@@ -124,10 +122,8 @@ private slots:
   void partsDetectorCandidatesComeFromTheDetector() {
     MVREID_QT_SHARED_FILE(model, "models/PARSE_model.mat");
     MainWindow w;
-    w.resize(1200, 800);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY(w.openDataset(QString::fromStdString(demo_.string())));
+    QString error;
+    QVERIFY2(test::showWithDataset(w, demo_, &error, {1200, 800}), qPrintable(error));
     // The fusion panel set to the parts-based detector with the shared model.
     QComboBox* detector = nullptr;
     for (QComboBox* box : w.fusionPanel()->findChildren<QComboBox*>())

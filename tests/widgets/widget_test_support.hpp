@@ -18,6 +18,7 @@
 
 #include "dataset/synthetic_demo.hpp"
 #include "support/test_support.hpp"
+#include "widgets/main_window.hpp"
 
 // Declares `var` as the path of a shared file, or skips the test (fails it when CI requires
 // the shared data).
@@ -64,6 +65,19 @@ inline std::filesystem::path freshSettingsAndDemo(const TempDir& temp, int frame
   options.framesets = framesets;
   writeDemoDataset(demo, options);
   return demo;
+}
+
+// Shows `window` at `size`, waits until it is on screen and opens `dataset`; false (with the
+// reason in `error`) when any step fails, for QVERIFY2 at the caller.
+[[nodiscard]] inline bool showWithDataset(MainWindow& window, const std::filesystem::path& dataset,
+                                          QString* error = nullptr, QSize size = {1400, 900}) {
+  window.resize(size);
+  window.show();
+  if (!QTest::qWaitForWindowExposed(&window)) {
+    if (error) *error = QStringLiteral("the window was not exposed");
+    return false;
+  }
+  return window.openDataset(QString::fromStdString(dataset.string()), error);
 }
 
 }  // namespace mvreid::test
