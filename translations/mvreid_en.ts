@@ -313,6 +313,34 @@
         <source>%1 pictures in %2 frame-set(s); mean pose error: single camera %3 px, fused %4 px</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source> px</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Images are downscaled to fit this size before detection</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>off</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Non-maximum suppression overlap (the original uses 0.1); off keeps the candidates around each person for grouping</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Detection size</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>NMS overlap</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Detector candidates per view</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>mvreid::MainWindow</name>

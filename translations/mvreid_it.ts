@@ -313,6 +313,34 @@
         <source>%1 pictures in %2 frame-set(s); mean pose error: single camera %3 px, fused %4 px</source>
         <translation>%1 immagini in %2 frame-set; errore di posa medio: telecamera singola %3 px, fuso %4 px</translation>
     </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>Images are downscaled to fit this size before detection</source>
+        <translation>Le immagini sono ridotte a questa dimensione prima del rilevamento</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>spenta</translation>
+    </message>
+    <message>
+        <source>Non-maximum suppression overlap (the original uses 0.1); off keeps the candidates around each person for grouping</source>
+        <translation>Sovrapposizione della soppressione dei non massimi (l'originale usa 0.1); spenta tiene i candidati attorno a ogni persona per il raggruppamento</translation>
+    </message>
+    <message>
+        <source>Detection size</source>
+        <translation>Dimensione di rilevamento</translation>
+    </message>
+    <message>
+        <source>NMS overlap</source>
+        <translation>Sovrapposizione NMS</translation>
+    </message>
+    <message>
+        <source>Detector candidates per view</source>
+        <translation>Candidati del rilevatore per vista</translation>
+    </message>
 </context>
 <context>
     <name>mvreid::MainWindow</name>

@@ -63,14 +63,14 @@ std::optional<std::vector<ViewCandidateSet>> CandidateSource::candidates(const D
   auto ds = std::make_shared<Dataset>(dataset);
   std::shared_ptr<const PartsDetector> detector = detectorPath_ == spec.modelPath ? detector_ : nullptr;
   const QString path = spec.modelPath;
-  watcher_.setFuture(QtConcurrent::run([ds, detector, path, frameset]() mutable {
+  const DetectOptions detect = spec.pbd;
+  watcher_.setFuture(QtConcurrent::run([ds, detector, path, frameset, detect]() mutable {
     Result r;
     r.frameset = frameset;
     r.path = path;
     try {
       if (!detector) detector = std::make_shared<PartsDetector>(readPartsModel(path.toStdString()));
       r.detector = detector;
-      const DetectOptions detect = FusionRunOptions{}.pbd;  // as a fusion run detects
       const FrameSet* fs = ds->findFrameSet(frameset);
       for (const std::string& cam : ds->cameras) {
         ViewCandidateSet set;

@@ -15,6 +15,7 @@
 
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
+#include "pipeline/fusion_run.hpp"
 #include "pose/pose_candidate.hpp"
 
 namespace mvreid {
@@ -25,6 +26,7 @@ struct CandidateSpec {
   bool simulated = true;
   int k = 10;          // simulated: candidates per person and view
   QString modelPath;   // parts-based detector
+  DetectOptions pbd = defaultFusionDetectOptions();
   bool operator==(const CandidateSpec&) const = default;
 };
 

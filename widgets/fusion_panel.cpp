@@ -1,6 +1,7 @@
 #include "fusion_panel.hpp"
 
 #include <cmath>
+#include <initializer_list>
 #include <map>
 
 #include <QChart>
@@ -36,6 +37,7 @@ FusionRunOutput runFusion(const Dataset& dataset, const Annotations& truth, cons
     options.fusion.fusion = request.fusion;
     options.detector = request.simulated ? FusionDetector::Simulated : FusionDetector::Pbd;
     options.model = request.modelPath.toStdString();
+    options.pbd = request.pbd;
     options.framesets = request.framesets;
     FusionRun run = fuseDataset(dataset, options, progress, &truth);
     out.results = std::move(run.results);
@@ -72,9 +74,38 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   model_->setEnabled(false);
   auto* browse = new QPushButton(tr("Browse..."), this);
   browse->setEnabled(false);
+  // The detector's options, as `mvreid fuse --detector pbd` takes them.
+  const DetectOptions pbd = defaultFusionDetectOptions();
+  auto sizeBox = [this](const char* name, double value) {
+    auto* box = new QSpinBox(this);
+    box->setObjectName(QString::fromLatin1(name));
+    box->setRange(16, 4096);
+    box->setSuffix(tr(" px"));
+    box->setValue(static_cast<int>(value));
+    box->setEnabled(false);
+    return box;
+  };
+  detectWidth_ = sizeBox("detectWidth", pbd.targetWidth);
+  detectHeight_ = sizeBox("detectHeight", pbd.targetHeight);
+  detectWidth_->setToolTip(tr("Images are downscaled to fit this size before detection"));
+  detectHeight_->setToolTip(detectWidth_->toolTip());
+  nms_ = new QDoubleSpinBox(this);
+  nms_->setObjectName(QStringLiteral("nmsOverlap"));
+  nms_->setRange(0.0, 1.0);
+  nms_->setSingleStep(0.05);
+  nms_->setSpecialValueText(tr("off"));
+  nms_->setValue(pbd.nms ? pbd.nmsOverlap : 0.0);
+  nms_->setToolTip(tr("Non-maximum suppression overlap (the original uses 0.1); off keeps the candidates around "
+                      "each person for grouping"));
+  nms_->setEnabled(false);
+  pbdCandidates_ = new QSpinBox(this);
+  pbdCandidates_->setObjectName(QStringLiteral("pbdCandidates"));
+  pbdCandidates_->setRange(1, 2000);
+  pbdCandidates_->setValue(pbd.topK);
+  pbdCandidates_->setEnabled(false);
   connect(detector_, &QComboBox::currentIndexChanged, this, [this, browse](int i) {
-    model_->setEnabled(i == 1);
-    browse->setEnabled(i == 1);
+    for (QWidget* w : std::initializer_list<QWidget*>{model_, browse, detectWidth_, detectHeight_, nms_, pbdCandidates_})
+      w->setEnabled(i == 1);
   });
   connect(browse, &QPushButton::clicked, this, [this] {
     const QString f = QFileDialog::getOpenFileName(this, tr("Parts model"), QString(), tr("MATLAB models (*.mat)"));
@@ -89,6 +120,13 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(QString(), robust_);
   form->addRow(tr("Detector"), detector_);
   form->addRow(tr("Model"), modelRow);
+  auto* sizeRow = new QHBoxLayout();
+  sizeRow->addWidget(detectWidth_);
+  sizeRow->addWidget(new QLabel(QStringLiteral("x"), this));
+  sizeRow->addWidget(detectHeight_);
+  form->addRow(tr("Detection size"), sizeRow);
+  form->addRow(tr("NMS overlap"), nms_);
+  form->addRow(tr("Detector candidates per view"), pbdCandidates_);
   layout->addLayout(form);
 
   auto* buttons = new QHBoxLayout();
@@ -161,6 +199,11 @@ FusionRunRequest FusionPanel::request() const {
   r.fusion.robust = robust_->isChecked();
   r.simulated = detector_->currentIndex() == 0;
   r.modelPath = model_->text();
+  r.pbd.targetWidth = detectWidth_->value();
+  r.pbd.targetHeight = detectHeight_->value();
+  r.pbd.nms = nms_->value() > 0.0;
+  if (r.pbd.nms) r.pbd.nmsOverlap = nms_->value();
+  r.pbd.topK = pbdCandidates_->value();
   if (selection_) r.framesets = selection_();
   if (r.framesets.empty() && dataset_) {
     for (const auto& fs : dataset_->framesets) r.framesets.push_back(fs.index);

@@ -18,9 +18,11 @@
 #include "dataset/dataset.hpp"
 #include "eval/pose_evaluation.hpp"
 #include "fusion/fusion_result_io.hpp"
+#include "pipeline/fusion_run.hpp"
 #include "util/progress.hpp"
 
 class QCheckBox;
+class QDoubleSpinBox;
 class QComboBox;
 class QLabel;
 class QLineEdit;
@@ -37,6 +39,7 @@ struct FusionRunRequest {
   FusionOptions fusion;
   bool simulated = true;
   QString modelPath;  // PBD
+  DetectOptions pbd = defaultFusionDetectOptions();
   std::vector<int> framesets;
 };
 
@@ -90,6 +93,10 @@ private:
   QCheckBox* robust_;
   QComboBox* detector_;
   QLineEdit* model_;
+  QSpinBox* detectWidth_;
+  QSpinBox* detectHeight_;
+  QDoubleSpinBox* nms_;
+  QSpinBox* pbdCandidates_;
   QPushButton* run_;
   QPushButton* cancel_;
   QProgressBar* progress_;

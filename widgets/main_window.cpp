@@ -638,6 +638,7 @@ void MainWindow::refreshOverlays() {
     spec.simulated = request.simulated;
     spec.k = request.fusion.k;
     spec.modelPath = request.modelPath;
+    spec.pbd = request.pbd;
     candidateSets = candidates_->candidates(*dataset_, ann, frameset_, spec);
   }
   for (std::size_t c = 0; c < views_.size(); ++c) {

@@ -68,7 +68,7 @@ struct FuseOptions {
   bool flip = false, robust = false, quiet = false;
   double noise = 4.0, swap = 0.1, outlier = 0.05;
   std::uint64_t seed = 1;
-  DetectOptions pbd = FusionRunOptions{}.pbd;
+  DetectOptions pbd = defaultFusionDetectOptions();
   double nms = -1.0;  // < 0: no suppression
   std::vector<std::string> pbdOptionsGiven;  // pbd options on the command line, for the check
 };

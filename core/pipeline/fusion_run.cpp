@@ -29,6 +29,13 @@ std::vector<const FrameSet*> selectFrameSets(const Dataset& dataset, const std::
 
 }  // namespace
 
+DetectOptions defaultFusionDetectOptions() {
+  DetectOptions d;
+  d.topK = 200;
+  d.nms = false;
+  return d;
+}
+
 FusionDetector fusionDetectorFromName(std::string_view name, const std::string& field) {
   if (name == "simulated") return FusionDetector::Simulated;
   if (name == "pbd") return FusionDetector::Pbd;

@@ -27,14 +27,16 @@ enum class FusionDetector { Simulated, Pbd };
 // "simulated" | "pbd"; anything else is an Error naming `field`.
 FusionDetector fusionDetectorFromName(std::string_view name, const std::string& field = "detector");
 
+// pbd: detection per view for fusion. Many candidates without suppression, so grouping sees the
+// candidates around each person; NMS (the original uses 0.1) keeps one per person instead.
+DetectOptions defaultFusionDetectOptions();
+
 struct FusionRunOptions {
   FrameSetFusionOptions fusion;        // method, k, flip-aware, robust; grouping, association
   FusionDetector detector = FusionDetector::Simulated;
   SimulatedDetectorOptions simulated;  // noise, swaps, outliers, seed; its k is fusion.fusion.k
   std::filesystem::path model;         // parts model (.mat) of the pbd detector
-  // pbd: detection per view. Many candidates without suppression by default, so grouping sees
-  // the candidates around each person; NMS (the original uses 0.1) keeps one per person instead.
-  DetectOptions pbd{.topK = 200};
+  DetectOptions pbd = defaultFusionDetectOptions();
   std::vector<int> framesets;          // frame-set indices; empty = every frame-set
   std::filesystem::path output;        // results file; empty = nothing written
 };

@@ -43,6 +43,7 @@ struct DetectOptions {
   bool nms = false;
   double nmsOverlap = 0.1;
   int threads = 2;
+  bool operator==(const DetectOptions&) const = default;
 };
 
 // Joint of the project's skeleton -> 0-based part index whose box centre it is, for the

@@ -5,11 +5,13 @@
 
 #include <QAction>
 #include <QCheckBox>
+#include <QDoubleSpinBox>
 #include <QComboBox>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QUndoStack>
 #include <QtTest>
@@ -136,6 +138,18 @@ private slots:
     QVERIFY(path);
     path->setText(QString::fromStdString(model.string()));
     QVERIFY(!w.fusionPanel()->request().simulated);
+    // The panel's detection options reach the detector.
+    // 200x200 on the demo's 640x480 views: f = max(200/640, 200/480), so both sizes count.
+    auto* width = w.fusionPanel()->findChild<QSpinBox*>("detectWidth");
+    auto* height = w.fusionPanel()->findChild<QSpinBox*>("detectHeight");
+    auto* nms = w.fusionPanel()->findChild<QDoubleSpinBox*>("nmsOverlap");
+    auto* count = w.fusionPanel()->findChild<QSpinBox*>("pbdCandidates");
+    QVERIFY(width && height && nms && count);
+    QVERIFY(width->isEnabled() && height->isEnabled() && nms->isEnabled() && count->isEnabled());
+    width->setValue(200);
+    height->setValue(200);
+    nms->setValue(0.1);
+    count->setValue(1);  // NMS leaves 2 in the first view: the cap binds
 
     overlayAction(w, "All candidates")->setChecked(true);
     auto candidatesIn = [&w](std::size_t v) {
@@ -148,7 +162,11 @@ private slots:
     QTRY_VERIFY_WITH_TIMEOUT(!candidatesIn(0).empty(), 60000);
     const FrameSet* fs = w.dataset()->findFrameSet(w.currentFrameSet());
     DetectOptions options;
-    options.topK = 200;
+    options.targetWidth = 200;
+    options.targetHeight = 200;
+    options.nms = true;
+    options.nmsOverlap = 0.1;
+    options.topK = 1;
     for (std::size_t v = 0; v < w.cameraViewCount(); ++v) {
       const ViewCandidates expected =
           PartsDetector(readPartsModel(model.string())).detect(loadDatasetImage(*w.dataset(), *fs, w.rig().cameras[v].id), options);
