@@ -206,9 +206,10 @@ void MainWindow::createDocks() {
   fusion_->setSelectionProvider([this] { return browser_->selectedFrameSets(); });
   connect(fusion_, &FusionPanel::frameSetActivated, this, &MainWindow::setCurrentFrameSet);
   connect(fusion_, &FusionPanel::finished, this, [this] {
+    const auto& out = fusion_->output();
+    scene_->setPeopleFloor(out && out->error.isEmpty() ? out->results.floor : std::nullopt);
     refreshFrameSet();
     refreshStates();
-    const auto& out = fusion_->output();
     if (out && out->error.isEmpty() && !out->cancelled) {
       std::optional<std::array<double, kJointGroupCount>> rates;
       if (const SeriesSummary* s = out->report.find(fusionSeriesName(out->results))) rates = s->theta;

@@ -191,6 +191,13 @@ Floor estimateFloor(const Rig& rig) {
   return floor;
 }
 
+Floor floorOnPlane(const Floor& rigFloor, const FloorPlane& plane) {
+  Floor floor = rigFloor;
+  floor.up = plane.normal;
+  floor.origin = rigFloor.origin - plane.height(rigFloor.origin) * plane.normal;
+  return floor;
+}
+
 std::optional<Eigen::Vector2d> worldToDisplay(vtkCamera* camera, int width, int height, const Eigen::Vector3d& point) {
   if (width <= 0 || height <= 0) {
     return std::nullopt;
@@ -292,9 +299,20 @@ void SceneBuilder::rebuildStatic() {
   }
 }
 
+void SceneBuilder::setPeopleFloor(const std::optional<FloorPlane>& plane) {
+  const bool same = plane.has_value() == peopleFloor_.has_value() &&
+                    (!plane || (plane->normal == peopleFloor_->normal && plane->offset == peopleFloor_->offset));
+  if (same) return;
+  peopleFloor_ = plane;
+  floor_ = estimateFloor(rig_);
+  if (peopleFloor_) floor_ = floorOnPlane(floor_, *peopleFloor_);
+  rebuildStatic();
+}
+
 void SceneBuilder::setRig(const Rig& rig) {
   rig_ = rig;
   clearCameras();
+  peopleFloor_.reset();  // belongs to the people of the previous rig
   floor_ = estimateFloor(rig_);
   depth_ = rig_.cameras.empty() ? 0.3 : defaultFrustumDepth(rig_);
   rebuildStatic();

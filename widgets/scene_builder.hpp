@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <vtkSmartPointer.h>
 
+#include "fusion/floor_plane.hpp"
 #include "geometry/camera.hpp"
 #include "skeleton/skeleton.hpp"
 
@@ -60,6 +61,9 @@ struct Floor {
   double spacing = 0.5;
 };
 Floor estimateFloor(const Rig& rig);
+// The rig's floor moved onto a plane found under fused people (core estimateFloorPlane): the
+// plane's normal becomes up and the grid centre drops onto the plane.
+Floor floorOnPlane(const Floor& rigFloor, const FloorPlane& plane);
 
 struct SceneSkeleton {
   Skeleton3D skeleton;
@@ -94,6 +98,8 @@ public:
   void setRig(const Rig& rig);
   const Rig& rig() const { return rig_; }
   const Floor& floor() const { return floor_; }
+  // The floor under fused people (nullopt: back to the rig's estimate); setRig clears it.
+  void setPeopleFloor(const std::optional<FloorPlane>& plane);
   double frustumDepth() const { return depth_; }
 
   void setSkeletons(const std::vector<SceneSkeleton>& skeletons);
@@ -126,6 +132,7 @@ private:
   SceneOptions options_;
   Rig rig_;
   Floor floor_;
+  std::optional<FloorPlane> peopleFloor_;
   double depth_ = 0.3;
   int selected_ = -1;
   std::vector<CameraActors> cameras_;

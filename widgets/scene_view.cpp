@@ -94,6 +94,11 @@ void SceneView::setSkeletons(const std::vector<scene::SceneSkeleton>& skeletons)
   update();
 }
 
+void SceneView::setPeopleFloor(const std::optional<FloorPlane>& plane) {
+  scene_->setPeopleFloor(plane);
+  update();
+}
+
 void SceneView::setSelectedCamera(int index) {
   scene_->setSelectedCamera(index);
   update();

@@ -36,6 +36,7 @@ public:
   void setRig(const Rig& rig);
   void setSkeletons(const std::vector<scene::SceneSkeleton>& skeletons);
   void setSelectedCamera(int index);
+  void setPeopleFloor(const std::optional<FloorPlane>& plane);
   void resetView();
 
   scene::SceneBuilder& scene() { return *scene_; }

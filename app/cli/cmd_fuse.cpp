@@ -45,16 +45,13 @@ void drawProgress(std::size_t done, std::size_t total, const std::string& label)
   if (done == total) std::cerr << "\n";
 }
 
-// A check that needs no ground truth: the floor under all fused people (up from the people
-// themselves) and their statures above it.
+// A check that needs no ground truth: the run's floor under all fused people and their
+// statures above it.
 nlohmann::json floorSummary(const FusionResults& results) {
-  std::vector<Skeleton3D> people;
-  for (const auto& f : results.framesets)
-    for (const auto& p : f.people) people.push_back(p.pose.skeleton);
-  const auto floor = estimateFloorPlane(people);
+  const auto& floor = results.floor;
   if (!floor) return nullptr;
   std::vector<double> statures;
-  for (const auto& s : people) statures.push_back(statureAbove(*floor, s));
+  for (const auto& s : results.skeletons()) statures.push_back(statureAbove(*floor, s));
   std::sort(statures.begin(), statures.end());
   return {{"normal", {floor->normal.x(), floor->normal.y(), floor->normal.z()}},
           {"offset_m", floor->offset},

@@ -82,6 +82,13 @@ const FrameSetFusionRecord* FusionResults::find(int frameset) const {
   return nullptr;
 }
 
+std::vector<Skeleton3D> FusionResults::skeletons() const {
+  std::vector<Skeleton3D> out;
+  for (const auto& f : framesets)
+    for (const auto& p : f.people) out.push_back(p.pose.skeleton);
+  return out;
+}
+
 FusedPersonRecord makePersonRecord(int index, const FusedPerson& person) {
   FusedPersonRecord r;
   r.person = index;
@@ -126,7 +133,7 @@ Json fusionResultsToJson(const FusionResults& results) {
     }
     framesets.push_back({{"frameset", f.frameset}, {"people", std::move(people)}});
   }
-  return {{"schema", kFusionResultsSchema},
+  Json out = {{"schema", kFusionResultsSchema},
           {"version", kFusionResultsVersion},
           {"dataset", results.dataset},
           {"detector", results.detector},
@@ -135,6 +142,11 @@ Json fusionResultsToJson(const FusionResults& results) {
           {"cameras", results.cameras},
           {"complete", results.complete},
           {"framesets", std::move(framesets)}};
+  if (results.floor) {
+    const Eigen::Vector3d& n = results.floor->normal;
+    out["floor"] = {{"normal", {n.x(), n.y(), n.z()}}, {"offset_m", results.floor->offset}, {"ankles", results.floor->support}};
+  }
+  return out;
 }
 
 FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
@@ -161,6 +173,23 @@ FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
   out.options.robustJoints = fusion.value("robust_joints", false);
   out.options.robustRatio = fusion.value("robust_ratio", out.options.robustRatio);
   out.options.robustMinErrorPx = fusion.value("robust_min_error_px", out.options.robustMinErrorPx);
+  if (json.contains("floor") && !json["floor"].is_null()) {
+    const Json& fj = json["floor"];
+    const JsonReader flr(file, "floor");
+    if (!fj.is_object()) r.fail("floor", "expected an object or null");
+    const Json& nj = flr.require(fj, "normal");
+    if (!nj.is_array() || nj.size() != 3) flr.fail("normal", "expected [x, y, z]");
+    FloorPlane floor;
+    for (int i = 0; i < 3; ++i) {
+      if (!nj[i].is_number()) flr.fail("normal", "expected [x, y, z] numbers");
+      floor.normal[i] = nj[i].get<double>();
+    }
+    if (!floor.normal.allFinite() || std::abs(floor.normal.norm() - 1.0) > 1e-6)
+      flr.fail("normal", "expected a unit vector");
+    floor.offset = flr.number(fj, "offset_m");
+    floor.support = flr.integer(fj, "ankles");
+    out.floor = floor;
+  }
   const Json& cameras = r.require(json, "cameras");
   if (!cameras.is_array()) r.fail("cameras", "expected an array of camera ids");
   for (const auto& c : cameras) {

@@ -10,13 +10,15 @@
 //  "complete": true, "framesets": [{"frameset": 0, "people": [{"person": 0, "skeleton3d":
 //  {"head": [x, y, z] | null, ...}, "total_error_px": ..., "views": {"cam1": {"used": true,
 //  "candidate": 3, "mirrored": false, "centroid": false, "observed": {...}, "reprojected": {...},
-//  "best_detection": {...}, "error_px": {"head": e | null, ...}, "error_sum_px": ...}}}]}]}
+//  "best_detection": {...}, "error_px": {"head": e | null, ...}, "error_sum_px": ...}}}]}]},
+//  and once complete "floor": {"normal": [x, y, z], "offset_m": d, "ankles": n} (see floor_plane).
 
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "fusion/floor_plane.hpp"
 #include "fusion/person_association.hpp"
 #include "util/json_file.hpp"
 
@@ -46,8 +48,11 @@ struct FusionResults {
   std::vector<std::string> cameras;     // view order of every per-view array
   bool complete = false;                // false while (or if interrupted while) running
   std::vector<FrameSetFusionRecord> framesets;
+  // Under every fused person of the run (up taken from the people), once the run completes.
+  std::optional<FloorPlane> floor;
 
   const FrameSetFusionRecord* find(int frameset) const;
+  std::vector<Skeleton3D> skeletons() const;  // every fused person's, in frame-set order
 };
 
 // A record from fuseFrameSet's output (best detection = each hypothesis' seed).

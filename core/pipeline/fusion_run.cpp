@@ -145,6 +145,7 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, c
   }
   progress(selected.size(), selected.size(), "done");
   results.complete = true;
+  results.floor = estimateFloorPlane(results.skeletons());
   if (save) saveFusionResults(results, options.output);
   return run;
 }

@@ -62,6 +62,10 @@ TEST_F(FuseCli, FusesEveryFrameSetAndEvaluates) {
   EXPECT_LT(floor["offset_m"].get<double>(), -0.02);
   EXPECT_GT(floor["stature_m"]["min"].get<double>(), 0.9 * 1.53 * 0.96);
   EXPECT_LT(floor["stature_m"]["max"].get<double>(), 1.1 * 1.88);
+  const Json j0 = readJsonFile(out);
+  ASSERT_TRUE(j0.contains("floor"));  // the results file holds the same floor
+  EXPECT_EQ(j0["floor"]["normal"], floor["normal"]);
+  EXPECT_EQ(j0["floor"]["offset_m"], floor["offset_m"]);
   const Json j = readJsonFile(out);
   EXPECT_EQ(j["schema"], "mvreid.fusion_results");
   EXPECT_EQ(j["detector"], "simulated");
@@ -164,6 +168,7 @@ TEST_F(FuseCli, InterruptLeavesAValidPartialFile) {
   const Json j = readJsonFile(out);  // valid JSON
   if (WEXITSTATUS(status) == 130) {
     EXPECT_FALSE(j["complete"].get<bool>());
+    EXPECT_FALSE(j.contains("floor"));  // only a complete run has one
     EXPECT_GE(j["framesets"].size(), 1u);
     EXPECT_LT(j["framesets"].size(), 20u);
   } else {

@@ -34,6 +34,7 @@ FusionResults sampleResults() {
   f.people.front().sourcePerson[0] = "p1";
   res.framesets.push_back(f);
   res.complete = true;
+  res.floor = FloorPlane{Eigen::Vector3d(0.6, 0.0, 0.8), -0.07, 5};
   return res;
 }
 
@@ -46,6 +47,10 @@ TEST(FusionResultIo, RoundTripsThroughAFile) {
   EXPECT_TRUE(back.complete);
   EXPECT_EQ(back.cameras, res.cameras);
   EXPECT_TRUE(back.options.flipAware);
+  ASSERT_TRUE(back.floor);
+  EXPECT_EQ(back.floor->normal, res.floor->normal);
+  EXPECT_EQ(back.floor->offset, -0.07);
+  EXPECT_EQ(back.floor->support, 5);
   ASSERT_NE(back.find(7), nullptr);
   ASSERT_EQ(back.find(7)->people.size(), 1u);
   const auto& a = res.framesets[0].people[0];
@@ -94,6 +99,16 @@ TEST(FusionResultIo, BadFilesNameTheField) {
   j["fusion"]["method"] = "median";
   EXPECT_NE(message(j).find("method"), std::string::npos);
   EXPECT_NE(message(j).find("fused.json"), std::string::npos);
+  j = good;
+  j["floor"]["normal"] = {0, 0, 2};
+  EXPECT_NE(message(j).find("floor"), std::string::npos);
+  EXPECT_NE(message(j).find("unit vector"), std::string::npos);
+  j = good;
+  j["floor"].erase("offset_m");
+  EXPECT_NE(message(j).find("offset_m"), std::string::npos);
+  j = good;
+  j.erase("floor");  // a partial file has none
+  EXPECT_EQ(message(j), "no error");
 }
 
 }  // namespace

@@ -253,6 +253,14 @@ private slots:
     }
     // The fused overlay is now drawn in the views.
     QVERIFY(w.cameraView(0)->overlayVisible(OverlayKind::Fused));
+    // The 3D scene's grid lies on the floor the CLI finds under the same people (the demo's
+    // floor is z = 0, the ankle plane a few centimetres above it).
+    const auto cliFloor = loadFusionResults(out).floor;
+    QVERIFY(cliFloor);
+    const scene::Floor& shown = w.sceneView()->scene().floor();
+    QVERIFY((shown.up - cliFloor->normal).norm() < 1e-9);
+    QVERIFY(std::abs(cliFloor->height(shown.origin)) < 1e-9);
+    QVERIFY(shown.origin.z() > 0.02 && shown.origin.z() < 0.16);
   }
 
   void matchingDrawsCmc() {

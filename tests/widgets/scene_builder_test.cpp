@@ -184,6 +184,29 @@ private slots:
     QVERIFY(!builder.cameraAtDisplay(floorPoint.x(), floorPoint.y(), 640, 480).has_value());
   }
 
+  void peopleFloorMovesTheGridOntoThePlane() {
+    vtkNew<vtkRenderer> renderer;
+    scene::SceneBuilder builder(renderer);
+    const Rig rig = ringRig(5, Eigen::Vector3d(0.3, -0.2, 1.0));
+    builder.setRig(rig);
+    const scene::Floor rigFloor = builder.floor();
+    const int props = renderer->GetViewProps()->GetNumberOfItems();
+    // A plane 0.5 m up along a normal tilted from z: n . X = 0.5.
+    const Eigen::Vector3d n = Eigen::Vector3d(0.1, 0.0, 1.0).normalized();
+    builder.setPeopleFloor(FloorPlane{n, -0.5, 6});
+    const scene::Floor& f = builder.floor();
+    QVERIFY((f.up - n).norm() < 1e-15);
+    QVERIFY(std::abs(n.dot(f.origin) - 0.5) < 1e-12);
+    QVERIFY(((f.origin - rigFloor.origin).cross(n)).norm() < 1e-12);  // dropped along the normal
+    QCOMPARE(f.halfSize, rigFloor.halfSize);
+    QCOMPARE(renderer->GetViewProps()->GetNumberOfItems(), props);  // the grid replaced, not added
+    builder.setPeopleFloor(std::nullopt);
+    QVERIFY((builder.floor().origin - rigFloor.origin).norm() < 1e-15);
+    builder.setPeopleFloor(FloorPlane{n, -0.5, 6});
+    builder.setRig(rig);  // another dataset: its people are not known yet
+    QVERIFY((builder.floor().up - rigFloor.up).norm() < 1e-15);
+  }
+
   void skeletonsAreAddedAndReplaced() {
     vtkNew<vtkRenderer> renderer;
     scene::SceneBuilder builder(renderer);
