@@ -424,6 +424,14 @@ void MainWindow::showRig(const Rig& rig, const QString& title) {
   refreshStatus();
 }
 
+// The reason in the status bar and for the caller (the dialog or a test); the state is kept.
+bool MainWindow::openFailed(const std::exception& e, QString* error) {
+  const QString message = QString::fromStdString(e.what());
+  statusBar()->showMessage(message);
+  if (error) *error = message;
+  return false;
+}
+
 bool MainWindow::openCalibration(const QString& path, const std::vector<std::string>& cameras, QString* error) {
   try {
     CalibrationReadOptions options;
@@ -441,10 +449,7 @@ bool MainWindow::openCalibration(const QString& path, const std::vector<std::str
     statusBar()->showMessage(tr("Opened calibration %1").arg(path), 5000);
     return true;
   } catch (const std::exception& e) {
-    const QString message = QString::fromStdString(e.what());
-    statusBar()->showMessage(message);
-    if (error) *error = message;
-    return false;
+    return openFailed(e, error);
   }
 }
 
@@ -494,10 +499,7 @@ bool MainWindow::openDataset(const QString& folder, QString* error) {
     statusBar()->showMessage(tr("Opened dataset %1").arg(folder), 5000);
     return true;
   } catch (const std::exception& e) {
-    const QString message = QString::fromStdString(e.what());
-    statusBar()->showMessage(message);
-    if (error) *error = message;
-    return false;
+    return openFailed(e, error);
   }
 }
 

@@ -3,6 +3,7 @@
 // panels in dock widgets the user can rearrange (layout kept in QSettings); every computation
 // is delegated to core.
 
+#include <exception>
 #include <map>
 #include <memory>
 #include <optional>
@@ -98,6 +99,7 @@ protected:
   void showEvent(QShowEvent* event) override;
 
 private:
+  bool openFailed(const std::exception& e, QString* error);
   void createDocks();
   void applyDefaultProportions();
   void createActions();
