@@ -31,6 +31,7 @@ IT = {
     "Non-maximum suppression overlap (the original uses 0.1); off keeps the candidates around each person for grouping":
         "Sovrapposizione della soppressione dei non massimi (l'originale usa 0.1); spenta tiene i candidati attorno a ogni persona per il raggruppamento",
     "Detection size": "Dimensione di rilevamento",
+    "Robust joints (per joint, drop a dominating view)": "Articolazioni robuste (per articolazione, scarta una vista dominante)",
     "NMS overlap": "Sovrapposizione NMS",
     "Detector candidates per view": "Candidati del rilevatore per vista",
     "%1 (%2 px)": "%1 (%2 px)",

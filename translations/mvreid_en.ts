@@ -341,6 +341,10 @@
         <source>Detector candidates per view</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Robust joints (per joint, drop a dominating view)</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>mvreid::MainWindow</name>

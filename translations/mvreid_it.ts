@@ -341,6 +341,10 @@
         <source>Detector candidates per view</source>
         <translation>Candidati del rilevatore per vista</translation>
     </message>
+    <message>
+        <source>Robust joints (per joint, drop a dominating view)</source>
+        <translation>Articolazioni robuste (per articolazione, scarta una vista dominante)</translation>
+    </message>
 </context>
 <context>
     <name>mvreid::MainWindow</name>

@@ -66,6 +66,8 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   k_->setValue(10);
   flip_ = new QCheckBox(tr("Flip-aware (also try left/right exchanged)"), this);
   robust_ = new QCheckBox(tr("Robust (drop a dominating view)"), this);
+  robustJoints_ = new QCheckBox(tr("Robust joints (per joint, drop a dominating view)"), this);
+  robustJoints_->setObjectName(QStringLiteral("robustJoints"));
   detector_ = new QComboBox(this);
   detector_->addItem(tr("Simulated (from the annotations)"));
   detector_->addItem(tr("Parts-based detector (PBD)"));
@@ -118,6 +120,7 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Candidates per view (k)"), k_);
   form->addRow(QString(), flip_);
   form->addRow(QString(), robust_);
+  form->addRow(QString(), robustJoints_);
   form->addRow(tr("Detector"), detector_);
   form->addRow(tr("Model"), modelRow);
   auto* sizeRow = new QHBoxLayout();
@@ -197,6 +200,7 @@ FusionRunRequest FusionPanel::request() const {
   r.fusion.k = k_->value();
   r.fusion.flipAware = flip_->isChecked();
   r.fusion.robust = robust_->isChecked();
+  r.fusion.robustJoints = robustJoints_->isChecked();
   r.simulated = detector_->currentIndex() == 0;
   r.modelPath = model_->text();
   r.pbd.targetWidth = detectWidth_->value();

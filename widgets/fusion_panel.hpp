@@ -1,9 +1,10 @@
 #pragma once
-// Fusion panel: method (best, centroid, MRE with k, flip-aware, robust) and detector (PBD with a
-// model, or simulated from the annotations); runs on the selected frame-sets in the background
-// with progress and cancel, then shows per frame-set the single-camera best detection error,
-// the fused error and MRE's reprojection error against the annotations, as a table and as a
-// chart over pictures (Figs. 4.3/4.4). Selecting a row jumps to that frame-set.
+// Fusion panel: method (best, centroid, MRE with k, flip-aware, robust, robust joints) and
+// detector (PBD with a model and its detection options, or simulated from the annotations);
+// runs on the selected frame-sets in the background with progress and cancel, then shows per
+// frame-set the single-camera best detection error, the fused error and MRE's reprojection
+// error against the annotations, as a table and as a chart over pictures (Figs. 4.3/4.4).
+// Selecting a row jumps to that frame-set.
 
 #include <atomic>
 #include <functional>
@@ -91,6 +92,7 @@ private:
   QSpinBox* k_;
   QCheckBox* flip_;
   QCheckBox* robust_;
+  QCheckBox* robustJoints_;
   QComboBox* detector_;
   QLineEdit* model_;
   QSpinBox* detectWidth_;

@@ -62,12 +62,13 @@ nlohmann::json floorSummary(const FusionResults& results) {
 struct FuseOptions {
   std::string dataset, method = "mre", detector = "simulated", model, framesets, output;
   int k = 10;
-  bool flip = false, robust = false, quiet = false;
+  bool flip = false, robust = false, robustJoints = false, quiet = false;
   double noise = 4.0, swap = 0.1, outlier = 0.05;
   std::uint64_t seed = 1;
   DetectOptions pbd = defaultFusionDetectOptions();
   double nms = -1.0;  // < 0: no suppression
-  std::vector<std::string> pbdOptionsGiven;  // pbd options on the command line, for the check
+  // Detector options on the command line, for the check that they fit the detector.
+  std::vector<std::string> pbdOptionsGiven, simulatedOptionsGiven;
 };
 
 void runFuse(const FuseOptions& o) {
@@ -76,10 +77,13 @@ void runFuse(const FuseOptions& o) {
   run.fusion.fusion.k = o.k;
   run.fusion.fusion.flipAware = o.flip;
   run.fusion.fusion.robust = o.robust;
+  run.fusion.fusion.robustJoints = o.robustJoints;
   run.detector = fusionDetectorFromName(o.detector, "--detector");
   run.model = o.model;
   if (run.detector != FusionDetector::Pbd && !o.pbdOptionsGiven.empty())
     throw Error("", "", o.pbdOptionsGiven.front(), "applies to --detector pbd only");
+  if (run.detector != FusionDetector::Simulated && !o.simulatedOptionsGiven.empty())
+    throw Error("", "", o.simulatedOptionsGiven.front(), "applies to --detector simulated only");
   run.pbd = o.pbd;
   run.pbd.nms = o.nms >= 0;
   if (run.pbd.nms) run.pbd.nmsOverlap = o.nms;
@@ -124,6 +128,9 @@ void setupFuse(CLI::App& app) {
   cmd->add_option("--k", o->k, "Candidates per person and view")->capture_default_str();
   cmd->add_flag("--flip", o->flip, "Also try every candidate with left and right exchanged");
   cmd->add_flag("--robust", o->robust, "Drop a view whose error dominates (3 or more views)");
+  cmd->add_flag("--robust-joints", o->robustJoints,
+                "Per joint seen in 3 or more views, leave out the view that dominates its error (e.g. an ankle "
+                "put on the knee of a person whose legs leave the image)");
   cmd->add_option("--detector", o->detector, "pbd | simulated")->capture_default_str();
   cmd->add_option("--model", o->model, "Parts model (.mat) for --detector pbd");
   // The detector's options, named as in `mvreid detect`.
@@ -134,17 +141,23 @@ void setupFuse(CLI::App& app) {
       cmd->add_option("--target-width", o->pbd.targetWidth, "pbd: downscale target width")->capture_default_str(),
       cmd->add_option("--target-height", o->pbd.targetHeight, "pbd: downscale target height")->capture_default_str(),
       cmd->add_option("--threads", o->pbd.threads, "pbd: detection threads")->capture_default_str()};
-  cmd->add_option("--noise", o->noise, "simulated: pixel noise (standard deviation)")->capture_default_str();
-  cmd->add_option("--swap", o->swap, "simulated: left/right swap probability")->capture_default_str();
-  cmd->add_option("--outlier", o->outlier, "simulated: outlier probability per joint")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "simulated: random seed")->capture_default_str();
+  std::vector<CLI::Option*> simulatedOptions{
+      cmd->add_option("--noise", o->noise, "simulated: pixel noise (standard deviation)")->capture_default_str(),
+      cmd->add_option("--swap", o->swap, "simulated: left/right swap probability")->capture_default_str(),
+      cmd->add_option("--outlier", o->outlier, "simulated: outlier probability per joint")->capture_default_str(),
+      cmd->add_option("--seed", o->seed, "simulated: random seed")->capture_default_str()};
   cmd->add_option("--framesets", o->framesets, "Frame-set indices, e.g. 0-4,7 (default all)");
   cmd->add_option("--output,-o", o->output, "Results file (JSON)")->required();
   cmd->add_flag("--quiet,-q", o->quiet, "No progress bar on stderr");
-  cmd->callback([o, pbdOptions] {
-    o->pbdOptionsGiven.clear();
-    for (const CLI::Option* opt : pbdOptions)
-      if (opt->count() > 0) o->pbdOptionsGiven.push_back(opt->get_name());
+  cmd->callback([o, pbdOptions, simulatedOptions] {
+    auto given = [](const std::vector<CLI::Option*>& options) {
+      std::vector<std::string> names;
+      for (const CLI::Option* opt : options)
+        if (opt->count() > 0) names.push_back(opt->get_name());
+      return names;
+    };
+    o->pbdOptionsGiven = given(pbdOptions);
+    o->simulatedOptionsGiven = given(simulatedOptions);
     runFuse(*o);
   });
 }

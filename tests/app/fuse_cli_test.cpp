@@ -197,13 +197,14 @@ TEST(FuseCliPbd, FusesPanopticWithThePartsDetectorsOptions) {
   const std::string out = (dir / "fused.json").string();
   r = test::runCli({"fuse", "--dataset", (dir / "pan").string(), "--method", "mre", "--flip", "--detector", "pbd",
                     "--model", model.string(), "--framesets", "0", "--target-width", "426", "--target-height", "240",
-                    "--nms", "0.1", "--candidates", "10", "--quiet", "--output", out});
+                    "--nms", "0.1", "--candidates", "10", "--robust-joints", "--quiet", "--output", out});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const Json j = readJsonFile(out);
   EXPECT_EQ(j["detector"], "pbd");
   EXPECT_EQ(j["detector_options"]["nms"].get<double>(), 0.1);
   EXPECT_EQ(j["detector_options"]["candidates"].get<int>(), 10);
   EXPECT_EQ(j["detector_options"]["target_width"].get<double>(), 426.0);
+  EXPECT_TRUE(j["fusion"]["robust_joints"].get<bool>());
   EXPECT_TRUE(j["complete"].get<bool>());
   ASSERT_EQ(j["framesets"].size(), 1u);
   const auto& people = j["framesets"][0]["people"];
@@ -254,6 +255,10 @@ TEST_F(FuseCli, RejectsDetectorOptionsThatCannotApply) {
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("--nms"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("--detector pbd only"), std::string::npos) << r.err;
+  r = runCli({"fuse", "--dataset", demo(), "--detector", "pbd", "--model", "m.mat", "--noise", "2", "--output", out});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("--noise"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--detector simulated only"), std::string::npos) << r.err;
   r = runCli({"fuse", "--dataset", demo(), "--detector", "pbd", "--model", "m.mat", "--nms", "1.5", "--output", out});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("--nms"), std::string::npos) << r.err;

@@ -3,6 +3,7 @@
 // and the triangulated proposal at the core's projection.
 
 #include <QChartView>
+#include <QCheckBox>
 #include <QLineSeries>
 #include <QSettings>
 #include <QSignalSpy>
@@ -234,6 +235,11 @@ private slots:
     QVERIFY2(panel->output()->error.isEmpty(), qPrintable(panel->output()->error));
     QCOMPARE(panel->table()->rowCount(), static_cast<int>(w.dataset()->framesets.size()));
     QCOMPARE(panel->chart()->chart()->series().size(), 3);  // single camera, fused, MRE reprojection
+
+    QVERIFY(!panel->request().fusion.robustJoints);
+    panel->findChild<QCheckBox*>("robustJoints")->setChecked(true);
+    QVERIFY(panel->request().fusion.robustJoints);
+    panel->findChild<QCheckBox*>("robustJoints")->setChecked(false);
 
     const auto out = temp_->path() / "cli_results.json";
     const auto cli = test::runCli({"fuse", "--dataset", demo_.string(), "--method", "mre", "--output", out.string(), "--quiet"});
