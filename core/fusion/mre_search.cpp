@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numeric>
 #include <optional>
+#include <thread>
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -287,17 +289,16 @@ public:
     jointAcc_.assign(m_ + 1, PerJoint<double>{});
   }
 
-  MreSearchResult run() {
-    MreSearchResult r;
-    initialUpperBound();
+  // One worker's share: the candidates of the first view at positions worker, worker + workers,
+  // ... of their bound order. `shared` is the smallest objective any worker has found so far;
+  // pruning against it stays exact because it is the value of a real tuple.
+  void run(int worker, int workers, std::atomic<double>* shared) {
+    worker_ = worker;
+    workers_ = workers;
+    shared_ = shared;
     dfs(0, 0.0);
-    r.choice = best_;
-    r.objectivePx = bestValue_;
-    r.evaluated = evaluated_;
-    return r;
   }
 
-private:
   // A good tuple first (coordinate descent from the best-score tuple) so the bound bites early.
   void initialUpperBound() {
     std::vector<int> c(m_, 0);
@@ -325,6 +326,26 @@ private:
     }
     best_ = c;
     bestValue_ = value;
+  }
+
+  // Ties go to the lexicographically smaller tuple, as in brute force, whichever worker finds it.
+  static bool better(double value, const std::vector<int>& choice, double than, const std::vector<int>& thanChoice) {
+    return value < than || (value == than && choice < thanChoice);
+  }
+
+  MreSearchResult result() const {
+    MreSearchResult r;
+    r.choice = best_;
+    r.objectivePx = bestValue_;
+    r.evaluated = evaluated_;
+    return r;
+  }
+  std::size_t evaluated() const { return evaluated_; }
+  void resetEvaluated() { evaluated_ = 0; }
+
+private:
+  double incumbent() const {
+    return shared_ ? std::min(bestValue_, shared_->load(std::memory_order_relaxed)) : bestValue_;
   }
 
   // Per joint, weights with sum_b lambda_ab <= 1 for every view a: first w_ab / max(W_a, W_b)
@@ -380,7 +401,9 @@ private:
     std::sort(order.begin(), order.end(), [&](int x, int y) {
       return accD[x] + suffix_[d][x] < accD[y] + suffix_[d][y];
     });
-    for (int c : order) {
+    for (std::size_t position = 0; position < order.size(); ++position) {
+      if (d == 0 && static_cast<int>(position % workers_) != worker_) continue;
+      const int c = order[position];
       const double assignedNext = assigned + accD[c];
       // Mixed pairs (d, b) move into the accumulators of the later views.
       double bound = assignedNext;
@@ -397,7 +420,7 @@ private:
         }
         bound += mn;
       }
-      if (bound > bestValue_) continue;
+      if (bound > incumbent()) continue;
       choice_[d] = c;
       // Per-joint bounds of the pairs within the assigned views, for the leaf's early cut.
       PerJoint<double>& jb = jointAcc_[d + 1];
@@ -435,11 +458,16 @@ private:
     for (int j : order) {
       value += jointError(p_, choice_, j, normals_[m_][j].data(), observers_[m_][j]);
       remaining -= jb[j];
-      if (value + std::max(0.0, remaining) > bestValue_) return;
+      if (value + std::max(0.0, remaining) > incumbent()) return;
     }
-    if (value < bestValue_) {
+    if (better(value, choice_, bestValue_, best_)) {
       bestValue_ = value;
       best_ = choice_;
+      if (shared_) {
+        double seen = shared_->load(std::memory_order_relaxed);
+        while (value < seen && !shared_->compare_exchange_weak(seen, value, std::memory_order_relaxed)) {
+        }
+      }
     }
   }
 
@@ -458,7 +486,39 @@ private:
   std::vector<int> choice_, best_;
   double bestValue_ = kInf;
   std::size_t evaluated_ = 0;
+  int worker_ = 0, workers_ = 1;
+  std::atomic<double>* shared_ = nullptr;
 };
+
+// Below this many tuples a second thread costs more than it saves.
+constexpr std::size_t kParallelTuples = 20000;
+
+MreSearchResult prunedSearch(const Problem& p, int threads, std::size_t total) {
+  PrunedSearch first(p);
+  first.initialUpperBound();
+  const int workers = total >= kParallelTuples ? std::clamp(threads, 1, std::max(1, p.counts[0])) : 1;
+  if (workers == 1) {
+    first.run(0, 1, nullptr);
+    return first.result();
+  }
+  std::atomic<double> shared{first.result().objectivePx};
+  std::vector<PrunedSearch> others(workers - 1, first);
+  for (auto& o : others) o.resetEvaluated();
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back([&, w] { others[w - 1].run(w, workers, &shared); });
+  first.run(0, workers, &shared);
+  for (auto& t : pool) t.join();
+  MreSearchResult r = first.result();
+  for (const auto& o : others) {
+    const MreSearchResult x = o.result();
+    if (PrunedSearch::better(x.objectivePx, x.choice, r.objectivePx, r.choice)) {
+      r.choice = x.choice;
+      r.objectivePx = x.objectivePx;
+    }
+    r.evaluated += x.evaluated;
+  }
+  return r;
+}
 
 }  // namespace
 
@@ -486,7 +546,7 @@ double pixelsPerRadianLowerBound(const Camera& camera) {
 }
 
 MreSearchResult searchMinimumReprojectionError(const Rig& rig, const std::vector<std::vector<Skeleton2D>>& perView,
-                                               MreSearchMode mode) {
+                                               MreSearchMode mode, int threads) {
   const Problem p = buildProblem(rig, perView);
   MreSearchResult r;
   r.total = p.m ? 1 : 0;
@@ -500,7 +560,7 @@ MreSearchResult searchMinimumReprojectionError(const Rig& rig, const std::vector
   } else if (mode == MreSearchMode::BruteForce) {
     inner = bruteForce(p);
   } else {
-    inner = PrunedSearch(p).run();
+    inner = prunedSearch(p, threads, r.total);
   }
   r.objectivePx = inner.objectivePx;
   r.evaluated = inner.evaluated;

@@ -49,9 +49,12 @@ struct MreSearchResult {
 };
 
 // `perView[v]` are the skeletons of view v (rig camera v); views without skeletons are left out
-// of the tuples. Throws Error when perView does not have one entry per camera.
+// of the tuples. Throws Error when perView does not have one entry per camera. The pruned search
+// shares large spaces among `threads` threads (the first view's candidates dealt out in turn,
+// one incumbent for all); the result does not depend on it: ties go to the lexicographically
+// smallest tuple, as in brute force.
 MreSearchResult searchMinimumReprojectionError(const Rig& rig, const std::vector<std::vector<Skeleton2D>>& perView,
-                                               MreSearchMode mode = MreSearchMode::Pruned);
+                                               MreSearchMode mode = MreSearchMode::Pruned, int threads = 1);
 
 // The objective for one tuple (`choice[v]` = -1 leaves view v out), computed like the search does.
 double reprojectionObjective(const Rig& rig, const std::vector<std::vector<Skeleton2D>>& perView,

@@ -48,10 +48,10 @@ std::vector<int> topIndices(const ViewCandidates& candidates, int k) {
 }
 
 FusedPose searchAndTriangulate(const Rig& rig, const std::vector<Expanded>& views, MreSearchMode mode,
-                               FusionMethod method) {
+                               FusionMethod method, int threads = 1) {
   std::vector<std::vector<Skeleton2D>> perView(views.size());
   for (std::size_t v = 0; v < views.size(); ++v) perView[v] = views[v].skeletons;
-  const MreSearchResult r = searchMinimumReprojectionError(rig, perView, mode);
+  const MreSearchResult r = searchMinimumReprojectionError(rig, perView, mode, threads);
   std::vector<Skeleton2D> observed(views.size());
   std::vector<CandidateChoice> chosen(views.size());
   int used = 0, mirrored = 0;
@@ -163,12 +163,12 @@ FusedPose fuseClusterCentroids(const Rig& rig, const std::vector<ViewCandidates>
 }
 
 FusedPose fuseMinimumReprojectionError(const Rig& rig, const std::vector<ViewCandidates>& candidates, int k,
-                                       bool flipAware, MreSearchMode search) {
+                                       bool flipAware, MreSearchMode search, int searchThreads) {
   checkViews(rig, candidates);
   std::vector<Expanded> views(candidates.size());
   for (std::size_t v = 0; v < candidates.size(); ++v)
     views[v] = expand(candidates[v], topIndices(candidates[v], k), flipAware);
-  return searchAndTriangulate(rig, views, search, FusionMethod::MinimumReprojectionError);
+  return searchAndTriangulate(rig, views, search, FusionMethod::MinimumReprojectionError, searchThreads);
 }
 
 namespace {
@@ -228,9 +228,9 @@ FusedPose fusePoseViews(const Rig& rig, const std::vector<ViewCandidates>& candi
       case FusionMethod::BestDetections: return fuseBestDetections(rig, c, o.flipAware);
       case FusionMethod::ClusterCentroids: return fuseClusterCentroids(rig, c, o.k);
       case FusionMethod::MinimumReprojectionError:
-        return fuseMinimumReprojectionError(rig, c, o.k, o.flipAware, o.search);
+        return fuseMinimumReprojectionError(rig, c, o.k, o.flipAware, o.search, o.searchThreads);
     }
-    return fuseMinimumReprojectionError(rig, c, o.k, o.flipAware, o.search);
+    return fuseMinimumReprojectionError(rig, c, o.k, o.flipAware, o.search, o.searchThreads);
   };
   FusedPose pose = run(candidates);
   if (!o.robust || pose.usedViewCount() < 3) return pose;

@@ -29,6 +29,7 @@ struct FusionOptions {
   // legs leave the image. The view still counts for the other joints.
   bool robustJoints = false;
   MreSearchMode search = MreSearchMode::Pruned;
+  int searchThreads = 2;  // threads of a large pruned search; the result does not depend on them
 };
 
 Json fusionOptionsToJson(const FusionOptions& options);
@@ -45,7 +46,8 @@ Skeleton2D clusterCentroid(const ViewCandidates& candidates);
 FusedPose fuseBestDetections(const Rig& rig, const std::vector<ViewCandidates>& candidates, bool flipAware = false);
 FusedPose fuseClusterCentroids(const Rig& rig, const std::vector<ViewCandidates>& candidates, int k = 0);
 FusedPose fuseMinimumReprojectionError(const Rig& rig, const std::vector<ViewCandidates>& candidates, int k = 0,
-                                       bool flipAware = false, MreSearchMode search = MreSearchMode::Pruned);
+                                       bool flipAware = false, MreSearchMode search = MreSearchMode::Pruned,
+                                       int searchThreads = 1);
 
 // The method of `options`, then the robust step if asked for. Throws Error when `candidates`
 // does not have one entry per camera.

@@ -31,12 +31,12 @@ Instance makeInstance(int n, int k, unsigned seed) {
   return in;
 }
 
-void run(benchmark::State& state, MreSearchMode mode) {
+void run(benchmark::State& state, MreSearchMode mode, int threads = 1) {
   const int n = static_cast<int>(state.range(0)), k = static_cast<int>(state.range(1));
   const Instance in = makeInstance(n, k, 17 + n * 31 + k);
   std::size_t evaluated = 0, total = 0;
   for (auto _ : state) {
-    const auto r = searchMinimumReprojectionError(in.rig, in.perView, mode);
+    const auto r = searchMinimumReprojectionError(in.rig, in.perView, mode, threads);
     benchmark::DoNotOptimize(r.objectivePx);
     evaluated = r.evaluated;
     total = r.total;
@@ -47,6 +47,8 @@ void run(benchmark::State& state, MreSearchMode mode) {
 
 void BM_MreBruteForce(benchmark::State& state) { run(state, MreSearchMode::BruteForce); }
 void BM_MrePruned(benchmark::State& state) { run(state, MreSearchMode::Pruned); }
+// Wall time is what a user waits for: compare "Time", not "CPU", of the two-thread rows.
+void BM_MrePruned2Threads(benchmark::State& state) { run(state, MreSearchMode::Pruned, 2); }
 
 void bruteArgs(benchmark::internal::Benchmark* b) {
   for (int n = 2; n <= 8; ++n)
@@ -65,4 +67,5 @@ void prunedArgs(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_MreBruteForce)->Apply(bruteArgs)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MrePruned)->Apply(prunedArgs)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MrePruned2Threads)->Apply(prunedArgs)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

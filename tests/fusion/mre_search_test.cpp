@@ -63,6 +63,26 @@ TEST(MreSearch, PrunedEqualsBruteForceWithSixToEightViews) {
   }
 }
 
+// Two threads share the space of large instances (>= 20000 tuples) and must find the same tuple,
+// also when candidates repeat so that several tuples tie (brute force keeps the first of them).
+TEST(MreSearch, ParallelPrunedSearchEqualsBruteForce) {
+  std::mt19937 rng(31);
+  for (int trial = 0; trial < 6; ++trial) {
+    const Rig rig = circleRig(trial < 3 ? 5 : 6, 3.5, 0.3 * trial);
+    auto perView = randomInstance(rig, trial < 3 ? 8 : 6, rng, 3.0 + trial);
+    if (trial % 2 == 1)
+      for (auto& view : perView) view[view.size() - 1] = view[view.size() / 2];  // a duplicate per view
+    const auto brute = searchMinimumReprojectionError(rig, perView, MreSearchMode::BruteForce);
+    ASSERT_GE(brute.total, 20000u);
+    for (int threads : {1, 2, 3}) {
+      const auto pruned = searchMinimumReprojectionError(rig, perView, MreSearchMode::Pruned, threads);
+      ASSERT_EQ(brute.choice, pruned.choice) << "trial " << trial << ", " << threads << " threads";
+      ASSERT_NEAR(brute.objectivePx, pruned.objectivePx, 1e-9 * (1 + brute.objectivePx)) << "trial " << trial;
+      EXPECT_LT(pruned.evaluated, brute.total);
+    }
+  }
+}
+
 TEST(MreSearch, ObjectiveIsTheSummedReprojectionErrorOfTheTuple) {
   std::mt19937 rng(7);
   const Rig rig = circleRig(4);
