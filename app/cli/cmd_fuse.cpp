@@ -45,18 +45,24 @@ void drawProgress(std::size_t done, std::size_t total, const std::string& label)
   if (done == total) std::cerr << "\n";
 }
 
-// A check that needs no ground truth: the run's floor under all fused people and their
-// statures above it.
+// A check that needs no ground truth: the run's floor under all fused people, their statures
+// above it, and the people who do not stand on it plausibly (worth a look in the studio).
 nlohmann::json floorSummary(const FusionResults& results) {
   const auto& floor = results.floor;
   if (!floor) return nullptr;
   std::vector<double> statures;
-  for (const auto& s : results.skeletons()) statures.push_back(statureAbove(*floor, s));
+  nlohmann::json implausible = nlohmann::json::array();
+  for (const auto& f : results.framesets)
+    for (const auto& p : f.people) {
+      statures.push_back(statureAbove(*floor, p.pose.skeleton));
+      if (!standsPlausibly(*floor, p.pose.skeleton)) implausible.push_back({{"frameset", f.frameset}, {"person", p.person}});
+    }
   std::sort(statures.begin(), statures.end());
   return {{"normal", {floor->normal.x(), floor->normal.y(), floor->normal.z()}},
           {"offset_m", floor->offset},
           {"ankles", floor->support},
-          {"stature_m", {{"min", statures.front()}, {"median", statures[statures.size() / 2]}, {"max", statures.back()}}}};
+          {"stature_m", {{"min", statures.front()}, {"median", statures[statures.size() / 2]}, {"max", statures.back()}}},
+          {"implausible_people", std::move(implausible)}};
 }
 
 struct FuseOptions {

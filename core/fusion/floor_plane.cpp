@@ -106,4 +106,15 @@ double statureAbove(const FloorPlane& floor, const Skeleton3D& skeleton) {
   return top >= bottom ? top - bottom : 0.0;
 }
 
+bool standsPlausibly(const FloorPlane& floor, const Skeleton3D& skeleton, const StanceLimits& limits) {
+  const double stature = statureAbove(floor, skeleton);
+  if (stature < limits.minStatureMetres || stature > limits.maxStatureMetres) return false;
+  double foot = INFINITY;
+  for (Joint j : {Joint::RightAnkle, Joint::LeftAnkle}) {
+    const int i = static_cast<int>(j);
+    if (skeleton.valid[i]) foot = std::min(foot, floor.height(skeleton.joints[i]));
+  }
+  return std::abs(foot) <= limits.maxFootHeightMetres;
+}
+
 }  // namespace mvreid

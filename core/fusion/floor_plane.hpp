@@ -47,4 +47,13 @@ std::optional<FloorPlane> estimateFloorPlane(const std::vector<Skeleton3D>& peop
 // valid joints.
 double statureAbove(const FloorPlane& floor, const Skeleton3D& skeleton);
 
+// What a standing or walking adult looks like from the floor: a stature in range and the lower
+// ankle on the floor (the ankle plane). A fused person outside it is usually an association of
+// detections that belong to different people or to the background.
+struct StanceLimits {
+  double minStatureMetres = 1.2, maxStatureMetres = 2.2;
+  double maxFootHeightMetres = 0.3;  // |height| of the lower ankle
+};
+bool standsPlausibly(const FloorPlane& floor, const Skeleton3D& skeleton, const StanceLimits& limits = {});
+
 }  // namespace mvreid

@@ -62,6 +62,7 @@ TEST_F(FuseCli, FusesEveryFrameSetAndEvaluates) {
   EXPECT_LT(floor["offset_m"].get<double>(), -0.02);
   EXPECT_GT(floor["stature_m"]["min"].get<double>(), 0.9 * 1.53 * 0.96);
   EXPECT_LT(floor["stature_m"]["max"].get<double>(), 1.1 * 1.88);
+  EXPECT_EQ(floor["implausible_people"].size(), 0u) << floor.dump();  // everyone walks on the floor
   const Json j0 = readJsonFile(out);
   ASSERT_TRUE(j0.contains("floor"));  // the results file holds the same floor
   EXPECT_EQ(j0["floor"]["normal"], floor["normal"]);

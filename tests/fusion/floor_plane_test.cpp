@@ -102,6 +102,19 @@ TEST(FloorPlane, AnklesOnOneLineKeepTheLevelPlane) {
   EXPECT_NEAR(floor->offset, -0.1, 1e-12);
 }
 
+TEST(FloorPlane, StandingAdultsArePlausibleFloatingOrShortPeopleAreNot) {
+  const FloorPlane floor{Eigen::Vector3d::UnitZ(), -kAnkleHeight, 10};  // the ankle plane
+  EXPECT_TRUE(standsPlausibly(floor, test::standingPerson()));  // 1.62 m from ankle to head
+  EXPECT_TRUE(standsPlausibly(floor, test::standingPerson(Eigen::Vector3d(0, 0, 0.25))));
+  EXPECT_FALSE(standsPlausibly(floor, test::standingPerson(Eigen::Vector3d(0, 0, 0.35))));  // floats
+  EXPECT_FALSE(standsPlausibly(floor, test::standingPerson(Eigen::Vector3d(0, 0, -0.35))));  // sinks
+  EXPECT_FALSE(standsPlausibly(floor, test::standingPerson(Eigen::Vector3d::Zero(), 0.6)));   // 0.97 m
+  EXPECT_FALSE(standsPlausibly(floor, test::standingPerson(Eigen::Vector3d::Zero(), 1.5)));   // 2.43 m
+  Skeleton3D noAnkles = test::standingPerson();
+  noAnkles.valid[static_cast<int>(Joint::RightAnkle)] = noAnkles.valid[static_cast<int>(Joint::LeftAnkle)] = false;
+  EXPECT_FALSE(standsPlausibly(floor, noAnkles));
+}
+
 TEST(FloorPlane, TooFewAnklesGiveNoFloor) {
   const Scene sc = tiltedScene(0.0, 1, 0, 1);  // two ankles
   EXPECT_FALSE(estimateFloorPlane(sc.people, Eigen::Vector3d::UnitZ()));
