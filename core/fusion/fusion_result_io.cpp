@@ -134,14 +134,14 @@ Json fusionResultsToJson(const FusionResults& results) {
     framesets.push_back({{"frameset", f.frameset}, {"people", std::move(people)}});
   }
   Json out = {{"schema", kFusionResultsSchema},
-          {"version", kFusionResultsVersion},
-          {"dataset", results.dataset},
-          {"detector", results.detector},
-          {"detector_options", results.detectorOptions},
-          {"fusion", fusionOptionsToJson(results.options)},
-          {"cameras", results.cameras},
-          {"complete", results.complete},
-          {"framesets", std::move(framesets)}};
+              {"version", kFusionResultsVersion},
+              {"dataset", results.dataset},
+              {"detector", results.detector},
+              {"detector_options", results.detectorOptions},
+              {"fusion", fusionOptionsToJson(results.options)},
+              {"cameras", results.cameras},
+              {"complete", results.complete},
+              {"framesets", std::move(framesets)}};
   if (results.floor) {
     const Eigen::Vector3d& n = results.floor->normal;
     out["floor"] = {{"normal", {n.x(), n.y(), n.z()}}, {"offset_m", results.floor->offset}, {"ankles", results.floor->support}};

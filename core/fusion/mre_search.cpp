@@ -340,7 +340,6 @@ public:
     r.evaluated = evaluated_;
     return r;
   }
-  std::size_t evaluated() const { return evaluated_; }
   void resetEvaluated() { evaluated_ = 0; }
 
 private:
