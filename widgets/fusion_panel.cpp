@@ -29,16 +29,10 @@
 
 namespace mvreid {
 
-FusionRunOutput runFusion(const Dataset& dataset, const Annotations& truth, const FusionRunRequest& request,
+FusionRunOutput runFusion(const Dataset& dataset, const Annotations& truth, const FusionRunOptions& options,
                           const Progress& progress) {
   FusionRunOutput out;
   try {
-    FusionRunOptions options;
-    options.fusion.fusion = request.fusion;
-    options.detector = request.simulated ? FusionDetector::Simulated : FusionDetector::Pbd;
-    options.model = request.modelPath.toStdString();
-    options.pbd = request.pbd;
-    options.framesets = request.framesets;
     FusionRun run = fuseDataset(dataset, options, progress, &truth);
     out.results = std::move(run.results);
     out.cancelled = run.cancelled;
@@ -194,15 +188,16 @@ void FusionPanel::setMethod(FusionMethod method) {
   if (i >= 0) method_->setCurrentIndex(i);
 }
 
-FusionRunRequest FusionPanel::request() const {
-  FusionRunRequest r;
-  r.fusion.method = fusionMethodFromName(method_->currentData().toString().toStdString());
-  r.fusion.k = k_->value();
-  r.fusion.flipAware = flip_->isChecked();
-  r.fusion.robust = robust_->isChecked();
-  r.fusion.robustJoints = robustJoints_->isChecked();
-  r.simulated = detector_->currentIndex() == 0;
-  r.modelPath = model_->text();
+FusionRunOptions FusionPanel::runOptions() const {
+  FusionRunOptions r;
+  FusionOptions& fusion = r.fusion.fusion;
+  fusion.method = fusionMethodFromName(method_->currentData().toString().toStdString());
+  fusion.k = k_->value();
+  fusion.flipAware = flip_->isChecked();
+  fusion.robust = robust_->isChecked();
+  fusion.robustJoints = robustJoints_->isChecked();
+  r.detector = detector_->currentIndex() == 0 ? FusionDetector::Simulated : FusionDetector::Pbd;
+  r.model = model_->text().toStdString();
   r.pbd.targetWidth = detectWidth_->value();
   r.pbd.targetHeight = detectHeight_->value();
   r.pbd.nms = nms_->value() > 0.0;
@@ -217,8 +212,8 @@ FusionRunRequest FusionPanel::request() const {
 
 void FusionPanel::start() {
   if (!dataset_ || !truth_ || running()) return;
-  const FusionRunRequest r = request();
-  if (!r.simulated && r.modelPath.isEmpty()) {
+  const FusionRunOptions r = runOptions();
+  if (r.detector == FusionDetector::Pbd && r.model.empty()) {
     summary_->setText(tr("The parts-based detector needs a model file."));
     return;
   }

@@ -36,14 +36,6 @@ class QChartView;
 
 namespace mvreid {
 
-struct FusionRunRequest {
-  FusionOptions fusion;
-  bool simulated = true;
-  QString modelPath;  // PBD
-  DetectOptions pbd = defaultFusionDetectOptions();
-  std::vector<int> framesets;
-};
-
 struct FusionRunOutput {
   FusionResults results;
   PoseEvaluationReport report;
@@ -53,7 +45,7 @@ struct FusionRunOutput {
 
 // The work of one run: fuseDataset (core/pipeline, the run of `mvreid fuse`) on the panel's
 // annotations, then the evaluation of `mvreid eval-pose`; callable without GUI.
-FusionRunOutput runFusion(const Dataset& dataset, const Annotations& truth, const FusionRunRequest& request,
+FusionRunOutput runFusion(const Dataset& dataset, const Annotations& truth, const FusionRunOptions& options,
                           const Progress& progress);
 
 class FusionPanel : public QWidget {
@@ -66,7 +58,8 @@ public:
   // Which frame-sets a run covers (the browser's selection).
   void setSelectionProvider(std::function<std::vector<int>()> provider) { selection_ = std::move(provider); }
 
-  FusionRunRequest request() const;
+  // The run the panel's settings ask for: core's options, as `mvreid fuse` builds them.
+  FusionRunOptions runOptions() const;
   void setMethod(FusionMethod method);
   void start();
   void cancel();

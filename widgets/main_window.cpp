@@ -636,12 +636,12 @@ void MainWindow::refreshOverlays() {
   };
   std::optional<std::vector<ViewCandidateSet>> candidateSets;
   if (overlayActions_[static_cast<std::size_t>(OverlayKind::Candidates)]->isChecked()) {
-    const FusionRunRequest request = fusion_->request();
+    const FusionRunOptions run = fusion_->runOptions();
     CandidateSpec spec;
-    spec.simulated = request.simulated;
-    spec.k = request.fusion.k;
-    spec.modelPath = request.modelPath;
-    spec.pbd = request.pbd;
+    spec.simulated = run.detector == FusionDetector::Simulated;
+    spec.k = run.fusion.fusion.k;
+    spec.modelPath = QString::fromStdString(run.model.string());
+    spec.pbd = run.pbd;
     candidateSets = candidates_->candidates(*dataset_, ann, frameset_, spec);
   }
   for (std::size_t c = 0; c < views_.size(); ++c) {

@@ -39,7 +39,6 @@ nlohmann::json timingJson(const DetectionTimings& t) {
 void runDetect(const DetectCliOptions& o) {
   if (o.format != "csv" && o.format != "json")
     throw Error("", "", "--format", "expected csv or json, got \"" + o.format + "\"");
-  const PartsDetector detector(readPartsModel(o.model));
   DetectOptions opt;
   opt.threshold = o.threshold;
   opt.downscale = o.downscale;
@@ -50,6 +49,9 @@ void runDetect(const DetectCliOptions& o) {
   opt.nmsOverlap = o.nms;
   opt.topK = o.all ? 0 : o.top;
   if (o.all && o.nms >= 0) throw Error("", "", "--all", "cannot be combined with --nms");
+  if (o.top < 0) throw Error("", "", "--top", "expected 0 (no limit) or more candidates");
+  checkDetectOptions(opt);
+  const PartsDetector detector(readPartsModel(o.model));
 
   nlohmann::json out = nlohmann::json::array();
   for (const auto& path : o.images) {

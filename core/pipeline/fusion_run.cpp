@@ -48,12 +48,7 @@ void checkFusionRunOptions(const FusionRunOptions& options) {
   if (options.model.empty()) throw Error("", "", "--model", "--detector pbd needs --model MODEL.mat");
   const DetectOptions& d = options.pbd;
   if (d.topK < 1) throw Error("", "", "--candidates", "expected at least 1 candidate per view");
-  if (!(d.targetWidth >= 16) || !(d.targetHeight >= 16) || !std::isfinite(d.targetWidth) || !std::isfinite(d.targetHeight))
-    throw Error("", "", "--target-width", "expected a detection size of at least 16x16 pixels");
-  if (d.nms && !(d.nmsOverlap > 0 && d.nmsOverlap <= 1))
-    throw Error("", "", "--nms", "expected an overlap in (0, 1] but got " + std::to_string(d.nmsOverlap));
-  if (!std::isfinite(d.threshold)) throw Error("", "", "--threshold", "expected a finite root score threshold");
-  if (d.threads < 1) throw Error("", "", "--threads", "expected at least 1 thread");
+  checkDetectOptions(d);
 }
 
 std::size_t FusionRun::people() const {

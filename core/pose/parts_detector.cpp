@@ -19,6 +19,19 @@
 
 namespace mvreid {
 
+void checkDetectOptions(const DetectOptions& d) {
+  const auto size = [&](double value, const char* option) {
+    if (d.downscale && (!(value >= 16) || !std::isfinite(value)))
+      throw Error("", "", option, "expected a detection size of at least 16x16 pixels");
+  };
+  size(d.targetWidth, "--target-width");
+  size(d.targetHeight, "--target-height");
+  if (d.nms && !(d.nmsOverlap > 0 && d.nmsOverlap <= 1))
+    throw Error("", "", "--nms", "expected an overlap in (0, 1] but got " + std::to_string(d.nmsOverlap));
+  if (!std::isfinite(d.threshold)) throw Error("", "", "--threshold", "expected a finite root score threshold");
+  if (d.threads < 1) throw Error("", "", "--threads", "expected at least 1 thread");
+}
+
 struct PartsDetector::Packed {
   PackedFilters filters;
 };

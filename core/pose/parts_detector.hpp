@@ -46,6 +46,11 @@ struct DetectOptions {
   bool operator==(const DetectOptions&) const = default;
 };
 
+// Throws Error for options no detection can use, naming the command-line option: a detection
+// size under 16x16 (when downscaling), an overlap outside (0, 1], a threshold that is not
+// finite, no thread. topK is left to the caller (`detect` takes 0 for all candidates).
+void checkDetectOptions(const DetectOptions& options);
+
 // Joint of the project's skeleton -> 0-based part index whose box centre it is, for the
 // 26-part full-body model (PARSE). Other models get no joints unless a mapping is given.
 const std::array<int, kJointCount>& parse26JointParts();

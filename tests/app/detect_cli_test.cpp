@@ -98,6 +98,29 @@ TEST(DetectCli, UnreadableImageOrModelFailsNamingIt) {
   EXPECT_NE(r.err.find("missing.mat"), std::string::npos) << r.err;
 }
 
+// Options no detection can use fail before the model is read (the model here does not exist,
+// so an error naming it would mean the options went unchecked), naming the option.
+TEST(DetectCli, UnusableOptionsFailNamingTheOption) {
+  mvreid::test::TempDir tmp;
+  const auto image = tmp / "image.png";
+  std::ofstream(image) << "never read";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--nms", "1.5"}, "--nms"},          {{"--nms", "0"}, "--nms"},
+      {{"--threads", "0"}, "--threads"},    {{"--downscale", "--target-height", "8"}, "--target-height"},
+      {{"--top", "-1"}, "--top"},
+  };
+  for (const auto& [options, named] : cases) {
+    std::vector<std::string> args = {"detect", "--model", (tmp / "missing.mat").string()};
+    args.insert(args.end(), options.begin(), options.end());
+    args.push_back(image.string());
+    const auto r = runCli(args);
+    EXPECT_NE(r.exitCode, 0) << options[0];
+    EXPECT_NE(r.err.find(named), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("missing.mat"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+}
+
 }  // namespace
 
 

@@ -265,7 +265,7 @@ TEST_F(FuseCli, RejectsDetectorOptionsThatCannotApply) {
   EXPECT_NE(r.err.find("--nms"), std::string::npos) << r.err;
   r = runCli({"fuse", "--dataset", demo(), "--detector", "pbd", "--model", "m.mat", "--target-height", "4", "--output", out});
   EXPECT_EQ(r.exitCode, 1);
-  EXPECT_NE(r.err.find("--target-width"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--target-height"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
 

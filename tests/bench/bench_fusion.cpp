@@ -63,9 +63,17 @@ void prunedArgs(benchmark::internal::Benchmark* b) {
       if (std::pow(k, n) <= 2e6) b->Args({n, k});
 }
 
+// The target cells, n = 7 and 8 at k = 10 (1e7 and 1e8 tuples): one timed run each,
+// since a run takes tens of seconds.
+void targetArgs(benchmark::internal::Benchmark* b) {
+  for (int n : {7, 8}) b->Args({n, 10});
+}
+
 }  // namespace
 
 BENCHMARK(BM_MreBruteForce)->Apply(bruteArgs)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MrePruned)->Apply(prunedArgs)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MrePruned2Threads)->Apply(prunedArgs)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MrePruned2Threads)->Name("BM_MrePruned2ThreadsTarget")->Apply(targetArgs)->Iterations(1)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

@@ -66,7 +66,9 @@ TEST(CropReid, DetectedJointsLieOnTheScaledCrop) {
   }
   EXPECT_GE(valid, 10);
   // Head above ankles in an upright pedestrian crop.
-  if (d.skeleton.valid[0] && d.skeleton.valid[10]) EXPECT_LT(d.skeleton.joints[0].y(), d.skeleton.joints[10].y());
+  if (d.skeleton.valid[0] && d.skeleton.valid[10]) {
+    EXPECT_LT(d.skeleton.joints[0].y(), d.skeleton.joints[10].y());
+  }
 }
 
 TEST(CropReid, ListsIdentitiesAndCameras) {

@@ -236,9 +236,9 @@ private slots:
     QCOMPARE(panel->table()->rowCount(), static_cast<int>(w.dataset()->framesets.size()));
     QCOMPARE(panel->chart()->chart()->series().size(), 3);  // single camera, fused, MRE reprojection
 
-    QVERIFY(!panel->request().fusion.robustJoints);
+    QVERIFY(!panel->runOptions().fusion.fusion.robustJoints);
     panel->findChild<QCheckBox*>("robustJoints")->setChecked(true);
-    QVERIFY(panel->request().fusion.robustJoints);
+    QVERIFY(panel->runOptions().fusion.fusion.robustJoints);
     panel->findChild<QCheckBox*>("robustJoints")->setChecked(false);
 
     const auto out = temp_->path() / "cli_results.json";

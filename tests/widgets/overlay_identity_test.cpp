@@ -87,7 +87,7 @@ private slots:
 
     // The fusion panel's detector: simulated with its k.
     SimulatedDetectorOptions options;
-    options.k = w.fusionPanel()->request().fusion.k;
+    options.k = w.fusionPanel()->runOptions().fusion.fusion.k;
     const ViewCandidates expected = simulateViewCandidates(w.session()->annotations(), fs, cam.id, options);
     QVERIFY(expected.size() >= 10);
     int checked = 0, changed = 0;
@@ -137,7 +137,7 @@ private slots:
       if (edit->placeholderText() == "PARSE_model.mat") path = edit;
     QVERIFY(path);
     path->setText(QString::fromStdString(model.string()));
-    QVERIFY(!w.fusionPanel()->request().simulated);
+    QCOMPARE(w.fusionPanel()->runOptions().detector, FusionDetector::Pbd);
     // The panel's detection options reach the detector.
     // 200x200 on the demo's 640x480 views: f = max(200/640, 200/480), so both sizes count.
     auto* width = w.fusionPanel()->findChild<QSpinBox*>("detectWidth");
