@@ -19,7 +19,7 @@ void setupDemo(CLI::App& app) {
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("demo", "Generate the built-in synthetic demo dataset (3 cameras, 4 people)");
   cmd->add_option("--output,-o", options->output, "Dataset folder to write (must be empty, new, or a dataset)")->required();
-  cmd->add_option("--seed", options->seed, "Random seed (the demo is deterministic for a seed)");
+  cmd->add_option("--seed", options->seed, "Random seed (the demo is deterministic for a seed)")->check(wholeNumberAtLeast(0));
   cmd->add_option("--framesets", options->framesets, "Number of frame-sets (2 per second)")->check(CLI::Range(1, 10000));
   cmd->add_flag("--quiet,-q", options->quiet, "No progress on stderr");
   cmd->callback([options] {

@@ -151,7 +151,7 @@ void setupFuse(CLI::App& app) {
       cmd->add_option("--noise", o->noise, "simulated: pixel noise (standard deviation)")->capture_default_str(),
       cmd->add_option("--swap", o->swap, "simulated: left/right swap probability")->capture_default_str(),
       cmd->add_option("--outlier", o->outlier, "simulated: outlier probability per joint")->capture_default_str(),
-      cmd->add_option("--seed", o->seed, "simulated: random seed")->capture_default_str()};
+      cmd->add_option("--seed", o->seed, "simulated: random seed")->check(wholeNumberAtLeast(0))->capture_default_str()};
   cmd->add_option("--framesets", o->framesets, "Frame-set indices, e.g. 0-4,7 (default all)");
   cmd->add_option("--output,-o", o->output, "Results file (JSON)")->required();
   cmd->add_flag("--quiet,-q", o->quiet, "No progress bar on stderr");

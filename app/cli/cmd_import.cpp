@@ -133,8 +133,8 @@ void setupImport(CLI::App& app) {
     auto o = std::make_shared<O>();
     CLI::App* sub = cmd->add_subcommand("pose2sim", "Pose2Sim recording: videos/*.mp4 and calibration/*.qca.txt");
     sub->add_option("source", o->source, "Pose2Sim recording folder")->required();
-    sub->add_option("--every", o->every, "Keep every n-th video frame")->check(CLI::PositiveNumber);
-    sub->add_option("--max-frames", o->maxFrames, "Frame-sets to keep (0 = all)")->check(CLI::NonNegativeNumber);
+    sub->add_option("--every", o->every, "Keep every n-th video frame")->check(wholeNumberAtLeast(1));
+    sub->add_option("--max-frames", o->maxFrames, "Frame-sets to keep (0 = all)")->check(wholeNumberAtLeast(0));
     addCommon(sub, o->c, false);
     sub->callback([o] {
       Pose2SimImportOptions p;

@@ -26,6 +26,10 @@ struct CommandRegistrar {
 // Writes JSON to `output` (atomically) or to stdout when output is empty or "-".
 void emitJson(const nlohmann::json& json, const std::string& output);
 
+// Whole numbers from `minimum` up, refused with a plain message (CLI11's PositiveNumber quotes a
+// range up to the largest double, and unsigned options would take "-1" as 2^64 - 1).
+CLI::Validator wholeNumberAtLeast(long long minimum);
+
 
 }  // namespace mvreid::cli
 

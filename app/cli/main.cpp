@@ -1,6 +1,8 @@
 // mvreid: the command-line driver. Subcommands register themselves (command.hpp).
 
+#include <charconv>
 #include <iostream>
+#include <system_error>
 
 #include <opencv2/core/utility.hpp>
 
@@ -21,6 +23,27 @@ void emitJson(const nlohmann::json& json, const std::string& output) {
   } else {
     writeJsonFileAtomic(output, json);
   }
+}
+
+CLI::Validator wholeNumberAtLeast(long long minimum) {
+  return CLI::Validator(
+      [minimum](std::string& text) -> std::string {
+        const char* begin = text.data();
+        const char* end = begin + text.size();
+        // Unsigned parsing for the non-negative ones, so 64-bit seeds fit.
+        bool fits = false;
+        if (!text.empty() && text[0] == '-') {
+          long long value = 0;
+          const auto [stop, error] = std::from_chars(begin, end, value);
+          fits = error == std::errc() && stop == end && value >= minimum;
+        } else {
+          unsigned long long value = 0;
+          const auto [stop, error] = std::from_chars(begin, end, value);
+          fits = error == std::errc() && stop == end && (minimum <= 0 || value >= static_cast<unsigned long long>(minimum));
+        }
+        return fits ? std::string() : "expected a whole number >= " + std::to_string(minimum) + " but got \"" + text + "\"";
+      },
+      "INT>=" + std::to_string(minimum));
 }
 
 }  // namespace mvreid::cli

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "util/error.hpp"
+
 namespace mvreid {
 
 namespace {
@@ -39,6 +41,18 @@ private:
 };
 
 }  // namespace
+
+void checkSimulatedDetectorOptions(const SimulatedDetectorOptions& o) {
+  if (o.k < 1) throw Error("", "", "--k", "expected at least 1 candidate per view");
+  const auto probability = [](double value, const char* option) {
+    if (!(value >= 0 && value <= 1))
+      throw Error("", "", option, "expected a probability in [0, 1] but got " + std::to_string(value));
+  };
+  if (!(o.noisePixels >= 0) || !std::isfinite(o.noisePixels))
+    throw Error("", "", "--noise", "expected a finite number of pixels >= 0 but got " + std::to_string(o.noisePixels));
+  probability(o.swapProbability, "--swap");
+  probability(o.outlierProbability, "--outlier");
+}
 
 Json simulatedDetectorOptionsToJson(const SimulatedDetectorOptions& o) {
   return {{"detector", kSimulatedDetectorName},

@@ -24,6 +24,11 @@ struct SimulatedDetectorOptions {
 
 Json simulatedDetectorOptionsToJson(const SimulatedDetectorOptions& options);
 
+// Throws Error naming the command-line option (--k, --noise, --swap, --outlier) for options
+// no simulation can use: fewer than one candidate, a negative or non-finite noise,
+// probabilities outside [0, 1].
+void checkSimulatedDetectorOptions(const SimulatedDetectorOptions& options);
+
 // Candidates for one person in one view from its ground-truth skeleton (invalid joints stay
 // invalid). Candidate i: every joint moved by isotropic Gaussian noise (sigma = noisePixels per
 // axis), with probability outlierProbability per joint replaced by a displacement of

@@ -44,7 +44,12 @@ FusionDetector fusionDetectorFromName(std::string_view name, const std::string& 
 
 void checkFusionRunOptions(const FusionRunOptions& options) {
   if (options.fusion.fusion.k < 1) throw Error("", "", "--k", "expected at least 1 candidate per view");
-  if (options.detector != FusionDetector::Pbd) return;
+  if (options.detector == FusionDetector::Simulated) {
+    SimulatedDetectorOptions simulated = options.simulated;
+    simulated.k = options.fusion.fusion.k;
+    checkSimulatedDetectorOptions(simulated);
+    return;
+  }
   if (options.model.empty()) throw Error("", "", "--model", "--detector pbd needs --model MODEL.mat");
   const DetectOptions& d = options.pbd;
   if (d.topK < 1) throw Error("", "", "--candidates", "expected at least 1 candidate per view");

@@ -1,6 +1,7 @@
 #include "reid/skeleton_signature.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "util/error.hpp"
@@ -61,10 +62,10 @@ JointTheta parseTheta(const std::string& text, const std::string& field) {
     try {
       std::size_t used = 0;
       const double v = std::stod(item, &used);
-      if (used != item.size() || v < 0) throw std::invalid_argument(item);
+      if (used != item.size() || !(v >= 0) || !std::isfinite(v)) throw std::invalid_argument(item);
       values.push_back(v);
     } catch (const std::exception&) {
-      throw Error("", "", field, "expected non-negative numbers but got \"" + item + "\"");
+      throw Error("", "", field, "expected finite non-negative numbers but got \"" + item + "\"");
     }
   }
   if (values.size() == static_cast<std::size_t>(kJointCount)) {

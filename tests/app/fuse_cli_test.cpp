@@ -267,6 +267,20 @@ TEST_F(FuseCli, RejectsDetectorOptionsThatCannotApply) {
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("--target-height"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+
+  // The simulated detector's noise and probabilities, and seeds, must make sense too.
+  const std::vector<std::pair<std::string, std::string>> simulated = {
+      {"--noise", "-1"}, {"--noise", "inf"}, {"--swap", "2"}, {"--outlier", "-0.1"}, {"--outlier", "nan"}, {"--seed", "-1"}};
+  for (const auto& [option, value] : simulated) {
+    r = runCli({"fuse", "--dataset", demo(), option, value, "--output", out});
+    EXPECT_NE(r.exitCode, 0) << option << " " << value;
+    EXPECT_NE(r.err.find(option), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  r = runCli({"demo", "--output", (dir() / "never").string(), "--seed", "-1"});
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("--seed"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir() / "never"));
 }
 
 }  // namespace

@@ -1,5 +1,9 @@
 // mvreid import through the command line, on the real shared data and on bad input.
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "dataset/dataset.hpp"
@@ -42,6 +46,15 @@ TEST(ImportCli, BadInputGivesOneClearMessage) {
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("00_42"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(tmp / "pan"));
+
+  // Frame steps and counts are whole numbers (an unsigned option must not take -1 as 2^64 - 1).
+  for (const auto& [option, value] : std::vector<std::pair<std::string, std::string>>{
+           {"--every", "0"}, {"--every", "2.5"}, {"--max-frames", "-1"}}) {
+    r = test::runCli({"import", "pose2sim", (tmp / "nowhere").string(), option, value, "-o", (tmp / "p2s").string(), "-q"});
+    EXPECT_NE(r.exitCode, 0) << option << " " << value;
+    EXPECT_NE(r.err.find(option + ": expected a whole number"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(tmp / "p2s"));
+  }
 
   // Folders whose cameras the calibration does not know.
   fs::create_directories(tmp / "rec" / "left");

@@ -151,6 +151,8 @@ TEST(SignatureMatching, ThetaParsing) {
   EXPECT_EQ(parseTheta("default"), defaultJointTheta());
   EXPECT_THROW(parseTheta("1,2,3"), Error);
   EXPECT_THROW(parseTheta("0,0,0,0,0,0,0"), Error);
+  EXPECT_THROW(parseTheta("1,1,1,1,1,1,nan"), Error);
+  EXPECT_THROW(parseTheta("1,1,1,1,1,1,inf"), Error);
 }
 
 }  // namespace
