@@ -1,6 +1,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -74,6 +75,8 @@ Dataset importFolders(const FolderImportOptions& options, const fs::path& output
   if (options.calibration.empty()) throw Error("", "", "calibration", "a calibration file is required");
   if (options.timestamps != "filename" && options.timestamps != "csv" && options.timestamps != "mtime")
     throw Error("", "", "timestamps", "expected filename, csv or mtime, got \"" + options.timestamps + "\"");
+  if (!(options.timeScale > 0) || !std::isfinite(options.timeScale))
+    throw Error("", "", "time-scale", "expected a positive number of seconds per unit");
 
   std::vector<std::string> ids;
   for (std::size_t i = 0; i < options.cameraFolders.size(); ++i) {

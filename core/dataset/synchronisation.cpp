@@ -19,6 +19,7 @@ std::string fmt(double v) {
 SyncResult synchroniseStreams(const std::vector<CameraStream>& input, const SyncOptions& options) {
   if (input.empty()) throw Error("", "", "streams", "no camera streams to synchronise");
   if (!(options.tolerance >= 0)) throw Error("", "", "tolerance", "must be >= 0 seconds");
+  if (!std::isfinite(options.targetRate)) throw Error("", "", "rate", "expected a finite number of frame-sets per second");
   std::vector<CameraStream> streams = input;
   std::set<std::string> ids;
   for (CameraStream& s : streams) {

@@ -1,6 +1,7 @@
 #include "dataset/importers.hpp"
 
 #include <fstream>
+#include <limits>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -253,6 +254,14 @@ TEST(ImportFolders, BadInputLeavesNothing) {
   std::string e = errorOf([&] { importFolders(o, fx.tmp / "ds"); });
   EXPECT_NE(e.find("unsynchronisable"), std::string::npos) << e;
   EXPECT_FALSE(fs::exists(fx.tmp / "ds"));
+
+  // A time scale that turns the numbers into no time, or runs time backwards.
+  for (double scale : {0.0, -1e-3, std::numeric_limits<double>::infinity()}) {
+    o.timeScale = scale;
+    e = errorOf([&] { importFolders(o, fx.tmp / "ds"); });
+    EXPECT_NE(e.find("time-scale"), std::string::npos) << scale << ": " << e;
+    EXPECT_FALSE(fs::exists(fx.tmp / "ds"));
+  }
 
   // A camera the calibration does not know.
   o.timeScale = 1e-3;

@@ -1,5 +1,7 @@
 #include "dataset/synchronisation.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "util/error.hpp"
@@ -83,6 +85,11 @@ TEST(Synchronisation, BadStreams) {
   SyncOptions o;
   o.reference = "Z";
   EXPECT_THROW(synchroniseStreams({stream("A", {0.0})}, o), Error);
+  SyncOptions rate;
+  rate.targetRate = std::nan("");
+  EXPECT_THROW(synchroniseStreams({stream("A", {0.0})}, rate), Error);
+  rate.targetRate = 0.0;  // every matched set
+  EXPECT_EQ(synchroniseStreams({stream("A", {0.0, 0.1})}, rate).framesets.size(), 2u);
 }
 
 TEST(Synchronisation, UnsortedInputIsSorted) {
