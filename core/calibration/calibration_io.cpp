@@ -145,7 +145,11 @@ void validateRig(const Rig& rig, const std::string& file, double maxDistanceMetr
       throw Error(file, item, "K", "expected an upper-triangular camera matrix with K(2,2) = 1");
     for (double d : c.distortion)
       if (!std::isfinite(d)) throw Error(file, item, "distortion", "holds a value that is not finite");
-    if (c.distortion.size() > 14) throw Error(file, item, "distortion", "has more than 14 coefficients");
+    // OpenCV's models only: a count in between has no defined meaning.
+    const std::size_t n = c.distortion.size();
+    if (n != 0 && n != 4 && n != 5 && n != 8 && n != 12 && n != 14)
+      throw Error(file, item, "distortion",
+                  "expected 4, 5, 8, 12 or 14 coefficients (OpenCV's models) but got " + std::to_string(n));
     checkRotation(c.R, file, item, "R");
     if (!c.t.allFinite()) throw Error(file, item, "t", "holds a value that is not finite");
     const double distance = c.centre().norm();

@@ -1,7 +1,7 @@
 #pragma once
 // A calibrated camera and a rig of them, in the project's convention:
 // world-to-camera extrinsics x_cam = R X + t in metres, pixels 0-based at pixel centres,
-// OpenCV's distortion model (k1 k2 p1 p2 k3 [k4 k5 k6]).
+// OpenCV's distortion model (k1 k2 p1 p2 [k3 [k4 k5 k6 [s1 s2 s3 s4 [tau_x tau_y]]]]).
 
 #include <optional>
 #include <string>
@@ -18,7 +18,7 @@ struct Camera {
   int width = 0;
   int height = 0;
   Eigen::Matrix3d K = Eigen::Matrix3d::Identity();
-  std::vector<double> distortion;  // OpenCV order; empty means none
+  std::vector<double> distortion;  // OpenCV order, 4, 5, 8, 12 or 14 values; empty means none
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   Eigen::Vector3d t = Eigen::Vector3d::Zero();
 

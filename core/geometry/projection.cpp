@@ -9,11 +9,25 @@ namespace mvreid {
 Eigen::Vector2d distortNormalized(const Eigen::Vector2d& xn, const std::vector<double>& d) {
   auto at = [&d](std::size_t i) { return i < d.size() ? d[i] : 0.0; };
   const double k1 = at(0), k2 = at(1), p1 = at(2), p2 = at(3), k3 = at(4), k4 = at(5), k5 = at(6), k6 = at(7);
+  const double s1 = at(8), s2 = at(9), s3 = at(10), s4 = at(11), tauX = at(12), tauY = at(13);
   const double x = xn.x(), y = xn.y();
   const double r2 = x * x + y * y, r4 = r2 * r2, r6 = r4 * r2;
   const double radial = (1 + k1 * r2 + k2 * r4 + k3 * r6) / (1 + k4 * r2 + k5 * r4 + k6 * r6);
-  return {x * radial + 2 * p1 * x * y + p2 * (r2 + 2 * x * x),
-          y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y};
+  const Eigen::Vector2d out(x * radial + 2 * p1 * x * y + p2 * (r2 + 2 * x * x) + s1 * r2 + s2 * r4,
+                          y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y + s3 * r2 + s4 * r4);
+  if (tauX == 0.0 && tauY == 0.0) return out;
+  // A sensor tilted by tau_x about x, then tau_y about y (Scheimpflug cameras): the rays meet the
+  // tilted plane, which is projected back along its normal onto z = 1.
+  const double cx = std::cos(tauX), sx = std::sin(tauX), cy = std::cos(tauY), sy = std::sin(tauY);
+  Eigen::Matrix3d rotX, rotY;
+  rotX << 1, 0, 0, 0, cx, sx, 0, -sx, cx;
+  rotY << cy, 0, -sy, 0, 1, 0, sy, 0, cy;
+  const Eigen::Matrix3d rot = rotY * rotX;
+  Eigen::Matrix3d projectZ;
+  projectZ << rot(2, 2), 0, -rot(0, 2), 0, rot(2, 2), -rot(1, 2), 0, 0, 1;
+  const Eigen::Vector3d tilted = projectZ * rot * Eigen::Vector3d(out.x(), out.y(), 1.0);
+  const double w = tilted.z() != 0.0 ? 1.0 / tilted.z() : 1.0;
+  return {tilted.x() * w, tilted.y() * w};
 }
 
 Eigen::Vector2d undistortNormalized(const Eigen::Vector2d& xd, const std::vector<double>& d) {

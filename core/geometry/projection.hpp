@@ -11,9 +11,10 @@
 
 namespace mvreid {
 
-// Applies the distortion model to normalised coordinates (x/z, y/z).
+// Applies the distortion model to normalised coordinates (x/z, y/z): radial (rational),
+// tangential, thin prism, then the tilt of the sensor, as OpenCV's projectPoints does.
 Eigen::Vector2d distortNormalized(const Eigen::Vector2d& xn, const std::vector<double>& distortion);
-// Inverts distortNormalized by fixed-point iteration (converges for calibrated lenses).
+// Inverts distortNormalized by Newton's method (converges for calibrated lenses).
 Eigen::Vector2d undistortNormalized(const Eigen::Vector2d& xd, const std::vector<double>& distortion);
 
 // Pixel of a world point (distortion applied). nullopt if the point is not in front of the camera.

@@ -42,8 +42,11 @@ TEST(RobustJoints, LeavesOutTheViewThatDominatesOneJoint) {
   EXPECT_EQ(robust.usedViewCount(), 4);
   EXPECT_GT(robust.errorPx[1][ankle], 20.0);
   // The other joints are triangulated as before.
-  for (int j = 0; j < kJointCount; ++j)
-    if (j != ankle) EXPECT_LT((robust.skeleton.joints[j] - plain.skeleton.joints[j]).norm(), 1e-9) << j;
+  for (int j = 0; j < kJointCount; ++j) {
+    if (j != ankle) {
+      EXPECT_LT((robust.skeleton.joints[j] - plain.skeleton.joints[j]).norm(), 1e-9) << j;
+    }
+  }
   // With clean views nothing changes.
   cands[1][0].skeleton = jitter(projectSkeleton(rig.cameras[1], truth), 1.0, rng);
   const FusedPose cleanPlain = fusePose(rig, cands, {.method = FusionMethod::BestDetections});

@@ -35,6 +35,51 @@ TEST(Projection, MatchesCvProjectPointsWithDistortion) {
   }
 }
 
+// OpenCV's longer models: rational (8), thin prism (12) and tilted sensor (14 coefficients),
+// forward against cv::projectPoints and inverted against cv::undistortPoints.
+TEST(Projection, LongerDistortionModelsMatchOpenCv) {
+  const Rig rig = test::circleRig(2);
+  const std::vector<std::vector<double>> models = {
+      {-0.2, 0.05, 0.001, -0.0005, 0.01, 0.02, -0.01, 0.005},
+      {-0.2, 0.05, 0.001, -0.0005, 0.01, 0.02, -0.01, 0.005, 0.003, -0.001, 0.002, 0.0005},
+      {-0.2, 0.05, 0.001, -0.0005, 0.01, 0.02, -0.01, 0.005, 0.003, -0.001, 0.002, 0.0005, 0.02, -0.015},
+  };
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (const auto& model : models) {
+    Camera cam = rig.cameras[0];
+    cam.distortion = model;
+    cv::Mat K(3, 3, CV_64F), R(3, 3, CV_64F), rvec, tvec = (cv::Mat_<double>(3, 1) << cam.t.x(), cam.t.y(), cam.t.z());
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        K.at<double>(a, b) = cam.K(a, b);
+        R.at<double>(a, b) = cam.R(a, b);
+      }
+    cv::Rodrigues(R, rvec);
+    std::vector<cv::Point3d> pts;
+    for (int i = 0; i < 40; ++i) pts.emplace_back(u(rng), u(rng), 1 + u(rng));
+    std::vector<cv::Point2d> expected;
+    cv::projectPoints(pts, rvec, tvec, K, model, expected);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const auto px = projectPoint(cam, {pts[i].x, pts[i].y, pts[i].z});
+      ASSERT_TRUE(px);
+      EXPECT_NEAR(px->x(), expected[i].x, 1e-7) << model.size() << " coefficients";
+      EXPECT_NEAR(px->y(), expected[i].y, 1e-7) << model.size() << " coefficients";
+    }
+    std::vector<cv::Point2d> pix;
+    for (int y = 20; y < cam.height; y += 110)
+      for (int x = 20; x < cam.width; x += 120) pix.emplace_back(x, y);
+    std::vector<cv::Point2d> cvNorm;
+    cv::undistortPoints(pix, cvNorm, K, model, cv::noArray(), cv::noArray(),
+                        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 500, 1e-15));
+    for (std::size_t i = 0; i < pix.size(); ++i) {
+      const Eigen::Vector2d n = pixelToNormalized(cam, {pix[i].x, pix[i].y});
+      EXPECT_NEAR(n.x(), cvNorm[i].x, 1e-6) << model.size() << " coefficients";
+      EXPECT_NEAR(n.y(), cvNorm[i].y, 1e-6) << model.size() << " coefficients";
+    }
+  }
+}
+
 TEST(Projection, PointBehindCameraHasNoPixel) {
   const Rig rig = test::circleRig(2);
   const Camera& cam = rig.cameras[0];
