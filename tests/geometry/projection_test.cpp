@@ -10,6 +10,28 @@
 
 using namespace mvreid;
 
+namespace {
+
+// The camera as cv::projectPoints and cv::undistortPoints take it.
+struct OpenCvCamera {
+  cv::Mat K, rvec, tvec;
+};
+OpenCvCamera toOpenCv(const Camera& cam) {
+  OpenCvCamera out;
+  out.K = cv::Mat(3, 3, CV_64F);
+  cv::Mat R(3, 3, CV_64F);
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      out.K.at<double>(a, b) = cam.K(a, b);
+      R.at<double>(a, b) = cam.R(a, b);
+    }
+  cv::Rodrigues(R, out.rvec);
+  out.tvec = (cv::Mat_<double>(3, 1) << cam.t.x(), cam.t.y(), cam.t.z());
+  return out;
+}
+
+}  // namespace
+
 TEST(Projection, MatchesCvProjectPointsWithDistortion) {
   const Rig rig = test::circleRig(4);
   std::mt19937 rng(11);
@@ -17,15 +39,9 @@ TEST(Projection, MatchesCvProjectPointsWithDistortion) {
   for (const auto& cam : rig.cameras) {
     std::vector<cv::Point3d> pts;
     for (int i = 0; i < 50; ++i) pts.emplace_back(u(rng), u(rng), 1 + u(rng));
-    cv::Mat K(3, 3, CV_64F), R(3, 3, CV_64F), rvec, tvec = (cv::Mat_<double>(3, 1) << cam.t.x(), cam.t.y(), cam.t.z());
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) {
-        K.at<double>(a, b) = cam.K(a, b);
-        R.at<double>(a, b) = cam.R(a, b);
-      }
-    cv::Rodrigues(R, rvec);
+    const OpenCvCamera ocv = toOpenCv(cam);
     std::vector<cv::Point2d> expected;
-    cv::projectPoints(pts, rvec, tvec, K, cam.distortion, expected);
+    cv::projectPoints(pts, ocv.rvec, ocv.tvec, ocv.K, cam.distortion, expected);
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const auto px = projectPoint(cam, {pts[i].x, pts[i].y, pts[i].z});
       ASSERT_TRUE(px);
@@ -49,17 +65,11 @@ TEST(Projection, LongerDistortionModelsMatchOpenCv) {
   for (const auto& model : models) {
     Camera cam = rig.cameras[0];
     cam.distortion = model;
-    cv::Mat K(3, 3, CV_64F), R(3, 3, CV_64F), rvec, tvec = (cv::Mat_<double>(3, 1) << cam.t.x(), cam.t.y(), cam.t.z());
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) {
-        K.at<double>(a, b) = cam.K(a, b);
-        R.at<double>(a, b) = cam.R(a, b);
-      }
-    cv::Rodrigues(R, rvec);
+    const OpenCvCamera ocv = toOpenCv(cam);
     std::vector<cv::Point3d> pts;
     for (int i = 0; i < 40; ++i) pts.emplace_back(u(rng), u(rng), 1 + u(rng));
     std::vector<cv::Point2d> expected;
-    cv::projectPoints(pts, rvec, tvec, K, model, expected);
+    cv::projectPoints(pts, ocv.rvec, ocv.tvec, ocv.K, model, expected);
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const auto px = projectPoint(cam, {pts[i].x, pts[i].y, pts[i].z});
       ASSERT_TRUE(px);
@@ -70,7 +80,7 @@ TEST(Projection, LongerDistortionModelsMatchOpenCv) {
     for (int y = 20; y < cam.height; y += 110)
       for (int x = 20; x < cam.width; x += 120) pix.emplace_back(x, y);
     std::vector<cv::Point2d> cvNorm;
-    cv::undistortPoints(pix, cvNorm, K, model, cv::noArray(), cv::noArray(),
+    cv::undistortPoints(pix, cvNorm, ocv.K, model, cv::noArray(), cv::noArray(),
                         cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 500, 1e-15));
     for (std::size_t i = 0; i < pix.size(); ++i) {
       const Eigen::Vector2d n = pixelToNormalized(cam, {pix[i].x, pix[i].y});
@@ -91,9 +101,7 @@ TEST(Projection, PointBehindCameraHasNoPixel) {
 TEST(Projection, UndistortInvertsDistortAndMatchesOpenCv) {
   const Rig rig = test::circleRig(3);
   const Camera& cam = rig.cameras[1];
-  cv::Mat K(3, 3, CV_64F);
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) K.at<double>(a, b) = cam.K(a, b);
+  const cv::Mat K = toOpenCv(cam).K;
   std::vector<cv::Point2d> pix;
   for (int y = 20; y < cam.height; y += 140)
     for (int x = 20; x < cam.width; x += 150) pix.emplace_back(x, y);
