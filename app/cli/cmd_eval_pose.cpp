@@ -37,9 +37,7 @@ void runEvalPose(const EvalPoseOptions& o) {
   std::vector<FusionResults> results;
   for (const auto& path : o.results) {
     FusionResults r = loadFusionResults(path);
-    for (const auto& cam : r.cameras)
-      if (!dataset.cameraIndex(cam))
-        throw Error(path, "camera \"" + cam + "\"", "cameras", "not a camera of the dataset " + o.dataset);
+    checkFusionResultsMatchDataset(r, dataset, path);
     results.push_back(std::move(r));
   }
   const FusionEvaluation ev = evaluateFusionResults(truth, results);

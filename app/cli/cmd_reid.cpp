@@ -69,6 +69,7 @@ void runReid(const ReidCliOptions& o) {
   int unidentified = 0;
   if (!o.results.empty()) {
     const FusionResults results = loadFusionResults(o.results);
+    checkFusionResultsMatchDataset(results, dataset, o.results);
     const auto annotationsPath = dataset.folder / kAnnotationsFileName;
     std::optional<Annotations> annotations;
     if (std::filesystem::exists(annotationsPath)) annotations = loadAnnotations(annotationsPath);

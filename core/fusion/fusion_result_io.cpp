@@ -1,6 +1,7 @@
 #include "fusion/fusion_result_io.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "util/error.hpp"
@@ -101,6 +102,28 @@ FusedPersonRecord makePersonRecord(int index, const FusedPerson& person) {
   return r;
 }
 
+void checkFusionResultsMatchDataset(const FusionResults& results, const Dataset& dataset, const std::string& file) {
+  const std::string of = " of the dataset " + dataset.folder.string();
+  for (const auto& cam : results.cameras)
+    if (!dataset.cameraIndex(cam)) throw Error(file, "camera \"" + cam + "\"", "cameras", "not a camera" + of);
+  for (const auto& f : results.framesets) {
+    const std::string item = "frame-set " + std::to_string(f.frameset);
+    const FrameSet* fs = dataset.findFrameSet(f.frameset);
+    if (!fs) throw Error(file, item, "frameset", "not a frame-set" + of);
+    // Timestamps go through JSON unchanged; a microsecond covers any rounding on the way.
+    if (f.timestamp && std::abs(*f.timestamp - fs->timestamp) > 1e-6) {
+      const auto seconds = [](double t) {
+        char text[64];
+        std::snprintf(text, sizeof text, "%.6f s", t);
+        return std::string(text);
+      };
+      throw Error(file, item, "timestamp",
+                  seconds(*f.timestamp) + ", but the frame-set" + of + " was taken at " + seconds(fs->timestamp) +
+                      ": results of another recording?");
+    }
+  }
+}
+
 Json fusionResultsToJson(const FusionResults& results) {
   Json framesets = Json::array();
   for (const auto& f : results.framesets) {
@@ -131,7 +154,9 @@ Json fusionResultsToJson(const FusionResults& results) {
                         {"search", {{"tuples_evaluated", p.pose.tuplesEvaluated}, {"tuples_total", p.pose.tuplesTotal}}},
                         {"views", std::move(views)}});
     }
-    framesets.push_back({{"frameset", f.frameset}, {"people", std::move(people)}});
+    Json record = {{"frameset", f.frameset}, {"people", std::move(people)}};
+    if (f.timestamp) record["timestamp"] = *f.timestamp;
+    framesets.push_back(std::move(record));
   }
   Json out = {{"schema", kFusionResultsSchema},
               {"version", kFusionResultsVersion},
@@ -203,6 +228,7 @@ FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
     FrameSetFusionRecord f;
     f.frameset = r.integer(fj, "frameset");
     const JsonReader frr(file, "frame-set " + std::to_string(f.frameset));
+    if (fj.contains("timestamp")) f.timestamp = frr.number(fj, "timestamp");
     const Json& people = frr.require(fj, "people");
     if (!people.is_array()) frr.fail("people", "expected an array");
     for (const auto& pj : people) {

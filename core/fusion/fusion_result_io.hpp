@@ -7,7 +7,7 @@
 //
 // {"schema": "mvreid.fusion_results", "version": 1, "dataset": ..., "detector": "simulated",
 //  "detector_options": {...}, "fusion": {"method": "mre", "k": 10, ...}, "cameras": [...],
-//  "complete": true, "framesets": [{"frameset": 0, "people": [{"person": 0, "skeleton3d":
+//  "complete": true, "framesets": [{"frameset": 0, "timestamp": s, "people": [{"person": 0, "skeleton3d":
 //  {"head": [x, y, z] | null, ...}, "total_error_px": ..., "views": {"cam1": {"used": true,
 //  "candidate": 3, "mirrored": false, "centroid": false, "observed": {...}, "reprojected": {...},
 //  "best_detection": {...}, "error_px": {"head": e | null, ...}, "error_sum_px": ...}}}]}]},
@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "dataset/dataset.hpp"
 #include "fusion/floor_plane.hpp"
 #include "fusion/person_association.hpp"
 #include "util/json_file.hpp"
@@ -37,6 +38,9 @@ struct FusedPersonRecord {
 
 struct FrameSetFusionRecord {
   int frameset = 0;
+  // The dataset frame-set's timestamp (seconds), so results cannot be read against another
+  // recording; files written before it was recorded have none.
+  std::optional<double> timestamp;
   std::vector<FusedPersonRecord> people;
 };
 
@@ -57,6 +61,10 @@ struct FusionResults {
 
 // A record from fuseFrameSet's output (best detection = each hypothesis' seed).
 FusedPersonRecord makePersonRecord(int index, const FusedPerson& person);
+
+// Throws Error naming `file` when `results` cannot be of `dataset`: a camera the dataset does
+// not have, a frame-set it does not have, or a frame-set recorded at another time.
+void checkFusionResultsMatchDataset(const FusionResults& results, const Dataset& dataset, const std::string& file);
 
 Json fusionResultsToJson(const FusionResults& results);
 // Throws Error naming `file`, the item (frame-set, person, camera) and the field.

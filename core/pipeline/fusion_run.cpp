@@ -130,6 +130,7 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, c
     }
     FrameSetFusionRecord record;
     record.frameset = fs.index;
+    record.timestamp = fs.timestamp;
     const auto fused = fuseFrameSet(dataset.rig, candidates, options.fusion);
     for (std::size_t p = 0; p < fused.size(); ++p) {
       FusedPersonRecord r = makePersonRecord(static_cast<int>(p), fused[p]);

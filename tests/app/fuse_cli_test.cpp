@@ -126,6 +126,23 @@ TEST_F(FuseCli, BadInputFailsWithAClearMessageAndWritesNothing) {
   EXPECT_NE(r.err.find(fs::path(image).filename().string()), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
 
+  // Results evaluated against another recording of the same cameras and frame-set indices.
+  const fs::path good = dir() / "good.json";
+  r = runCli({"fuse", "--dataset", demo(), "--output", good.string(), "--quiet"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const fs::path later = dir() / "later";
+  fs::copy(demo(), later, fs::copy_options::recursive);
+  Json shifted = readJsonFile(later / kDatasetFileName);
+  for (auto& f : shifted["framesets"]) f["timestamp"] = f["timestamp"].get<double>() + 100.0;
+  writeJsonFileAtomic(later / kDatasetFileName, shifted);
+  r = runCli({"eval-pose", "--dataset", later.string(), "--results", good.string()});
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("frame-set 0: timestamp"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("another recording"), std::string::npos) << r.err;
+  r = runCli({"reid", "--dataset", later.string(), "--gallery", "0", "--results", good.string()});
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("frame-set 0: timestamp"), std::string::npos) << r.err;
+
   r = runCli({"eval-pose", "--dataset", demo(), "--results", (dir() / "missing.json").string()});
   EXPECT_NE(r.exitCode, 0);
   EXPECT_NE(r.err.find("missing.json"), std::string::npos) << r.err;

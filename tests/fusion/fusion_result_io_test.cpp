@@ -30,6 +30,7 @@ FusionResults sampleResults() {
   EXPECT_EQ(people.size(), 1u);
   FrameSetFusionRecord f;
   f.frameset = 7;
+  f.timestamp = 3.5;
   for (std::size_t i = 0; i < people.size(); ++i) f.people.push_back(makePersonRecord(static_cast<int>(i), people[i]));
   f.people.front().sourcePerson[0] = "p1";
   res.framesets.push_back(f);
@@ -52,6 +53,7 @@ TEST(FusionResultIo, RoundTripsThroughAFile) {
   EXPECT_EQ(back.floor->offset, -0.07);
   EXPECT_EQ(back.floor->support, 5);
   ASSERT_NE(back.find(7), nullptr);
+  EXPECT_EQ(back.find(7)->timestamp, 3.5);
   ASSERT_EQ(back.find(7)->people.size(), 1u);
   const auto& a = res.framesets[0].people[0];
   const auto& b = back.find(7)->people[0];
@@ -74,6 +76,35 @@ TEST(FusionResultIo, RoundTripsThroughAFile) {
       EXPECT_EQ(b.bestDetection[v]->joints[j], a.bestDetection[v]->joints[j]);
     }
   }
+}
+
+// Results name their cameras, frame-sets and the times these were taken: read against another
+// dataset they fail, naming what does not fit.
+TEST(FusionResultIo, ResultsOfAnotherRecordingAreRefused) {
+  FusionResults res = sampleResults();
+  Dataset d;
+  d.folder = "/data/recording";
+  d.cameras = res.cameras;
+  for (int i : {6, 7}) d.framesets.push_back({i, 0.5 * i, {}});
+  auto message = [&] {
+    try {
+      checkFusionResultsMatchDataset(res, d, "fused.json");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(), "no error");
+  d.framesets[1].timestamp = 9.5;
+  EXPECT_NE(message().find("fused.json: frame-set 7: timestamp: 3.500000 s, but the frame-set of the dataset "
+                           "/data/recording was taken at 9.500000 s"), std::string::npos) << message();
+  res.framesets[0].timestamp.reset();  // a file from before timestamps were recorded
+  EXPECT_EQ(message(), "no error");
+  d.framesets.pop_back();
+  EXPECT_NE(message().find("frame-set 7: frameset: not a frame-set of the dataset"), std::string::npos) << message();
+  d.framesets.push_back({7, 3.5, {}});
+  d.cameras.back() = "camX";
+  EXPECT_NE(message().find("camera \"" + res.cameras.back() + "\": cameras: not a camera"), std::string::npos) << message();
 }
 
 TEST(FusionResultIo, BadFilesNameTheField) {
