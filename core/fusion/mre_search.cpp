@@ -15,6 +15,7 @@
 #include "geometry/projection.hpp"
 #include "geometry/triangulation.hpp"
 #include "util/error.hpp"
+#include "util/progress.hpp"
 
 namespace mvreid {
 namespace {
@@ -192,14 +193,19 @@ double fullObjective(const Problem& p, const std::vector<int>& choice) {
   return total;
 }
 
-MreSearchResult bruteForce(const Problem& p) {
+// Tuples between two looks at the cancel flag: microseconds of work each.
+constexpr std::size_t kCancelCheckInterval = 4096;
+
+bool cancelRequested(const std::atomic<bool>* cancel) { return cancel && cancel->load(std::memory_order_relaxed); }
+
+MreSearchResult bruteForce(const Problem& p, const std::atomic<bool>* cancel) {
   MreSearchResult r;
   std::vector<int> choice(p.m, 0);
   r.objectivePx = kInf;
   std::vector<int> best = choice;
   while (true) {
     const double e = fullObjective(p, choice);
-    ++r.evaluated;
+    if (++r.evaluated % kCancelCheckInterval == 0 && cancelRequested(cancel)) throw Cancelled();
     if (e < r.objectivePx) {
       r.objectivePx = e;
       best = choice;
@@ -292,12 +298,15 @@ public:
   // One worker's share: the candidates of the first view at positions worker, worker + workers,
   // ... of their bound order. `shared` is the smallest objective any worker has found so far;
   // pruning against it stays exact because it is the value of a real tuple.
-  void run(int worker, int workers, std::atomic<double>* shared) {
+  // A set `cancel` makes every worker unwind; the caller throws.
+  void run(int worker, int workers, std::atomic<double>* shared, const std::atomic<bool>* cancel) {
     worker_ = worker;
     workers_ = workers;
     shared_ = shared;
+    cancel_ = cancel;
     dfs(0, 0.0);
   }
+  bool stopped() const { return stopped_; }
 
   // A good tuple first (coordinate descent from the best-score tuple) so the bound bites early.
   void initialUpperBound() {
@@ -388,6 +397,7 @@ private:
   }
 
   void dfs(int d, double assigned) {
+    if (stopped_) return;
     if (d == m_) {
       leaf();
       return;
@@ -401,6 +411,7 @@ private:
       return accD[x] + suffix_[d][x] < accD[y] + suffix_[d][y];
     });
     for (std::size_t position = 0; position < order.size(); ++position) {
+      if (stopped_) return;
       if (d == 0 && static_cast<int>(position % workers_) != worker_) continue;
       const int c = order[position];
       const double assignedNext = assigned + accD[c];
@@ -444,7 +455,10 @@ private:
   }
 
   void leaf() {
-    ++evaluated_;
+    if (++evaluated_ % kCancelCheckInterval == 0 && cancelRequested(cancel_)) {
+      stopped_ = true;
+      return;
+    }
     // Per-joint bounds of this tuple let the exact evaluation stop as soon as it cannot win.
     const PerJoint<double>& jb = jointAcc_[m_];
     double remaining = 0.0;
@@ -487,26 +501,32 @@ private:
   std::size_t evaluated_ = 0;
   int worker_ = 0, workers_ = 1;
   std::atomic<double>* shared_ = nullptr;
+  const std::atomic<bool>* cancel_ = nullptr;
+  bool stopped_ = false;
 };
 
 // Below this many tuples a second thread costs more than it saves.
 constexpr std::size_t kParallelTuples = 20000;
 
-MreSearchResult prunedSearch(const Problem& p, int threads, std::size_t total) {
+MreSearchResult prunedSearch(const Problem& p, int threads, std::size_t total, const std::atomic<bool>* cancel) {
   PrunedSearch first(p);
   first.initialUpperBound();
   const int workers = total >= kParallelTuples ? std::clamp(threads, 1, std::max(1, p.counts[0])) : 1;
   if (workers == 1) {
-    first.run(0, 1, nullptr);
+    first.run(0, 1, nullptr, cancel);
+    if (first.stopped()) throw Cancelled();
     return first.result();
   }
   std::atomic<double> shared{first.result().objectivePx};
   std::vector<PrunedSearch> others(workers - 1, first);
   for (auto& o : others) o.resetEvaluated();
   std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back([&, w] { others[w - 1].run(w, workers, &shared); });
-  first.run(0, workers, &shared);
+  for (int w = 1; w < workers; ++w) pool.emplace_back([&, w] { others[w - 1].run(w, workers, &shared, cancel); });
+  first.run(0, workers, &shared, cancel);
   for (auto& t : pool) t.join();
+  // Exceptions stay on this thread: the workers only stop.
+  if (first.stopped() || std::any_of(others.begin(), others.end(), [](const PrunedSearch& o) { return o.stopped(); }))
+    throw Cancelled();
   MreSearchResult r = first.result();
   for (const auto& o : others) {
     const MreSearchResult x = o.result();
@@ -545,7 +565,7 @@ double pixelsPerRadianLowerBound(const Camera& camera) {
 }
 
 MreSearchResult searchMinimumReprojectionError(const Rig& rig, const std::vector<std::vector<Skeleton2D>>& perView,
-                                               MreSearchMode mode, int threads) {
+                                               MreSearchMode mode, int threads, const std::atomic<bool>* cancel) {
   const Problem p = buildProblem(rig, perView);
   MreSearchResult r;
   r.total = p.m ? 1 : 0;
@@ -557,9 +577,9 @@ MreSearchResult searchMinimumReprojectionError(const Rig& rig, const std::vector
     inner.objectivePx = 0.0;
     inner.evaluated = p.m ? 1 : 0;
   } else if (mode == MreSearchMode::BruteForce) {
-    inner = bruteForce(p);
+    inner = bruteForce(p, cancel);
   } else {
-    inner = prunedSearch(p, threads, r.total);
+    inner = prunedSearch(p, threads, r.total, cancel);
   }
   r.objectivePx = inner.objectivePx;
   r.evaluated = inner.evaluated;

@@ -27,6 +27,7 @@
 // minimise their pixel sum, and the point of a completed tuple can lower it. What is valid,
 // min over X of the assigned views' pixel sum, has no cheap certified value.
 
+#include <atomic>
 #include <cstddef>
 #include <vector>
 
@@ -52,9 +53,11 @@ struct MreSearchResult {
 // of the tuples. Throws Error when perView does not have one entry per camera. The pruned search
 // shares large spaces among `threads` threads (the first view's candidates dealt out in turn,
 // one incumbent for all); the result does not depend on it: ties go to the lexicographically
-// smallest tuple, as in brute force.
+// smallest tuple, as in brute force. A set `cancel` stops the search within a few thousand
+// tuples with Cancelled (large spaces take seconds).
 MreSearchResult searchMinimumReprojectionError(const Rig& rig, const std::vector<std::vector<Skeleton2D>>& perView,
-                                               MreSearchMode mode = MreSearchMode::Pruned, int threads = 1);
+                                               MreSearchMode mode = MreSearchMode::Pruned, int threads = 1,
+                                               const std::atomic<bool>* cancel = nullptr);
 
 // The objective for one tuple (`choice[v]` = -1 leaves view v out), computed like the search does.
 double reprojectionObjective(const Rig& rig, const std::vector<std::vector<Skeleton2D>>& perView,

@@ -48,10 +48,10 @@ std::vector<int> topIndices(const ViewCandidates& candidates, int k) {
 }
 
 FusedPose searchAndTriangulate(const Rig& rig, const std::vector<Expanded>& views, MreSearchMode mode,
-                               FusionMethod method, int threads = 1) {
+                               FusionMethod method, int threads = 1, const std::atomic<bool>* cancel = nullptr) {
   std::vector<std::vector<Skeleton2D>> perView(views.size());
   for (std::size_t v = 0; v < views.size(); ++v) perView[v] = views[v].skeletons;
-  const MreSearchResult r = searchMinimumReprojectionError(rig, perView, mode, threads);
+  const MreSearchResult r = searchMinimumReprojectionError(rig, perView, mode, threads, cancel);
   std::vector<Skeleton2D> observed(views.size());
   std::vector<CandidateChoice> chosen(views.size());
   int used = 0, mirrored = 0;
@@ -163,12 +163,13 @@ FusedPose fuseClusterCentroids(const Rig& rig, const std::vector<ViewCandidates>
 }
 
 FusedPose fuseMinimumReprojectionError(const Rig& rig, const std::vector<ViewCandidates>& candidates, int k,
-                                       bool flipAware, MreSearchMode search, int searchThreads) {
+                                       bool flipAware, MreSearchMode search, int searchThreads,
+                                       const std::atomic<bool>* cancel) {
   checkViews(rig, candidates);
   std::vector<Expanded> views(candidates.size());
   for (std::size_t v = 0; v < candidates.size(); ++v)
     views[v] = expand(candidates[v], topIndices(candidates[v], k), flipAware);
-  return searchAndTriangulate(rig, views, search, FusionMethod::MinimumReprojectionError, searchThreads);
+  return searchAndTriangulate(rig, views, search, FusionMethod::MinimumReprojectionError, searchThreads, cancel);
 }
 
 namespace {
@@ -228,9 +229,9 @@ FusedPose fusePoseViews(const Rig& rig, const std::vector<ViewCandidates>& candi
       case FusionMethod::BestDetections: return fuseBestDetections(rig, c, o.flipAware);
       case FusionMethod::ClusterCentroids: return fuseClusterCentroids(rig, c, o.k);
       case FusionMethod::MinimumReprojectionError:
-        return fuseMinimumReprojectionError(rig, c, o.k, o.flipAware, o.search, o.searchThreads);
+        return fuseMinimumReprojectionError(rig, c, o.k, o.flipAware, o.search, o.searchThreads, o.cancel);
     }
-    return fuseMinimumReprojectionError(rig, c, o.k, o.flipAware, o.search, o.searchThreads);
+    return fuseMinimumReprojectionError(rig, c, o.k, o.flipAware, o.search, o.searchThreads, o.cancel);
   };
   FusedPose pose = run(candidates);
   if (!o.robust || pose.usedViewCount() < 3) return pose;

@@ -5,6 +5,7 @@
 // also enters with left and right exchanged, since the detector cannot tell front from back)
 // and robust (a view whose error dominates is dropped when at least three views are used).
 
+#include <atomic>
 #include <vector>
 
 #include "fusion/fused_pose.hpp"
@@ -30,6 +31,8 @@ struct FusionOptions {
   bool robustJoints = false;
   MreSearchMode search = MreSearchMode::Pruned;
   int searchThreads = 2;  // threads of a large pruned search; the result does not depend on them
+  // When set, a long MRE search stops with Cancelled (runs pass their Progress::cancel).
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 Json fusionOptionsToJson(const FusionOptions& options);
@@ -47,7 +50,7 @@ FusedPose fuseBestDetections(const Rig& rig, const std::vector<ViewCandidates>& 
 FusedPose fuseClusterCentroids(const Rig& rig, const std::vector<ViewCandidates>& candidates, int k = 0);
 FusedPose fuseMinimumReprojectionError(const Rig& rig, const std::vector<ViewCandidates>& candidates, int k = 0,
                                        bool flipAware = false, MreSearchMode search = MreSearchMode::Pruned,
-                                       int searchThreads = 1);
+                                       int searchThreads = 1, const std::atomic<bool>* cancel = nullptr);
 
 // The method of `options`, then the robust step if asked for. Throws Error when `candidates`
 // does not have one entry per camera.

@@ -106,6 +106,8 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, c
   const bool save = !options.output.empty();
   if (save) saveFusionResults(results, options.output);  // a valid (empty) file from the start
 
+  FrameSetFusionOptions fusion = options.fusion;
+  fusion.fusion.cancel = progress.cancel;  // large MRE searches take seconds per person
   for (std::size_t i = 0; i < selected.size(); ++i) {
     const FrameSet& fs = *selected[i];
     progress(i, selected.size(), "frame-set " + std::to_string(fs.index));
@@ -131,7 +133,13 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, c
     FrameSetFusionRecord record;
     record.frameset = fs.index;
     record.timestamp = fs.timestamp;
-    const auto fused = fuseFrameSet(dataset.rig, candidates, options.fusion);
+    std::vector<FusedPerson> fused;
+    try {
+      fused = fuseFrameSet(dataset.rig, candidates, fusion);
+    } catch (const Cancelled&) {
+      run.cancelled = true;
+      return run;
+    }
     for (std::size_t p = 0; p < fused.size(); ++p) {
       FusedPersonRecord r = makePersonRecord(static_cast<int>(p), fused[p]);
       for (std::size_t v = 0; v < owner.size(); ++v) {

@@ -1,10 +1,12 @@
 #include "fusion/mre_search.hpp"
 
+#include <atomic>
 #include <random>
 
 #include <gtest/gtest.h>
 
 #include "fusion/fused_pose.hpp"
+#include "fusion/pose_fusion.hpp"
 #include "fusion/synthetic_rig.hpp"
 #include "util/error.hpp"
 
@@ -123,6 +125,29 @@ TEST(MreSearch, PixelsPerRadianBoundOfAPinholeIsTheSmallerFocalLength) {
   const double g = pixelsPerRadianLowerBound(c);
   EXPECT_LT(g, 650.0);
   EXPECT_GT(g, 200.0);
+}
+
+// A raised cancel flag stops every search mode, on one thread and on two, and reaches the
+// search through fusePose's options, so a run's cancel interrupts a large space too.
+TEST(MreSearch, CancelStopsTheSearch) {
+  std::mt19937 rng(8);
+  const Rig rig = circleRig(5);
+  const auto perView = randomInstance(rig, 10, rng, 4.0);  // 1e5 tuples
+  std::atomic<bool> cancel{true};
+  EXPECT_THROW(searchMinimumReprojectionError(rig, perView, MreSearchMode::BruteForce, 1, &cancel), Cancelled);
+  EXPECT_THROW(searchMinimumReprojectionError(rig, perView, MreSearchMode::Pruned, 1, &cancel), Cancelled);
+  EXPECT_THROW(searchMinimumReprojectionError(rig, perView, MreSearchMode::Pruned, 2, &cancel), Cancelled);
+  std::vector<ViewCandidates> candidates(perView.size());
+  for (std::size_t v = 0; v < perView.size(); ++v)
+    for (std::size_t c = 0; c < perView[v].size(); ++c)
+      candidates[v].push_back({perView[v][c], 1.0 - 0.01 * static_cast<double>(c), {}, 0});
+  FusionOptions options;
+  options.cancel = &cancel;
+  EXPECT_THROW(fusePose(rig, candidates, options), Cancelled);
+  // Lowered, the same search runs to the brute-force answer.
+  cancel = false;
+  const auto pruned = searchMinimumReprojectionError(rig, perView, MreSearchMode::Pruned, 2, &cancel);
+  EXPECT_EQ(pruned.choice, searchMinimumReprojectionError(rig, perView, MreSearchMode::BruteForce).choice);
 }
 
 TEST(MreSearch, WrongNumberOfViewsIsAnError) {
