@@ -258,10 +258,6 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <source>PBD error (px)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>Fused error (px)</source>
         <translation type="unfinished" />
     </message>
@@ -287,10 +283,6 @@
     </message>
     <message>
         <source>Pose error per picture (eq. 4.1)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Single-camera best detection</source>
         <translation type="unfinished" />
     </message>
     <message>
@@ -343,6 +335,26 @@
     </message>
     <message>
         <source>Robust joints (per joint, drop a dominating view)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Best detection (px)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>simulated</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>PBD</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Best detection, %1 (px)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Single-camera best detection (%1)</source>
         <translation type="unfinished" />
     </message>
 </context>

@@ -258,10 +258,6 @@
         <translation>Frame-set</translation>
     </message>
     <message>
-        <source>PBD error (px)</source>
-        <translation>Errore PBD (px)</translation>
-    </message>
-    <message>
         <source>Fused error (px)</source>
         <translation>Errore fuso (px)</translation>
     </message>
@@ -288,10 +284,6 @@
     <message>
         <source>Pose error per picture (eq. 4.1)</source>
         <translation>Errore di posa per immagine (eq. 4.1)</translation>
-    </message>
-    <message>
-        <source>Single-camera best detection</source>
-        <translation>Miglior rilevamento a telecamera singola</translation>
     </message>
     <message>
         <source>Fused (%1)</source>
@@ -344,6 +336,26 @@
     <message>
         <source>Robust joints (per joint, drop a dominating view)</source>
         <translation>Articolazioni robuste (per articolazione, scarta una vista dominante)</translation>
+    </message>
+    <message>
+        <source>Best detection (px)</source>
+        <translation>Miglior rilevamento (px)</translation>
+    </message>
+    <message>
+        <source>simulated</source>
+        <translation>simulato</translation>
+    </message>
+    <message>
+        <source>PBD</source>
+        <translation>PBD</translation>
+    </message>
+    <message>
+        <source>Best detection, %1 (px)</source>
+        <translation>Miglior rilevamento, %1 (px)</translation>
+    </message>
+    <message>
+        <source>Single-camera best detection (%1)</source>
+        <translation>Miglior rilevamento a telecamera singola (%1)</translation>
     </message>
 </context>
 <context>

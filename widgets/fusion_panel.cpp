@@ -24,6 +24,7 @@
 #include <QVBoxLayout>
 #include <QtConcurrent>
 
+#include "dataset/simulated_detector.hpp"
 #include "fusion/fusion_evaluation.hpp"
 #include "pipeline/fusion_run.hpp"
 
@@ -142,7 +143,7 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   auto* split = new QSplitter(Qt::Horizontal, this);
   table_ = new QTableWidget(this);
   table_->setColumnCount(4);
-  table_->setHorizontalHeaderLabels({tr("Frame-set"), tr("PBD error (px)"), tr("Fused error (px)"), tr("MRE reprojection (px)")});
+  table_->setHorizontalHeaderLabels({tr("Frame-set"), tr("Best detection (px)"), tr("Fused error (px)"), tr("MRE reprojection (px)")});
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   table_->verticalHeader()->hide();
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -264,6 +265,9 @@ void FusionPanel::showOutput() {
   progress_->setValue(progress_->maximum());
   const PoseEvaluationReport& rep = output_->report;
   const std::string fusedName = fusionSeriesName(output_->results);
+  // The single-camera baseline is the detector's best candidate: say which detector.
+  const QString detector = output_->results.detector == kSimulatedDetectorName ? tr("simulated") : tr("PBD");
+  table_->setHorizontalHeaderItem(1, new QTableWidgetItem(tr("Best detection, %1 (px)").arg(detector)));
   // Per frame-set means of the per-picture series.
   struct Sums {
     double pbd = 0, fused = 0, mre = 0;
@@ -307,7 +311,7 @@ void FusionPanel::showOutput() {
     }
     chart->addSeries(line);
   };
-  addSeries(pbd, tr("Single-camera best detection"), QColor(31, 119, 180));
+  addSeries(pbd, tr("Single-camera best detection (%1)").arg(detector), QColor(31, 119, 180));
   addSeries(fused, tr("Fused (%1)").arg(QString::fromStdString(fusedName)), QColor(214, 39, 40));
   if (!rep.reprojectionErrorPx.empty()) addSeries(&rep.reprojectionErrorPx, tr("MRE reprojection error"), QColor(44, 160, 44));
   chart->createDefaultAxes();

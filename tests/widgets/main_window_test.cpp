@@ -234,6 +234,8 @@ private slots:
     QVERIFY(panel->output());
     QVERIFY2(panel->output()->error.isEmpty(), qPrintable(panel->output()->error));
     QCOMPARE(panel->table()->rowCount(), static_cast<int>(w.dataset()->framesets.size()));
+    // The single-camera baseline names its detector: simulated here, never "PBD".
+    QCOMPARE(panel->table()->horizontalHeaderItem(1)->text(), QStringLiteral("Best detection, simulated (px)"));
     QCOMPARE(panel->chart()->chart()->series().size(), 3);  // single camera, fused, MRE reprojection
 
     QVERIFY(!panel->runOptions().fusion.fusion.robustJoints);
