@@ -496,7 +496,9 @@ bool MainWindow::openDataset(const QString& folder, QString* error) {
       setCurrentFrameSet(dataset_->framesets.front().index);
     }
     rememberDataset(QFileInfo(folder).absoluteFilePath());
-    statusBar()->showMessage(tr("Opened dataset %1").arg(folder), 5000);
+    statusBar()->showMessage(dataset_->isSynthetic() ? tr("Opened dataset %1 (%2)").arg(folder, QString::fromStdString(dataset_->synthetic))
+                                                     : tr("Opened dataset %1").arg(folder),
+                             5000);
     return true;
   } catch (const std::exception& e) {
     return openFailed(e, error);

@@ -7,6 +7,7 @@
 #include <QLineSeries>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QStandardPaths>
 #include <QUndoStack>
@@ -54,6 +55,9 @@ private slots:
     MainWindow w;
     QString error;
     QVERIFY2(test::showWithDataset(w, demo_, &error), qPrintable(error));
+    // The demo is labelled as synthetic wherever it is named.
+    QVERIFY2(w.statusBar()->currentMessage().endsWith(QStringLiteral("(synthetic demo)")), qPrintable(w.statusBar()->currentMessage()));
+    QVERIFY(w.windowTitle().contains(QStringLiteral("synthetic demo")));
     QCOMPARE(w.cameraViewCount(), w.rig().cameras.size());
     const int fs = w.dataset()->framesets[1].index;
     w.setCurrentFrameSet(fs);
