@@ -43,7 +43,6 @@ private:
 }  // namespace
 
 void checkSimulatedDetectorOptions(const SimulatedDetectorOptions& o) {
-  if (o.k < 1) throw Error("", "", "--k", "expected at least 1 candidate per view");
   const auto probability = [](double value, const char* option) {
     if (!(value >= 0 && value <= 1))
       throw Error("", "", option, "expected a probability in [0, 1] but got " + std::to_string(value));

@@ -24,9 +24,9 @@ struct SimulatedDetectorOptions {
 
 Json simulatedDetectorOptionsToJson(const SimulatedDetectorOptions& options);
 
-// Throws Error naming the command-line option (--k, --noise, --swap, --outlier) for options
-// no simulation can use: fewer than one candidate, a negative or non-finite noise,
-// probabilities outside [0, 1].
+// Throws Error naming the command-line option (--noise, --swap, --outlier) for options no
+// simulation can use: a negative or non-finite noise, probabilities outside [0, 1]. k is the
+// caller's (a fusion run takes its own).
 void checkSimulatedDetectorOptions(const SimulatedDetectorOptions& options);
 
 // Candidates for one person in one view from its ground-truth skeleton (invalid joints stay

@@ -45,9 +45,7 @@ FusionDetector fusionDetectorFromName(std::string_view name, const std::string& 
 void checkFusionRunOptions(const FusionRunOptions& options) {
   if (options.fusion.fusion.k < 1) throw Error("", "", "--k", "expected at least 1 candidate per view");
   if (options.detector == FusionDetector::Simulated) {
-    SimulatedDetectorOptions simulated = options.simulated;
-    simulated.k = options.fusion.fusion.k;
-    checkSimulatedDetectorOptions(simulated);
+    checkSimulatedDetectorOptions(options.simulated);  // its k is the run's, checked above
     return;
   }
   if (options.model.empty()) throw Error("", "", "--model", "--detector pbd needs --model MODEL.mat");
