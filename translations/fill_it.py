@@ -95,7 +95,6 @@ IT = {
     "%1 - mvreid studio": "%1 - mvreid studio",
     "Opened calibration %1": "Aperta la calibrazione %1",
     "Opened dataset %1": "Aperto il dataset %1",
-    "Opened dataset %1 (%2)": "Aperto il dataset %1 (%2)",
     "No demo dataset in %1 and no Panoptic demo calibration at %2": "Nessun dataset demo in %1 e nessuna calibrazione demo Panoptic in %2",
     "Cannot read image %1": "Impossibile leggere l'immagine %1",
     "Frame-set %1": "Frame-set %1",

@@ -676,10 +676,6 @@
         <source>Detection picked: choose its identity and press I</source>
         <translation type="unfinished" />
     </message>
-    <message>
-        <source>Opened dataset %1 (%2)</source>
-        <translation type="unfinished" />
-    </message>
 </context>
 <context>
     <name>mvreid::MatchingPanel</name>

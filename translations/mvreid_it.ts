@@ -676,10 +676,6 @@
         <source>Detection picked: choose its identity and press I</source>
         <translation>Rilevamento scelto: scegli la sua identità e premi I</translation>
     </message>
-    <message>
-        <source>Opened dataset %1 (%2)</source>
-        <translation>Aperto il dataset %1 (%2)</translation>
-    </message>
 </context>
 <context>
     <name>mvreid::MatchingPanel</name>

@@ -483,9 +483,9 @@ bool MainWindow::openDataset(const QString& folder, QString* error) {
     candidates_->clear();
     person_ = personBox_->itemData(0).toString().toStdString();
 
-    QString title = QString::fromStdString(dataset_->name.empty() ? dir.filename().string() : dataset_->name);
-    if (dataset_->isSynthetic()) title += QStringLiteral(" (") + QString::fromStdString(dataset_->synthetic) + ')';
-    showRig(dataset_->rig, title);
+    // The synthetic label goes wherever the dataset is named.
+    const QString label = dataset_->isSynthetic() ? QStringLiteral(" (") + QString::fromStdString(dataset_->synthetic) + ')' : QString();
+    showRig(dataset_->rig, QString::fromStdString(dataset_->name.empty() ? dir.filename().string() : dataset_->name) + label);
     browser_->setDataset(dataset_.get());
     fusion_->setDataset(dataset_.get(), &session_->annotations());
     matching_->setDataset(dataset_.get(), &session_->annotations());
@@ -496,9 +496,7 @@ bool MainWindow::openDataset(const QString& folder, QString* error) {
       setCurrentFrameSet(dataset_->framesets.front().index);
     }
     rememberDataset(QFileInfo(folder).absoluteFilePath());
-    statusBar()->showMessage(dataset_->isSynthetic() ? tr("Opened dataset %1 (%2)").arg(folder, QString::fromStdString(dataset_->synthetic))
-                                                     : tr("Opened dataset %1").arg(folder),
-                             5000);
+    statusBar()->showMessage(tr("Opened dataset %1").arg(folder + label), 5000);
     return true;
   } catch (const std::exception& e) {
     return openFailed(e, error);
