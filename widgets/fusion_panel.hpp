@@ -18,7 +18,7 @@
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
 #include "eval/pose_evaluation.hpp"
-#include "fusion/fusion_result_io.hpp"
+#include "fusion/fusion_result.hpp"
 #include "pipeline/fusion_run.hpp"
 #include "util/progress.hpp"
 

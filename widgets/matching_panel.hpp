@@ -18,7 +18,7 @@
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
 #include "features/descriptor.hpp"
-#include "fusion/fusion_result_io.hpp"
+#include "fusion/fusion_result.hpp"
 #include "reid/reid_evaluation.hpp"
 #include "reid/signature_matching.hpp"
 #include "skeleton/skeleton.hpp"

@@ -9,6 +9,7 @@
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
 #include "fusion/fusion_evaluation.hpp"
+#include "fusion/fusion_result_io.hpp"
 #include "util/error.hpp"
 #include "util/json_file.hpp"
 

@@ -10,6 +10,7 @@
 #include "cli/command.hpp"
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
+#include "fusion/fusion_result_io.hpp"
 #include "reid/dataset_observations.hpp"
 #include "reid/reid_evaluation.hpp"
 #include "util/error.hpp"

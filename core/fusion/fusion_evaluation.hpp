@@ -9,7 +9,7 @@
 
 #include "dataset/annotations.hpp"
 #include "eval/pose_evaluation.hpp"
-#include "fusion/fusion_result_io.hpp"
+#include "fusion/fusion_result.hpp"
 
 namespace mvreid {
 

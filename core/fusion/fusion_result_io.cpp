@@ -77,53 +77,6 @@ bool readBool(const JsonReader& r, const Json& obj, const std::string& field, bo
 
 }  // namespace
 
-const FrameSetFusionRecord* FusionResults::find(int frameset) const {
-  for (const auto& f : framesets)
-    if (f.frameset == frameset) return &f;
-  return nullptr;
-}
-
-std::vector<Skeleton3D> FusionResults::skeletons() const {
-  std::vector<Skeleton3D> out;
-  for (const auto& f : framesets)
-    for (const auto& p : f.people) out.push_back(p.pose.skeleton);
-  return out;
-}
-
-FusedPersonRecord makePersonRecord(int index, const FusedPerson& person) {
-  FusedPersonRecord r;
-  r.person = index;
-  r.pose = person.pose;
-  r.associationErrorFraction = person.track.errorFraction;
-  r.bestDetection.resize(person.candidates.size());
-  r.sourcePerson.resize(person.candidates.size());
-  for (std::size_t v = 0; v < person.candidates.size(); ++v)
-    if (!person.candidates[v].empty()) r.bestDetection[v] = person.candidates[v].front().skeleton;
-  return r;
-}
-
-void checkFusionResultsMatchDataset(const FusionResults& results, const Dataset& dataset, const std::string& file) {
-  const std::string of = " of the dataset " + dataset.folder.string();
-  for (const auto& cam : results.cameras)
-    if (!dataset.cameraIndex(cam)) throw Error(file, "camera \"" + cam + "\"", "cameras", "not a camera" + of);
-  for (const auto& f : results.framesets) {
-    const std::string item = "frame-set " + std::to_string(f.frameset);
-    const FrameSet* fs = dataset.findFrameSet(f.frameset);
-    if (!fs) throw Error(file, item, "frameset", "not a frame-set" + of);
-    // Timestamps go through JSON unchanged; a microsecond covers any rounding on the way.
-    if (f.timestamp && std::abs(*f.timestamp - fs->timestamp) > 1e-6) {
-      const auto seconds = [](double t) {
-        char text[64];
-        std::snprintf(text, sizeof text, "%.6f s", t);
-        return std::string(text);
-      };
-      throw Error(file, item, "timestamp",
-                  seconds(*f.timestamp) + ", but the frame-set" + of + " was taken at " + seconds(fs->timestamp) +
-                      ": results of another recording?");
-    }
-  }
-}
-
 Json fusionResultsToJson(const FusionResults& results) {
   Json framesets = Json::array();
   for (const auto& f : results.framesets) {

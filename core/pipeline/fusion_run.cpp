@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 
+#include "fusion/fusion_result_io.hpp"
 #include "pose/parts_detector.hpp"
 #include "pose/parts_model.hpp"
 #include "util/error.hpp"

@@ -15,7 +15,7 @@
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
 #include "dataset/simulated_detector.hpp"
-#include "fusion/fusion_result_io.hpp"
+#include "fusion/fusion_result.hpp"
 #include "fusion/person_association.hpp"
 #include "pose/parts_detector.hpp"
 #include "util/progress.hpp"

@@ -11,7 +11,7 @@
 
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
-#include "fusion/fusion_result_io.hpp"
+#include "fusion/fusion_result.hpp"
 #include "reid/reid_evaluation.hpp"
 
 namespace mvreid {

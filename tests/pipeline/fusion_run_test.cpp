@@ -13,6 +13,7 @@
 #include "dataset/ground_truth.hpp"
 #include "dataset/synthetic_demo.hpp"
 #include "fusion/fusion_evaluation.hpp"
+#include "fusion/fusion_result_io.hpp"
 #include "support/test_support.hpp"
 #include "util/error.hpp"
 

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dataset/synthetic_demo.hpp"
+#include "fusion/fusion_result_io.hpp"
 #include "reid/dataset_observations.hpp"
 #include "support/test_support.hpp"
 #include "util/error.hpp"

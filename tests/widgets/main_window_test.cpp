@@ -14,6 +14,7 @@
 #include <QtTest>
 
 #include "dataset/synthetic_demo.hpp"
+#include "fusion/fusion_result_io.hpp"
 #include "geometry/projection.hpp"
 #include "geometry/triangulation.hpp"
 #include "widget_test_support.hpp"
