@@ -1,31 +1,58 @@
 // mvreid demo: writes the built-in synthetic demo dataset (labelled "synthetic demo").
 
 #include <chrono>
+#include <cstdio>
 #include <iostream>
 
 #include "cli/command.hpp"
-#include "dataset/synthetic_demo.hpp"
+#include "synthetic/demo_people.hpp"
+#include "synthetic/demo_rig.hpp"
+#include "synthetic/synthetic_demo.hpp"
+#include "util/error.hpp"
 
 namespace mvreid::cli {
 namespace {
 
+// "WxH" into the demo's image size.
+void parseSize(const std::string& text, DemoOptions& demo) {
+  int width = 0, height = 0;
+  char x = 0, rest = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &rest) != 3 || (x != 'x' && x != 'X') ||
+      width < 64 || height < 48 || width > 8192 || height > 8192)
+    throw Error("", "", "--size", "expected WIDTHxHEIGHT from 64x48 to 8192x8192 but got \"" + text + "\"");
+  demo.width = width;
+  demo.height = height;
+}
+
 void setupDemo(CLI::App& app) {
   struct Options {
-    std::string output;
-    std::uint64_t seed = 1;
-    int framesets = 20;
+    std::string output, size;
     bool quiet = false;
+    DemoOptions demo;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("demo", "Generate the built-in synthetic demo dataset (3 cameras, 4 people)");
+  CLI::App* cmd = app.add_subcommand(
+      "demo", "Generate the built-in synthetic demo dataset (by default 3 cameras, 4 people, 20 frame-sets, 640x480)");
   cmd->add_option("--output,-o", options->output, "Dataset folder to write (must be empty, new, or a dataset)")->required();
-  cmd->add_option("--seed", options->seed, "Random seed (the demo is deterministic for a seed)")->check(wholeNumberAtLeast(0));
-  cmd->add_option("--framesets", options->framesets, "Number of frame-sets (2 per second)")->check(CLI::Range(1, 10000));
+  cmd->add_option("--seed", options->demo.seed, "Random seed (the demo is deterministic for a seed)")
+      ->check(wholeNumberAtLeast(0))
+      ->capture_default_str();
+  cmd->add_option("--cameras", options->demo.cameras,
+                  "Cameras around the room, all seeing the floor (up to 3: the classic demo's)")
+      ->check(CLI::Range(1, synthetic::kMaxDemoCameras))
+      ->capture_default_str();
+  cmd->add_option("--people", options->demo.people,
+                  "People walking (up to 4: each in a quarter of the room; more: a crowd on two ovals)")
+      ->check(CLI::Range(1, synthetic::kMaxDemoPeople))
+      ->capture_default_str();
+  cmd->add_option("--framesets", options->demo.framesets, "Number of frame-sets (2 per second)")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  cmd->add_option("--size", options->size, "Image size WIDTHxHEIGHT (default 640x480; the field of view stays)");
   cmd->add_flag("--quiet,-q", options->quiet, "No progress on stderr");
   cmd->callback([options] {
-    DemoOptions demo;
-    demo.seed = options->seed;
-    demo.framesets = options->framesets;
+    DemoOptions demo = options->demo;
+    if (!options->size.empty()) parseSize(options->size, demo);
     Progress progress;
     if (!options->quiet) {
       progress.report = [](std::size_t done, std::size_t total, const std::string& label) {
@@ -42,7 +69,7 @@ void setupDemo(CLI::App& app) {
                               {"cameras", d.cameras},
                               {"framesets", d.framesets.size()},
                               {"persons", d.persons.size()},
-                              {"seed", options->seed},
+                              {"seed", demo.seed},
                               {"seconds", seconds}};
     emitJson(summary, "-");
   });

@@ -1,4 +1,9 @@
-// mvreid demo through the command line: writes a loadable, labelled dataset; deterministic per seed.
+// mvreid demo through the command line: writes a loadable, labelled dataset; deterministic per
+// seed; larger rigs and crowds fused and evaluated end to end against their ground truth.
+
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -43,6 +48,65 @@ TEST(DemoCli, RefusesToReplaceOtherFolders) {
   const auto missing = test::runCli({"demo"});
   EXPECT_NE(missing.exitCode, 0);
 }
+
+TEST(DemoCli, LargerRigsAndCrowdsOfTheRequestedSize) {
+  test::TempDir tmp;
+  const auto r = test::runCli({"demo", "-o", (tmp / "demo").string(), "--cameras", "8", "--people", "6", "--framesets",
+                               "2", "--size", "320x240", "-q"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const Dataset d = loadDataset(tmp / "demo");  // checks every image against its calibrated size
+  EXPECT_EQ(d.synthetic, "synthetic demo");
+  EXPECT_EQ(d.cameras.size(), 8u);
+  EXPECT_EQ(d.persons.size(), 6u);
+  EXPECT_EQ(d.framesets.size(), 2u);
+  EXPECT_EQ(d.rig.cameras[7].width, 320);
+  EXPECT_EQ(readImageSize(d.imagePath(d.framesets[1], "cam8")), cv::Size(320, 240));
+  EXPECT_EQ(d.source, "mvreid demo --seed 1 --cameras 8 --people 6 --size 320x240");
+  EXPECT_EQ(Json::parse(r.out)["name"], "mvreid synthetic demo (seed 1, 8 cameras, 6 people)");
+
+  for (const auto& [option, value] : std::vector<std::pair<std::string, std::string>>{
+           {"--cameras", "0"}, {"--cameras", "33"}, {"--people", "17"}, {"--size", "32x20"}, {"--size", "wide"}}) {
+    const auto bad = test::runCli({"demo", "-o", (tmp / "bad").string(), option, value, "-q"});
+    EXPECT_NE(bad.exitCode, 0) << option << " " << value;
+    EXPECT_NE(bad.err.find(option), std::string::npos) << bad.err;
+    EXPECT_FALSE(fs::exists(tmp / "bad"));
+  }
+}
+
+// demo -> fuse (simulated detector, MRE) -> eval-pose: every person of every frame-set is found
+// and the fused skeletons reproject onto the ground truth better than any single view's best
+// detection.
+void fuseAndEvaluate(int cameras, int people, int framesets, int k) {
+  test::TempDir tmp;
+  const std::string demo = (tmp / "demo").string(), fused = (tmp / "mre.json").string();
+  auto r = test::runCli({"demo", "-o", demo, "--cameras", std::to_string(cameras), "--people", std::to_string(people),
+                         "--framesets", std::to_string(framesets), "--size", "320x240", "-q"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = test::runCli({"fuse", "-d", demo, "--method", "mre", "--k", std::to_string(k), "-o", fused, "-q"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const Json results = readJsonFile(fused);
+  ASSERT_EQ(results["framesets"].size(), static_cast<std::size_t>(framesets));
+  for (const Json& f : results["framesets"]) EXPECT_EQ(f["people"].size(), static_cast<std::size_t>(people));
+  r = test::runCli({"eval-pose", "-d", demo, "--results", fused, "--json", (tmp / "eval.json").string(), "-q"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const Json eval = readJsonFile(tmp / "eval.json");
+  EXPECT_EQ(eval["annotated_people"], people * framesets);
+  EXPECT_EQ(eval["matched_people"], people * framesets);
+  double mre = 0, single = 0;
+  for (const Json& series : eval["series"]) {
+    (series["name"] == "mre" ? mre : single) = series["mean_joint_error_px"].get<double>();
+    if (series["name"] != "mre") continue;
+    for (const auto& [group, rate] : series["groups"].items()) {
+      EXPECT_GT(rate["detection_rate"].get<double>(), 0.95) << group;
+    }
+  }
+  EXPECT_GT(mre, 0.0);
+  EXPECT_LT(mre, 6.0);  // the simulated detector's 4 px noise, swaps and outliers, fused
+  EXPECT_LT(mre, 0.7 * single);
+}
+
+TEST(DemoCli, EightCamerasSixPeopleFusedAndEvaluated) { fuseAndEvaluate(8, 6, 2, 3); }
+TEST(DemoCli, SixteenCamerasTenPeopleFusedAndEvaluated) { fuseAndEvaluate(16, 10, 1, 1); }
 
 }  // namespace
 }  // namespace mvreid

@@ -5,7 +5,7 @@
 
 #include "dataset/annotations.hpp"
 #include "dataset/synchronisation.hpp"
-#include "dataset/synthetic_demo.hpp"
+#include "synthetic/synthetic_demo.hpp"
 #include "support/test_support.hpp"
 
 namespace {

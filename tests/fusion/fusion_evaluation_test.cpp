@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "dataset/simulated_detector.hpp"
-#include "dataset/synthetic_demo.hpp"
+#include "synthetic/synthetic_demo.hpp"
 
 namespace mvreid {
 namespace {

@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "dataset/ground_truth.hpp"
-#include "dataset/synthetic_demo.hpp"
+#include "synthetic/synthetic_demo.hpp"
 #include "fusion/fusion_evaluation.hpp"
 #include "fusion/fusion_result_io.hpp"
 #include "support/test_support.hpp"

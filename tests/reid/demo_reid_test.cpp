@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "dataset/synthetic_demo.hpp"
+#include "synthetic/synthetic_demo.hpp"
 #include "fusion/fusion_result_io.hpp"
 #include "reid/dataset_observations.hpp"
 #include "support/test_support.hpp"

@@ -13,7 +13,7 @@
 #include <QUndoStack>
 #include <QtTest>
 
-#include "dataset/synthetic_demo.hpp"
+#include "synthetic/synthetic_demo.hpp"
 #include "fusion/fusion_result_io.hpp"
 #include "geometry/projection.hpp"
 #include "geometry/triangulation.hpp"

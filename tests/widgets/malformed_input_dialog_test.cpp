@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dataset/synthetic_demo.hpp"
+#include "synthetic/synthetic_demo.hpp"
 #include "widget_test_support.hpp"
 #include "widgets/main_window.hpp"
 

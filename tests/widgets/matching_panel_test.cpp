@@ -11,7 +11,7 @@
 #include <QTableWidget>
 #include <QtTest>
 
-#include "dataset/synthetic_demo.hpp"
+#include "synthetic/synthetic_demo.hpp"
 #include "widget_test_support.hpp"
 #include "widgets/main_window.hpp"
 #include "widgets/matching_panel.hpp"

@@ -17,7 +17,7 @@
 #include <QtTest>
 
 #include "dataset/simulated_detector.hpp"
-#include "dataset/synthetic_demo.hpp"
+#include "synthetic/synthetic_demo.hpp"
 #include "pose/parts_detector.hpp"
 #include "pose/parts_model.hpp"
 #include "widget_test_support.hpp"

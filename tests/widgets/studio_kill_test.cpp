@@ -13,7 +13,7 @@
 
 #include <QtTest>
 
-#include "dataset/synthetic_demo.hpp"
+#include "synthetic/synthetic_demo.hpp"
 #include "support/kill_check.hpp"
 #include "widget_test_support.hpp"
 #include "widgets/annotation_session.hpp"

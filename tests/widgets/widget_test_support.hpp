@@ -16,7 +16,7 @@
 #include <QString>
 #include <QtTest>
 
-#include "dataset/synthetic_demo.hpp"
+#include "synthetic/synthetic_demo.hpp"
 #include "support/test_support.hpp"
 #include "widgets/main_window.hpp"
 

@@ -1,7 +1,8 @@
-#include "dataset/synthetic_demo.hpp"
+#include "synthetic/synthetic_demo.hpp"
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 
 #include <Eigen/LU>
 #include <gtest/gtest.h>
@@ -202,6 +203,103 @@ TEST(SyntheticDemo, NeverLeavesAHalfWrittenFolder) {
     ++entries;
   }
   EXPECT_EQ(entries, 2);  // precious, demo: no staging folders left
+}
+
+TEST(SyntheticDemo, DefaultsAreTheClassicDemo) {
+  EXPECT_EQ(scene().dataset.name, "mvreid synthetic demo (seed 1)");
+  EXPECT_EQ(scene().dataset.source, "mvreid demo --seed 1");
+}
+
+// A large rig and a crowd, end to end through the generator at a lean size: everybody is seen by
+// most cameras, the crowd occludes itself, and the written dataset loads and projects.
+void checkLargeDemo(int cameras, int people) {
+  DemoOptions o;
+  o.cameras = cameras;
+  o.people = people;
+  o.framesets = 3;
+  o.width = 320;
+  o.height = 240;
+  const DemoScene s = generateDemoScene(o);
+  EXPECT_EQ(s.dataset.synthetic, "synthetic demo");
+  EXPECT_NE(s.dataset.name.find(std::to_string(cameras) + " cameras, " + std::to_string(people) + " people"),
+            std::string::npos);
+  EXPECT_EQ(s.dataset.source, "mvreid demo --seed 1 --cameras " + std::to_string(cameras) + " --people " +
+                                  std::to_string(people) + " --size 320x240");
+  ASSERT_EQ(s.dataset.cameras.size(), static_cast<std::size_t>(cameras));
+  ASSERT_EQ(s.dataset.persons.size(), static_cast<std::size_t>(people));
+  ASSERT_EQ(s.truth.poses.size(), static_cast<std::size_t>(people * 3));
+  for (const auto& views : s.images) {
+    ASSERT_EQ(views.size(), static_cast<std::size_t>(cameras));
+    for (const cv::Mat& im : views) EXPECT_EQ(im.size(), cv::Size(320, 240));
+  }
+  std::map<std::pair<int, std::string>, int> viewsSeeing;  // (frame-set, person) -> views with most joints inside
+  std::map<std::string, int> peopleSeen;                   // camera -> such people over the frame-sets
+  int visible = 0, occluded = 0;
+  for (const PersonAnnotation& a : s.annotations.items) {
+    int inside = 0;
+    for (const JointAnnotation& j : a.joints) {
+      inside += j.labelled();
+      visible += j.visibility == Visibility::Visible;
+      occluded += j.visibility == Visibility::Occluded;
+    }
+    if (inside >= 10) {
+      ++viewsSeeing[{a.frameset, a.person}];
+      ++peopleSeen[a.camera];
+    }
+    // The truth projected through the camera is the annotation.
+    const Skeleton3D& truth = s.truth.find(a.frameset, a.person)->skeleton;
+    for (int j = 0; j < kJointCount; ++j)
+      if (a.joints[j].labelled()) {
+        const auto px = projectPoint(s.dataset.rig.camera(a.camera), truth.joints[j]);
+        ASSERT_TRUE(px);
+        EXPECT_NEAR(px->x(), a.joints[j].x, 1e-9);
+      }
+  }
+  for (const DatasetPerson& p : s.dataset.persons)
+    for (int f = 0; f < 3; ++f) EXPECT_GE((viewsSeeing[{f, p.id}]), cameras * 2 / 3) << p.id << " frame-set " << f;
+  for (const std::string& c : s.dataset.cameras) EXPECT_GE(peopleSeen[c], people * 3 / 2) << c;
+  EXPECT_GT(occluded, visible / 5);  // a crowd occludes itself
+  EXPECT_GT(visible, occluded);
+  for (int f = 0; f < 3; ++f) {
+    const auto poses = s.truth.inFrameSet(f);
+    for (std::size_t i = 0; i < poses.size(); ++i)
+      for (std::size_t k = i + 1; k < poses.size(); ++k)
+        EXPECT_GT((poses[i]->skeleton.joints[1] - poses[k]->skeleton.joints[1]).head<2>().norm(), 0.45);
+  }
+  test::TempDir tmp;
+  o.framesets = 1;
+  writeDemoDataset(tmp / "demo", o);
+  const Dataset d = loadDataset(tmp / "demo");  // validates images, sizes and calibration
+  EXPECT_EQ(d.cameras.size(), static_cast<std::size_t>(cameras));
+  EXPECT_NO_THROW(validateAnnotations(loadAnnotations(tmp / "demo" / "annotations.json"), d, "annotations.json"));
+}
+
+TEST(SyntheticDemo, EightCamerasSixPeople) { checkLargeDemo(8, 6); }
+TEST(SyntheticDemo, SixteenCamerasTenPeople) { checkLargeDemo(16, 10); }
+
+TEST(SyntheticDemo, RefusesWhatItCannotMake) {
+  auto field = [](DemoOptions o) {
+    try {
+      generateDemoScene(o);
+    } catch (const Error& e) {
+      return e.field();
+    }
+    return std::string("none");
+  };
+  DemoOptions o;
+  o.cameras = 0;
+  EXPECT_EQ(field(o), "cameras");
+  o.cameras = 33;
+  EXPECT_EQ(field(o), "cameras");
+  o = {};
+  o.people = 17;
+  EXPECT_EQ(field(o), "people");
+  o = {};
+  o.width = 32;
+  EXPECT_EQ(field(o), "size");
+  o = {};
+  o.framesets = 0;
+  EXPECT_EQ(field(o), "framesets");
 }
 
 TEST(SyntheticDemo, GroundTruthFileErrors) {
