@@ -200,18 +200,21 @@ Skeleton2D partsToSkeleton(const std::vector<PartBox>& parts, const std::array<i
 }
 
 std::vector<int> nonMaximumSuppression(const std::vector<PartsDetection>& dets, double overlap) {
+  // Best first; equal scores keep their order (MATLAB's sort is stable, 'descend' included).
   std::vector<int> order(dets.size());
   std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return dets[a].score > dets[b].score; });
+  if (order.size() > static_cast<std::size_t>(kNmsMaxCandidates)) order.resize(kNmsMaxCandidates);
   const int n = static_cast<int>(order.size());
   if (n == 0) return {};
   const int np = static_cast<int>(dets[order[0]].parts.size());
-  const int nb = np;
-  std::vector<double> x1(static_cast<std::size_t>(n) * nb), y1(x1.size()), x2(x1.size()), y2(x1.size()), area(x1.size());
+  // Part boxes of the ordered candidates, one row of np per candidate.
+  std::vector<double> x1(static_cast<std::size_t>(n) * np), y1(x1.size()), x2(x1.size()), y2(x1.size()), area(x1.size());
   for (int i = 0; i < n; ++i) {
-    const auto& d = dets[order[i]];
-    for (int p = 0; p < np; ++p) {
-      const auto& b = d.parts[p];
-      const std::size_t o = static_cast<std::size_t>(i) * nb + p;
+    const auto& parts = dets[order[i]].parts;
+    for (int p = 0; p < np && p < static_cast<int>(parts.size()); ++p) {
+      const auto& b = parts[p];
+      const std::size_t o = static_cast<std::size_t>(i) * np + p;
       x1[o] = b.x1;
       y1[o] = b.y1;
       x2[o] = b.x2;
@@ -219,30 +222,26 @@ std::vector<int> nonMaximumSuppression(const std::vector<PartsDetection>& dets, 
       area[o] = (b.x2 - b.x1 + 1) * (b.y2 - b.y1 + 1);
     }
   }
-  // Ascending stable sort; the last is the best (the latest of equal scores).
-  std::vector<int> I(n);
-  std::iota(I.begin(), I.end(), 0);
-  std::stable_sort(I.begin(), I.end(), [&](int a, int b) { return dets[order[a]].score < dets[order[b]].score; });
-  std::vector<int> pick;
-  while (!I.empty()) {
-    const int i = I.back();
+  std::vector<int> remaining(n), pick;
+  std::iota(remaining.begin(), remaining.end(), 0);
+  while (!remaining.empty()) {
+    const int i = remaining.front();
     pick.push_back(order[i]);
     std::vector<int> keep;
-    keep.reserve(I.size());
-    for (int j : I) {
-      if (j == i) continue;
+    keep.reserve(remaining.size());
+    for (std::size_t r = 1; r < remaining.size(); ++r) {
+      const int j = remaining[r];
+      // The part of j most covered by the picked candidate, over j's own part area.
       double o = 0;
-      for (int p = 0; p < nb; ++p) {
-        const std::size_t oi = static_cast<std::size_t>(i) * nb + p, oj = static_cast<std::size_t>(j) * nb + p;
-        double w = std::min(x2[oi], x2[oj]) - std::max(x1[oi], x1[oj]) + 1;
-        double h = std::min(y2[oi], y2[oj]) - std::max(y1[oi], y1[oj]) + 1;
-        if (w < 0) w = 0;
-        if (h < 0) h = 0;
-        o = std::max(o, w * h / area[oi]);
+      for (int p = 0; p < np; ++p) {
+        const std::size_t oi = static_cast<std::size_t>(i) * np + p, oj = static_cast<std::size_t>(j) * np + p;
+        const double w = std::max(0.0, std::min(x2[oi], x2[oj]) - std::max(x1[oi], x1[oj]) + 1);
+        const double h = std::max(0.0, std::min(y2[oi], y2[oj]) - std::max(y1[oi], y1[oj]) + 1);
+        o = std::max(o, w * h / area[oj]);
       }
       if (!(o > overlap)) keep.push_back(j);
     }
-    I.swap(keep);
+    remaining.swap(keep);
   }
   return pick;
 }
@@ -401,7 +400,7 @@ PartsDetection backtrack(const PartsModel& model, int c, const std::vector<PartI
 }  // namespace
 
 // maxPerLevel > 0 keeps, per root level and component, only that many best candidates (in
-// their original order): enough for a global top-k or the original's 1000-best NMS.
+// their original order): enough for a global top-k.
 static std::vector<PartsDetection> detectImpl(const PartsModel& model, const PackedFilters& filters,
                                               const FeaturePyramid& pyra, double threshold, int threads,
                                               int maxPerLevel, DetectionTimings* timings) {

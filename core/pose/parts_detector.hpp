@@ -58,10 +58,14 @@ const std::array<int, kJointCount>& parse26JointParts();
 // Joints at part box centres; valid only for parts that exist.
 Skeleton2D partsToSkeleton(const std::vector<PartBox>& parts, const std::array<int, kJointCount>& jointParts);
 
-// The original's greedy suppression: best first, drop every candidate whose overlap with the
-// picked one exceeds `overlap`, the overlap being the largest over the parts of the part
-// boxes' intersection over the picked part box's area.
+// The original's greedy suppression (nms.m of release 1.4): of the kNmsMaxCandidates best, the
+// best remaining candidate is picked and every candidate is dropped whose overlap with it exceeds
+// `overlap`, the overlap being the largest over the parts of the part boxes' intersection over
+// that candidate's own part box area (so a candidate lying inside the picked one goes, one that
+// contains it may stay). Equal scores: the earlier candidate first. The picked one leaves the
+// pool even at overlap 1, where nms.m would pick it forever.
 // Returns indices into `detections`, best first.
+inline constexpr int kNmsMaxCandidates = 10000;
 std::vector<int> nonMaximumSuppression(const std::vector<PartsDetection>& detections, double overlap);
 
 class PartsDetector {

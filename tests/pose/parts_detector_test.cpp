@@ -5,6 +5,9 @@
 
 #include "pose/filter_responses.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <sstream>
@@ -128,6 +131,61 @@ TEST(PbdParityPortable, MatchesOriginal) {
 
 INSTANTIATE_TEST_SUITE_P(Reference, PbdParity,
                          ::testing::Values("im0110", "im0111", "im0117", "im0124", "im0125"));
+
+// Hand-made detections for the suppression rule of nms.m (release 1.4); the expected picks
+// follow that file's lines: o = inter ./ area(I,:), o = max(o,[],2), I(o > overlap) = [].
+PartsDetection boxes(double score, std::initializer_list<std::array<double, 4>> parts) {
+  PartsDetection d;
+  d.score = score;
+  for (const auto& p : parts) d.parts.push_back({p[0], p[1], p[2], p[3], 0});
+  return d;
+}
+
+TEST(NonMaximumSuppression, OverlapIsOverTheOtherCandidatesOwnPartArea) {
+  // B lies inside the picked A: its intersection with A is all of B (100 / 100 > 0.1), so the
+  // original drops it, although it covers only 1% of A. D contains the picked C: 25 / 40000 of
+  // D, so D stays, although it covers all of C. Dividing by the picked part's area instead
+  // would keep B and drop D.
+  const std::vector<PartsDetection> dets = {
+      boxes(2.0, {{0, 0, 99, 99}}),        // A
+      boxes(1.0, {{10, 10, 19, 19}}),      // B
+      boxes(0.5, {{200, 200, 204, 204}}),  // C
+      boxes(0.4, {{150, 150, 349, 349}}),  // D
+  };
+  EXPECT_EQ(nonMaximumSuppression(dets, 0.1), (std::vector<int>{0, 2, 3}));
+}
+
+TEST(NonMaximumSuppression, LargestOverlapOverTheParts) {
+  // Part 0 apart; part 1 of the second candidate is 12 of its 40 pixels inside the first's part
+  // 1 (4 columns x 3 rows): 0.3. Suppressed at 0.25, kept at 0.35.
+  const std::vector<PartsDetection> dets = {
+      boxes(1.0, {{0, 0, 9, 9}, {100, 100, 109, 109}}),
+      boxes(0.5, {{50, 50, 59, 59}, {106, 107, 115, 110}}),
+  };
+  EXPECT_EQ(nonMaximumSuppression(dets, 0.25), (std::vector<int>{0}));
+  EXPECT_EQ(nonMaximumSuppression(dets, 0.35), (std::vector<int>{0, 1}));
+}
+
+TEST(NonMaximumSuppression, EqualScoresPickTheEarlierCandidate) {
+  const std::vector<PartsDetection> dets = {
+      boxes(0.0, {{0, 0, 9, 9}}), boxes(1.0, {{0, 0, 9, 9}}), boxes(1.0, {{1, 1, 9, 9}}), boxes(1.0, {{50, 0, 59, 9}})};
+  EXPECT_EQ(nonMaximumSuppression(dets, 0.1), (std::vector<int>{1, 3}));
+}
+
+TEST(NonMaximumSuppression, KeepsAtMostTheTenThousandBestCandidates) {
+  // `extra` candidates on one box, then three on boxes of their own that score lowest: the
+  // original looks at the 10,000 best only, so the three survive only while they are among them.
+  const auto run = [](int extra) {
+    std::vector<PartsDetection> dets;
+    for (int i = 0; i < extra; ++i) dets.push_back(boxes(1.0 + 1e-4 * (i % 97), {{0, 0, 9, 9}}));
+    for (int i = 0; i < 3; ++i) dets.push_back(boxes(-1.0 - i, {{20.0 + 20 * i, 0, 29.0 + 20 * i, 9}}));
+    return nonMaximumSuppression(dets, 0.1);
+  };
+  const int n = kNmsMaxCandidates;
+  EXPECT_EQ(run(n - 3), (std::vector<int>{96, n - 3, n - 2, n - 1}));
+  EXPECT_EQ(run(n - 2), (std::vector<int>{96, n - 2, n - 1}));
+  EXPECT_EQ(run(n), (std::vector<int>{96}));
+}
 
 TEST(PartsDetector, PipelineDetectScalesBackAndKeepsTopK) {
   MVREID_SHARED_FILE(modelPath, "models/PARSE_model.mat");
