@@ -2,22 +2,26 @@
 
 #include <QtConcurrent>
 
-#include "dataset/simulated_detector.hpp"
-#include "pipeline/fusion_run.hpp"
-#include "pose/parts_detector.hpp"
-#include "pose/parts_model.hpp"
-
 namespace mvreid {
+namespace {
+
+std::vector<ViewCandidateSet> toSets(FrameSetDetections d) {
+  std::vector<ViewCandidateSet> views(d.views.size());
+  for (std::size_t v = 0; v < d.views.size(); ++v) {
+    views[v].candidates = std::move(d.views[v]);
+    if (v < d.owner.size()) views[v].owner = std::move(d.owner[v]);
+  }
+  return views;
+}
+
+}  // namespace
 
 CandidateSource::CandidateSource(QObject* parent) : QObject(parent) {
   connect(&watcher_, &QFutureWatcher<Result>::finished, this, [this] {
     Result r = watcher_.result();
     pending_ = -1;
     error_ = r.error;
-    if (r.detector) {
-      detector_ = r.detector;
-      detectorPath_ = r.path;
-    }
+    if (r.detector) detector_ = r.detector;
     if (r.error.isEmpty()) {
       cache_[r.frameset] = std::move(r.views);
       emit ready(r.frameset);
@@ -30,53 +34,45 @@ CandidateSource::~CandidateSource() { watcher_.waitForFinished(); }
 void CandidateSource::clear() {
   watcher_.waitForFinished();
   cache_.clear();
+  detector_.reset();
   pending_ = -1;
 }
 
 std::optional<std::vector<ViewCandidateSet>> CandidateSource::candidates(const Dataset& dataset,
                                                                          const Annotations& annotations, int frameset,
-                                                                         const CandidateSpec& spec) {
-  if (!dataset.findFrameSet(frameset)) return std::nullopt;
-  if (spec.simulated) {
-    // The fusion panel's simulated detector: the same options, so the same candidates.
-    SimulatedDetectorOptions options;
-    options.k = spec.k;
-    std::vector<ViewCandidateSet> views(dataset.cameras.size());
-    for (std::size_t v = 0; v < dataset.cameras.size(); ++v) {
-      for (auto& pc : simulateViewCandidatesByPerson(annotations, frameset, dataset.cameras[v], options)) {
-        for (auto& c : pc.candidates) {
-          views[v].candidates.push_back(std::move(c));
-          views[v].owner.push_back(pc.person);
-        }
-      }
+                                                                         const DetectorSpec& spec) {
+  const FrameSet* fs = dataset.findFrameSet(frameset);
+  if (!fs) return std::nullopt;
+  if (spec.detector == FusionDetector::Simulated) {
+    // From the annotations as they are now, so edits show at once; nothing to load.
+    try {
+      const FrameSetDetector detector(dataset, spec, &annotations);
+      error_.clear();
+      return toSets(detectFrameSet(dataset, *fs, detector));
+    } catch (const std::exception& e) {
+      error_ = QString::fromStdString(e.what());
+      return std::nullopt;
     }
-    return views;
   }
   if (!(spec == cachedSpec_)) {
     watcher_.waitForFinished();
     cache_.clear();
+    detector_.reset();
     cachedSpec_ = spec;
   }
   if (const auto it = cache_.find(frameset); it != cache_.end()) return it->second;
-  if (pending_ >= 0 || spec.modelPath.isEmpty()) return std::nullopt;
+  if (pending_ >= 0) return std::nullopt;
+  if (spec.detector == FusionDetector::Pbd && spec.model.empty()) return std::nullopt;
   pending_ = frameset;
   auto ds = std::make_shared<Dataset>(dataset);
-  std::shared_ptr<const PartsDetector> detector = detectorPath_ == spec.modelPath ? detector_ : nullptr;
-  const QString path = spec.modelPath;
-  const DetectOptions detect = spec.pbd;
-  watcher_.setFuture(QtConcurrent::run([ds, detector, path, frameset, detect]() mutable {
+  std::shared_ptr<const FrameSetDetector> detector = detector_;
+  watcher_.setFuture(QtConcurrent::run([ds, detector, spec, frameset]() mutable {
     Result r;
     r.frameset = frameset;
-    r.path = path;
     try {
-      if (!detector) detector = std::make_shared<PartsDetector>(readPartsModel(path.toStdString()));
+      if (!detector) detector = std::make_shared<const FrameSetDetector>(*ds, spec);
       r.detector = detector;
-      const FrameSet* fs = ds->findFrameSet(frameset);
-      for (const std::string& cam : ds->cameras) {
-        ViewCandidateSet set;
-        set.candidates = detector->detect(loadDatasetImage(*ds, *fs, cam), detect);
-        r.views.push_back(std::move(set));
-      }
+      r.views = toSets(detectFrameSet(*ds, *ds->findFrameSet(frameset), *detector));
     } catch (const std::exception& e) {
       r.error = QString::fromStdString(e.what());
     }

@@ -1,7 +1,8 @@
 #pragma once
 // Every detector candidate of the views of a frame-set, for the "all candidates" overlay: the
-// detector the fusion panel is set to (simulated from the annotations, computed on the spot,
-// or the parts-based detector, run in the background and cached per frame-set).
+// detector the fusion panel is set to, through core's detectFrameSet (the simulated one from the
+// live annotations, computed on the spot; the parts-based detector and imported detections in
+// the background, loaded once per detector and cached per frame-set).
 
 #include <map>
 #include <memory>
@@ -15,20 +16,10 @@
 
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
-#include "pipeline/fusion_run.hpp"
+#include "pipeline/frameset_detection.hpp"
 #include "pose/pose_candidate.hpp"
 
 namespace mvreid {
-
-class PartsDetector;
-
-struct CandidateSpec {
-  bool simulated = true;
-  int k = 10;          // simulated: candidates per person and view
-  QString modelPath;   // parts-based detector
-  DetectOptions pbd = defaultFusionDetectOptions();
-  bool operator==(const CandidateSpec&) const = default;
-};
 
 struct ViewCandidateSet {
   ViewCandidates candidates;
@@ -43,7 +34,7 @@ public:
 
   // Per dataset camera; nullopt while the detector is still running (ready() follows) or failed.
   std::optional<std::vector<ViewCandidateSet>> candidates(const Dataset& dataset, const Annotations& annotations,
-                                                          int frameset, const CandidateSpec& spec);
+                                                          int frameset, const DetectorSpec& spec);
   void clear();
   QString lastError() const { return error_; }
 
@@ -55,13 +46,11 @@ private:
     int frameset = -1;
     std::vector<ViewCandidateSet> views;
     QString error;
-    std::shared_ptr<const PartsDetector> detector;  // loaded once per model path
-    QString path;
+    std::shared_ptr<const FrameSetDetector> detector;  // loaded once per spec
   };
-  CandidateSpec cachedSpec_;
+  DetectorSpec cachedSpec_;
   std::map<int, std::vector<ViewCandidateSet>> cache_;
-  std::shared_ptr<const PartsDetector> detector_;
-  QString detectorPath_;
+  std::shared_ptr<const FrameSetDetector> detector_;
   QFutureWatcher<Result> watcher_;
   int pending_ = -1;
   QString error_;

@@ -1,5 +1,6 @@
 #include "fusion_panel.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <map>
@@ -24,6 +25,7 @@
 #include <QVBoxLayout>
 #include <QtConcurrent>
 
+#include "dataset/detection_source.hpp"
 #include "dataset/simulated_detector.hpp"
 #include "fusion/fusion_evaluation.hpp"
 #include "pipeline/fusion_run.hpp"
@@ -64,8 +66,10 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   robustJoints_ = new QCheckBox(tr("Robust joints (per joint, drop a dominating view)"), this);
   robustJoints_->setObjectName(QStringLiteral("robustJoints"));
   detector_ = new QComboBox(this);
-  detector_->addItem(tr("Simulated (from the annotations)"));
-  detector_->addItem(tr("Parts-based detector (PBD)"));
+  detector_->setObjectName(QStringLiteral("detector"));
+  // Item data: "simulated", "pbd", or an imported source's name (added by setDataset).
+  detector_->addItem(tr("Simulated (from the annotations)"), QStringLiteral("simulated"));
+  detector_->addItem(tr("Parts-based detector (PBD)"), QStringLiteral("pbd"));
   model_ = new QLineEdit(this);
   model_->setPlaceholderText(tr("PARSE_model.mat"));
   model_->setEnabled(false);
@@ -178,6 +182,13 @@ void FusionPanel::setDataset(const Dataset* dataset, const Annotations* truth) {
   watcher_.waitForFinished();
   dataset_ = dataset;
   truth_ = truth;
+  // Imported detections of this dataset, one entry per source, after PBD and simulated.
+  const QString current = detector_->currentData().toString();
+  while (detector_->count() > 2) detector_->removeItem(2);
+  if (dataset_)
+    for (const std::string& name : detectionSourceNames(*dataset_))
+      detector_->addItem(tr("Imported: %1").arg(QString::fromStdString(name)), QString::fromStdString(name));
+  detector_->setCurrentIndex(std::max(0, detector_->findData(current)));
   output_.reset();
   table_->setRowCount(0);
   chart_->setChart(new QChart());
@@ -197,7 +208,9 @@ FusionRunOptions FusionPanel::runOptions() const {
   fusion.flipAware = flip_->isChecked();
   fusion.robust = robust_->isChecked();
   fusion.robustJoints = robustJoints_->isChecked();
-  r.detector = detector_->currentIndex() == 0 ? FusionDetector::Simulated : FusionDetector::Pbd;
+  const int d = detector_->currentIndex();
+  r.detector = d == 0 ? FusionDetector::Simulated : d == 1 ? FusionDetector::Pbd : FusionDetector::Imported;
+  if (r.detector == FusionDetector::Imported) r.source = detector_->currentData().toString().toStdString();
   r.model = model_->text().toStdString();
   r.pbd.targetWidth = detectWidth_->value();
   r.pbd.targetHeight = detectHeight_->value();
@@ -266,7 +279,10 @@ void FusionPanel::showOutput() {
   const PoseEvaluationReport& rep = output_->report;
   const std::string fusedName = fusionSeriesName(output_->results);
   // The single-camera baseline is the detector's best candidate: say which detector.
-  const QString detector = output_->results.detector == kSimulatedDetectorName ? tr("simulated") : tr("PBD");
+  const std::string& used = output_->results.detector;
+  const QString detector = used == kSimulatedDetectorName ? tr("simulated")
+                           : used == "pbd"                ? tr("PBD")
+                                                          : QString::fromStdString(used);
   table_->setHorizontalHeaderItem(1, new QTableWidgetItem(tr("Best detection, %1 (px)").arg(detector)));
   // Per frame-set means of the per-picture series.
   struct Sums {

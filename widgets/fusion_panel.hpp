@@ -1,6 +1,7 @@
 #pragma once
 // Fusion panel: method (best, centroid, MRE with k, flip-aware, robust, robust joints) and
-// detector (PBD with a model and its detection options, or simulated from the annotations);
+// detector (PBD with a model and its detection options, simulated from the annotations, or a
+// source of imported detections);
 // runs on the selected frame-sets in the background with progress and cancel, then shows per
 // frame-set the single-camera best detection error, the fused error and MRE's reprojection
 // error against the annotations, as a table and as a chart over pictures (Figs. 4.3/4.4).

@@ -636,13 +636,7 @@ void MainWindow::refreshOverlays() {
   };
   std::optional<std::vector<ViewCandidateSet>> candidateSets;
   if (overlayActions_[static_cast<std::size_t>(OverlayKind::Candidates)]->isChecked()) {
-    const FusionRunOptions run = fusion_->runOptions();
-    CandidateSpec spec;
-    spec.simulated = run.detector == FusionDetector::Simulated;
-    spec.k = run.fusion.fusion.k;
-    spec.modelPath = QString::fromStdString(run.model.string());
-    spec.pbd = run.pbd;
-    candidateSets = candidates_->candidates(*dataset_, ann, frameset_, spec);
+    candidateSets = candidates_->candidates(*dataset_, ann, frameset_, fusion_->runOptions().detectorSpec());
   }
   for (std::size_t c = 0; c < views_.size(); ++c) {
     const std::string& cam = rig_.cameras[c].id;

@@ -1,4 +1,4 @@
-// mvreid calib: convert a calibration to the project's JSON (or OpenCV YAML).
+// mvreid calib: convert a calibration to the project's JSON, OpenCV YAML or aniposelib TOML.
 
 #include <cstdio>
 #include <iostream>
@@ -12,7 +12,7 @@ namespace mvreid::cli {
 namespace {
 
 struct CalibOptions {
-  std::string input, format = "auto", world = "first-camera", cameras, output;
+  std::string input, format = "auto", world = "first-camera", cameras, output, unit, to;
 };
 
 std::vector<std::string> splitIds(const std::string& s) {
@@ -35,10 +35,19 @@ void runCalib(const CalibOptions& o) {
     throw Error("", "", "--world", "expected first-camera or source, got \"" + o.world + "\"");
   }
   read.cameras = splitIds(o.cameras);
-  const Rig rig = readRig(o.input, read);
+  // --unit is the input's; every output is in metres (as Pose2Sim and Caliscope write TOML).
+  const double unit = o.unit.empty() ? 0.0 : lengthUnitFromName(o.unit, "--unit");
+  read.metresPerUnit = unit;
+  std::string to = o.to;
   const std::string ext = std::filesystem::path(o.output).extension().string();
-  if (ext == ".yaml" || ext == ".yml") {
+  if (to.empty()) to = ext == ".yaml" || ext == ".yml" ? "opencv" : ext == ".toml" ? "toml" : "json";
+  if (to != "json" && to != "opencv" && to != "toml")
+    throw Error("", "", "--to", "expected json, opencv or toml but got \"" + to + "\"");
+  const Rig rig = readRig(o.input, read);
+  if (to == "opencv") {
     writeRigOpenCv(rig, o.output);
+  } else if (to == "toml") {
+    writeRigToml(rig, o.output);
   } else {
     writeRigJson(rig, o.output);
   }
@@ -53,12 +62,18 @@ void runCalib(const CalibOptions& o) {
 
 void setupCalib(CLI::App& app) {
   auto opts = std::make_shared<CalibOptions>();
-  auto* cmd = app.add_subcommand("calib", "Convert a calibration file into the project's JSON (or OpenCV YAML by extension)");
+  auto* cmd = app.add_subcommand(
+      "calib", "Convert a calibration into the project's JSON, OpenCV YAML or aniposelib TOML (by --to or extension)");
   cmd->add_option("--input", opts->input, "Calibration file")->required();
-  cmd->add_option("--format", opts->format, "auto|opencv|openptrack|panoptic|campus|qualisys|json")->capture_default_str();
+  cmd->add_option("--format", opts->format,
+                  "auto|opencv|openptrack|panoptic|campus|qualisys|json|toml|easymocap|jarvis (a folder for the last two)")
+      ->capture_default_str();
+  cmd->add_option("--unit", opts->unit,
+                  "m|cm|mm: the input's translation unit where the file cannot say (toml, easymocap, jarvis)");
+  cmd->add_option("--to", opts->to, "json|opencv|toml (default: by the output's extension)");
   cmd->add_option("--world", opts->world, "first-camera (the method's §2.1.1) or source")->capture_default_str();
   cmd->add_option("--cameras", opts->cameras, "Comma-separated camera ids to keep, in this order");
-  cmd->add_option("--output", opts->output, "Output file (.json own format, .yaml OpenCV)")->required();
+  cmd->add_option("--output", opts->output, "Output file (.json own format, .yaml OpenCV, .toml aniposelib)")->required();
   cmd->callback([opts]() { runCalib(*opts); });
 }
 

@@ -1,5 +1,5 @@
 // mvreid fuse: the fusion run of core/pipeline (per frame-set, candidates per view from the
-// parts-based detector or the simulated one, people associated across views and fused) with a
+// parts-based detector, the simulated one or imported detections, people associated across views and fused) with a
 // progress bar on stderr. Ctrl-C cancels it between views; the results file, rewritten after
 // every frame-set, stays valid ("complete": false).
 
@@ -74,7 +74,9 @@ struct FuseOptions {
   DetectOptions pbd = defaultFusionDetectOptions();
   double nms = -1.0;  // < 0: no suppression
   // Detector options on the command line, for the check that they fit the detector.
-  std::vector<std::string> pbdOptionsGiven, simulatedOptionsGiven;
+  std::string source;
+  double minConfidence = kDefaultMinConfidence;
+  std::vector<std::string> pbdOptionsGiven, simulatedOptionsGiven, importedOptionsGiven;
 };
 
 void runFuse(const FuseOptions& o) {
@@ -90,6 +92,10 @@ void runFuse(const FuseOptions& o) {
     throw Error("", "", o.pbdOptionsGiven.front(), "applies to --detector pbd only");
   if (run.detector != FusionDetector::Simulated && !o.simulatedOptionsGiven.empty())
     throw Error("", "", o.simulatedOptionsGiven.front(), "applies to --detector simulated only");
+  if (run.detector != FusionDetector::Imported && !o.importedOptionsGiven.empty())
+    throw Error("", "", o.importedOptionsGiven.front(), "applies to --detector imported only");
+  run.source = o.source;
+  run.minConfidence = o.minConfidence;
   run.pbd = o.pbd;
   run.pbd.nms = o.nms >= 0;
   if (run.pbd.nms) run.pbd.nmsOverlap = o.nms;
@@ -137,7 +143,9 @@ void setupFuse(CLI::App& app) {
   cmd->add_flag("--robust-joints", o->robustJoints,
                 "Per joint seen in 3 or more views, leave out the view that dominates its error (e.g. an ankle "
                 "put on the knee of a person whose legs leave the image)");
-  cmd->add_option("--detector", o->detector, "pbd | simulated")->capture_default_str();
+  cmd->add_option("--detector", o->detector,
+                  "pbd | simulated | imported (detections of other tools, see `mvreid import detections`)")
+      ->capture_default_str();
   cmd->add_option("--model", o->model, "Parts model (.mat) for --detector pbd");
   // The detector's options, named as in `mvreid detect`.
   std::vector<CLI::Option*> pbdOptions{
@@ -152,10 +160,14 @@ void setupFuse(CLI::App& app) {
       cmd->add_option("--swap", o->swap, "simulated: left/right swap probability")->capture_default_str(),
       cmd->add_option("--outlier", o->outlier, "simulated: outlier probability per joint")->capture_default_str(),
       cmd->add_option("--seed", o->seed, "simulated: random seed")->check(wholeNumberAtLeast(0))->capture_default_str()};
+  std::vector<CLI::Option*> importedOptions{
+      cmd->add_option("--source", o->source, "imported: detection source of the dataset (default: the only one)"),
+      cmd->add_option("--min-confidence", o->minConfidence, "imported: joints below this confidence are left out")
+          ->capture_default_str()};
   cmd->add_option("--framesets", o->framesets, "Frame-set indices, e.g. 0-4,7 (default all)");
   cmd->add_option("--output,-o", o->output, "Results file (JSON)")->required();
   cmd->add_flag("--quiet,-q", o->quiet, "No progress bar on stderr");
-  cmd->callback([o, pbdOptions, simulatedOptions] {
+  cmd->callback([o, pbdOptions, simulatedOptions, importedOptions] {
     auto given = [](const std::vector<CLI::Option*>& options) {
       std::vector<std::string> names;
       for (const CLI::Option* opt : options)
@@ -164,6 +176,7 @@ void setupFuse(CLI::App& app) {
     };
     o->pbdOptionsGiven = given(pbdOptions);
     o->simulatedOptionsGiven = given(simulatedOptions);
+    o->importedOptionsGiven = given(importedOptions);
     runFuse(*o);
   });
 }

@@ -1,9 +1,12 @@
-// mvreid import folders|panoptic|pose2sim|rosbag: turns a recording into a dataset folder.
+// mvreid import folders|panoptic|pose2sim|rosbag: turns a recording into a dataset folder;
+// mvreid import detections: other tools' 2D detections into a dataset.
 
 #include <chrono>
 #include <iostream>
 
 #include "cli/command.hpp"
+#include "dataset/detection_import.hpp"
+#include "dataset/detection_source_io.hpp"
 #include "dataset/importers.hpp"
 #include "util/error.hpp"
 
@@ -61,6 +64,67 @@ std::vector<std::string> splitList(const std::string& s) {
     pos = comma + 1;
   }
   return out;
+}
+
+// Other tools' 2D detections into an existing dataset's detections/ folder (not a recording:
+// no --output, the dataset is the target).
+void setupImportDetections(CLI::App* cmd) {
+  struct O {
+    std::string dataset, format, layout, input, mapping, images, name;
+    double fps = 0;
+    bool quiet = false;
+  };
+  auto o = std::make_shared<O>();
+  CLI::App* sub = cmd->add_subcommand(
+      "detections", "2D detections of another detector (OpenPose, MMPose, Detectron2, DeepLabCut) into a dataset");
+  sub->add_option("input", o->input, "openpose: folder of <camera>_json/ folders; coco: results file; dlc: folder of CSVs")
+      ->required();
+  sub->add_option("--dataset,-d", o->dataset, "Dataset folder")->required();
+  sub->add_option("--format", o->format, "openpose | coco | dlc")->required();
+  sub->add_option("--layout", o->layout, "Keypoint layout: body_25 | body_25b | coco_18 | halpe_26 | coco_17 (openpose, coco)");
+  sub->add_option("--mapping", o->mapping, "dlc: JSON mapping joint name -> body part (or list of parts: their midpoint)");
+  sub->add_option("--images", o->images, "coco: the COCO file whose images the results' image_id refer to");
+  sub->add_option("--name", o->name, "Source name (default <format>-<layout>); importing a name again replaces it");
+  sub->add_option("--fps", o->fps, "Frame rate, to match frames by timestamp when image names carry no frame number");
+  sub->add_flag("--quiet,-q", o->quiet, "No progress on stderr");
+  sub->callback([o] {
+    const auto start = std::chrono::steady_clock::now();
+    DetectionImportOptions d;
+    d.format = detectionFormatFromName(o->format, "--format");
+    if (!o->layout.empty()) d.layout = keypointLayoutFromName(o->layout, "--layout");
+    d.input = o->input;
+    d.mapping = o->mapping;
+    d.images = o->images;
+    d.name = o->name;
+    d.fps = o->fps;
+    const Dataset dataset = loadDataset(o->dataset, {.checkImages = false, .checkImageSizes = false});
+    Common c;
+    c.quiet = o->quiet;
+    const DetectionSource source = importDetections(dataset, d, progressFor(c));
+    const auto path = detectionSourcePath(dataset, source.name);
+    saveDetectionSource(source, path);
+    nlohmann::json cameras = nlohmann::json::object();
+    int unmatched = 0, matched = 0;
+    for (const auto& [cam, r] : source.report) {
+      cameras[cam] = {{"files", r.files},     {"matched", r.matched},       {"unmatched", r.unmatched},
+                      {"people", r.people},   {"framesets_without", r.framesetsWithout},
+                      {"unmatched_frames", r.unmatchedFrames}};
+      unmatched += r.unmatched;
+      matched += r.matched;
+    }
+    if (unmatched > 0)
+      std::cerr << "mvreid: " << unmatched << " detection file(s) are of frames without a frame-set (see \"unmatched\")\n";
+    emitJson({{"source", source.name},
+              {"file", path.string()},
+              {"format", source.format},
+              {"layout", source.layout},
+              {"framesets", source.framesets.size()},
+              {"matched", matched},
+              {"unmatched", unmatched},
+              {"cameras", std::move(cameras)},
+              {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}},
+             "-");
+  });
 }
 
 void setupImport(CLI::App& app) {
@@ -173,6 +237,7 @@ void setupImport(CLI::App& app) {
       timed([&] { return importRosbag(r, o->c.output, progressFor(o->c)); });
     });
   }
+  setupImportDetections(cmd);
 }
 
 }  // namespace

@@ -6,13 +6,15 @@
 #include "cli/command.hpp"
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
+#include "fusion/fusion_export.hpp"
+#include "fusion/fusion_result_io.hpp"
 #include "util/error.hpp"
 
 namespace mvreid::cli {
 namespace {
 
 struct ValidateOptions {
-  std::string dataset, annotations, output;
+  std::string dataset, annotations, output, results;
   bool skipImages = false;
 };
 
@@ -46,6 +48,13 @@ void runValidate(const ValidateOptions& o) {
 void runExportCoco(const ValidateOptions& o) {
   const Dataset d = loadDataset(o.dataset);
   const auto a = loadDatasetAnnotations(d, o.annotations);
+  if (!o.results.empty()) {
+    // The fused people reprojected, with the image ids of the ground-truth export where there is one.
+    const FusionResults results = loadFusionResults(o.results);
+    checkFusionResultsMatchDataset(results, d, o.results);
+    emitJson(toCocoResults(results, d, a ? exportCocoKeypoints(d, *a) : Json()), o.output);
+    return;
+  }
   if (!a) throw Error((d.folder / kAnnotationsFileName).string(), "", "", "no annotations to export");
   emitJson(exportCocoKeypoints(d, *a), o.output);
 }
@@ -62,6 +71,8 @@ void setupValidate(CLI::App& app) {
   auto* coco = app.add_subcommand("export-coco", "Export the ground-truth annotations as COCO keypoints JSON");
   coco->add_option("--dataset", c->dataset, "Dataset folder")->required();
   coco->add_option("--annotations", c->annotations, "Annotations file (default: annotations.json in the dataset)");
+  coco->add_option("--results", c->results,
+                   "Fusion results: write the fused people's reprojections as a COCO keypoint results file instead");
   coco->add_option("--output", c->output, "Output JSON (default stdout)");
   coco->callback([c]() { runExportCoco(*c); });
 }

@@ -55,11 +55,13 @@ CalibrationFormat calibrationFormatFromName(const std::string& name) {
       {"auto", CalibrationFormat::Auto},         {"opencv", CalibrationFormat::OpenCv},
       {"openptrack", CalibrationFormat::OpenPTrack}, {"panoptic", CalibrationFormat::Panoptic},
       {"campus", CalibrationFormat::Campus},     {"shelf", CalibrationFormat::Campus},
-      {"qualisys", CalibrationFormat::Qualisys}, {"json", CalibrationFormat::Json}};
+      {"qualisys", CalibrationFormat::Qualisys}, {"json", CalibrationFormat::Json},
+      {"toml", CalibrationFormat::Toml},         {"easymocap", CalibrationFormat::EasyMocap},
+      {"jarvis", CalibrationFormat::Jarvis}};
   for (const auto& [n, f] : names)
     if (name == n) return f;
   throw Error("", "", "format", "unknown calibration format \"" + name +
-                                    "\" (expected auto, opencv, openptrack, panoptic, campus, qualisys or json)");
+                                    "\" (expected auto, opencv, openptrack, panoptic, campus, qualisys, json, toml, easymocap or jarvis)");
 }
 
 std::string calibrationFormatName(CalibrationFormat format) {
@@ -71,15 +73,37 @@ std::string calibrationFormatName(CalibrationFormat format) {
     case CalibrationFormat::Campus: return "campus";
     case CalibrationFormat::Qualisys: return "qualisys";
     case CalibrationFormat::Json: return "json";
+    case CalibrationFormat::Toml: return "toml";
+    case CalibrationFormat::EasyMocap: return "easymocap";
+    case CalibrationFormat::Jarvis: return "jarvis";
   }
   return "unknown";
 }
 
+double lengthUnitFromName(const std::string& name, const std::string& field) {
+  if (name == "m") return 1.0;
+  if (name == "cm") return 0.01;
+  if (name == "mm") return 0.001;
+  throw Error("", "", field, "expected m, cm or mm but got \"" + name + "\"");
+}
+
+std::string lengthUnitName(double metresPerUnit) {
+  if (metresPerUnit == 1.0) return "metres";
+  if (metresPerUnit == 0.01) return "centimetres";
+  if (metresPerUnit == 0.001) return "millimetres";
+  return std::to_string(metresPerUnit) + " m per unit";
+}
+
 CalibrationFormat detectCalibrationFormat(const fs::path& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    return fs::exists(path / "intri.yml", ec) ? CalibrationFormat::EasyMocap : CalibrationFormat::Jarvis;
+  const std::string ext = lowerExtension(path);
+  if (ext == ".toml") return CalibrationFormat::Toml;
+  if (path.filename() == "intri.yml" || path.filename() == "extri.yml") return CalibrationFormat::EasyMocap;
   const std::string bytes = readFileBytes(path);
   if (bytes.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(path.string(), "", "", "is empty");
   const std::string head = bytes.substr(0, 4096);
-  const std::string ext = lowerExtension(path);
   if (head.find("<calibration") != std::string::npos && head.find("<cameras") != std::string::npos)
     return CalibrationFormat::Qualisys;
   if (ext == ".yaml" || ext == ".yml" || head.rfind("%YAML", 0) == 0) {
@@ -106,6 +130,12 @@ CalibrationFormat detectCalibrationFormat(const fs::path& path) {
 Rig readRig(const fs::path& path, const CalibrationReadOptions& options) {
   CalibrationFormat format = options.format;
   if (format == CalibrationFormat::Auto) format = detectCalibrationFormat(path);
+  const double unit = options.metresPerUnit;
+  if (unit != 0 && format != CalibrationFormat::Toml && format != CalibrationFormat::EasyMocap &&
+      format != CalibrationFormat::Jarvis)
+    throw Error(path.string(), "", "--unit",
+                "applies to toml, easymocap and jarvis only (" + calibrationFormatName(format) + " files give their unit)");
+  if (!(unit >= 0) || !std::isfinite(unit)) throw Error(path.string(), "", "--unit", "expected a positive unit");
   Rig rig;
   switch (format) {
     case CalibrationFormat::Json: rig = readRigJson(path); break;
@@ -114,6 +144,9 @@ Rig readRig(const fs::path& path, const CalibrationReadOptions& options) {
     case CalibrationFormat::Panoptic: rig = readRigPanoptic(path); break;
     case CalibrationFormat::Campus: rig = readRigCampus(path); break;
     case CalibrationFormat::Qualisys: rig = readRigQualisys(path); break;
+    case CalibrationFormat::Toml: rig = readRigToml(path, unit > 0 ? unit : 1.0); break;
+    case CalibrationFormat::EasyMocap: rig = readRigEasyMocap(path, unit > 0 ? unit : 1.0); break;
+    case CalibrationFormat::Jarvis: rig = readRigJarvis(path, unit > 0 ? unit : 0.001); break;
     case CalibrationFormat::Auto: break;
   }
   if (!options.cameras.empty()) {

@@ -1,5 +1,7 @@
-// OpenCV FileStorage YAML calibrations and OpenPTrack camera poses (also YAML).
+// OpenCV FileStorage YAML calibrations, OpenPTrack camera poses, EasyMocap's intri/extri pair and
+// JARVIS' per-camera files (all FileStorage YAML).
 
+#include <algorithm>
 #include <cmath>
 
 #include <opencv2/core.hpp>
@@ -286,6 +288,104 @@ Rig readRigOpenPTrack(const fs::path& path) {
   }
   rig.source = {"openptrack", "camera pose in world (translation + quaternion x,y,z,w), inverted", "metres", file};
   validateRig(rig, file);
+  return rig;
+}
+
+namespace {
+
+void checkUnit(double metresPerUnit, const std::string& file) {
+  if (!(metresPerUnit > 0) || !std::isfinite(metresPerUnit)) throw Error(file, "", "--unit", "expected a positive unit");
+}
+
+}  // namespace
+
+Rig readRigEasyMocap(const fs::path& path, double metresPerUnit) {
+  std::error_code ec;
+  const fs::path folder = fs::is_directory(path, ec) ? path : path.parent_path();
+  const fs::path intriPath = folder / "intri.yml", extriPath = folder / "extri.yml";
+  const std::string intriFile = intriPath.string(), extriFile = extriPath.string();
+  checkUnit(metresPerUnit, intriFile);
+  cv::FileStorage intri = openStorage(intriPath);
+  cv::FileStorage extri = openStorage(extriPath);
+  Rig rig;
+  try {
+    const cv::FileNode names = intri["names"];
+    if (names.empty() || !names.isSeq()) throw Error(intriFile, "", "names", "missing (expected the list of cameras)");
+    for (int i = 0; i < static_cast<int>(names.size()); ++i) {
+      Camera cam;
+      cam.id = readString(names[i]);
+      if (cam.id.empty()) throw Error(intriFile, "camera " + std::to_string(i), "names", "expected a camera name");
+      const std::string item = cameraItem(cam.id);
+      cam.K = toEigen3(readMatrix(intri["K_" + cam.id], intriFile, item, "K_" + cam.id, 3, 3));
+      const cv::FileNode d = intri["dist_" + cam.id];
+      if (!d.empty() && !d.isNone()) {
+        const cv::Mat dm = readMatrix(d, intriFile, item, "dist_" + cam.id, 0, 0);
+        cam.distortion.assign(dm.begin<double>(), dm.end<double>());
+      }
+      if (!intri["H_" + cam.id].empty()) cam.height = readInt(intri["H_" + cam.id], intriFile, item, "H_" + cam.id);
+      if (!intri["W_" + cam.id].empty()) cam.width = readInt(intri["W_" + cam.id], intriFile, item, "W_" + cam.id);
+      if (!extri["Rot_" + cam.id].empty()) {
+        cam.R = toEigen3(readMatrix(extri["Rot_" + cam.id], extriFile, item, "Rot_" + cam.id, 3, 3));
+      } else {
+        const cv::Mat r = readMatrix(extri["R_" + cam.id], extriFile, item, "R_" + cam.id, 3, 1);
+        cam.R = rotationFromRodrigues({r.at<double>(0), r.at<double>(1), r.at<double>(2)});
+      }
+      const cv::Mat t = readMatrix(extri["T_" + cam.id], extriFile, item, "T_" + cam.id, 3, 1);
+      cam.t = Eigen::Vector3d(t.at<double>(0), t.at<double>(1), t.at<double>(2)) * metresPerUnit;
+      rig.cameras.push_back(std::move(cam));
+    }
+  } catch (const cv::Exception& e) {
+    throw Error(intriFile, "", "", "unreadable: " + openCvReason(e));
+  }
+  rig.source = {"easymocap", "world-to-camera R (Rodrigues R_ or matrix Rot_), T", lengthUnitName(metresPerUnit), intriFile};
+  validateRig(rig, intriFile);
+  return rig;
+}
+
+Rig readRigJarvis(const fs::path& path, double metresPerUnit) {
+  checkUnit(metresPerUnit, path.string());
+  std::error_code ec;
+  std::vector<fs::path> files;
+  if (fs::is_directory(path, ec)) {
+    for (const auto& e : fs::directory_iterator(path, ec)) {
+      const std::string ext = e.path().extension().string();
+      if (e.is_regular_file() && (ext == ".yaml" || ext == ".yml")) files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+  } else {
+    files.push_back(path);
+  }
+  if (files.empty()) throw Error(path.string(), "", "", "no per-camera YAML files (<camera>.yaml)");
+  Rig rig;
+  for (const fs::path& f : files) {
+    const std::string file = f.string();
+    cv::FileStorage storage = openStorage(f);
+    Camera cam;
+    cam.id = f.stem().string();
+    const std::string item = cameraItem(cam.id);
+    try {
+      // MATLAB's convention: K and R act on row vectors, so the file holds their transposes.
+      const Eigen::Matrix3d Kt = toEigen3(readMatrix(storage["intrinsicMatrix"], file, item, "intrinsicMatrix", 3, 3));
+      if ((Kt(0, 2) != 0 || Kt(1, 2) != 0) && Kt(2, 0) == 0 && Kt(2, 1) == 0)
+        throw Error(file, item, "intrinsicMatrix",
+                    "is not transposed (JARVIS stores K^T, with the principal point in the last row)");
+      cam.K = Kt.transpose();
+      const cv::FileNode d = storage["distortionCoefficients"];
+      if (!d.empty() && !d.isNone()) {
+        const cv::Mat dm = readMatrix(d, file, item, "distortionCoefficients", 0, 0);
+        cam.distortion.assign(dm.begin<double>(), dm.end<double>());
+      }
+      cam.R = toEigen3(readMatrix(storage["R"], file, item, "R", 3, 3)).transpose();
+      const cv::Mat t = readMatrix(storage["T"], file, item, "T", 3, 1);
+      cam.t = Eigen::Vector3d(t.at<double>(0), t.at<double>(1), t.at<double>(2)) * metresPerUnit;
+    } catch (const cv::Exception& e) {
+      throw Error(file, item, "", "unreadable: " + openCvReason(e));
+    }
+    rig.cameras.push_back(std::move(cam));
+  }
+  rig.source = {"jarvis", "world-to-camera with K and R transposed (MATLAB row vectors)", lengthUnitName(metresPerUnit),
+                path.string()};
+  validateRig(rig, path.string());
   return rig;
 }
 

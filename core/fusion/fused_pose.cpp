@@ -81,7 +81,7 @@ FusedPose triangulateSkeletons(const Rig& rig, const std::vector<Skeleton2D>& ob
     int views = 0;
     for (std::size_t v = 0; v < n; ++v) {
       if (!out.viewUsed[v] || !observed[v].valid[j] || (!excluded.empty() && excluded[v][j])) continue;
-      normal.add(poses[v], pixelToRay(rig.cameras[v], observed[v].joints[j]));
+      normal.add(poses[v], pixelToRay(rig.cameras[v], observed[v].joints[j]), observed[v].confidence[j]);
       ++views;
     }
     if (views < 2) continue;

@@ -49,7 +49,8 @@ struct FusedPose {
 };
 
 // Triangulates each joint from the views that observe it (at least two, among `use`), with the
-// project's n-view triangulation on undistorted unit rays, and reprojects into every view.
+// project's n-view triangulation on undistorted unit rays, each weighted by the joint's
+// confidence (1 for detectors without one), and reprojects into every view.
 // `observed` has one skeleton per rig camera (all joints invalid for a view without input);
 // `use` (empty = all) selects the views that enter triangulation, the others are only measured.
 FusedPose triangulateSkeletons(const Rig& rig, const std::vector<Skeleton2D>& observed,

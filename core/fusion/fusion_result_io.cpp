@@ -1,5 +1,6 @@
 #include "fusion/fusion_result_io.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -93,6 +94,14 @@ Json fusionResultsToJson(const FusionResults& results) {
                      {"reprojected", skeleton2DToJson(p.pose.reprojected[v])},
                      {"error_px", perJointToJson(p.pose.errorPx[v])},
                      {"error_sum_px", p.pose.viewErrorPx[v]}};
+        // Detectors with confidences (imported ones): the weight of each observed joint.
+        const PerJoint<double>& conf = p.pose.observed[v].confidence;
+        if (std::any_of(conf.begin(), conf.end(), [](double c) { return c != 1.0; })) {
+          PerJoint<double> shown;
+          for (int j = 0; j < kJointCount; ++j)
+            shown[j] = p.pose.observed[v].valid[j] ? conf[j] : std::numeric_limits<double>::quiet_NaN();
+          view["observed_confidence"] = perJointToJson(shown);
+        }
         if (v < p.bestDetection.size() && p.bestDetection[v]) view["best_detection"] = skeleton2DToJson(*p.bestDetection[v]);
         if (v < p.sourcePerson.size() && !p.sourcePerson[v].empty()) view["source_person"] = p.sourcePerson[v];
         views[results.cameras[v]] = std::move(view);
@@ -229,6 +238,11 @@ FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
         p.pose.chosen[v].centroid = readBool(vr, vj, "centroid", false);
         p.pose.observed[v] = readSkeleton2D(vr, vj, "observed");
         p.pose.reprojected[v] = readSkeleton2D(vr, vj, "reprojected");
+        if (vj.contains("observed_confidence")) {
+          const PerJoint<double> conf = readPerJoint(vr, vj, "observed_confidence");
+          for (int j = 0; j < kJointCount; ++j)
+            if (std::isfinite(conf[j])) p.pose.observed[v].confidence[j] = conf[j];
+        }
         p.pose.errorPx[v] = readPerJoint(vr, vj, "error_px");
         p.pose.viewErrorPx[v] = vr.number(vj, "error_sum_px");
         if (vj.contains("best_detection")) p.bestDetection[v] = readSkeleton2D(vr, vj, "best_detection");

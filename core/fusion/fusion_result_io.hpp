@@ -11,7 +11,8 @@
 //  "complete": true, "framesets": [{"frameset": 0, "timestamp": s, "people": [{"person": 0, "skeleton3d":
 //  {"head": [x, y, z] | null, ...}, "total_error_px": ..., "views": {"cam1": {"used": true,
 //  "candidate": 3, "mirrored": false, "centroid": false, "observed": {...}, "reprojected": {...},
-//  "best_detection": {...}, "error_px": {"head": e | null, ...}, "error_sum_px": ...}}}]}]},
+//  "best_detection": {...}, "error_px": {"head": e | null, ...}, "error_sum_px": ...,
+//  "observed_confidence": {"head": c | null, ...} for detectors that give confidences}}}]}]},
 //  and once complete "floor": {"normal": [x, y, z], "offset_m": d, "ankles": n} (see floor_plane).
 
 #include <filesystem>

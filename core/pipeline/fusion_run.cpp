@@ -1,12 +1,6 @@
 #include "pipeline/fusion_run.hpp"
 
-#include <cmath>
-#include <memory>
-#include <optional>
-
 #include "fusion/fusion_result_io.hpp"
-#include "pose/parts_detector.hpp"
-#include "pose/parts_model.hpp"
 #include "util/error.hpp"
 
 namespace mvreid {
@@ -30,29 +24,39 @@ std::vector<const FrameSet*> selectFrameSets(const Dataset& dataset, const std::
 
 }  // namespace
 
-DetectOptions defaultFusionDetectOptions() {
-  DetectOptions d;
-  d.topK = 200;
-  d.nms = false;
-  return d;
-}
-
-FusionDetector fusionDetectorFromName(std::string_view name, const std::string& field) {
-  if (name == "simulated") return FusionDetector::Simulated;
-  if (name == "pbd") return FusionDetector::Pbd;
-  throw Error("", "", field, "expected pbd or simulated but got \"" + std::string(name) + "\"");
+DetectorSpec FusionRunOptions::detectorSpec() const {
+  DetectorSpec spec = *this;
+  spec.simulated.k = fusion.fusion.k;
+  return spec;
 }
 
 void checkFusionRunOptions(const FusionRunOptions& options) {
   if (options.fusion.fusion.k < 1) throw Error("", "", "--k", "expected at least 1 candidate per view");
-  if (options.detector == FusionDetector::Simulated) {
-    checkSimulatedDetectorOptions(options.simulated);  // its k is the run's, checked above
-    return;
+  checkDetectorSpec(options.detectorSpec());
+}
+
+GroupingOptions separateDetectionsGrouping() {
+  GroupingOptions g;
+  g.minOverlap = 2.0;          // no overlap reaches it
+  g.maxAnchorDistance = 0.0;   // no distance is below it
+  return g;
+}
+
+FrameSetFusionRecord fuseDetectedFrameSet(const Dataset& dataset, const FrameSet& frameset,
+                                          const FrameSetDetections& detections, const FrameSetFusionOptions& fusion) {
+  FrameSetFusionRecord record;
+  record.frameset = frameset.index;
+  record.timestamp = frameset.timestamp;
+  const std::vector<FusedPerson> fused = fuseFrameSet(dataset.rig, detections.views, fusion);
+  for (std::size_t p = 0; p < fused.size(); ++p) {
+    FusedPersonRecord r = makePersonRecord(static_cast<int>(p), fused[p]);
+    for (std::size_t v = 0; v < detections.owner.size(); ++v) {
+      const int c = fused[p].pose.chosen[v].index;
+      if (c >= 0 && c < static_cast<int>(detections.owner[v].size())) r.sourcePerson[v] = detections.owner[v][c];
+    }
+    record.people.push_back(std::move(r));
   }
-  if (options.model.empty()) throw Error("", "", "--model", "--detector pbd needs --model MODEL.mat");
-  const DetectOptions& d = options.pbd;
-  if (d.topK < 1) throw Error("", "", "--candidates", "expected at least 1 candidate per view");
-  checkDetectOptions(d);
+  return record;
 }
 
 std::size_t FusionRun::people() const {
@@ -64,39 +68,14 @@ std::size_t FusionRun::people() const {
 FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, const Progress& progress,
                       const Annotations* truth, const std::function<void(const FrameSetFusionRecord&)>& onFrameSet) {
   checkFusionRunOptions(options);
-  const bool simulated = options.detector == FusionDetector::Simulated;
-
   FusionRun run;
   const std::vector<const FrameSet*> selected = selectFrameSets(dataset, options.framesets);
   run.selected = selected.size();
 
-  std::optional<Annotations> loaded;
-  SimulatedDetectorOptions simulation = options.simulated;
-  std::unique_ptr<PartsDetector> pbd;
-  DetectOptions detect;
+  const FrameSetDetector detector(dataset, options.detectorSpec(), truth);
   FusionResults& results = run.results;
-  if (simulated) {
-    if (!truth) {
-      const auto path = dataset.folder / kAnnotationsFileName;
-      if (!std::filesystem::exists(path))
-        throw Error(path.string(), "", "", "the simulated detector needs the ground-truth annotations of the dataset");
-      loaded = loadAnnotations(path);
-      truth = &*loaded;
-    }
-    simulation.k = options.fusion.fusion.k;
-    results.detector = kSimulatedDetectorName;
-    results.detectorOptions = simulatedDetectorOptionsToJson(simulation);
-  } else {
-    pbd = std::make_unique<PartsDetector>(readPartsModel(options.model.string()));
-    detect = options.pbd;
-    results.detector = "pbd";
-    results.detectorOptions = {{"model", options.model.filename().string()},
-                               {"candidates", detect.topK},
-                               {"threshold", detect.threshold},
-                               {"target_width", detect.targetWidth},
-                               {"target_height", detect.targetHeight},
-                               {"nms", detect.nms ? Json(detect.nmsOverlap) : Json()}};
-  }
+  results.detector = detector.name();
+  results.detectorOptions = detector.options();
   results.dataset = dataset.name.empty() ? dataset.folder.filename().string() : dataset.name;
   if (dataset.isSynthetic()) results.dataset += " (" + dataset.synthetic + ")";
   results.options = options.fusion.fusion;
@@ -107,47 +86,21 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, c
 
   FrameSetFusionOptions fusion = options.fusion;
   fusion.fusion.cancel = progress.cancel;  // large MRE searches take seconds per person
+  if (options.detector == FusionDetector::Imported) fusion.grouping = separateDetectionsGrouping();
   for (std::size_t i = 0; i < selected.size(); ++i) {
     const FrameSet& fs = *selected[i];
     progress(i, selected.size(), "frame-set " + std::to_string(fs.index));
-    // Per view the candidates and, for the simulated detector, the person each one came from.
-    std::vector<ViewCandidates> candidates(dataset.cameras.size());
-    std::vector<std::vector<std::string>> owner(dataset.cameras.size());
-    for (std::size_t v = 0; v < dataset.cameras.size() && !progress.cancelled(); ++v) {
-      const std::string& cam = dataset.cameras[v];
-      if (simulated) {
-        for (auto& pc : simulateViewCandidatesByPerson(*truth, fs.index, cam, simulation))
-          for (auto& c : pc.candidates) {
-            candidates[v].push_back(std::move(c));
-            owner[v].push_back(pc.person);
-          }
-      } else {
-        candidates[v] = pbd->detect(loadDatasetImage(dataset, fs, cam), detect);
-      }
-    }
+    const FrameSetDetections detections = detectFrameSet(dataset, fs, detector, progress);
     if (progress.cancelled()) {
       run.cancelled = true;
       return run;
     }
-    FrameSetFusionRecord record;
-    record.frameset = fs.index;
-    record.timestamp = fs.timestamp;
-    std::vector<FusedPerson> fused;
     try {
-      fused = fuseFrameSet(dataset.rig, candidates, fusion);
+      results.framesets.push_back(fuseDetectedFrameSet(dataset, fs, detections, fusion));
     } catch (const Cancelled&) {
       run.cancelled = true;
       return run;
     }
-    for (std::size_t p = 0; p < fused.size(); ++p) {
-      FusedPersonRecord r = makePersonRecord(static_cast<int>(p), fused[p]);
-      for (std::size_t v = 0; v < owner.size(); ++v) {
-        const int c = fused[p].pose.chosen[v].index;
-        if (c >= 0 && c < static_cast<int>(owner[v].size())) r.sourcePerson[v] = owner[v][c];
-      }
-      record.people.push_back(std::move(r));
-    }
-    results.framesets.push_back(std::move(record));
     if (save) saveFusionResults(results, options.output);
     if (onFrameSet) onFrameSet(results.framesets.back());
   }

@@ -1,7 +1,8 @@
 #pragma once
 // One fusion run over the frame-sets of a dataset, shared by `mvreid fuse` and the studio's
-// fusion panel: per frame-set, 2D candidates per view from the parts-based detector or the
-// simulated one, grouped into people, associated across views and fused (§2.3). With an output
+// fusion panel: per frame-set, 2D candidates per view (detectFrameSet: the parts-based detector,
+// the simulated one or imported detections), grouped into people, associated across views and
+// fused (§2.3). With an output
 // path the results file is rewritten atomically after every frame-set, so a cancelled run leaves
 // a valid partial file ("complete": false).
 
@@ -14,31 +15,22 @@
 
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
-#include "dataset/simulated_detector.hpp"
 #include "fusion/fusion_result.hpp"
 #include "fusion/person_association.hpp"
-#include "pose/parts_detector.hpp"
+#include "pipeline/frameset_detection.hpp"
 #include "util/progress.hpp"
 
 namespace mvreid {
 
-enum class FusionDetector { Simulated, Pbd };
-
-// "simulated" | "pbd"; anything else is an Error naming `field`.
-FusionDetector fusionDetectorFromName(std::string_view name, const std::string& field = "detector");
-
-// pbd: detection per view for fusion. Many candidates without suppression, so grouping sees the
-// candidates around each person; NMS (the original uses 0.1) keeps one per person instead.
-DetectOptions defaultFusionDetectOptions();
-
-struct FusionRunOptions {
+// The detector's part of the options is a DetectorSpec (frameset_detection.hpp); the simulated
+// detector's k is the fusion's (fusion.fusion.k), whatever simulated.k says.
+struct FusionRunOptions : DetectorSpec {
   FrameSetFusionOptions fusion;        // method, k, flip-aware, robust; grouping, association
-  FusionDetector detector = FusionDetector::Simulated;
-  SimulatedDetectorOptions simulated;  // noise, swaps, outliers, seed; its k is fusion.fusion.k
-  std::filesystem::path model;         // parts model (.mat) of the pbd detector
-  DetectOptions pbd = defaultFusionDetectOptions();
   std::vector<int> framesets;          // frame-set indices; empty = every frame-set
   std::filesystem::path output;        // results file; empty = nothing written
+
+  // The detector as the run uses it (simulated.k = fusion.fusion.k).
+  DetectorSpec detectorSpec() const;
 };
 
 struct FusionRun {
@@ -48,9 +40,18 @@ struct FusionRun {
   std::size_t people() const;
 };
 
-// Throws Error for options no run can use (k < 1, the pbd detector without a model, detection
-// sizes, overlap or candidate counts out of range), naming the CLI option.
+// Throws Error for options no run can use (k < 1, checkDetectorSpec), naming the CLI option.
 void checkFusionRunOptions(const FusionRunOptions& options);
+
+// Grouping for detectors that report each person once per view (imported detections): every
+// detection is a hypothesis of its own, so two people side by side are never merged.
+GroupingOptions separateDetectionsGrouping();
+
+// The people of one frame-set from its detections: grouped, associated, fused, each with the
+// person its chosen candidates came from where the detector knows it. Throws Cancelled when
+// `fusion.fusion.cancel` is set during a long search.
+FrameSetFusionRecord fuseDetectedFrameSet(const Dataset& dataset, const FrameSet& frameset,
+                                          const FrameSetDetections& detections, const FrameSetFusionOptions& fusion);
 
 // Reports (frame-sets done, selected, "frame-set N") before each frame-set and (selected,
 // selected, "done") at the end; checks progress.cancel before every view. Bad options or input

@@ -80,6 +80,7 @@ Skeleton2D Skeleton2D::mirrored() const {
   for (int j = 0; j < kJointCount; ++j) {
     out.joints[kMirror[j]] = joints[j];
     out.valid[kMirror[j]] = valid[j];
+    out.confidence[kMirror[j]] = confidence[j];
   }
   return out;
 }

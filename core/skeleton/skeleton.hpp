@@ -62,10 +62,19 @@ std::array<double, kJointCount> defaultJointTheta();
 template <typename T>
 using PerJoint = std::array<T, kJointCount>;
 
-// A 2D skeleton: one optional pixel position per joint.
+// A 2D skeleton: one optional pixel position per joint, with the detector's confidence in it
+// (1 unless the detector gives one, as imported OpenPose/MMPose/DeepLabCut keypoints do): the
+// weight of the joint's ray in triangulation.
 struct Skeleton2D {
   PerJoint<Eigen::Vector2d> joints{};
   PerJoint<bool> valid{};
+  PerJoint<double> confidence = uniformConfidence();
+
+  static constexpr PerJoint<double> uniformConfidence() {
+    PerJoint<double> c{};
+    for (double& x : c) x = 1.0;
+    return c;
+  }
 
   // The same skeleton with left and right exchanged.
   Skeleton2D mirrored() const;

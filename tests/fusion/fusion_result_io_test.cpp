@@ -142,5 +142,23 @@ TEST(FusionResultIo, BadFilesNameTheField) {
   EXPECT_EQ(message(j), "no error");
 }
 
+TEST(FusionResultIo, ObservedConfidencesOfImportedDetectionsRoundTrip) {
+  FusionResults res = sampleResults();
+  Skeleton2D& observed = res.framesets[0].people[0].pose.observed[1];
+  observed.confidence.fill(0.75);
+  observed.confidence[3] = 0.4;
+  test::TempDir dir;
+  saveFusionResults(res, dir / "fused.json");
+  const FusionResults back = loadFusionResults(dir / "fused.json");
+  const auto& pose = back.find(7)->people[0].pose;
+  for (int j = 0; j < kJointCount; ++j)
+    if (observed.valid[j]) {
+      EXPECT_DOUBLE_EQ(pose.observed[1].confidence[j], j == 3 ? 0.4 : 0.75);
+    }
+  // Views of detectors without confidences keep 1 and write none.
+  EXPECT_EQ(pose.observed[0].confidence, Skeleton2D::uniformConfidence());
+  EXPECT_FALSE(fusionResultsToJson(res)["framesets"][0]["people"][0]["views"][res.cameras[0]].contains("observed_confidence"));
+}
+
 }  // namespace
 }  // namespace mvreid

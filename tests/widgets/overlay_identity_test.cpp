@@ -16,9 +16,12 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include "dataset/detection_source.hpp"
+#include "dataset/detection_source_io.hpp"
 #include "dataset/simulated_detector.hpp"
 #include "synthetic/synthetic_demo.hpp"
 #include "pose/parts_detector.hpp"
+#include "pipeline/frameset_detection.hpp"
 #include "pose/parts_model.hpp"
 #include "widget_test_support.hpp"
 #include "widgets/annotation_session.hpp"
@@ -181,6 +184,66 @@ private slots:
         }
       }
     }
+  }
+
+  void importedDetectionsAreADetectorOfThePanelAndTheOverlay() {
+    // The demo with one imported source: every annotated person as a detection, confidence
+    // 0.9, one joint of the first view at 0.1 (under the fusion's floor).
+    const auto dir = temp_->path() / "imported";
+    std::filesystem::copy(demo_, dir, std::filesystem::copy_options::recursive);
+    const Dataset d = loadDataset(dir);
+    const Annotations ann = loadAnnotations(dir / kAnnotationsFileName);
+    DetectionSource source;
+    source.name = "tool-coco_17";
+    source.format = "coco";
+    source.layout = "coco_17";
+    source.cameras = d.cameras;
+    for (const auto& f : d.framesets) {
+      std::vector<ViewCandidates> views(d.cameras.size());
+      for (std::size_t v = 0; v < d.cameras.size(); ++v)
+        for (const PersonAnnotation* a : annotationsInView(ann, f.index, d.cameras[v])) {
+          PoseCandidate c;
+          c.skeleton = a->skeleton();
+          c.skeleton.confidence.fill(0.9);
+          c.score = 0.9;
+          views[v].push_back(c);
+        }
+      if (!views[0].empty()) views[0][0].skeleton.confidence[0] = 0.1;
+      source.framesets[f.index] = views;
+    }
+    saveDetectionSource(source, detectionSourcePath(d, source.name));
+
+    MainWindow w;
+    w.resize(1200, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openDataset(QString::fromStdString(dir.string())));
+    auto* detector = w.fusionPanel()->findChild<QComboBox*>("detector");
+    QVERIFY(detector);
+    const int item = detector->findText("Imported: tool-coco_17");
+    QVERIFY(item >= 0);
+    detector->setCurrentIndex(item);
+    QCOMPARE(w.fusionPanel()->runOptions().detector, FusionDetector::Imported);
+    QCOMPARE(w.fusionPanel()->runOptions().source, std::string("tool-coco_17"));
+
+    overlayAction(w, "All candidates")->setChecked(true);
+    auto candidatesIn = [&w](std::size_t v) {
+      std::vector<Skeleton2D> out;
+      for (const OverlaySkeleton& o : w.cameraView(v)->overlays())
+        if (o.kind == OverlayKind::Candidates) out.push_back(o.skeleton);
+      return out;
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(!candidatesIn(0).empty(), 20000);
+    const FrameSetDetections expected =
+        detectFrameSet(d, *d.findFrameSet(w.currentFrameSet()), FrameSetDetector(d, w.fusionPanel()->runOptions()));
+    for (std::size_t v = 0; v < w.cameraViewCount(); ++v) {
+      const auto drawn = candidatesIn(v);
+      QCOMPARE(drawn.size(), expected.views[v].size());
+      for (std::size_t i = 0; i < drawn.size(); ++i)
+        QCOMPARE(drawn[drawn.size() - 1 - i].valid, expected.views[v][i].skeleton.valid);
+    }
+    // The unsure head of the first view's best detection is not drawn.
+    QVERIFY(!candidatesIn(0).back().valid[0]);
   }
 
   void pickedDetectionBecomesAnAnnotation() {
