@@ -20,6 +20,7 @@ struct SimulatedDetectorOptions {
   double outlierProbability = 0.05; // chance per joint of a gross error
   double outlierPixels = 60.0;      // outlier displacement radius (uniform in a disc)
   std::uint64_t seed = 1;
+  bool operator==(const SimulatedDetectorOptions&) const = default;
 };
 
 Json simulatedDetectorOptionsToJson(const SimulatedDetectorOptions& options);

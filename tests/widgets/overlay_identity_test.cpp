@@ -39,6 +39,14 @@ QAction* overlayAction(MainWindow& w, const QString& text) {
   return nullptr;
 }
 
+// The "All candidates" overlay of view v.
+std::vector<Skeleton2D> drawnCandidates(MainWindow& w, std::size_t v) {
+  std::vector<Skeleton2D> out;
+  for (const OverlaySkeleton& o : w.cameraView(v)->overlays())
+    if (o.kind == OverlayKind::Candidates) out.push_back(o.skeleton);
+  return out;
+}
+
 // Same annotations, in any order (undo puts a removed one back at the end).
 bool sameAnnotations(const Annotations& a, const Annotations& b) {
   if (a.items.size() != b.items.size()) return false;
@@ -155,12 +163,7 @@ private slots:
     count->setValue(1);  // NMS leaves 2 in the first view: the cap binds
 
     overlayAction(w, "All candidates")->setChecked(true);
-    auto candidatesIn = [&w](std::size_t v) {
-      std::vector<Skeleton2D> out;
-      for (const OverlaySkeleton& o : w.cameraView(v)->overlays())
-        if (o.kind == OverlayKind::Candidates) out.push_back(o.skeleton);
-      return out;
-    };
+    auto candidatesIn = [&w](std::size_t v) { return drawnCandidates(w, v); };
     // Detected in the background, then drawn.
     QTRY_VERIFY_WITH_TIMEOUT(!candidatesIn(0).empty(), 60000);
     const FrameSet* fs = w.dataset()->findFrameSet(w.currentFrameSet());
@@ -227,12 +230,7 @@ private slots:
     QCOMPARE(w.fusionPanel()->runOptions().source, std::string("tool-coco_17"));
 
     overlayAction(w, "All candidates")->setChecked(true);
-    auto candidatesIn = [&w](std::size_t v) {
-      std::vector<Skeleton2D> out;
-      for (const OverlaySkeleton& o : w.cameraView(v)->overlays())
-        if (o.kind == OverlayKind::Candidates) out.push_back(o.skeleton);
-      return out;
-    };
+    auto candidatesIn = [&w](std::size_t v) { return drawnCandidates(w, v); };
     QTRY_VERIFY_WITH_TIMEOUT(!candidatesIn(0).empty(), 20000);
     const FrameSetDetections expected =
         detectFrameSet(d, *d.findFrameSet(w.currentFrameSet()), FrameSetDetector(d, w.fusionPanel()->runOptions()));
