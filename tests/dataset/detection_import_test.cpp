@@ -11,7 +11,7 @@
 
 #include "dataset/detection_source_io.hpp"
 #include "dataset/ground_truth.hpp"
-#include "dataset/synthetic_demo.hpp"
+#include "synthetic/synthetic_demo.hpp"
 #include "geometry/projection.hpp"
 #include "support/test_support.hpp"
 #include "util/error.hpp"

@@ -10,7 +10,7 @@
 #include "dataset/detection_source.hpp"
 #include "dataset/detection_source_io.hpp"
 #include "dataset/ground_truth.hpp"
-#include "dataset/synthetic_demo.hpp"
+#include "synthetic/synthetic_demo.hpp"
 #include "fusion/fused_pose.hpp"
 #include "geometry/projection.hpp"
 #include "pipeline/fusion_run.hpp"
