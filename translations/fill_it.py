@@ -25,6 +25,7 @@ IT = {
     "Assign identity %1": "Assegna l'identità %1",
     "Accept proposed %1": "Accetta %1 proposto",
     "loading...": "caricamento...",
+    "Imported: %1": "Importato: %1",
     " px": " px",
     "Images are downscaled to fit this size before detection": "Le immagini sono ridotte a questa dimensione prima del rilevamento",
     "off": "spenta",

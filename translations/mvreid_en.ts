@@ -357,6 +357,10 @@
         <source>Single-camera best detection (%1)</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Imported: %1</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>mvreid::MainWindow</name>

@@ -357,6 +357,10 @@
         <source>Single-camera best detection (%1)</source>
         <translation>Miglior rilevamento a telecamera singola (%1)</translation>
     </message>
+    <message>
+        <source>Imported: %1</source>
+        <translation>Importato: %1</translation>
+    </message>
 </context>
 <context>
     <name>mvreid::MainWindow</name>
