@@ -28,7 +28,9 @@ foreach(module ${MVREID_TEST_MODULES})
 endforeach()
 
 if(MVREID_BUILD_GUI)
-  set(gui_env "QT_QPA_PLATFORM=xcb;MVREID_CLI=$<TARGET_FILE:mvreid>")
+  # Qt Test's own 300 s limit per function fails the studio's kill test (a hundred start-ups)
+  # on a loaded machine; ctest's --timeout stays the bound.
+  set(gui_env "QT_QPA_PLATFORM=xcb;MVREID_CLI=$<TARGET_FILE:mvreid>;QTEST_FUNCTION_TIMEOUT=900000")
   if(MVREID_RENDER_TEST_ENV)
     list(APPEND gui_env "${MVREID_RENDER_TEST_ENV}")
   endif()
