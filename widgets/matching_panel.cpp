@@ -55,7 +55,7 @@ MatchingRunOutput runMatching(const Dataset& dataset, const Annotations& annotat
                               const MatchingRunRequest& request) {
   MatchingRunOutput out;
   try {
-    const ViewSkeletons skeletons = request.useFusion && fusion ? skeletonsFromFusionResults(*fusion, &annotations)
+    const ViewSkeletons skeletons = request.useFusion && fusion ? skeletonsFromFusionResults(*fusion, &annotations, dataset.rig)
                                                                 : skeletonsFromAnnotations(annotations);
     const auto observations = observationsFromSkeletons(dataset, skeletons);
     const GallerySelection gallery = parseGallerySelection(request.gallery);
@@ -80,8 +80,12 @@ MatchingRunOutput runMatching(const Dataset& dataset, const Annotations& annotat
                    .arg(QString::fromUtf8(descriptorName(kind).data()), QString::fromUtf8(distanceName(matching.distance).data()),
                         QString::fromUtf8(strategyName(matching.strategy).data()));
       m.evaluation = evaluateReid(observations, signatures, gallery, matching);
-      const auto models = galleryModels(observations, signatures, gallery);
+      const std::vector<int> framesets = observedFramesets(observations);
+      std::map<int, std::map<std::string, SkeletonSignature>> modelsFor;  // per query frame-set (leave-one-out)
       for (const ReidQueryResult& q : m.evaluation.queries) {
+        if (!modelsFor.count(q.frameset))
+          modelsFor[q.frameset] = galleryModels(observations, signatures, gallery.forQueries(q.frameset, framesets));
+        const auto& models = modelsFor.at(q.frameset);
         std::vector<DistanceBreakdown> top;
         for (std::size_t k = 0; k < q.top.size() && k < static_cast<std::size_t>(kRankingTopK); ++k) {
           top.push_back(signatureDistanceBreakdown(signatures[static_cast<std::size_t>(q.observation)],

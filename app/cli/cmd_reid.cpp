@@ -12,6 +12,7 @@
 #include "dataset/dataset.hpp"
 #include "fusion/fusion_result_io.hpp"
 #include "reid/dataset_observations.hpp"
+#include "reid/person_sampling.hpp"
 #include "reid/reid_evaluation.hpp"
 #include "util/error.hpp"
 #include "util/json_file.hpp"
@@ -30,10 +31,37 @@ struct ReidCliOptions {
   std::string output;
   std::string csv;
   bool allMethods = false;
+  bool quiet = false;
   int threads = 2;
   int bins = 0;
   double patchFraction = KeypointOptions{}.patchFraction;
+  // Sampling of fused people (with --results): bound straight to the core struct, except the
+  // two choices given by name.
+  PersonSamplingOptions sampling;
+  std::string patches = std::string(patchPlacementName(PersonSamplingOptions{}.placement));
+  std::string background = "median";
+  bool keepOccluded = false;
 };
+
+// --background: median | none | a folder of empty-scene images.
+void bindBackground(const std::string& text, PersonSamplingOptions& sampling) {
+  sampling.backgroundFolder.clear();
+  if (text == "median") {
+    sampling.background = BackgroundSource::Median;
+  } else if (text == "none") {
+    sampling.background = BackgroundSource::None;
+  } else {
+    if (!std::filesystem::is_directory(text))
+      throw Error(text, "", "--background", "expected median, none or a folder of empty-scene images (<camera>.png)");
+    sampling.background = BackgroundSource::Folder;
+    sampling.backgroundFolder = text;
+  }
+}
+
+void drawProgress(std::size_t done, std::size_t total, const std::string& label) {
+  std::cerr << "\rreid: " << label << " (" << done << "/" << total << ")        " << std::flush;
+  if (done == total) std::cerr << "\n";
+}
 
 Json metricsJson(const ReidEvaluation& ev) {
   return {{"cmc", ev.metrics.cmc.rate},
@@ -45,16 +73,17 @@ Json metricsJson(const ReidEvaluation& ev) {
           {"gallery_identities", ev.galleryIdentities}};
 }
 
-std::string methodName(MatchingStrategy s, DescriptorKind d, DistanceKind dist) {
-  std::string name = std::string(strategyName(s)) + "-" + std::string(descriptorName(d));
-  if (isHistogram(d)) name += "-" + std::string(distanceName(dist));
-  for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return name;
-}
 
 void runReid(const ReidCliOptions& o) {
   const Dataset dataset = loadDataset(o.dataset);
   const GallerySelection gallery = parseGallerySelection(o.gallery, "--gallery");
+  PersonSamplingOptions sampling = o.sampling;
+  const auto placement = parsePatchPlacement(o.patches);
+  if (!placement) throw Error("", "", "--patches", "expected body or squares but got \"" + o.patches + "\"");
+  sampling.placement = *placement;
+  sampling.leaveOutOccluded = !o.keepOccluded;
+  bindBackground(o.background, sampling);
+  checkPersonSamplingOptions(sampling);
   std::vector<int> galleryFramesets = gallery.all;
   for (const auto& [person, list] : gallery.perPerson) {
     if (!dataset.findPerson(person))
@@ -65,8 +94,8 @@ void runReid(const ReidCliOptions& o) {
     if (!dataset.findFrameSet(f))
       throw Error(o.dataset, "frame-set " + std::to_string(f), "--gallery", "no such frame-set in the dataset");
 
-  ViewSkeletons skeletons;
-  std::string jointsSource;
+  std::vector<PersonObservation> observations;
+  std::string jointsSource, sampled, backgroundSource;
   int unidentified = 0;
   if (!o.results.empty()) {
     const FusionResults results = loadFusionResults(o.results);
@@ -74,18 +103,27 @@ void runReid(const ReidCliOptions& o) {
     const auto annotationsPath = dataset.folder / kAnnotationsFileName;
     std::optional<Annotations> annotations;
     if (std::filesystem::exists(annotationsPath)) annotations = loadAnnotations(annotationsPath);
-    skeletons = skeletonsFromFusionResults(results, annotations ? &*annotations : nullptr, &unidentified);
+    Progress progress;
+    if (!o.quiet) progress.report = drawProgress;
+    FusedObservations fused = observationsFromFusion(dataset, results, annotations ? &*annotations : nullptr, sampling, progress);
+    observations = std::move(fused.observations);
+    unidentified = fused.unidentified;
+    backgroundSource = fused.background;
     jointsSource = "fused results (" + o.results + ", method " +
                    std::string(fusionMethodName(results.options.method)) + ", detector " + results.detector +
                    ", reprojected joints)";
+    sampled = sampling.placement == PatchPlacement::BodyParts
+                  ? "each joint's part of the 3D body, on the person's pixels"
+                  : std::string("squares at the reprojected joints") + (sampling.maskSquares ? ", on the person's pixels" : "");
+    if (sampling.leaveOutOccluded) sampled += ", joints hidden by others left out";
   } else {
     const auto path = dataset.folder / kAnnotationsFileName;
     const Annotations annotations = loadAnnotations(path);
     validateAnnotations(annotations, dataset, path.string());
-    skeletons = skeletonsFromAnnotations(annotations);
+    observations = observationsFromSkeletons(dataset, skeletonsFromAnnotations(annotations));
     jointsSource = "ground-truth annotations (" + path.string() + ", visible joints)";
+    sampled = "squares at the annotated joints (no 3D skeletons)";
   }
-  const std::vector<PersonObservation> observations = observationsFromSkeletons(dataset, skeletons);
   const JointTheta theta = parseTheta(o.theta, "--theta");
 
   DescriptorOptions descriptor;
@@ -99,6 +137,8 @@ void runReid(const ReidCliOptions& o) {
                {"observations", observations.size()},
                {"unidentified_fused_people", unidentified},
                {"theta", theta},
+               {"patches", sampled},
+               {"background", backgroundSource.empty() ? Json(nullptr) : Json(backgroundSource)},
                {"patch_fraction", o.patchFraction}};
 
   if (!o.allMethods) {
@@ -140,28 +180,21 @@ void runReid(const ReidCliOptions& o) {
   all["methods"] = Json::array();
   std::size_t ranks = 0;
   std::vector<std::pair<std::string, std::vector<double>>> curves;
-  for (DescriptorKind kind : allDescriptors()) {
-    descriptor.kind = kind;
-    const auto signatures = extractSignatures(observations, descriptor);
-    for (MatchingStrategy s : {MatchingStrategy::Spm, MatchingStrategy::Fsm, MatchingStrategy::FsmSameCamera}) {
-      for (DistanceKind dist : allDistances()) {
-        if (!distanceApplies(kind, dist)) continue;
-        const ReidEvaluation ev = evaluateReid(observations, signatures, gallery, {s, dist, theta}, o.threads);
-        const std::string name = methodName(s, kind, dist);
-        char line[160];
-        std::snprintf(line, sizeof line, "%-40s%12.1f%10.3f%10.3f\n", name.c_str(), 100.0 * ev.metrics.rank1,
-                      ev.metrics.nAuc, ev.metrics.mAP);
-        table << line;
-        Json m = metricsJson(ev);
-        m["method"] = name;
-        m["descriptor"] = descriptorName(kind);
-        m["distance"] = distanceName(dist);
-        m["strategy"] = strategyName(s);
-        all["methods"].push_back(m);
-        ranks = std::max(ranks, ev.metrics.cmc.rate.size());
-        curves.emplace_back(name, ev.metrics.cmc.rate);
-      }
-    }
+  for (const ReidMethodResult& r : evaluateEveryMethod(observations, gallery, theta, descriptor, o.threads)) {
+    const ReidEvaluation& ev = r.evaluation;
+    const std::string name = reidMethodName(r.method);
+    char line[160];
+    std::snprintf(line, sizeof line, "%-40s%12.1f%10.3f%10.3f\n", name.c_str(), 100.0 * ev.metrics.rank1,
+                  ev.metrics.nAuc, ev.metrics.mAP);
+    table << line;
+    Json m = metricsJson(ev);
+    m["method"] = name;
+    m["descriptor"] = descriptorName(r.method.descriptor);
+    m["distance"] = distanceName(r.method.distance);
+    m["strategy"] = strategyName(r.method.strategy);
+    all["methods"].push_back(m);
+    ranks = std::max(ranks, ev.metrics.cmc.rate.size());
+    curves.emplace_back(name, ev.metrics.cmc.rate);
   }
   csv << "method";
   for (std::size_t r = 1; r <= ranks; ++r) csv << ",rank" << r;
@@ -172,8 +205,9 @@ void runReid(const ReidCliOptions& o) {
     csv << "\n";
   }
   std::cout << "# dataset: " << dataset.folder.string() << (dataset.isSynthetic() ? " (" + dataset.synthetic + ")" : "")
-            << "\n# joints: " << jointsSource << "\n# gallery frame-sets: " << o.gallery << "\n"
-            << table.str();
+            << "\n# joints: " << jointsSource << "\n# patches: " << sampled
+            << (backgroundSource.empty() ? "" : "\n# background: " + backgroundSource) << "\n# gallery: " << o.gallery
+            << "\n" << table.str();
   if (o.csv.empty()) {
     std::cout << "\n" << csv.str();
   } else {
@@ -186,7 +220,9 @@ void setupReid(CLI::App& app) {
   auto o = std::make_shared<ReidCliOptions>();
   CLI::App* cmd = app.add_subcommand("reid", "Re-identification on a dataset: CMC, rank-1, nAUC, mAP (§4.2.2)");
   cmd->add_option("--dataset,-d", o->dataset, "Dataset folder (dataset.json, annotations.json)")->required();
-  cmd->add_option("--gallery,-g", o->gallery, "Gallery models: frame-sets for everybody (0-2,7) or per person (p1=0,4;p2=3)")
+  cmd->add_option("--gallery,-g", o->gallery,
+                  "Gallery models: frame-sets for everybody (0-2,7), per person (p1=0,4;p2=3), or leave-one-out "
+                  "(each frame-set in turn the queries, the others the gallery)")
       ->required();
   cmd->add_option("--descriptor", o->descriptor, "hist-rgb | hist-hsv | hist-rg | sift | surf | surf128");
   cmd->add_option("--distance", o->distance,
@@ -201,8 +237,30 @@ void setupReid(CLI::App& app) {
   cmd->add_option("--threads", o->threads, "Matching threads")->check(CLI::Range(1, 64));
   cmd->add_option("--bins", o->bins, "Histogram bins per dimension (default 8 for RGB/HSV, 16 for rg)")
       ->check(CLI::Range(0, 64));
-  cmd->add_option("--patch-fraction", o->patchFraction, "Patch side as a fraction of the skeleton height")
+  cmd->add_option("--patch-fraction", o->patchFraction, "Square patches: side as a fraction of the skeleton height")
       ->check(CLI::Range(0.01, 1.0));
+  const PersonSamplingOptions d;
+  cmd->add_option("--patches", o->patches,
+                  "With --results: body (each joint's part of the projected 3D body, on the person's pixels) or "
+                  "squares (a square at each reprojected joint, the method's §3.1)")
+      ->default_str(std::string(patchPlacementName(d.placement)));
+  cmd->add_flag("--mask-squares", o->sampling.maskSquares, "With --patches squares: keep only the person's pixels of each square");
+  cmd->add_option("--background", o->background,
+                  "Empty scene per camera for the person masks: median (of the recording's frame-sets), none, or a "
+                  "folder of <camera>.png|jpg")
+      ->default_str("median");
+  cmd->add_option("--background-frames", o->sampling.backgroundFrames, "Frame-sets the median background uses at most")
+      ->default_val(d.backgroundFrames);
+  cmd->add_option("--foreground-threshold", o->sampling.foreground.threshold,
+                  "Summed BGR difference from the background above which a pixel is a person's")
+      ->default_val(d.foreground.threshold);
+  cmd->add_option("--body-scale", o->sampling.body.scale, "Scale of the body shape around the 3D skeleton")
+      ->default_val(d.body.scale);
+  cmd->add_option("--min-joint-pixels", o->sampling.minJointPixels,
+                  "A joint with fewer visible pixels of its part of the body is not described")
+      ->default_val(d.minJointPixels);
+  cmd->add_flag("--keep-occluded", o->keepOccluded, "Describe joints hidden by another person too");
+  cmd->add_flag("--quiet,-q", o->quiet, "No progress on stderr");
   cmd->callback([o] { runReid(*o); });
 }
 

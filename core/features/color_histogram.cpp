@@ -19,48 +19,50 @@ int histogramLength(const HistogramOptions& options) {
   return options.space == ColorSpace::Rg ? b * b : b * b * b;
 }
 
-std::vector<float> colorHistogram(const cv::Mat& bgr, cv::Rect patch, const HistogramOptions& options) {
+std::vector<float> colorHistogram(const cv::Mat& bgr, cv::Rect patch, const HistogramOptions& options,
+                                  const cv::Mat& mask) {
   if (bgr.type() != CV_8UC3) throw std::invalid_argument("colorHistogram: expected an 8-bit BGR image");
+  if (!mask.empty()) {
+    if (mask.type() != CV_8UC1 || mask.size() != patch.size() || (patch & cv::Rect(0, 0, bgr.cols, bgr.rows)) != patch)
+      throw std::invalid_argument("colorHistogram: the mask must be 8-bit, of the patch's size, the patch inside the image");
+  }
   patch &= cv::Rect(0, 0, bgr.cols, bgr.rows);
   if (patch.empty()) return {};
   const int b = histogramBins(options);
   std::vector<float> hist(static_cast<std::size_t>(histogramLength(options)), 0.f);
   const cv::Mat roi = bgr(patch);
+  cv::Mat hsv;
+  if (options.space == ColorSpace::Hsv) cv::cvtColor(roi, hsv, cv::COLOR_BGR2HSV);
+  const cv::Mat& values = options.space == ColorSpace::Hsv ? hsv : roi;
 
-  if (options.space == ColorSpace::Rgb) {
-    for (int y = 0; y < roi.rows; ++y) {
-      const cv::Vec3b* row = roi.ptr<cv::Vec3b>(y);
-      for (int x = 0; x < roi.cols; ++x) {
-        const int r = row[x][2] * b >> 8, g = row[x][1] * b >> 8, bl = row[x][0] * b >> 8;
+  std::size_t counted = 0;
+  for (int y = 0; y < values.rows; ++y) {
+    const cv::Vec3b* row = values.ptr<cv::Vec3b>(y);
+    const uchar* keep = mask.empty() ? nullptr : mask.ptr<uchar>(y);
+    for (int x = 0; x < values.cols; ++x) {
+      if (keep && !keep[x]) continue;
+      ++counted;
+      const cv::Vec3b& px = row[x];
+      if (options.space == ColorSpace::Rgb) {
+        const int r = px[2] * b >> 8, g = px[1] * b >> 8, bl = px[0] * b >> 8;
         hist[static_cast<std::size_t>((r * b + g) * b + bl)] += 1.f;
-      }
-    }
-  } else if (options.space == ColorSpace::Hsv) {
-    cv::Mat hsv;
-    cv::cvtColor(roi, hsv, cv::COLOR_BGR2HSV);
-    for (int y = 0; y < hsv.rows; ++y) {
-      const cv::Vec3b* row = hsv.ptr<cv::Vec3b>(y);
-      for (int x = 0; x < hsv.cols; ++x) {
-        const int h = std::min(b - 1, row[x][0] * b / 180), s = row[x][1] * b >> 8, v = row[x][2] * b >> 8;
+      } else if (options.space == ColorSpace::Hsv) {
+        const int h = std::min(b - 1, px[0] * b / 180), s = px[1] * b >> 8, v = px[2] * b >> 8;
         hist[static_cast<std::size_t>((h * b + s) * b + v)] += 1.f;
-      }
-    }
-  } else {
-    for (int y = 0; y < roi.rows; ++y) {
-      const cv::Vec3b* row = roi.ptr<cv::Vec3b>(y);
-      for (int x = 0; x < roi.cols; ++x) {
-        const int sum = row[x][0] + row[x][1] + row[x][2];
+      } else {
+        const int sum = px[0] + px[1] + px[2];
         double r = 1.0 / 3.0, g = 1.0 / 3.0;
         if (sum > 0) {
-          r = static_cast<double>(row[x][2]) / sum;
-          g = static_cast<double>(row[x][1]) / sum;
+          r = static_cast<double>(px[2]) / sum;
+          g = static_cast<double>(px[1]) / sum;
         }
         const int ri = std::min(b - 1, static_cast<int>(r * b)), gi = std::min(b - 1, static_cast<int>(g * b));
         hist[static_cast<std::size_t>(ri * b + gi)] += 1.f;
       }
     }
   }
-  const float inv = 1.f / static_cast<float>(patch.area());
+  if (counted == 0) return {};
+  const float inv = 1.f / static_cast<float>(counted);
   for (float& v : hist) v *= inv;
   return hist;
 }

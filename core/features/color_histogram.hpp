@@ -27,8 +27,10 @@ int histogramLength(const HistogramOptions& options);   // total bins (bins^3 or
 
 // Histogram of the pixels of `patch` (a rectangle inside the 8-bit BGR image), bin index
 // ((c0 * b) + c1) * b + c2 in the colour space's channel order (R,G,B / H,S,V / r,g),
-// normalised to sum 1. Empty when the patch holds no pixel.
-std::vector<float> colorHistogram(const cv::Mat& bgr, cv::Rect patch, const HistogramOptions& options = {});
+// normalised to sum 1. With a mask (8-bit, of the patch's size, the patch inside the image) only
+// its non-zero pixels count. Empty when no pixel counts.
+std::vector<float> colorHistogram(const cv::Mat& bgr, cv::Rect patch, const HistogramOptions& options = {},
+                                  const cv::Mat& mask = {});
 
 enum class HistogramMetric { Correlation, ChiSquare, Intersection, Bhattacharyya };
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <opencv2/imgproc.hpp>
+
 #include "features/sift.hpp"
 #include "features/surf.hpp"
 
@@ -86,6 +88,23 @@ std::optional<DistanceKind> parseDistance(std::string_view name) {
   return std::nullopt;
 }
 
+cv::Mat withUnmaskedPixelsFilled(const cv::Mat& bgr, const std::vector<JointKeypoint>& keypoints) {
+  cv::Mat used(bgr.size(), CV_8U, cv::Scalar(0));
+  bool masked = false;
+  for (const JointKeypoint& kp : keypoints) {
+    if (kp.mask.empty()) {
+      used(kp.patch & cv::Rect(0, 0, bgr.cols, bgr.rows)).setTo(255);
+    } else {
+      masked = true;
+      used(kp.patch) |= kp.mask;
+    }
+  }
+  if (!masked || cv::countNonZero(used) == 0) return bgr;
+  cv::Mat out(bgr.size(), bgr.type(), cv::mean(bgr, used));
+  bgr.copyTo(out, used);
+  return out;
+}
+
 std::vector<JointDescriptorValue> describeKeypoints(const cv::Mat& bgr, const std::vector<JointKeypoint>& keypoints,
                                                     const DescriptorOptions& options) {
   std::vector<JointDescriptorValue> out;
@@ -94,20 +113,21 @@ std::vector<JointDescriptorValue> describeKeypoints(const cv::Mat& bgr, const st
   if (isHistogram(options.kind)) {
     const HistogramOptions h = histogramOptions(options);
     for (const JointKeypoint& kp : keypoints) {
-      std::vector<float> hist = colorHistogram(bgr, kp.patch, h);
+      std::vector<float> hist = colorHistogram(bgr, kp.patch, h, kp.mask);
       if (!hist.empty()) out.push_back({kp.joint, std::move(hist)});
     }
     return out;
   }
+  const cv::Mat image = withUnmaskedPixelsFilled(bgr, keypoints);
   std::vector<std::vector<float>> values;
   if (options.kind == DescriptorKind::Sift) {
     std::vector<SiftKeypoint> kps;
     for (const JointKeypoint& kp : keypoints) kps.push_back({kp.center, kp.size});
-    values = computeSift(bgr, kps);
+    values = computeSift(image, kps);
   } else {
     std::vector<SurfKeypoint> kps;
     for (const JointKeypoint& kp : keypoints) kps.push_back({kp.center, surfScaleForPatch(kp.size)});
-    values = computeSurf(bgr, kps, options.kind == DescriptorKind::Surf128);
+    values = computeSurf(image, kps, options.kind == DescriptorKind::Surf128);
   }
   for (std::size_t i = 0; i < keypoints.size(); ++i) out.push_back({keypoints[i].joint, std::move(values[i])});
   return out;

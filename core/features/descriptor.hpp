@@ -48,8 +48,16 @@ struct JointDescriptorValue {
 };
 
 // Descriptors at the keypoints (one per keypoint whose patch is not empty), in keypoint order.
+// Keypoints with a mask describe only its pixels: histograms count them alone; SIFT and SURF,
+// whose windows are square, see every unmasked pixel replaced by the mean of the used ones
+// (withUnmaskedPixelsFilled), so no background edge enters their gradients.
 std::vector<JointDescriptorValue> describeKeypoints(const cv::Mat& bgr, const std::vector<JointKeypoint>& keypoints,
                                                     const DescriptorOptions& options);
+
+// The image with every pixel outside the keypoints' masks (and outside the patches of keypoints
+// without a mask) set to the mean colour of the pixels inside; the image itself when no
+// keypoint has a mask.
+cv::Mat withUnmaskedPixelsFilled(const cv::Mat& bgr, const std::vector<JointKeypoint>& keypoints);
 
 // Keypoints of the skeleton in this image, then their descriptors.
 std::vector<JointDescriptorValue> describeSkeleton(const cv::Mat& bgr, const Skeleton2D& skeleton,

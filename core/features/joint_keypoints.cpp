@@ -44,7 +44,7 @@ std::vector<JointKeypoint> jointKeypoints(const Skeleton2D& skeleton, cv::Size i
     const int s = std::max(1, static_cast<int>(std::lround(side)));
     const cv::Rect patch = cv::Rect(x0, y0, s, s) & image;
     if (patch.empty()) continue;
-    out.push_back({j, cv::Point2f(static_cast<float>(x), static_cast<float>(y)), static_cast<float>(side), patch});
+    out.push_back({j, cv::Point2f(static_cast<float>(x), static_cast<float>(y)), static_cast<float>(side), patch, cv::Mat()});
   }
   return out;
 }

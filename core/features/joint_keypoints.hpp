@@ -26,6 +26,9 @@ struct JointKeypoint {
   cv::Point2f center;      // pixel, 0-based
   float size = 0.f;        // nominal patch side in pixels (before clipping)
   cv::Rect patch;          // the square patch clipped at the image borders, never empty
+  // The pixels of `patch` that describe the joint (8-bit, patch-sized, non-zero = used), e.g.
+  // the joint's part of the person's body (reid/body_part_regions.hpp); empty = all of them.
+  cv::Mat mask;
 };
 
 // The skeleton's scale in pixels (max of bbox height and width over valid joints), or

@@ -71,7 +71,7 @@ SkeletonSignature cropSignature(const PartsDetector& detector, const CropItem& i
   if (crop.empty()) throw Error(item.path.string(), "", "", "cannot be decoded as an image");
   const CropDetection det = detectCropSkeleton(detector, crop, o.crop);
   detected = det.detected;
-  return extractSignature({PersonView{item.camera, det.image, det.skeleton}}, o.descriptor);
+  return extractSignature({PersonView{item.camera, det.image, det.skeleton, std::nullopt}}, o.descriptor);
 }
 }  // namespace
 

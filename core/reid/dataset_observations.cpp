@@ -2,7 +2,8 @@
 
 #include <algorithm>
 
-#include "features/joint_keypoints.hpp"
+#include "reid/identity_labels.hpp"
+#include "reid/person_sampling.hpp"
 #include "util/error.hpp"
 
 namespace mvreid {
@@ -21,57 +22,21 @@ ViewSkeletons skeletonsFromAnnotations(const Annotations& annotations) {
   return out;
 }
 
-namespace {
-
-// Nearest annotated person in the frame-set, or empty.
-std::string nearestAnnotated(const Annotations& annotations, int frameset, const std::vector<std::string>& cameras,
-                             const FusedPose& pose) {
-  std::map<std::string, std::pair<double, int>> dist;  // person -> (sum of distances, count)
-  std::map<std::string, double> height;
-  for (std::size_t v = 0; v < cameras.size() && v < pose.reprojected.size(); ++v) {
-    for (const PersonAnnotation* a : annotationsInView(annotations, frameset, cameras[v])) {
-      if (a->person.empty()) continue;
-      const Skeleton2D truth = a->skeleton();
-      if (const auto h = skeletonScale(truth)) height[a->person] = std::max(height[a->person], *h);
-      for (int j = 0; j < kJointCount; ++j) {
-        if (!truth.valid[j] || !pose.reprojected[v].valid[j]) continue;
-        auto& d = dist[a->person];
-        d.first += (truth.joints[j] - pose.reprojected[v].joints[j]).norm();
-        d.second += 1;
-      }
-    }
-  }
-  std::string best;
-  double bestMean = 0;
-  for (const auto& [person, d] : dist) {
-    const double mean = d.first / d.second;
-    if (mean < 0.25 * height[person] && (best.empty() || mean < bestMean)) best = person, bestMean = mean;
-  }
-  return best;
-}
-
-}  // namespace
-
-ViewSkeletons skeletonsFromFusionResults(const FusionResults& results, const Annotations* annotations,
+ViewSkeletons skeletonsFromFusionResults(const FusionResults& results, const Annotations* annotations, const Rig& rig,
                                          int* unidentified) {
+  const std::vector<LocatedPerson> labels = annotations ? locateAnnotatedPeople(*annotations, rig) : std::vector<LocatedPerson>{};
   ViewSkeletons out;
   int missing = 0;
   for (const FrameSetFusionRecord& fs : results.framesets) {
-    for (const FusedPersonRecord& p : fs.people) {
-      std::map<std::string, int> votes;
-      for (const std::string& s : p.sourcePerson)
-        if (!s.empty()) ++votes[s];
-      std::string person;
-      int most = 0;
-      for (const auto& [name, n] : votes)
-        if (n > most) person = name, most = n;
-      if (person.empty() && annotations) person = nearestAnnotated(*annotations, fs.frameset, results.cameras, p.pose);
-      if (person.empty()) {
+    const std::vector<std::string> identity = fusedPersonIdentities(fs, labels);
+    for (std::size_t i = 0; i < fs.people.size(); ++i) {
+      if (identity[i].empty()) {
         ++missing;
         continue;
       }
+      const FusedPersonRecord& p = fs.people[i];
       for (std::size_t v = 0; v < results.cameras.size() && v < p.pose.reprojected.size(); ++v)
-        out[{fs.frameset, results.cameras[v], person}] = p.pose.reprojected[v];
+        out[{fs.frameset, results.cameras[v], identity[i]}] = p.pose.reprojected[v];
     }
   }
   if (unidentified) *unidentified = missing;
@@ -102,7 +67,7 @@ std::vector<PersonObservation> observationsFromSkeletons(const Dataset& dataset,
     PersonObservation& o = grouped[{frameset, person}];
     o.frameset = frameset;
     o.person = person;
-    o.views.push_back({static_cast<int>(*cam), image, skeleton});
+    o.views.push_back({static_cast<int>(*cam), image, skeleton, std::nullopt});
   }
   std::vector<PersonObservation> out;
   for (auto& [key, o] : grouped) {

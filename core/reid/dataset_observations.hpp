@@ -24,10 +24,11 @@ ViewSkeletons skeletonsFromAnnotations(const Annotations& annotations);
 
 // The reprojected skeletons of fused results (§2.3), one per view. A fused person's identity
 // is the majority of the per-view source persons recorded by the fusion; without any, the
-// annotated person whose joints lie nearest to the reprojection (mean distance below a
-// quarter of the annotated skeleton's height) when `annotations` is given. People left
-// without identity are counted in `unidentified` and skipped.
-ViewSkeletons skeletonsFromFusionResults(const FusionResults& results, const Annotations* annotations,
+// annotated person it matches in 3D (identity_labels.hpp; `rig` is the one the results were
+// fused in) when `annotations` is given. People left without identity are counted in
+// `unidentified` and skipped. (person_sampling.hpp builds observations from the same results
+// with the 3D skeletons: body-shaped patches, occlusion.)
+ViewSkeletons skeletonsFromFusionResults(const FusionResults& results, const Annotations* annotations, const Rig& rig,
                                          int* unidentified = nullptr);
 
 // One observation per (frame-set, person) with at least one view; images are decoded once

@@ -1,6 +1,7 @@
 #include "reid/reid_evaluation.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <set>
 #include <sstream>
 
@@ -15,6 +16,20 @@ std::vector<SkeletonSignature> extractSignatures(const std::vector<PersonObserva
   out.reserve(observations.size());
   for (const PersonObservation& o : observations) out.push_back(extractSignature(o.views, options));
   return out;
+}
+
+GallerySelection GallerySelection::forQueries(int query, const std::vector<int>& framesets) const {
+  if (!leaveOneOut) return *this;
+  GallerySelection g;
+  for (int f : framesets)
+    if (f != query) g.all.push_back(f);
+  return g;
+}
+
+std::vector<int> observedFramesets(const std::vector<PersonObservation>& observations) {
+  std::set<int> s;
+  for (const PersonObservation& o : observations) s.insert(o.frameset);
+  return {s.begin(), s.end()};
 }
 
 bool GallerySelection::contains(int frameset, const std::string& person) const {
@@ -32,6 +47,10 @@ int GallerySelection::framesetCount() const {
 
 GallerySelection parseGallerySelection(const std::string& text, const std::string& field) {
   GallerySelection g;
+  if (text == "leave-one-out") {
+    g.leaveOneOut = true;
+    return g;
+  }
   if (text.find_first_of("=:") == std::string::npos) {
     g.all = parseIndexList(text, field);
   } else {
@@ -66,9 +85,11 @@ std::map<std::string, SkeletonSignature> galleryModels(const std::vector<PersonO
   return models;
 }
 
-ReidEvaluation evaluateReid(const std::vector<PersonObservation>& observations,
-                            const std::vector<SkeletonSignature>& signatures, const GallerySelection& selection,
-                            const MatchingOptions& matching, int threads) {
+namespace {
+
+ReidEvaluation evaluateSelection(const std::vector<PersonObservation>& observations,
+                                 const std::vector<SkeletonSignature>& signatures, const GallerySelection& selection,
+                                 const MatchingOptions& matching, int threads) {
   if (signatures.size() != observations.size())
     throw Error("", "re-identification", "signatures", "one signature per observation expected");
   std::set<int> galleryFs(selection.all.begin(), selection.all.end());
@@ -106,6 +127,7 @@ ReidEvaluation evaluateReid(const std::vector<PersonObservation>& observations,
       qr.rankedIdentities.push_back(m.identity);
       res.top.push_back(ev.galleryIdentities[static_cast<std::size_t>(m.identity)]);
       res.distances.push_back(m.distance);
+      res.topObservations.push_back(ev.galleryObservations[static_cast<std::size_t>(m.identity)].front());
     }
     res.rank = identityRank(qr);
     rankings.push_back(std::move(qr));
@@ -125,6 +147,100 @@ ReidEvaluation evaluateReid(const std::vector<PersonObservation>& observations,
     ev.metrics.nAuc = ev.metrics.cmc.nAuc();
   }
   return ev;
+}
+
+// Leave-one-out: the folds' rankings measured together.
+ReidEvaluation evaluateLeaveOneOut(const std::vector<PersonObservation>& observations,
+                                   const std::vector<SkeletonSignature>& signatures, const MatchingOptions& matching,
+                                   int threads) {
+  const std::vector<int> framesets = observedFramesets(observations);
+  if (framesets.size() < 2)
+    throw Error("", "re-identification", "gallery", "leave-one-out needs observations of at least 2 frame-sets");
+  ReidEvaluation ev;
+  std::map<std::string, std::set<int>> members;
+  std::vector<std::vector<std::string>> rankedNames;
+  int largest = 0;
+  for (int f : framesets) {
+    GallerySelection loo;
+    loo.leaveOneOut = true;
+    const GallerySelection g = loo.forQueries(f, framesets);
+    bool anyQuery = false, anyModel = false;
+    for (std::size_t i = 0; i < observations.size(); ++i) {
+      if (signatures[i].empty()) continue;
+      (observations[i].frameset == f ? anyQuery : anyModel) = true;
+    }
+    if (!anyQuery || !anyModel) continue;
+    ReidEvaluation part = evaluateSelection(observations, signatures, g, matching, threads);
+    largest = std::max(largest, static_cast<int>(part.galleryIdentities.size()));
+    ev.galleryFramesets = std::max(ev.galleryFramesets, part.galleryFramesets);
+    for (std::size_t k = 0; k < part.galleryIdentities.size(); ++k)
+      members[part.galleryIdentities[k]].insert(part.galleryObservations[k].begin(), part.galleryObservations[k].end());
+    for (ReidQueryResult& q : part.queries) ev.queries.push_back(std::move(q));
+  }
+  if (ev.queries.empty())
+    throw Error("", "re-identification", "queries", "no frame-set has observations with descriptors and a gallery");
+  std::map<std::string, int> index;
+  for (const auto& [person, obs] : members) {
+    index[person] = static_cast<int>(ev.galleryIdentities.size());
+    ev.galleryIdentities.push_back(person);
+    ev.galleryObservations.emplace_back(obs.begin(), obs.end());
+  }
+  std::vector<int> ranks;
+  double apSum = 0;
+  for (const ReidQueryResult& q : ev.queries) {
+    if (q.rank == 0) {
+      ++ev.metrics.skippedQueries;
+      continue;
+    }
+    ranks.push_back(q.rank);
+    QueryRanking r;
+    r.identity = index.at(q.person);
+    for (const std::string& t : q.top) r.rankedIdentities.push_back(index.at(t));
+    apSum += averagePrecision(r);
+  }
+  ev.metrics.queries = static_cast<int>(ranks.size());
+  ev.metrics.galleryIdentities = largest;
+  ev.metrics.cmc = cmcFromRanks(ranks, largest);
+  ev.metrics.rank1 = ev.metrics.cmc.rank1();
+  ev.metrics.nAuc = ev.metrics.cmc.nAuc();
+  ev.metrics.mAP = ranks.empty() ? 0.0 : apSum / static_cast<double>(ranks.size());
+  return ev;
+}
+
+}  // namespace
+
+ReidEvaluation evaluateReid(const std::vector<PersonObservation>& observations,
+                            const std::vector<SkeletonSignature>& signatures, const GallerySelection& selection,
+                            const MatchingOptions& matching, int threads) {
+  if (signatures.size() != observations.size())
+    throw Error("", "re-identification", "signatures", "one signature per observation expected");
+  return selection.leaveOneOut ? evaluateLeaveOneOut(observations, signatures, matching, threads)
+                               : evaluateSelection(observations, signatures, selection, matching, threads);
+}
+
+std::string reidMethodName(const ReidMethod& m) {
+  std::string name = std::string(strategyName(m.strategy)) + "-" + std::string(descriptorName(m.descriptor));
+  if (isHistogram(m.descriptor)) name += "-" + std::string(distanceName(m.distance));
+  for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return name;
+}
+
+std::vector<ReidMethodResult> evaluateEveryMethod(const std::vector<PersonObservation>& observations,
+                                                  const GallerySelection& gallery, const JointTheta& theta,
+                                                  const DescriptorOptions& descriptor, int threads) {
+  std::vector<ReidMethodResult> out;
+  for (DescriptorKind kind : allDescriptors()) {
+    DescriptorOptions d = descriptor;
+    d.kind = kind;
+    const auto signatures = extractSignatures(observations, d);
+    for (MatchingStrategy s : {MatchingStrategy::Spm, MatchingStrategy::Fsm, MatchingStrategy::FsmSameCamera})
+      for (DistanceKind dist : allDistances()) {
+        if (!distanceApplies(kind, dist)) continue;
+        const ReidMethod method{kind, dist, s};
+        out.push_back({method, evaluateReid(observations, signatures, gallery, {s, dist, theta}, threads)});
+      }
+  }
+  return out;
 }
 
 }  // namespace mvreid

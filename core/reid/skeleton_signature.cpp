@@ -46,7 +46,10 @@ SkeletonSignature extractSignature(const std::vector<PersonView>& views, const D
   for (std::size_t v = 0; v < views.size(); ++v) {
     const PersonView& view = views[v];
     if (view.image.empty()) continue;
-    for (JointDescriptorValue& d : describeSkeleton(view.image, view.skeleton, options))
+    std::vector<JointDescriptorValue> described =
+        view.keypoints ? describeKeypoints(view.image, *view.keypoints, options)
+                       : describeSkeleton(view.image, view.skeleton, options);
+    for (JointDescriptorValue& d : described)
       sig.add(d.joint, view.camera, static_cast<int>(v), std::move(d.values));
   }
   return sig;

@@ -4,6 +4,7 @@
 // frame-set); a gallery model built from several frame-sets holds several views per camera.
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,10 @@ struct PersonView {
   int camera = 0;
   cv::Mat image;  // BGR 8-bit
   Skeleton2D skeleton;
+  // Where each joint is described, when something better than the square patch at the 2D joint
+  // is known (reid/person_sampling.hpp: the joint's part of the body from the 3D skeleton, on
+  // the person's pixels, occluded joints left out); nullopt = jointKeypoints(skeleton).
+  std::optional<std::vector<JointKeypoint>> keypoints;
 };
 
 // Signature of one person from its views (view i of the result = views[i]).

@@ -120,6 +120,31 @@ TEST(ColorHistogram, MatchesCalcHistForHsv) {
   for (int i = 0; i < 216; ++i) EXPECT_NEAR(h[static_cast<std::size_t>(i)], ref.ptr<float>()[i], 1e-6) << i;
 }
 
+TEST(ColorHistogram, MaskMatchesCalcHistWithTheSameMask) {
+  cv::Mat img(50, 70, CV_8UC3);
+  cv::randu(img, cv::Scalar::all(0), cv::Scalar::all(256));
+  const cv::Rect patch(12, 7, 40, 30);
+  cv::Mat mask = cv::Mat::zeros(patch.size(), CV_8U);
+  cv::circle(mask, cv::Point(18, 14), 11, 255, cv::FILLED);
+  const auto h = colorHistogram(img, patch, {ColorSpace::Rgb, 8}, mask);
+  ASSERT_EQ(h.size(), 512u);
+  cv::Mat roi = img(patch).clone(), ref;
+  const int channels[] = {2, 1, 0}, sizes[] = {8, 8, 8};
+  const float range[] = {0, 256};
+  const float* ranges[] = {range, range, range};
+  cv::calcHist(&roi, 1, channels, mask, ref, 3, sizes, ranges);
+  ref /= static_cast<double>(cv::countNonZero(mask));
+  for (int i = 0; i < 512; ++i) EXPECT_NEAR(h[static_cast<std::size_t>(i)], ref.ptr<float>()[i], 1e-6) << i;
+  // Pixels outside the mask do not count, whatever their colour.
+  cv::Mat other = img.clone();
+  other(patch).setTo(cv::Scalar(0, 255, 0), ~mask);
+  EXPECT_EQ(colorHistogram(other, patch, {ColorSpace::Rgb, 8}, mask), h);
+  // An empty mask selects nothing; a mask of another size is refused.
+  EXPECT_TRUE(colorHistogram(img, patch, {}, cv::Mat::zeros(patch.size(), CV_8U)).empty());
+  EXPECT_THROW(colorHistogram(img, patch, {}, cv::Mat::ones(5, 5, CV_8U)), std::invalid_argument);
+  EXPECT_THROW(colorHistogram(img, cv::Rect(60, 40, 20, 20), {}, cv::Mat::ones(20, 20, CV_8U)), std::invalid_argument);
+}
+
 TEST(ColorHistogram, PureColoursLandInTheirBins) {
   cv::Mat red(10, 10, CV_8UC3, cv::Scalar(0, 0, 255));  // BGR
   auto rgb = colorHistogram(red, cv::Rect(0, 0, 10, 10), {ColorSpace::Rgb, 8});

@@ -1,5 +1,6 @@
 // Re-identification on the built-in synthetic demo (distinct clothing, ground-truth identities).
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -73,6 +74,36 @@ TEST(DemoReid, HandPickedFrameSetsPerPerson) {
   EXPECT_THROW(parseGallerySelection("=3"), Error);
   EXPECT_EQ(parseGallerySelection("0-2,7").all, (std::vector<int>{0, 1, 2, 7}));
   EXPECT_EQ(parseGallerySelection("p1:0;p2:3-4").perPerson.at("p2"), (std::vector<int>{3, 4}));
+}
+
+TEST(DemoReid, LeaveOneOutQueriesEveryObservationOnceAgainstTheOtherFrameSets) {
+  const auto observations = demoObservations();
+  const auto signatures = extractSignatures(observations, DescriptorOptions{});
+  const GallerySelection loo = parseGallerySelection("leave-one-out");
+  ASSERT_TRUE(loo.leaveOneOut);
+  const ReidEvaluation ev = evaluateReid(observations, signatures, loo, MatchingOptions{});
+  ASSERT_EQ(ev.queries.size(), observations.size());
+  std::vector<int> seen;
+  for (const ReidQueryResult& q : ev.queries) seen.push_back(q.observation);
+  std::sort(seen.begin(), seen.end());
+  for (std::size_t i = 0; i < seen.size(); ++i) EXPECT_EQ(seen[i], static_cast<int>(i));
+  // Each query is ranked exactly as in the evaluation whose gallery is every other frame-set.
+  const std::vector<int> framesets = observedFramesets(observations);
+  for (int f : {framesets.front(), framesets[5]}) {
+    const ReidEvaluation fold = evaluateReid(observations, signatures, loo.forQueries(f, framesets), MatchingOptions{});
+    for (const ReidQueryResult& q : fold.queries) {
+      const auto it = std::find_if(ev.queries.begin(), ev.queries.end(),
+                                   [&](const ReidQueryResult& r) { return r.observation == q.observation; });
+      ASSERT_NE(it, ev.queries.end());
+      EXPECT_EQ(it->top, q.top);
+      EXPECT_EQ(it->rank, q.rank);
+    }
+  }
+  // Every demo person walks through every frame-set: all of them found again.
+  EXPECT_EQ(ev.metrics.queries, static_cast<int>(observations.size()));
+  EXPECT_EQ(ev.metrics.skippedQueries, 0);
+  EXPECT_DOUBLE_EQ(ev.metrics.rank1, 1.0);
+  EXPECT_EQ(ev.metrics.galleryIdentities, 4);
 }
 
 TEST(DemoReid, BreakdownSumsToTheRankedDistances) {
@@ -169,14 +200,15 @@ TEST(DemoReid, CliUsesFusedResultsWhenGiven) {
     for (auto& p : fs.people)
       for (auto& s : p.sourcePerson) s.clear();
   const Annotations annotations = loadAnnotations(std::filesystem::path(folder) / kAnnotationsFileName);
+  const Rig rig = loadDataset(folder).rig;
   int unidentified = -1;
-  const ViewSkeletons named = skeletonsFromFusionResults(results, nullptr, &unidentified);
+  const ViewSkeletons named = skeletonsFromFusionResults(results, nullptr, rig, &unidentified);
   EXPECT_EQ(unidentified, 0);
-  const ViewSkeletons recovered = skeletonsFromFusionResults(anonymous, &annotations, &unidentified);
+  const ViewSkeletons recovered = skeletonsFromFusionResults(anonymous, &annotations, rig, &unidentified);
   EXPECT_EQ(unidentified, 0);
   EXPECT_EQ(recovered.size(), named.size());
   for (const auto& [key, skeleton] : named) EXPECT_TRUE(recovered.count(key)) << std::get<2>(key);
-  EXPECT_TRUE(skeletonsFromFusionResults(anonymous, nullptr, &unidentified).empty());
+  EXPECT_TRUE(skeletonsFromFusionResults(anonymous, nullptr, rig, &unidentified).empty());
   EXPECT_GT(unidentified, 0);
 }
 

@@ -1,0 +1,74 @@
+#include "reid/identity_labels.hpp"
+
+#include <algorithm>
+#include <map>
+#include <tuple>
+
+#include "geometry/triangulation.hpp"
+
+namespace mvreid {
+
+bool LocatedPerson::located() const {
+  return std::any_of(joints.begin(), joints.end(), [](const auto& j) { return j.has_value(); });
+}
+
+std::vector<LocatedPerson> locateAnnotatedPeople(const Annotations& annotations, const Rig& rig) {
+  // (frame-set, person) -> per joint the observations, and the views seen.
+  std::map<std::pair<int, std::string>, std::pair<PerJoint<std::vector<Observation>>, int>> grouped;
+  for (const PersonAnnotation& a : annotations.items) {
+    if (a.person.empty()) continue;
+    const auto camera = rig.indexOf(a.camera);
+    if (!camera) continue;
+    auto& [observations, views] = grouped[{a.frameset, a.person}];
+    bool any = false;
+    for (int j = 0; j < kJointCount; ++j) {
+      const JointAnnotation& joint = a.joints[static_cast<std::size_t>(j)];
+      if (!joint.labelled()) continue;
+      observations[static_cast<std::size_t>(j)].push_back({*camera, Eigen::Vector2d(joint.x, joint.y)});
+      any = true;
+    }
+    views += any;
+  }
+  std::vector<LocatedPerson> out;
+  for (const auto& [key, value] : grouped) {
+    LocatedPerson p;
+    p.frameset = key.first;
+    p.person = key.second;
+    p.views = value.second;
+    for (int j = 0; j < kJointCount; ++j) {
+      const auto& observations = value.first[static_cast<std::size_t>(j)];
+      if (observations.size() < 2) continue;
+      if (const TriangulatedPoint t = triangulate(rig, observations)) p.joints[static_cast<std::size_t>(j)] = *t.point;
+    }
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+std::vector<std::string> matchLabels(const std::vector<Skeleton3D>& skeletons, const std::vector<LocatedPerson>& labels,
+                                     const LabelMatchOptions& options) {
+  std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;  // distance, skeleton, label
+  for (std::size_t s = 0; s < skeletons.size(); ++s)
+    for (std::size_t l = 0; l < labels.size(); ++l) {
+      double sum = 0;
+      int n = 0;
+      for (int j = 0; j < kJointCount; ++j) {
+        const auto& at = labels[l].joints[static_cast<std::size_t>(j)];
+        if (!at || !skeletons[s].valid[static_cast<std::size_t>(j)]) continue;
+        sum += (skeletons[s].joints[static_cast<std::size_t>(j)] - *at).norm();
+        ++n;
+      }
+      if (n > 0 && sum / n <= options.maxDistance) pairs.emplace_back(sum / n, s, l);
+    }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<std::string> out(skeletons.size());
+  std::vector<bool> taken(labels.size(), false);
+  for (const auto& [distance, s, l] : pairs) {
+    if (!out[s].empty() || taken[l]) continue;
+    out[s] = labels[l].person;
+    taken[l] = true;
+  }
+  return out;
+}
+
+}  // namespace mvreid

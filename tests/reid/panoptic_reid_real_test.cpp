@@ -1,0 +1,183 @@
+// Real data, real detector, real fusion: re-identification on the CMU Panoptic demo (5 HD views,
+// 5 frame-sets minutes apart, 3 people each) against identity labels marked by eye
+// (tests/data/panoptic-identities, README there): 10 people, 15 appearances, four people seen
+// again (p01, p04, p05 twice, p06 three times).
+//
+// Truth: the labels (head and neck per view, identities decided by looking at the images). The
+// fused people come from the README's HD fusion options; each is tied to a label by 3D distance
+// (identity_labels.hpp), and every method is evaluated with leave-one-frame-set-out galleries,
+// with the method's square patches at the reprojected joints (before) and with the patches from
+// the person (after: body parts of the 3D skeleton, on the foreground against the median
+// background, occluded joints left out).
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "dataset/importers.hpp"
+#include "geometry/projection.hpp"
+#include "pipeline/fusion_run.hpp"
+#include "reid/person_sampling.hpp"
+#include "support/test_support.hpp"
+
+namespace mvreid {
+namespace {
+
+const char* kLabels = "tests/data/panoptic-identities";
+
+struct PanopticReid {
+  Dataset dataset;
+  Annotations labels;
+  FusionResults fused;
+};
+
+// The demo imported, the labels added, fused with the README's HD options (once per binary).
+const PanopticReid* panoptic(const std::filesystem::path& source, const std::filesystem::path& model,
+                             const std::filesystem::path& folder) {
+  static std::optional<PanopticReid> cached;
+  if (cached) return &*cached;
+  PanopticImportOptions io;
+  io.source = source;
+  Dataset d = importPanoptic(io, folder);
+  const Json persons = readJsonFile(test::sourceDir() / kLabels / "persons.json");
+  for (const Json& p : persons.at("persons")) d.persons.push_back({p.at("id"), p.at("name")});
+  saveDataset(d, folder);
+  const auto labelsFile = test::sourceDir() / kLabels / kAnnotationsFileName;
+  Annotations labels = loadAnnotations(labelsFile);
+  validateAnnotations(labels, d, labelsFile.string());
+  saveAnnotations(labels, folder / kAnnotationsFileName);
+
+  FusionRunOptions run;  // mvreid fuse --method mre --detector pbd --target-width 426 --target-height 240
+  run.detector = FusionDetector::Pbd;  //   --nms 0.1 --candidates 10 --flip --robust-joints
+  run.model = model;
+  run.pbd.targetWidth = 426;
+  run.pbd.targetHeight = 240;
+  run.pbd.nms = true;
+  run.pbd.nmsOverlap = 0.1;
+  run.pbd.topK = 10;
+  run.fusion.fusion.method = FusionMethod::MinimumReprojectionError;
+  run.fusion.fusion.flipAware = true;
+  run.fusion.fusion.robustJoints = true;
+  const auto t0 = std::chrono::steady_clock::now();
+  FusionRun fused = fuseDataset(d, run);
+  std::printf("detection + fusion of 25 HD images: %.1f s, %zu people\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), fused.people());
+  cached = PanopticReid{loadDataset(folder), std::move(labels), std::move(fused.results)};
+  return &*cached;
+}
+
+PersonSamplingOptions before() {
+  PersonSamplingOptions o;
+  o.placement = PatchPlacement::JointSquares;
+  o.background = BackgroundSource::None;
+  o.leaveOutOccluded = false;
+  return o;
+}
+
+void printTable(const char* title, const std::vector<ReidMethodResult>& results) {
+  std::printf("%s\n%-40s %10s %7s %7s\n", title, "method", "rank-1 %", "nAUC", "mAP");
+  for (const ReidMethodResult& r : results)
+    std::printf("%-40s %10.1f %7.3f %7.3f\n", reidMethodName(r.method).c_str(), 100 * r.evaluation.metrics.rank1,
+                r.evaluation.metrics.nAuc, r.evaluation.metrics.mAP);
+}
+
+const ReidMethodResult& find(const std::vector<ReidMethodResult>& results, const std::string& name) {
+  for (const ReidMethodResult& r : results)
+    if (reidMethodName(r.method) == name) return r;
+  throw std::runtime_error("no method " + name);
+}
+
+TEST(PanopticReidRealData, LabelsAreOnePersonEachAndAgreeAcrossViews) {
+  MVREID_SHARED_FILE(source, "data/panoptic-demo/camera_parameters.json");
+  test::TempDir dir;
+  PanopticImportOptions io;
+  io.source = source.parent_path();
+  const Dataset d = importPanoptic(io, dir / "panoptic");
+  const Annotations labels = loadAnnotations(test::sourceDir() / kLabels / kAnnotationsFileName);
+  const auto located = locateAnnotatedPeople(labels, d.rig);
+  ASSERT_EQ(located.size(), 15u);  // 3 people in each of 5 frame-sets
+  std::set<std::string> people;
+  for (const LocatedPerson& p : located) {
+    people.insert(p.person);
+    ASSERT_TRUE(p.joints[0] && p.joints[1]) << p.person << " in frame-set " << p.frameset;
+    EXPECT_GE(p.views, 3) << p.person << " in frame-set " << p.frameset;
+    // The world's y points down (data README): the head top 0.15-0.35 m above the neck.
+    const double headAboveNeck = p.joints[1]->y() - p.joints[0]->y();
+    EXPECT_GT(headAboveNeck, 0.15) << p.person;
+    EXPECT_LT(headAboveNeck, 0.35) << p.person;
+    // Every labelled view agrees with the triangulated head within 30 px.
+    for (const PersonAnnotation* a : annotationsOfPerson(labels, p.frameset, p.person)) {
+      const auto px = projectPoint(d.rig.camera(a->camera), *p.joints[0]);
+      ASSERT_TRUE(px);
+      EXPECT_LT((*px - Eigen::Vector2d(a->joints[0].x, a->joints[0].y)).norm(), 30.0)
+          << p.person << " in frame-set " << p.frameset << ", camera " << a->camera;
+    }
+    // People of one frame-set stand apart.
+    for (const LocatedPerson& q : located) {
+      if (q.frameset == p.frameset && q.person != p.person) EXPECT_GT((*q.joints[1] - *p.joints[1]).norm(), 0.4);
+    }
+  }
+  EXPECT_EQ(people.size(), 10u);
+}
+
+TEST(PanopticReidRealData, SignaturesFromThePersonReidentifyThePeopleSeenAgain) {
+  MVREID_SHARED_FILE(source, "data/panoptic-demo/camera_parameters.json");
+  MVREID_SHARED_FILE(model, "models/PARSE_model.mat");
+  test::TempDir dir;
+  const PanopticReid* p = panoptic(source.parent_path(), model, dir / "panoptic");
+  const GallerySelection loo = parseGallerySelection("leave-one-out");
+
+  const FusedObservations after = observationsFromFusion(p->dataset, p->fused, &p->labels, PersonSamplingOptions{});
+  const FusedObservations squares = observationsFromFusion(p->dataset, p->fused, &p->labels, before());
+  // The same fused people are identified whatever the sampling; one observation per label.
+  ASSERT_EQ(after.observations.size(), squares.observations.size());
+  std::set<std::pair<int, std::string>> seen;
+  for (const PersonObservation& o : after.observations) EXPECT_TRUE(seen.insert({o.frameset, o.person}).second);
+  std::printf("fused people tied to a label: %zu of 15 appearances (%d fused people without label)\n",
+              after.observations.size(), after.unidentified);
+  // The detector and association find most people (issue 17, item 1, is about the rest).
+  EXPECT_GE(after.observations.size(), 10u);
+
+  // What the patches sample: the share of described pixels that look like the empty studio.
+  const BackgroundModel background = loadBackground(p->dataset, PersonSamplingOptions{}, &p->fused);
+  const auto backgroundShare = [&](const FusedObservations& obs) {
+    double onBackground = 0, total = 0;
+    for (const PersonObservation& o : obs.observations)
+      for (const PersonView& v : o.views) {
+        const cv::Mat fg = foregroundMask(v.image, background.image(static_cast<std::size_t>(v.camera)));
+        const std::vector<JointKeypoint> kps = v.keypoints ? *v.keypoints : jointKeypoints(v.skeleton, v.image.size());
+        for (const JointKeypoint& kp : kps) {
+          const cv::Mat used = kp.mask.empty() ? cv::Mat(kp.patch.size(), CV_8U, cv::Scalar(255)) : kp.mask;
+          total += cv::countNonZero(used);
+          onBackground += cv::countNonZero(used & ~fg(kp.patch));
+        }
+      }
+    return onBackground / total;
+  };
+  const double squaresOnBackground = backgroundShare(squares), afterOnBackground = backgroundShare(after);
+  std::printf("described pixels on the empty studio: squares %.1f %%, from the person %.1f %%\n",
+              100 * squaresOnBackground, 100 * afterOnBackground);
+  EXPECT_GT(squaresOnBackground, 0.1);
+  EXPECT_LT(afterOnBackground, 0.01);
+
+  const auto methodsBefore = evaluateEveryMethod(squares.observations, loo, defaultJointTheta());
+  const auto methodsAfter = evaluateEveryMethod(after.observations, loo, defaultJointTheta());
+  printTable("before (squares at the reprojected joints):", methodsBefore);
+  printTable("after (from the person):", methodsAfter);
+
+  // Every re-appearing person found by the fusion is a query with a true match.
+  const ReidEvaluation& best = find(methodsAfter, "SPM-HIST-HSV-CORRELATION").evaluation;
+  for (const ReidQueryResult& q : best.queries)
+    std::printf("query %s in frame-set %d: rank %d, first %s\n", q.person.c_str(), q.frameset, q.rank,
+                q.top.empty() ? "-" : q.top.front().c_str());
+  EXPECT_GE(best.metrics.queries, 4);
+  // The goal of issue 17: a re-appearing person ranked first at least 7 times in 8.
+  EXPECT_GE(best.metrics.rank1, 7.0 / 8.0);
+  EXPECT_GE(best.metrics.mAP, 0.9);
+}
+
+}  // namespace
+}  // namespace mvreid
