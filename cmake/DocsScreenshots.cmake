@@ -1,6 +1,8 @@
 # Renders the README's studio screenshots (cmake -P; driven by the docs-screenshots target):
-# a fresh demo dataset, then mvreid-studio's screenshot mode once per picture, under xvfb-run
-# when there is no display. Inputs: CLI, STUDIO (binaries), WORK (scratch folder), OUT.
+# a fresh demo dataset with two fusion runs of the CLI in its runs/ folder (best detections and
+# MRE+flip, so the studio opens on them and compares them), then mvreid-studio's screenshot mode
+# once per picture, under xvfb-run when there is no display. Inputs: CLI, STUDIO (binaries),
+# WORK (scratch folder), OUT.
 foreach(var CLI STUDIO WORK OUT)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "DocsScreenshots.cmake: ${var} not set")
@@ -14,6 +16,17 @@ execute_process(COMMAND "${CLI}" demo --output "${WORK}/demo" --framesets 8 --qu
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "mvreid demo failed (${rc})")
 endif()
+file(MAKE_DIRECTORY "${WORK}/demo/runs")
+foreach(run "1-best|--method;best" "2-mre-flip|--method;mre;--flip")
+  string(REPLACE "|" ";" r "${run}")
+  list(GET r 0 name)
+  list(REMOVE_AT r 0)
+  execute_process(COMMAND "${CLI}" fuse --dataset "${WORK}/demo" ${r} --output "${WORK}/demo/runs/${name}.json" --quiet
+                  RESULT_VARIABLE rc OUTPUT_QUIET)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "mvreid fuse ${r} failed (${rc})")
+  endif()
+endforeach()
 
 set(wrap "")
 if("$ENV{DISPLAY}" STREQUAL "" AND "$ENV{WAYLAND_DISPLAY}" STREQUAL "")
@@ -23,10 +36,11 @@ endif()
 
 # name | frame-set | window size | --run | --panel ("-": none)
 set(shots
-  "studio|2|1280x800|fusion|-"
-  "views|2|1280x800|-|views"
-  "fusion|2|1280x1150|fusion|fusion"
-  "matching|2|1400x1350|fusion,matching|matching")
+  "studio|2|1366x768|-|-"
+  "views|2|1366x768|-|views"
+  "fusion|2|1500x900|-|fusion"
+  "compare|2|1700x900|-|compare"
+  "matching|2|1700x1000|matching|matching")
 foreach(shot ${shots})
   string(REPLACE "|" ";" f "${shot}")
   list(GET f 0 name)

@@ -1,6 +1,13 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="en_US">
 <context>
+    <name>QObject</name>
+    <message>
+        <source>%1: cannot write (%2)</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
     <name>joints</name>
     <message>
         <source>Head</source>
@@ -105,6 +112,14 @@
         <source>Before --screenshot: run fusion and/or matching (comma separated) on all frame-sets.</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>With --dataset: open these fusion results files (mvreid fuse --output); more may follow as arguments.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>More results files for --results.</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>mvreid::AnnotationSession</name>
@@ -153,6 +168,65 @@
     </message>
 </context>
 <context>
+    <name>mvreid::ChartView</name>
+    <message>
+        <source>Right click: enlarge, export PNG or SVG, export the data as CSV</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Enlarge in its own window</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Export PNG...</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Export chart as PNG</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Export SVG...</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Export chart as SVG</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>SVG drawings (*.svg)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Export data (CSV)...</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Export chart data as CSV</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Chart</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1: cannot encode the PNG</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
     <name>mvreid::FrameSetBrowser</name>
     <message>
         <source>Filter (index, state: annotated, fused, matched)</source>
@@ -182,6 +256,26 @@
         <source>matched</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Play</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Play / pause through the frame-sets (Space)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source> /s</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Frame-sets per second while playing</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>mvreid::FusionPanel</name>
@@ -195,14 +289,6 @@
     </message>
     <message>
         <source>Minimum reprojection error (MRE)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Flip-aware (also try left/right exchanged)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Robust (drop a dominating view)</source>
         <translation type="unfinished" />
     </message>
     <message>
@@ -258,14 +344,6 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Fused error (px)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>MRE reprojection (px)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>The parts-based detector needs a model file.</source>
         <translation type="unfinished" />
     </message>
@@ -274,35 +352,11 @@
         <translation><numerusform>Running on %n frame-set...</numerusform><numerusform>Running on %n frame-sets...</numerusform></translation>
     </message>
     <message>
-        <source>Cancelled.</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>Failed: %1</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Pose error per picture (eq. 4.1)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Fused (%1)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>MRE reprojection error</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Picture</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>Error (px)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>%1 pictures in %2 frame-set(s); mean pose error: single camera %3 px, fused %4 px</source>
         <translation type="unfinished" />
     </message>
     <message>
@@ -334,14 +388,6 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Robust joints (per joint, drop a dominating view)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Best detection (px)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>simulated</source>
         <translation type="unfinished" />
     </message>
@@ -354,11 +400,186 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Single-camera best detection (%1)</source>
+        <source>Fuse the frame-sets selected in the Frame-sets list (Ctrl+R)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Show or hide the method and detector settings</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Flip-aware</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Also try every candidate with left and right exchanged</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Robust views</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Drop a view whose error dominates (3 or more views)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Robust joints</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Per joint seen in 3 or more views, leave out the view that dominates its error</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>the dataset's runs/ folder</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Every run is saved here as it goes (a results file per run)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Choose...</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Save runs in</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Options</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Cannot save runs in %1: %2</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>no run</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Cancelled before the first frame-set; still showing %1.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Cancelled after %1 of %2 frame-sets: kept as an incomplete run in the Runs list; still showing %3.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>No fusion run yet: choose the method and the detector, select frame-sets and run (or File &gt; Open results).</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;%2</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source> (incomplete: stopped before the end)</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>%n frame-set(s)</source>
+        <translation><numerusform>%n frame-set</numerusform><numerusform>%n frame-sets</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n people</source>
+        <translation><numerusform>%n person</numerusform><numerusform>%n people</numerusform></translation>
+    </message>
+    <message>
+        <source>; mean reprojection error %1 px</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>Floor under %n ankle(s); statures %1 / %2 / %3 m (min / median / max)</source>
+        <translation><numerusform>Floor under %n ankle; statures %1 / %2 / %3 m (min / median / max)</numerusform><numerusform>Floor under %n ankles; statures %1 / %2 / %3 m (min / median / max)</numerusform></translation>
+    </message>
+    <message>
+        <source>; everybody stands on it</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>frame-set %1 person %2</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>; %n implausible (not standing on it): %1</source>
+        <translation><numerusform>; %n implausible (not standing on it): %1</numerusform><numerusform>; %n implausible (not standing on it): %1</numerusform></translation>
+    </message>
+    <message>
+        <source>No floor found under the people (too few ankles)</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>Against the annotations (%n picture(s)): mean pose error single camera %1 px, fused %2 px</source>
+        <translation><numerusform>Against the annotations (%n picture): mean pose error single camera %1 px, fused %2 px</numerusform><numerusform>Against the annotations (%n pictures): mean pose error single camera %1 px, fused %2 px</numerusform></translation>
+    </message>
+    <message>
+        <source>No annotated person matches a fused one: no pose error to show.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>People</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Reprojection (px)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Implausible</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Fused, %1 (px)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source> (pictures)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Pose error per picture (eq. 4.1), %1 detector</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>single camera</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>reprojection</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Reprojection error per person</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Mean error (px)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>person %1</source>
         <translation type="unfinished" />
     </message>
     <message>
         <source>Imported: %1</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>mvreid::FusionRuns</name>
+    <message>
+        <source>Open a dataset before its results</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>No run to save</source>
         <translation type="unfinished" />
     </message>
 </context>
@@ -673,11 +894,99 @@
         <translation><numerusform>Assigned identity %1 in %n view</numerusform><numerusform>Assigned identity %1 in %n views</numerusform></translation>
     </message>
     <message>
+        <source>Detection picked: choose its identity and press I</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Saved the run in %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Compare runs</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Opened results %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Open &amp;results...</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Open results</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Open the dataset the results belong to first.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Open fusion results</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Fusion results (*.json);;All files (*)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Cannot open results</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Save results &amp;as...</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>No fusion run to save</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Save fusion results</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Fusion results (*.json)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Cannot save results</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&amp;Play / pause</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Ma&amp;ximise the current view</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&amp;Views only</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Reset &amp;layout</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>Opened dataset %1; skipped %n run file(s): %2</source>
+        <translation><numerusform>Opened dataset %1; skipped %n run file: %2</numerusform><numerusform>Opened dataset %1; skipped %n run files: %2</numerusform></translation>
+    </message>
+    <message>
+        <source>fused joint: ● within %1 px of the annotation, ✕ beyond</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
         <source>&lt;table&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Down, Right&lt;/b&gt;&lt;/td&gt;&lt;td&gt;next frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Up, Left&lt;/b&gt;&lt;/td&gt;&lt;td&gt;previous frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;place the armed joint&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;move a joint&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Delete&lt;/b&gt;&lt;/td&gt;&lt;td&gt;clear the armed joint in the current view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;V&lt;/b&gt;&lt;/td&gt;&lt;td&gt;toggle visible/occluded&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;M&lt;/b&gt;&lt;/td&gt;&lt;td&gt;swap left and right&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the proposed joint in the other views&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;I&lt;/b&gt;&lt;/td&gt;&lt;td&gt;assign the chosen identity to the current annotation&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Shift+click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;pick a detection (then I makes it an annotation)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Z, Ctrl+Shift+Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;undo, redo&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Wheel, right drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;zoom, pan a view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F&lt;/b&gt;&lt;/td&gt;&lt;td&gt;fit the views&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Double click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;enlarge a view / back to the grid&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Home&lt;/b&gt;&lt;/td&gt;&lt;td&gt;reset the 3D view&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Detection picked: choose its identity and press I</source>
+        <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;maximise the current view / back to the grid&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F11&lt;/b&gt;&lt;/td&gt;&lt;td&gt;the views only / back to the panels&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Space&lt;/b&gt;&lt;/td&gt;&lt;td&gt;play / pause the frame-sets&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+O&lt;/b&gt;&lt;/td&gt;&lt;td&gt;open fusion results&lt;/td&gt;&lt;/tr&gt;</source>
         <translation type="unfinished" />
     </message>
 </context>
@@ -701,10 +1010,6 @@
     </message>
     <message>
         <source>Annotated skeletons</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Fused skeletons (last fusion run)</source>
         <translation type="unfinished" />
     </message>
     <message>
@@ -855,6 +1160,22 @@
         <source>Query %1 in frame-set %2: not in the gallery</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>The skeletons whose joints the descriptors are taken at: the annotated ones or a fusion run's</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Theta = the chosen run's detection rate per joint group against the annotations (Table 4.1)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>No annotated person matches that run's people: no detection rates.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Fused: %1</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>mvreid::RankingBrowser</name>
@@ -864,6 +1185,228 @@
     </message>
     <message>
         <source>&lt;tr&gt;&lt;th&gt;Joint&lt;/th&gt;&lt;th&gt;distance&lt;/th&gt;&lt;th&gt;share&lt;/th&gt;&lt;/tr&gt;</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>mvreid::RunComparisonPanel</name>
+    <message>
+        <source>Swap A and B</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>CSV...</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Export the table as CSV</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>A</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>B</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Per frame-set</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Per picture (Figs. 4.3/4.4)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Export the comparison as CSV</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Two runs are needed: run fusion twice (e.g. best detections and MRE) or open results files, then choose A and B.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Choose the runs A and B.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>A: %1&lt;br&gt;B: %2</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Mean reprojection error A %1 px, B %2 px; %3 of A's %4 people found by B too, %5 m apart on average</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Mean pose error against the annotations: A %1 px, B %2 px (B - A %3 px)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>No annotations match these people: pose errors need ground truth.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Frame-set</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>People A</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>People B</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Both</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Apart (m)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Reproj. A (px)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Reproj. B (px)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Single camera (px)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Pose A (px)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Pose B (px)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>B - A (px)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Mean pose error per frame-set (eq. 4.1)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Error (px)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Single camera</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>A: %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>B: %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Mean reprojection error per frame-set</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Pose error per picture (Figs. 4.3/4.4)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Picture</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>MRE reprojection error</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Nothing to export: choose two runs</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1: cannot write (%2)</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>mvreid::RunsPanel</name>
+    <message>
+        <source>Open...</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Open a results file of mvreid fuse or of an earlier session (Ctrl+Shift+O)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Save as...</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Save the current run to another file</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Compare</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Compare the two selected runs (or the current one with the one before) frame-set by frame-set</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Forget</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Remove the selected run from the list (its file stays)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Run</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Frame-sets</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>People</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>State</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>File</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>complete</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>incomplete</source>
         <translation type="unfinished" />
     </message>
 </context>

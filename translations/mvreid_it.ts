@@ -1,6 +1,13 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="it_IT">
 <context>
+    <name>QObject</name>
+    <message>
+        <source>%1: cannot write (%2)</source>
+        <translation>%1: impossibile scrivere (%2)</translation>
+    </message>
+</context>
+<context>
     <name>joints</name>
     <message>
         <source>Head</source>
@@ -105,6 +112,14 @@
         <source>Before --screenshot: run fusion and/or matching (comma separated) on all frame-sets.</source>
         <translation>Prima di --screenshot: esegue fusione e/o confronto (separati da virgole) su tutti i frame-set.</translation>
     </message>
+    <message>
+        <source>With --dataset: open these fusion results files (mvreid fuse --output); more may follow as arguments.</source>
+        <translation>Con --dataset: apre questi file di risultati della fusione (mvreid fuse --output); altri possono seguire come argomenti.</translation>
+    </message>
+    <message>
+        <source>More results files for --results.</source>
+        <translation>Altri file di risultati per --results.</translation>
+    </message>
 </context>
 <context>
     <name>mvreid::AnnotationSession</name>
@@ -153,6 +168,65 @@
     </message>
 </context>
 <context>
+    <name>mvreid::ChartView</name>
+    <message>
+        <source>Right click: enlarge, export PNG or SVG, export the data as CSV</source>
+        <translation>Clic destro: ingrandisci, esporta PNG o SVG, esporta i dati come CSV</translation>
+    </message>
+    <message>
+        <source>Enlarge in its own window</source>
+        <translation>Ingrandisci in una finestra propria</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Esportazione non riuscita</translation>
+    </message>
+    <message>
+        <source>Export PNG...</source>
+        <translation>Esporta PNG...</translation>
+    </message>
+    <message>
+        <source>Export chart as PNG</source>
+        <translation>Esporta il grafico come PNG</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>Immagini PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Export SVG...</source>
+        <translation>Esporta SVG...</translation>
+    </message>
+    <message>
+        <source>Export chart as SVG</source>
+        <translation>Esporta il grafico come SVG</translation>
+    </message>
+    <message>
+        <source>SVG drawings (*.svg)</source>
+        <translation>Disegni SVG (*.svg)</translation>
+    </message>
+    <message>
+        <source>Export data (CSV)...</source>
+        <translation>Esporta i dati (CSV)...</translation>
+    </message>
+    <message>
+        <source>Export chart data as CSV</source>
+        <translation>Esporta i dati del grafico come CSV</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>File CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Chart</source>
+        <translation>Grafico</translation>
+    </message>
+    <message>
+        <source>%1: cannot encode the PNG</source>
+        <translation>%1: impossibile codificare il PNG</translation>
+    </message>
+</context>
+<context>
     <name>mvreid::FrameSetBrowser</name>
     <message>
         <source>Filter (index, state: annotated, fused, matched)</source>
@@ -182,6 +256,26 @@
         <source>matched</source>
         <translation>confrontato</translation>
     </message>
+    <message>
+        <source>Play</source>
+        <translation>Riproduci</translation>
+    </message>
+    <message>
+        <source>Play / pause through the frame-sets (Space)</source>
+        <translation>Riproduci / metti in pausa i frame-set (Spazio)</translation>
+    </message>
+    <message>
+        <source> /s</source>
+        <translation> /s</translation>
+    </message>
+    <message>
+        <source>Frame-sets per second while playing</source>
+        <translation>Frame-set al secondo durante la riproduzione</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pausa</translation>
+    </message>
 </context>
 <context>
     <name>mvreid::FusionPanel</name>
@@ -196,14 +290,6 @@
     <message>
         <source>Minimum reprojection error (MRE)</source>
         <translation>Minimo errore di riproiezione (MRE)</translation>
-    </message>
-    <message>
-        <source>Flip-aware (also try left/right exchanged)</source>
-        <translation>Con scambio (prova anche sinistra/destra scambiate)</translation>
-    </message>
-    <message>
-        <source>Robust (drop a dominating view)</source>
-        <translation>Robusto (scarta una vista dominante)</translation>
     </message>
     <message>
         <source>Simulated (from the annotations)</source>
@@ -258,14 +344,6 @@
         <translation>Frame-set</translation>
     </message>
     <message>
-        <source>Fused error (px)</source>
-        <translation>Errore fuso (px)</translation>
-    </message>
-    <message>
-        <source>MRE reprojection (px)</source>
-        <translation>Riproiezione MRE (px)</translation>
-    </message>
-    <message>
         <source>The parts-based detector needs a model file.</source>
         <translation>Il rilevatore basato su parti richiede un file di modello.</translation>
     </message>
@@ -274,36 +352,12 @@
         <translation><numerusform>Esecuzione su %n frame-set...</numerusform><numerusform>Esecuzione su %n frame-set...</numerusform></translation>
     </message>
     <message>
-        <source>Cancelled.</source>
-        <translation>Annullato.</translation>
-    </message>
-    <message>
         <source>Failed: %1</source>
         <translation>Non riuscito: %1</translation>
     </message>
     <message>
-        <source>Pose error per picture (eq. 4.1)</source>
-        <translation>Errore di posa per immagine (eq. 4.1)</translation>
-    </message>
-    <message>
-        <source>Fused (%1)</source>
-        <translation>Fuso (%1)</translation>
-    </message>
-    <message>
-        <source>MRE reprojection error</source>
-        <translation>Errore di riproiezione MRE</translation>
-    </message>
-    <message>
-        <source>Picture</source>
-        <translation>Immagine</translation>
-    </message>
-    <message>
         <source>Error (px)</source>
         <translation>Errore (px)</translation>
-    </message>
-    <message>
-        <source>%1 pictures in %2 frame-set(s); mean pose error: single camera %3 px, fused %4 px</source>
-        <translation>%1 immagini in %2 frame-set; errore di posa medio: telecamera singola %3 px, fuso %4 px</translation>
     </message>
     <message>
         <source> px</source>
@@ -334,14 +388,6 @@
         <translation>Candidati del rilevatore per vista</translation>
     </message>
     <message>
-        <source>Robust joints (per joint, drop a dominating view)</source>
-        <translation>Articolazioni robuste (per articolazione, scarta una vista dominante)</translation>
-    </message>
-    <message>
-        <source>Best detection (px)</source>
-        <translation>Miglior rilevamento (px)</translation>
-    </message>
-    <message>
         <source>simulated</source>
         <translation>simulato</translation>
     </message>
@@ -354,12 +400,187 @@
         <translation>Miglior rilevamento, %1 (px)</translation>
     </message>
     <message>
-        <source>Single-camera best detection (%1)</source>
-        <translation>Miglior rilevamento a telecamera singola (%1)</translation>
+        <source>Fuse the frame-sets selected in the Frame-sets list (Ctrl+R)</source>
+        <translation>Fonde i frame-set selezionati nell'elenco dei frame-set (Ctrl+R)</translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Impostazioni</translation>
+    </message>
+    <message>
+        <source>Show or hide the method and detector settings</source>
+        <translation>Mostra o nasconde le impostazioni del metodo e del rilevatore</translation>
+    </message>
+    <message>
+        <source>Flip-aware</source>
+        <translation>Con scambio sinistra/destra</translation>
+    </message>
+    <message>
+        <source>Also try every candidate with left and right exchanged</source>
+        <translation>Prova anche ogni candidato con sinistra e destra scambiate</translation>
+    </message>
+    <message>
+        <source>Robust views</source>
+        <translation>Viste robuste</translation>
+    </message>
+    <message>
+        <source>Drop a view whose error dominates (3 or more views)</source>
+        <translation>Scarta una vista il cui errore domina (3 o più viste)</translation>
+    </message>
+    <message>
+        <source>Robust joints</source>
+        <translation>Giunti robusti</translation>
+    </message>
+    <message>
+        <source>Per joint seen in 3 or more views, leave out the view that dominates its error</source>
+        <translation>Per ogni giunto visto in 3 o più viste, esclude la vista che ne domina l'errore</translation>
+    </message>
+    <message>
+        <source>the dataset's runs/ folder</source>
+        <translation>la cartella runs/ del dataset</translation>
+    </message>
+    <message>
+        <source>Every run is saved here as it goes (a results file per run)</source>
+        <translation>Ogni esecuzione è salvata qui mentre procede (un file di risultati per esecuzione)</translation>
+    </message>
+    <message>
+        <source>Choose...</source>
+        <translation>Scegli...</translation>
+    </message>
+    <message>
+        <source>Save runs in</source>
+        <translation>Salva le esecuzioni in</translation>
+    </message>
+    <message>
+        <source>Options</source>
+        <translation>Opzioni</translation>
+    </message>
+    <message>
+        <source>Cannot save runs in %1: %2</source>
+        <translation>Impossibile salvare le esecuzioni in %1: %2</translation>
+    </message>
+    <message>
+        <source>no run</source>
+        <translation>nessuna esecuzione</translation>
+    </message>
+    <message>
+        <source>Cancelled before the first frame-set; still showing %1.</source>
+        <translation>Annullata prima del primo frame-set; si mostra ancora %1.</translation>
+    </message>
+    <message>
+        <source>Cancelled after %1 of %2 frame-sets: kept as an incomplete run in the Runs list; still showing %3.</source>
+        <translation>Annullata dopo %1 di %2 frame-set: tenuta come esecuzione incompleta nell'elenco delle esecuzioni; si mostra ancora %3.</translation>
+    </message>
+    <message>
+        <source>No fusion run yet: choose the method and the detector, select frame-sets and run (or File &gt; Open results).</source>
+        <translation>Ancora nessuna fusione: scegli il metodo e il rilevatore, seleziona i frame-set ed esegui (oppure File &gt; Apri risultati).</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;%2</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;%2</translation>
+    </message>
+    <message>
+        <source> (incomplete: stopped before the end)</source>
+        <translation> (incompleta: fermata prima della fine)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n frame-set(s)</source>
+        <translation><numerusform>%n frame-set</numerusform><numerusform>%n frame-set</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n people</source>
+        <translation><numerusform>%n persona</numerusform><numerusform>%n persone</numerusform></translation>
+    </message>
+    <message>
+        <source>; mean reprojection error %1 px</source>
+        <translation>; errore medio di riproiezione %1 px</translation>
+    </message>
+    <message numerus="yes">
+        <source>Floor under %n ankle(s); statures %1 / %2 / %3 m (min / median / max)</source>
+        <translation><numerusform>Pavimento sotto %n caviglia; stature %1 / %2 / %3 m (min / mediana / max)</numerusform><numerusform>Pavimento sotto %n caviglie; stature %1 / %2 / %3 m (min / mediana / max)</numerusform></translation>
+    </message>
+    <message>
+        <source>; everybody stands on it</source>
+        <translation>; tutti vi stanno in piedi</translation>
+    </message>
+    <message>
+        <source>frame-set %1 person %2</source>
+        <translation>frame-set %1 persona %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>; %n implausible (not standing on it): %1</source>
+        <translation><numerusform>; %n non plausibile (non vi sta in piedi): %1</numerusform><numerusform>; %n non plausibili (non vi stanno in piedi): %1</numerusform></translation>
+    </message>
+    <message>
+        <source>No floor found under the people (too few ankles)</source>
+        <translation>Nessun pavimento trovato sotto le persone (troppe poche caviglie)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Against the annotations (%n picture(s)): mean pose error single camera %1 px, fused %2 px</source>
+        <translation><numerusform>Rispetto alle annotazioni (%n immagine): errore medio di posa telecamera singola %1 px, fuso %2 px</numerusform><numerusform>Rispetto alle annotazioni (%n immagini): errore medio di posa telecamera singola %1 px, fuso %2 px</numerusform></translation>
+    </message>
+    <message>
+        <source>No annotated person matches a fused one: no pose error to show.</source>
+        <translation>Nessuna persona annotata corrisponde a una fusa: nessun errore di posa da mostrare.</translation>
+    </message>
+    <message>
+        <source>People</source>
+        <translation>Persone</translation>
+    </message>
+    <message>
+        <source>Reprojection (px)</source>
+        <translation>Riproiezione (px)</translation>
+    </message>
+    <message>
+        <source>Implausible</source>
+        <translation>Non plausibili</translation>
+    </message>
+    <message>
+        <source>Fused, %1 (px)</source>
+        <translation>Fuso, %1 (px)</translation>
+    </message>
+    <message>
+        <source> (pictures)</source>
+        <translation> (immagini)</translation>
+    </message>
+    <message>
+        <source>Pose error per picture (eq. 4.1), %1 detector</source>
+        <translation>Errore di posa per immagine (eq. 4.1), rilevatore %1</translation>
+    </message>
+    <message>
+        <source>single camera</source>
+        <translation>telecamera singola</translation>
+    </message>
+    <message>
+        <source>reprojection</source>
+        <translation>riproiezione</translation>
+    </message>
+    <message>
+        <source>Reprojection error per person</source>
+        <translation>Errore di riproiezione per persona</translation>
+    </message>
+    <message>
+        <source>Mean error (px)</source>
+        <translation>Errore medio (px)</translation>
+    </message>
+    <message>
+        <source>person %1</source>
+        <translation>persona %1</translation>
     </message>
     <message>
         <source>Imported: %1</source>
         <translation>Importato: %1</translation>
+    </message>
+</context>
+<context>
+    <name>mvreid::FusionRuns</name>
+    <message>
+        <source>Open a dataset before its results</source>
+        <translation>Apri un dataset prima dei suoi risultati</translation>
+    </message>
+    <message>
+        <source>No run to save</source>
+        <translation>Nessuna esecuzione da salvare</translation>
     </message>
 </context>
 <context>
@@ -673,12 +894,100 @@
         <translation><numerusform>Identità %1 assegnata in %n vista</numerusform><numerusform>Identità %1 assegnata in %n viste</numerusform></translation>
     </message>
     <message>
+        <source>Detection picked: choose its identity and press I</source>
+        <translation>Rilevamento scelto: scegli la sua identità e premi I</translation>
+    </message>
+    <message>
+        <source>Saved the run in %1</source>
+        <translation>Esecuzione salvata in %1</translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>Esecuzioni</translation>
+    </message>
+    <message>
+        <source>Compare runs</source>
+        <translation>Confronta esecuzioni</translation>
+    </message>
+    <message>
+        <source>Opened results %1</source>
+        <translation>Aperti i risultati %1</translation>
+    </message>
+    <message>
+        <source>Open &amp;results...</source>
+        <translation>Apri &amp;risultati...</translation>
+    </message>
+    <message>
+        <source>Open results</source>
+        <translation>Apri risultati</translation>
+    </message>
+    <message>
+        <source>Open the dataset the results belong to first.</source>
+        <translation>Apri prima il dataset a cui appartengono i risultati.</translation>
+    </message>
+    <message>
+        <source>Open fusion results</source>
+        <translation>Apri i risultati della fusione</translation>
+    </message>
+    <message>
+        <source>Fusion results (*.json);;All files (*)</source>
+        <translation>Risultati della fusione (*.json);;Tutti i file (*)</translation>
+    </message>
+    <message>
+        <source>Cannot open results</source>
+        <translation>Impossibile aprire i risultati</translation>
+    </message>
+    <message>
+        <source>Save results &amp;as...</source>
+        <translation>Salva i risultati &amp;come...</translation>
+    </message>
+    <message>
+        <source>No fusion run to save</source>
+        <translation>Nessuna fusione da salvare</translation>
+    </message>
+    <message>
+        <source>Save fusion results</source>
+        <translation>Salva i risultati della fusione</translation>
+    </message>
+    <message>
+        <source>Fusion results (*.json)</source>
+        <translation>Risultati della fusione (*.json)</translation>
+    </message>
+    <message>
+        <source>Cannot save results</source>
+        <translation>Impossibile salvare i risultati</translation>
+    </message>
+    <message>
+        <source>&amp;Play / pause</source>
+        <translation>&amp;Riproduci / pausa</translation>
+    </message>
+    <message>
+        <source>Ma&amp;ximise the current view</source>
+        <translation>Ma&amp;ssimizza la vista corrente</translation>
+    </message>
+    <message>
+        <source>&amp;Views only</source>
+        <translation>Solo le &amp;viste</translation>
+    </message>
+    <message>
+        <source>Reset &amp;layout</source>
+        <translation>Ripristina la &amp;disposizione</translation>
+    </message>
+    <message numerus="yes">
+        <source>Opened dataset %1; skipped %n run file(s): %2</source>
+        <translation><numerusform>Aperto il dataset %1; saltato %n file di esecuzione: %2</numerusform><numerusform>Aperto il dataset %1; saltati %n file di esecuzione: %2</numerusform></translation>
+    </message>
+    <message>
+        <source>fused joint: ● within %1 px of the annotation, ✕ beyond</source>
+        <translation>giunto fuso: ● entro %1 px dall'annotazione, ✕ oltre</translation>
+    </message>
+    <message>
         <source>&lt;table&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Down, Right&lt;/b&gt;&lt;/td&gt;&lt;td&gt;next frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Up, Left&lt;/b&gt;&lt;/td&gt;&lt;td&gt;previous frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;place the armed joint&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;move a joint&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Delete&lt;/b&gt;&lt;/td&gt;&lt;td&gt;clear the armed joint in the current view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;V&lt;/b&gt;&lt;/td&gt;&lt;td&gt;toggle visible/occluded&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;M&lt;/b&gt;&lt;/td&gt;&lt;td&gt;swap left and right&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the proposed joint in the other views&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;I&lt;/b&gt;&lt;/td&gt;&lt;td&gt;assign the chosen identity to the current annotation&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Shift+click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;pick a detection (then I makes it an annotation)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Z, Ctrl+Shift+Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;undo, redo&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Wheel, right drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;zoom, pan a view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F&lt;/b&gt;&lt;/td&gt;&lt;td&gt;fit the views&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Double click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;enlarge a view / back to the grid&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Home&lt;/b&gt;&lt;/td&gt;&lt;td&gt;reset the 3D view&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
         <translation>&lt;table&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Pag giù, Destra&lt;/b&gt;&lt;/td&gt;&lt;td&gt;frame-set successivo&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Pag su, Sinistra&lt;/b&gt;&lt;/td&gt;&lt;td&gt;frame-set precedente&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Clic&lt;/b&gt;&lt;/td&gt;&lt;td&gt;posiziona il giunto armato&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Trascina&lt;/b&gt;&lt;/td&gt;&lt;td&gt;sposta un giunto&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Canc&lt;/b&gt;&lt;/td&gt;&lt;td&gt;cancella il giunto armato nella vista corrente&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;V&lt;/b&gt;&lt;/td&gt;&lt;td&gt;alterna visibile/occluso&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;M&lt;/b&gt;&lt;/td&gt;&lt;td&gt;scambia sinistra e destra&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accetta il giunto proposto nelle altre viste&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;I&lt;/b&gt;&lt;/td&gt;&lt;td&gt;assegna l'identità scelta all'annotazione corrente&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Maiusc+clic&lt;/b&gt;&lt;/td&gt;&lt;td&gt;sceglie un rilevamento (poi I lo rende un'annotazione)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Z, Ctrl+Maiusc+Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;annulla, ripeti&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Rotellina, trascinamento destro&lt;/b&gt;&lt;/td&gt;&lt;td&gt;zoom, sposta una vista&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F&lt;/b&gt;&lt;/td&gt;&lt;td&gt;adatta le viste&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Doppio clic&lt;/b&gt;&lt;/td&gt;&lt;td&gt;ingrandisce una vista / torna alla griglia&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Home&lt;/b&gt;&lt;/td&gt;&lt;td&gt;ripristina la vista 3D&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</translation>
     </message>
     <message>
-        <source>Detection picked: choose its identity and press I</source>
-        <translation>Rilevamento scelto: scegli la sua identità e premi I</translation>
+        <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;maximise the current view / back to the grid&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F11&lt;/b&gt;&lt;/td&gt;&lt;td&gt;the views only / back to the panels&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Space&lt;/b&gt;&lt;/td&gt;&lt;td&gt;play / pause the frame-sets&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+O&lt;/b&gt;&lt;/td&gt;&lt;td&gt;open fusion results&lt;/td&gt;&lt;/tr&gt;</source>
+        <translation>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;massimizza la vista corrente / torna alla griglia&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F11&lt;/b&gt;&lt;/td&gt;&lt;td&gt;solo le viste / torna ai pannelli&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Spazio&lt;/b&gt;&lt;/td&gt;&lt;td&gt;riproduci / metti in pausa i frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Maiusc+O&lt;/b&gt;&lt;/td&gt;&lt;td&gt;apre i risultati della fusione&lt;/td&gt;&lt;/tr&gt;</translation>
     </message>
 </context>
 <context>
@@ -702,10 +1011,6 @@
     <message>
         <source>Annotated skeletons</source>
         <translation>Scheletri annotati</translation>
-    </message>
-    <message>
-        <source>Fused skeletons (last fusion run)</source>
-        <translation>Scheletri fusi (ultima fusione)</translation>
     </message>
     <message>
         <source>Descriptors</source>
@@ -855,6 +1160,22 @@
         <source>Query %1 in frame-set %2: not in the gallery</source>
         <translation>Interrogazione %1 nel frame-set %2: assente dalla galleria</translation>
     </message>
+    <message>
+        <source>The skeletons whose joints the descriptors are taken at: the annotated ones or a fusion run's</source>
+        <translation>Gli scheletri ai cui giunti si calcolano i descrittori: quelli annotati o quelli di una fusione</translation>
+    </message>
+    <message>
+        <source>Theta = the chosen run's detection rate per joint group against the annotations (Table 4.1)</source>
+        <translation>Theta = il tasso di rilevamento per gruppo di giunti dell'esecuzione scelta rispetto alle annotazioni (Tabella 4.1)</translation>
+    </message>
+    <message>
+        <source>No annotated person matches that run's people: no detection rates.</source>
+        <translation>Nessuna persona annotata corrisponde alle persone di quell'esecuzione: nessun tasso di rilevamento.</translation>
+    </message>
+    <message>
+        <source>Fused: %1</source>
+        <translation>Fusi: %1</translation>
+    </message>
 </context>
 <context>
     <name>mvreid::RankingBrowser</name>
@@ -865,6 +1186,228 @@
     <message>
         <source>&lt;tr&gt;&lt;th&gt;Joint&lt;/th&gt;&lt;th&gt;distance&lt;/th&gt;&lt;th&gt;share&lt;/th&gt;&lt;/tr&gt;</source>
         <translation>&lt;tr&gt;&lt;th&gt;Giunto&lt;/th&gt;&lt;th&gt;distanza&lt;/th&gt;&lt;th&gt;quota&lt;/th&gt;&lt;/tr&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>mvreid::RunComparisonPanel</name>
+    <message>
+        <source>Swap A and B</source>
+        <translation>Scambia A e B</translation>
+    </message>
+    <message>
+        <source>CSV...</source>
+        <translation>CSV...</translation>
+    </message>
+    <message>
+        <source>Export the table as CSV</source>
+        <translation>Esporta la tabella come CSV</translation>
+    </message>
+    <message>
+        <source>A</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>B</source>
+        <translation>B</translation>
+    </message>
+    <message>
+        <source>Per frame-set</source>
+        <translation>Per frame-set</translation>
+    </message>
+    <message>
+        <source>Per picture (Figs. 4.3/4.4)</source>
+        <translation>Per immagine (Figg. 4.3/4.4)</translation>
+    </message>
+    <message>
+        <source>Export the comparison as CSV</source>
+        <translation>Esporta il confronto come CSV</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>File CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Esportazione non riuscita</translation>
+    </message>
+    <message>
+        <source>Two runs are needed: run fusion twice (e.g. best detections and MRE) or open results files, then choose A and B.</source>
+        <translation>Servono due esecuzioni: esegui la fusione due volte (per esempio migliori rilevamenti e MRE) o apri file di risultati, poi scegli A e B.</translation>
+    </message>
+    <message>
+        <source>Choose the runs A and B.</source>
+        <translation>Scegli le esecuzioni A e B.</translation>
+    </message>
+    <message>
+        <source>A: %1&lt;br&gt;B: %2</source>
+        <translation>A: %1&lt;br&gt;B: %2</translation>
+    </message>
+    <message>
+        <source>Mean reprojection error A %1 px, B %2 px; %3 of A's %4 people found by B too, %5 m apart on average</source>
+        <translation>Errore medio di riproiezione A %1 px, B %2 px; %3 delle %4 persone di A trovate anche da B, in media a %5 m</translation>
+    </message>
+    <message>
+        <source>Mean pose error against the annotations: A %1 px, B %2 px (B - A %3 px)</source>
+        <translation>Errore medio di posa rispetto alle annotazioni: A %1 px, B %2 px (B - A %3 px)</translation>
+    </message>
+    <message>
+        <source>No annotations match these people: pose errors need ground truth.</source>
+        <translation>Nessuna annotazione corrisponde a queste persone: gli errori di posa richiedono la verità di riferimento.</translation>
+    </message>
+    <message>
+        <source>Frame-set</source>
+        <translation>Frame-set</translation>
+    </message>
+    <message>
+        <source>People A</source>
+        <translation>Persone A</translation>
+    </message>
+    <message>
+        <source>People B</source>
+        <translation>Persone B</translation>
+    </message>
+    <message>
+        <source>Both</source>
+        <translation>Entrambe</translation>
+    </message>
+    <message>
+        <source>Apart (m)</source>
+        <translation>Distanza (m)</translation>
+    </message>
+    <message>
+        <source>Reproj. A (px)</source>
+        <translation>Riproiez. A (px)</translation>
+    </message>
+    <message>
+        <source>Reproj. B (px)</source>
+        <translation>Riproiez. B (px)</translation>
+    </message>
+    <message>
+        <source>Single camera (px)</source>
+        <translation>Telecamera singola (px)</translation>
+    </message>
+    <message>
+        <source>Pose A (px)</source>
+        <translation>Posa A (px)</translation>
+    </message>
+    <message>
+        <source>Pose B (px)</source>
+        <translation>Posa B (px)</translation>
+    </message>
+    <message>
+        <source>B - A (px)</source>
+        <translation>B - A (px)</translation>
+    </message>
+    <message>
+        <source>Mean pose error per frame-set (eq. 4.1)</source>
+        <translation>Errore medio di posa per frame-set (eq. 4.1)</translation>
+    </message>
+    <message>
+        <source>Error (px)</source>
+        <translation>Errore (px)</translation>
+    </message>
+    <message>
+        <source>Single camera</source>
+        <translation>Telecamera singola</translation>
+    </message>
+    <message>
+        <source>A: %1</source>
+        <translation>A: %1</translation>
+    </message>
+    <message>
+        <source>B: %1</source>
+        <translation>B: %1</translation>
+    </message>
+    <message>
+        <source>Mean reprojection error per frame-set</source>
+        <translation>Errore medio di riproiezione per frame-set</translation>
+    </message>
+    <message>
+        <source>Pose error per picture (Figs. 4.3/4.4)</source>
+        <translation>Errore di posa per immagine (Figg. 4.3/4.4)</translation>
+    </message>
+    <message>
+        <source>Picture</source>
+        <translation>Immagine</translation>
+    </message>
+    <message>
+        <source>MRE reprojection error</source>
+        <translation>Errore di riproiezione MRE</translation>
+    </message>
+    <message>
+        <source>Nothing to export: choose two runs</source>
+        <translation>Niente da esportare: scegli due esecuzioni</translation>
+    </message>
+    <message>
+        <source>%1: cannot write (%2)</source>
+        <translation>%1: impossibile scrivere (%2)</translation>
+    </message>
+</context>
+<context>
+    <name>mvreid::RunsPanel</name>
+    <message>
+        <source>Open...</source>
+        <translation>Apri...</translation>
+    </message>
+    <message>
+        <source>Open a results file of mvreid fuse or of an earlier session (Ctrl+Shift+O)</source>
+        <translation>Apre un file di risultati di mvreid fuse o di una sessione precedente (Ctrl+Maiusc+O)</translation>
+    </message>
+    <message>
+        <source>Save as...</source>
+        <translation>Salva come...</translation>
+    </message>
+    <message>
+        <source>Save the current run to another file</source>
+        <translation>Salva l'esecuzione corrente in un altro file</translation>
+    </message>
+    <message>
+        <source>Compare</source>
+        <translation>Confronta</translation>
+    </message>
+    <message>
+        <source>Compare the two selected runs (or the current one with the one before) frame-set by frame-set</source>
+        <translation>Confronta le due esecuzioni selezionate (o la corrente con la precedente) frame-set per frame-set</translation>
+    </message>
+    <message>
+        <source>Forget</source>
+        <translation>Dimentica</translation>
+    </message>
+    <message>
+        <source>Remove the selected run from the list (its file stays)</source>
+        <translation>Toglie l'esecuzione selezionata dall'elenco (il suo file resta)</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Esecuzione</translation>
+    </message>
+    <message>
+        <source>Frame-sets</source>
+        <translation>Frame-set</translation>
+    </message>
+    <message>
+        <source>People</source>
+        <translation>Persone</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>Stato</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>File</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>annullata</translation>
+    </message>
+    <message>
+        <source>complete</source>
+        <translation>completa</translation>
+    </message>
+    <message>
+        <source>incomplete</source>
+        <translation>incompleta</translation>
     </message>
 </context>
 </TS>

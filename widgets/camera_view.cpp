@@ -98,6 +98,12 @@ void CameraView::setProposals(std::vector<JointProposal> proposals) {
   update();
 }
 
+void CameraView::setLegend(const QString& legend) {
+  if (legend == legend_) return;
+  legend_ = legend;
+  update();
+}
+
 void CameraView::setSelected(bool selected) {
   selected_ = selected;
   update();
@@ -126,7 +132,8 @@ void CameraView::resizeEvent(QResizeEvent*) {
 }
 
 void CameraView::drawSkeleton(QPainter& p, const Skeleton2D& s, const QColor& color, bool dashed,
-                              const std::optional<PerJoint<QColor>>& jointColors, double radius) const {
+                              const std::optional<PerJoint<QColor>>& jointColors, double radius,
+                              const std::optional<PerJoint<bool>>& jointFar) const {
   // Small discs (candidates) get thin bones.
   QPen bone(color, radius > 0.0 && radius < 3.0 ? 1.0 : 2.0);
   if (dashed) bone.setStyle(Qt::DashLine);
@@ -141,10 +148,21 @@ void CameraView::drawSkeleton(QPainter& p, const Skeleton2D& s, const QColor& co
   for (int j = 0; j < kJointCount; ++j) {
     if (!s.valid[static_cast<std::size_t>(j)]) continue;
     const QColor c = jointColors ? (*jointColors)[static_cast<std::size_t>(j)] : color;
-    p.setPen(Qt::NoPen);
-    p.setBrush(c);
     const auto& q = s.joints[static_cast<std::size_t>(j)];
-    p.drawEllipse(imageToWidget({q.x(), q.y()}), radius, radius);
+    const QPointF at = imageToWidget({q.x(), q.y()});
+    if (jointFar && (*jointFar)[static_cast<std::size_t>(j)]) {
+      // Beyond the radius: a cross, dark under the colour so it reads on any image.
+      const double r = radius * 1.6;
+      for (const auto& [width, pen] : {std::pair{4.0, QColor(0, 0, 0, 200)}, std::pair{2.0, c}}) {
+        p.setPen(QPen(pen, width, Qt::SolidLine, Qt::RoundCap));
+        p.drawLine(at + QPointF(-r, -r), at + QPointF(r, r));
+        p.drawLine(at + QPointF(-r, r), at + QPointF(r, -r));
+      }
+      continue;
+    }
+    p.setPen(jointFar ? QPen(Qt::white, 1.2) : QPen(Qt::NoPen));
+    p.setBrush(c);
+    p.drawEllipse(at, radius, radius);
   }
   p.setBrush(Qt::NoBrush);
 }
@@ -166,13 +184,13 @@ void CameraView::paintEvent(QPaintEvent*) {
 
   for (const auto& o : overlays_) {
     if (!visible_[static_cast<int>(o.kind)]) continue;
-    drawSkeleton(p, o.skeleton, o.color, o.dashed, o.jointColors, o.kind == OverlayKind::Candidates ? 2.0 : 3.5);
+    drawSkeleton(p, o.skeleton, o.color, o.dashed, o.jointColors, o.kind == OverlayKind::Candidates ? 2.0 : 3.5, o.jointFar);
   }
 
   if (picked_ >= 0 && picked_ < static_cast<int>(overlays_.size())) {
     const OverlaySkeleton& o = overlays_[static_cast<std::size_t>(picked_)];
     drawSkeleton(p, o.skeleton, QColor(255, 255, 255), false, std::nullopt, 4.5);
-    drawSkeleton(p, o.skeleton, o.color, false, o.jointColors, 3.0);
+    drawSkeleton(p, o.skeleton, o.color, false, o.jointColors, 3.0, o.jointFar);
   }
 
   if (annotation_) {
@@ -197,6 +215,16 @@ void CameraView::paintEvent(QPaintEvent*) {
     p.drawEllipse(w, 7.0, 7.0);
     p.drawText(w + QPointF(9, -6), tr("%1 (%2 px)").arg(QCoreApplication::translate("joints", jointLabel(prop.joint).data()))
                                         .arg(prop.errorPx, 0, 'f', 1));
+  }
+
+  if (!legend_.isEmpty()) {
+    const QRectF box(6, height() - 24, std::min<double>(width() - 12, p.fontMetrics().horizontalAdvance(legend_) + 12), 18);
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(0, 0, 0, 150));
+    p.drawRoundedRect(box, 4, 4);
+    p.setPen(Qt::white);
+    p.drawText(box, Qt::AlignCenter, legend_);
+    p.setBrush(Qt::NoBrush);
   }
 
   p.setPen(selected_ ? QColor(255, 200, 60) : QColor(90, 90, 90));

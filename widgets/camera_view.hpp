@@ -25,6 +25,10 @@ struct OverlaySkeleton {
   bool dashed = false;
   // Optional per-joint colours (e.g. error within/beyond the detection radius).
   std::optional<PerJoint<QColor>> jointColors;
+  // Per joint, whether it lies beyond the detection radius of the annotation: such joints are
+  // drawn as crosses, the others as discs ringed in white (shape, not colour, so the identity
+  // colour stays readable).
+  std::optional<PerJoint<bool>> jointFar;
 };
 
 // A proposed joint position from triangulation of the other views.
@@ -41,6 +45,7 @@ public:
 
   int cameraIndex() const { return camera_; }
   void setImageSize(QSize size);  // the calibrated size, used until the image arrives
+  QSize imageSize() const { return imageSize_; }
   void setImage(const QImage& image);
   const QImage& image() const { return image_; }
 
@@ -53,6 +58,8 @@ public:
   void setProposals(std::vector<JointProposal> proposals);
   void setArmedJoint(int joint) { armed_ = joint; }
   void setSelected(bool selected);
+  // A line explaining the overlay's marks, drawn in the bottom left corner (empty: none).
+  void setLegend(const QString& legend);
   // The detection (overlay index) picked with Shift+click, drawn highlighted; -1 for none.
   int pickedOverlay() const { return picked_; }
   void clearPickedOverlay();
@@ -82,7 +89,8 @@ protected:
 
 private:
   void drawSkeleton(QPainter& p, const Skeleton2D& s, const QColor& color, bool dashed,
-                    const std::optional<PerJoint<QColor>>& jointColors, double radius) const;
+                    const std::optional<PerJoint<QColor>>& jointColors, double radius,
+                    const std::optional<PerJoint<bool>>& jointFar = std::nullopt) const;
   int jointNear(QPointF widgetPoint) const;
   int overlayNear(QPointF widgetPoint) const;
   QSize contentSize() const;
@@ -96,6 +104,7 @@ private:
   std::optional<PersonAnnotation> annotation_;
   QColor annotationColor_ = Qt::white;
   std::vector<JointProposal> proposals_;
+  QString legend_;
   int armed_ = -1;
   int picked_ = -1;
   bool selected_ = false;

@@ -1,8 +1,12 @@
 #include "frameset_browser.hpp"
 
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLineEdit>
 #include <QTableWidget>
+#include <QTimer>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 namespace mvreid {
@@ -18,11 +22,38 @@ FrameSetBrowser::FrameSetBrowser(QWidget* parent) : QWidget(parent) {
   table_->setHorizontalHeaderLabels({tr("Frame-set"), tr("Time (s)"), tr("State")});
   table_->horizontalHeader()->setStretchLastSection(true);
   table_->verticalHeader()->hide();
+  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
+  table_->setWordWrap(false);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::ExtendedSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  layout->addWidget(filter_);
+  play_ = new QToolButton(this);
+  play_->setObjectName(QStringLiteral("play"));
+  play_->setCheckable(true);
+  play_->setText(tr("Play"));
+  play_->setToolTip(tr("Play / pause through the frame-sets (Space)"));
+  rate_ = new QDoubleSpinBox(this);
+  rate_->setObjectName(QStringLiteral("playRate"));
+  rate_->setRange(0.1, 30.0);
+  rate_->setSingleStep(0.5);
+  rate_->setDecimals(1);
+  rate_->setValue(2.0);  // the method's recordings: 2 frame-sets per second
+  rate_->setSuffix(tr(" /s"));
+  rate_->setToolTip(tr("Frame-sets per second while playing"));
+  timer_ = new QTimer(this);
+  auto* top = new QHBoxLayout();
+  top->setContentsMargins(0, 0, 0, 0);
+  top->addWidget(play_);
+  top->addWidget(rate_);
+  top->addWidget(filter_, 1);
+  layout->addLayout(top);
   layout->addWidget(table_);
+  connect(play_, &QToolButton::toggled, this, &FrameSetBrowser::setPlaying);
+  connect(rate_, &QDoubleSpinBox::valueChanged, this, [this](double r) { timer_->setInterval(static_cast<int>(1000.0 / r)); });
+  timer_->setInterval(static_cast<int>(1000.0 / rate_->value()));
+  connect(timer_, &QTimer::timeout, this, [this] {
+    if (!step(1)) setPlaying(false);
+  });
   connect(filter_, &QLineEdit::textChanged, this, &FrameSetBrowser::applyFilter);
   connect(table_, &QTableWidget::currentCellChanged, this, [this](int row, int, int previous, int) {
     if (row != previous && row >= 0) emit currentFrameSetChanged(table_->item(row, 0)->data(Qt::UserRole).toInt());
@@ -73,6 +104,7 @@ void FrameSetBrowser::setCurrentFrameSet(int index) {
   for (int r = 0; r < table_->rowCount(); ++r) {
     if (table_->item(r, 0)->data(Qt::UserRole).toInt() == index) {
       if (table_->currentRow() != r) table_->setCurrentCell(r, 0);
+      table_->scrollToItem(table_->item(r, 0));
       return;
     }
   }
@@ -107,10 +139,10 @@ void FrameSetBrowser::selectFrameSets(const std::vector<int>& indices) {
   }
 }
 
-void FrameSetBrowser::step(int delta) {
+bool FrameSetBrowser::step(int delta) {
   int r = table_->currentRow();
   const int n = table_->rowCount();
-  if (n == 0) return;
+  if (n == 0) return false;
   int moved = 0;
   const int dir = delta > 0 ? 1 : -1;
   int candidate = r;
@@ -121,7 +153,35 @@ void FrameSetBrowser::step(int delta) {
     candidate = next;
     ++moved;
   }
-  if (candidate != r && candidate >= 0) table_->setCurrentCell(candidate, 0);
+  if (candidate == r || candidate < 0) return false;
+  table_->setCurrentCell(candidate, 0);
+  table_->scrollToItem(table_->item(candidate, 0));
+  return true;
 }
+
+void FrameSetBrowser::setPlaying(bool on) {
+  if (on == timer_->isActive()) return;
+  if (on) {
+    // At the end, play starts again from the first visible frame-set.
+    int next = table_->currentRow() + 1;
+    while (next < table_->rowCount() && table_->isRowHidden(next)) ++next;
+    if (table_->rowCount() == 0) on = false;
+    else if (next >= table_->rowCount()) step(-table_->rowCount());
+  }
+  if (on) timer_->start();
+  else timer_->stop();
+  {
+    QSignalBlocker block(play_);
+    play_->setChecked(on);
+    play_->setText(on ? tr("Pause") : tr("Play"));
+  }
+  emit playingChanged(on);
+}
+
+bool FrameSetBrowser::playing() const { return timer_->isActive(); }
+
+void FrameSetBrowser::setRate(double framesetsPerSecond) { rate_->setValue(framesetsPerSecond); }
+
+double FrameSetBrowser::rate() const { return rate_->value(); }
 
 }  // namespace mvreid

@@ -1,6 +1,7 @@
 #pragma once
 // The dataset's frame-sets with timestamps and their state (annotated, fused, matched), a text
-// filter and multi-selection. Page Up/Down and the arrow keys move the current frame-set.
+// filter and multi-selection. Page Up/Down and the arrow keys move the current frame-set; Play
+// steps through the visible frame-sets at a chosen rate (the list scrolls along).
 
 #include <map>
 #include <set>
@@ -10,8 +11,11 @@
 
 #include "dataset/dataset.hpp"
 
+class QDoubleSpinBox;
 class QLineEdit;
 class QTableWidget;
+class QTimer;
+class QToolButton;
 
 namespace mvreid {
 
@@ -33,11 +37,19 @@ public:
   // Selected frame-set indices (the current one if nothing else is selected).
   std::vector<int> selectedFrameSets() const;
   void selectFrameSets(const std::vector<int>& indices);
-  // Moves the current frame-set by `delta` rows among the visible ones.
-  void step(int delta);
+  // Moves the current frame-set by `delta` rows among the visible ones; false at the end.
+  bool step(int delta);
+
+  // Playback: the next visible frame-set every 1/rate seconds until the last one.
+  void setPlaying(bool on);
+  bool playing() const;
+  void setRate(double framesetsPerSecond);
+  double rate() const;
+  QTableWidget* table() const { return table_; }
 
 signals:
   void currentFrameSetChanged(int index);
+  void playingChanged(bool playing);
 
 private:
   void applyFilter();
@@ -45,6 +57,9 @@ private:
   const Dataset* dataset_ = nullptr;
   QLineEdit* filter_;
   QTableWidget* table_;
+  QToolButton* play_;
+  QDoubleSpinBox* rate_;
+  QTimer* timer_;
   std::map<int, FrameSetState> states_;
 };
 

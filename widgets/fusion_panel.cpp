@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <initializer_list>
 #include <map>
 
-#include <QChart>
-#include <QChartView>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFileDialog>
@@ -15,26 +14,52 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
-#include <QLineSeries>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QSettings>
 #include <QSpinBox>
-#include <QSplitter>
 #include <QTableWidget>
-#include <QValueAxis>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <QtConcurrent>
 
 #include "dataset/detection_source.hpp"
 #include "dataset/simulated_detector.hpp"
+#include "fusion/fusion_comparison.hpp"
 #include "fusion/fusion_evaluation.hpp"
 #include "pipeline/fusion_run.hpp"
+#include "pipeline/fusion_run_files.hpp"
+#include "widgets/adaptive_splitter.hpp"
+#include "widgets/chart_view.hpp"
+#include "widgets/fusion_runs.hpp"
+#include "widgets/studio_paths.hpp"
 
 namespace mvreid {
+namespace {
+
+constexpr const char* kSettingsGroup = "fusion";
+
+QString px(double v) { return QString::number(v, 'f', 1); }
+
+QTableWidgetItem* numberItem(const std::optional<double>& v, int decimals = 1) {
+  auto* item = new QTableWidgetItem(v && std::isfinite(*v) ? QString::number(*v, 'f', decimals) : QStringLiteral("-"));
+  item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  return item;
+}
+
+QTableWidgetItem* countItem(int n) {
+  auto* item = new QTableWidgetItem(QString::number(n));
+  item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  return item;
+}
+
+}  // namespace
 
 FusionRunOutput runFusion(const Dataset& dataset, const Annotations& truth, const FusionRunOptions& options,
                           const Progress& progress) {
   FusionRunOutput out;
+  out.path = QString::fromStdString(options.output.string());
   try {
     FusionRun run = fuseDataset(dataset, options, progress, &truth);
     out.results = std::move(run.results);
@@ -52,33 +77,72 @@ FusionRunOutput runFusion(const Dataset& dataset, const Annotations& truth, cons
 
 FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
-  auto* form = new QFormLayout();
-  method_ = new QComboBox(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+
+  auto* buttons = new QHBoxLayout();
+  run_ = new QPushButton(tr("Run on selected frame-sets"), this);
+  run_->setToolTip(tr("Fuse the frame-sets selected in the Frame-sets list (Ctrl+R)"));
+  cancel_ = new QPushButton(tr("Cancel"), this);
+  cancel_->setEnabled(false);
+  progress_ = new QProgressBar(this);
+  progress_->setMinimumWidth(60);
+  settingsButton_ = new QToolButton(this);
+  settingsButton_->setObjectName(QStringLiteral("fusionSettings"));
+  settingsButton_->setText(tr("Settings"));
+  settingsButton_->setCheckable(true);
+  settingsButton_->setChecked(true);
+  settingsButton_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  settingsButton_->setArrowType(Qt::DownArrow);
+  settingsButton_->setToolTip(tr("Show or hide the method and detector settings"));
+  buttons->addWidget(settingsButton_);
+  buttons->addWidget(run_);
+  buttons->addWidget(cancel_);
+  buttons->addWidget(progress_, 1);
+  layout->addLayout(buttons);
+  status_ = new QLabel(this);
+  status_->setObjectName(QStringLiteral("fusionStatus"));
+  status_->setWordWrap(true);
+  status_->hide();
+  layout->addWidget(status_);
+
+  // Settings: a compact form, fields at their natural width.
+  auto* settings = new QWidget(this);
+  auto* form = new QFormLayout(settings);
+  form->setFieldGrowthPolicy(QFormLayout::FieldsStayAtSizeHint);
+  form->setContentsMargins(2, 2, 2, 2);
+  form->setVerticalSpacing(3);
+  method_ = new QComboBox(settings);
   method_->addItem(tr("Best detections"), QStringLiteral("best"));
   method_->addItem(tr("Parts-cluster centroids"), QStringLiteral("centroid"));
   method_->addItem(tr("Minimum reprojection error (MRE)"), QStringLiteral("mre"));
   method_->setCurrentIndex(2);
-  k_ = new QSpinBox(this);
+  const FusionRunOptions defaults;
+  k_ = new QSpinBox(settings);
   k_->setRange(1, 50);
-  k_->setValue(10);
-  flip_ = new QCheckBox(tr("Flip-aware (also try left/right exchanged)"), this);
-  robust_ = new QCheckBox(tr("Robust (drop a dominating view)"), this);
-  robustJoints_ = new QCheckBox(tr("Robust joints (per joint, drop a dominating view)"), this);
+  k_->setValue(defaults.fusion.fusion.k);
+  flip_ = new QCheckBox(tr("Flip-aware"), settings);
+  flip_->setToolTip(tr("Also try every candidate with left and right exchanged"));
+  robust_ = new QCheckBox(tr("Robust views"), settings);
+  robust_->setToolTip(tr("Drop a view whose error dominates (3 or more views)"));
+  robustJoints_ = new QCheckBox(tr("Robust joints"), settings);
+  robustJoints_->setToolTip(tr("Per joint seen in 3 or more views, leave out the view that dominates its error"));
   robustJoints_->setObjectName(QStringLiteral("robustJoints"));
-  detector_ = new QComboBox(this);
+  detector_ = new QComboBox(settings);
   detector_->setObjectName(QStringLiteral("detector"));
   // Item data: "simulated", "pbd", or an imported source's name (added by setDataset).
   detector_->addItem(tr("Simulated (from the annotations)"), QStringLiteral("simulated"));
   detector_->addItem(tr("Parts-based detector (PBD)"), QStringLiteral("pbd"));
-  model_ = new QLineEdit(this);
+  model_ = new QLineEdit(settings);
+  model_->setObjectName(QStringLiteral("model"));
   model_->setPlaceholderText(tr("PARSE_model.mat"));
+  model_->setMinimumWidth(160);
   model_->setEnabled(false);
-  auto* browse = new QPushButton(tr("Browse..."), this);
+  auto* browse = new QPushButton(tr("Browse..."), settings);
   browse->setEnabled(false);
   // The detector's options, as `mvreid fuse --detector pbd` takes them.
-  const DetectOptions pbd = defaultFusionDetectOptions();
-  auto sizeBox = [this](const char* name, double value) {
-    auto* box = new QSpinBox(this);
+  const DetectOptions pbd = defaults.pbd;
+  auto sizeBox = [settings, this](const char* name, double value) {
+    auto* box = new QSpinBox(settings);
     box->setObjectName(QString::fromLatin1(name));
     box->setRange(16, 4096);
     box->setSuffix(tr(" px"));
@@ -90,7 +154,7 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   detectHeight_ = sizeBox("detectHeight", pbd.targetHeight);
   detectWidth_->setToolTip(tr("Images are downscaled to fit this size before detection"));
   detectHeight_->setToolTip(detectWidth_->toolTip());
-  nms_ = new QDoubleSpinBox(this);
+  nms_ = new QDoubleSpinBox(settings);
   nms_->setObjectName(QStringLiteral("nmsOverlap"));
   nms_->setRange(0.0, 1.0);
   nms_->setSingleStep(0.05);
@@ -99,82 +163,155 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   nms_->setToolTip(tr("Non-maximum suppression overlap (the original uses 0.1); off keeps the candidates around "
                       "each person for grouping"));
   nms_->setEnabled(false);
-  pbdCandidates_ = new QSpinBox(this);
+  pbdCandidates_ = new QSpinBox(settings);
   pbdCandidates_->setObjectName(QStringLiteral("pbdCandidates"));
   pbdCandidates_->setRange(1, 2000);
   pbdCandidates_->setValue(pbd.topK);
   pbdCandidates_->setEnabled(false);
   connect(detector_, &QComboBox::currentIndexChanged, this, [this, browse](int i) {
+    if (!listingDetectors_) preferredDetector_ = detector_->currentData().toString();
     for (QWidget* w : std::initializer_list<QWidget*>{model_, browse, detectWidth_, detectHeight_, nms_, pbdCandidates_})
       w->setEnabled(i == 1);
   });
   connect(browse, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getOpenFileName(this, tr("Parts model"), QString(), tr("MATLAB models (*.mat)"));
+    const QString f = QFileDialog::getOpenFileName(this, tr("Parts model"), model_->text(), tr("MATLAB models (*.mat)"));
     if (!f.isEmpty()) model_->setText(f);
   });
-  auto* modelRow = new QHBoxLayout();
-  modelRow->addWidget(model_);
-  modelRow->addWidget(browse);
+  runsFolder_ = new QLineEdit(settings);
+  runsFolder_->setObjectName(QStringLiteral("runsFolder"));
+  runsFolder_->setPlaceholderText(tr("the dataset's runs/ folder"));
+  runsFolder_->setToolTip(tr("Every run is saved here as it goes (a results file per run)"));
+  runsFolder_->setMinimumWidth(160);
+  auto* chooseFolder = new QPushButton(tr("Choose..."), settings);
+  connect(chooseFolder, &QPushButton::clicked, this, [this] {
+    const QString d = QFileDialog::getExistingDirectory(this, tr("Save runs in"), runsFolder());
+    if (!d.isEmpty()) runsFolder_->setText(d);
+  });
+  auto row = [settings](QWidget* a, QWidget* b, QWidget* c = nullptr) {
+    auto* w = new QWidget(settings);
+    auto* l = new QHBoxLayout(w);
+    l->setContentsMargins(0, 0, 0, 0);
+    for (QWidget* x : {a, b, c})
+      if (x) l->addWidget(x);
+    return w;
+  };
   form->addRow(tr("Method"), method_);
   form->addRow(tr("Candidates per view (k)"), k_);
-  form->addRow(QString(), flip_);
-  form->addRow(QString(), robust_);
-  form->addRow(QString(), robustJoints_);
+  auto* options = new QWidget(settings);
+  auto* ol = new QVBoxLayout(options);
+  ol->setContentsMargins(0, 0, 0, 0);
+  ol->setSpacing(2);
+  for (QCheckBox* box : {flip_, robust_, robustJoints_}) ol->addWidget(box);
+  form->addRow(tr("Options"), options);
   form->addRow(tr("Detector"), detector_);
-  form->addRow(tr("Model"), modelRow);
-  auto* sizeRow = new QHBoxLayout();
-  sizeRow->addWidget(detectWidth_);
-  sizeRow->addWidget(new QLabel(QStringLiteral("x"), this));
-  sizeRow->addWidget(detectHeight_);
-  form->addRow(tr("Detection size"), sizeRow);
+  form->addRow(tr("Model"), row(model_, browse));
+  form->addRow(tr("Detection size"), row(detectWidth_, new QLabel(QStringLiteral("x"), settings), detectHeight_));
   form->addRow(tr("NMS overlap"), nms_);
   form->addRow(tr("Detector candidates per view"), pbdCandidates_);
-  layout->addLayout(form);
+  form->addRow(tr("Save runs in"), row(runsFolder_, chooseFolder));
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidget(settings);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setMinimumHeight(80);
 
-  auto* buttons = new QHBoxLayout();
-  run_ = new QPushButton(tr("Run on selected frame-sets"), this);
-  cancel_ = new QPushButton(tr("Cancel"), this);
-  cancel_->setEnabled(false);
-  progress_ = new QProgressBar(this);
-  buttons->addWidget(run_);
-  buttons->addWidget(cancel_);
-  buttons->addWidget(progress_, 1);
-  layout->addLayout(buttons);
-  summary_ = new QLabel(this);
+  auto* results = new QWidget(this);
+  auto* rl = new QVBoxLayout(results);
+  rl->setContentsMargins(0, 0, 0, 0);
+  summary_ = new QLabel(results);
+  summary_->setObjectName(QStringLiteral("fusionSummary"));
   summary_->setWordWrap(true);
-  layout->addWidget(summary_);
-
-  auto* split = new QSplitter(Qt::Horizontal, this);
-  table_ = new QTableWidget(this);
-  table_->setColumnCount(4);
-  table_->setHorizontalHeaderLabels({tr("Frame-set"), tr("Best detection (px)"), tr("Fused error (px)"), tr("MRE reprojection (px)")});
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  rl->addWidget(summary_);
+  auto* split = new AdaptiveSplitter(results, 2.2);
+  table_ = new QTableWidget(results);
   table_->verticalHeader()->hide();
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
+  table_->setMinimumHeight(60);
   connect(table_, &QTableWidget::cellClicked, this, [this](int row, int) {
     emit frameSetActivated(table_->item(row, 0)->data(Qt::UserRole).toInt());
   });
-  chart_ = new QChartView(this);
-  chart_->setObjectName("fusionChart");
-  chart_->setRenderHint(QPainter::Antialiasing);
-  chart_->setMinimumHeight(140);
+  chart_ = new ChartView(results);
+  chart_->setObjectName(QStringLiteral("fusionChart"));
+  connect(chart_, &ChartView::pointClicked, this, [this](int, int, QPointF p) { emit frameSetActivated(static_cast<int>(std::lround(p.x()))); });
   split->addWidget(table_);
   split->addWidget(chart_);
-  layout->addWidget(split, 1);
+  split->setWeights({2, 3});
+  rl->addWidget(split, 1);
+
+  connect(settingsButton_, &QToolButton::clicked, this, [this] { settingsChosen_ = true; });
+  connect(settingsButton_, &QToolButton::toggled, scroll, [this, scroll](bool on) {
+    scroll->setVisible(on);
+    settingsButton_->setArrowType(on ? Qt::DownArrow : Qt::RightArrow);
+  });
+  auto* outer = new AdaptiveSplitter(this, 1.8);
+  outer->addWidget(scroll);
+  outer->addWidget(results);
+  outer->setWeights({1, 2});
+  layout->addWidget(outer, 1);
 
   connect(run_, &QPushButton::clicked, this, &FusionPanel::start);
   connect(cancel_, &QPushButton::clicked, this, &FusionPanel::cancel);
-  connect(&watcher_, &QFutureWatcher<FusionRunOutput>::finished, this, [this] {
-    output_ = watcher_.result();
-    showOutput();
-    emit finished();
-  });
+  connect(&watcher_, &QFutureWatcher<FusionRunOutput>::finished, this, &FusionPanel::runFinished);
+  loadSettings();
+  showRun(nullptr);
 }
 
 FusionPanel::~FusionPanel() {
+  saveSettings();
   cancel();
   watcher_.waitForFinished();
+}
+
+void FusionPanel::loadSettings() {
+  QSettings s;
+  s.beginGroup(kSettingsGroup);
+  const int m = method_->findData(s.value("method", method_->currentData()).toString());
+  if (m >= 0) method_->setCurrentIndex(m);
+  k_->setValue(s.value("k", k_->value()).toInt());
+  flip_->setChecked(s.value("flip", false).toBool());
+  robust_->setChecked(s.value("robust", false).toBool());
+  robustJoints_->setChecked(s.value("robust_joints", false).toBool());
+  // An imported source is only listed once its dataset is open (setDataset).
+  preferredDetector_ = s.value("detector", QStringLiteral("simulated")).toString();
+  listingDetectors_ = true;
+  detector_->setCurrentIndex(std::max(0, detector_->findData(preferredDetector_)));
+  listingDetectors_ = false;
+  // The shared PARSE model when the user never chose one.
+  const auto shared = sharedDataRoot() / "models" / "PARSE_model.mat";
+  model_->setText(s.value("model", std::filesystem::exists(shared) ? QString::fromStdString(shared.string()) : QString()).toString());
+  detectWidth_->setValue(s.value("target_width", detectWidth_->value()).toInt());
+  detectHeight_->setValue(s.value("target_height", detectHeight_->value()).toInt());
+  nms_->setValue(s.value("nms", nms_->value()).toDouble());
+  pbdCandidates_->setValue(s.value("candidates", pbdCandidates_->value()).toInt());
+}
+
+void FusionPanel::saveSettings() const {
+  QSettings s;
+  s.beginGroup(kSettingsGroup);
+  s.setValue("method", method_->currentData());
+  s.setValue("k", k_->value());
+  s.setValue("flip", flip_->isChecked());
+  s.setValue("robust", robust_->isChecked());
+  s.setValue("robust_joints", robustJoints_->isChecked());
+  s.setValue("detector", preferredDetector_);
+  s.setValue("model", model_->text());
+  s.setValue("target_width", detectWidth_->value());
+  s.setValue("target_height", detectHeight_->value());
+  s.setValue("nms", nms_->value());
+  s.setValue("candidates", pbdCandidates_->value());
+}
+
+void FusionPanel::setRuns(FusionRuns* runs) {
+  if (runs_) disconnect(runs_, nullptr, this, nullptr);
+  runs_ = runs;
+  if (runs_) connect(runs_, &FusionRuns::currentChanged, this, [this] { showRun(runs_->currentRun()); });
+  showRun(runs_ ? runs_->currentRun() : nullptr);
 }
 
 void FusionPanel::setDataset(const Dataset* dataset, const Annotations* truth) {
@@ -184,20 +321,32 @@ void FusionPanel::setDataset(const Dataset* dataset, const Annotations* truth) {
   truth_ = truth;
   // Imported detections of this dataset, one entry per source, after PBD and simulated.
   const QString current = detector_->currentData().toString();
+  listingDetectors_ = true;
   while (detector_->count() > 2) detector_->removeItem(2);
   if (dataset_)
     for (const std::string& name : detectionSourceNames(*dataset_))
       detector_->addItem(tr("Imported: %1").arg(QString::fromStdString(name)), QString::fromStdString(name));
-  detector_->setCurrentIndex(std::max(0, detector_->findData(current)));
+  const int preferred = detector_->findData(preferredDetector_);
+  detector_->setCurrentIndex(preferred >= 0 ? preferred : std::max(0, detector_->findData(current)));
+  listingDetectors_ = false;
   output_.reset();
-  table_->setRowCount(0);
-  chart_->setChart(new QChart());
-  summary_->clear();
+  runsFolder_->clear();
+  setStatus({});
+  showRun(runs_ ? runs_->currentRun() : nullptr);
 }
 
 void FusionPanel::setMethod(FusionMethod method) {
   const int i = method_->findData(QString::fromUtf8(fusionMethodName(method).data()));
   if (i >= 0) method_->setCurrentIndex(i);
+}
+
+void FusionPanel::setSettingsVisible(bool on) { settingsButton_->setChecked(on); }
+
+void FusionPanel::setRunsFolder(const QString& folder) { runsFolder_->setText(folder); }
+
+QString FusionPanel::runsFolder() const {
+  if (!runsFolder_->text().trimmed().isEmpty()) return runsFolder_->text().trimmed();
+  return dataset_ ? QString::fromStdString(defaultFusionRunsFolder(dataset_->folder).string()) : QString();
 }
 
 FusionRunOptions FusionPanel::runOptions() const {
@@ -224,19 +373,40 @@ FusionRunOptions FusionPanel::runOptions() const {
   return r;
 }
 
+void FusionPanel::setStatus(const QString& text) {
+  status_->setText(text);
+  status_->setVisible(!text.isEmpty());
+}
+
 void FusionPanel::start() {
   if (!dataset_ || !truth_ || running()) return;
-  const FusionRunOptions r = runOptions();
+  saveSettings();
+  FusionRunOptions r = runOptions();
   if (r.detector == FusionDetector::Pbd && r.model.empty()) {
-    summary_->setText(tr("The parts-based detector needs a model file."));
+    setStatus(tr("The parts-based detector needs a model file."));
     return;
   }
+  // The run's file, named after its start, method and detector.
+  const std::filesystem::path folder = runsFolder().toStdString();
+  FusionResults named;
+  named.options = r.fusion.fusion;
+  named.detector = r.detector == FusionDetector::Simulated ? std::string(kSimulatedDetectorName)
+                   : r.detector == FusionDetector::Pbd     ? std::string("pbd")
+                                                           : "imported-" + r.source;
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) {
+    setStatus(tr("Cannot save runs in %1: %2").arg(runsFolder(), QString::fromStdString(ec.message())));
+    return;
+  }
+  r.output = newFusionRunPath(folder, named, std::time(nullptr));
   cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
+  started_ = r.framesets.size();
   progress_->setRange(0, static_cast<int>(r.framesets.size()));
   progress_->setValue(0);
   run_->setEnabled(false);
   cancel_->setEnabled(true);
-  summary_->setText(tr("Running on %n frame-set(s)...", nullptr, static_cast<int>(r.framesets.size())));
+  setStatus(tr("Running on %n frame-set(s)...", nullptr, static_cast<int>(r.framesets.size())));
   // The worker sees copies, so the GUI may change the annotations meanwhile.
   auto dataset = std::make_shared<Dataset>(*dataset_);
   auto truth = std::make_shared<Annotations>(*truth_);
@@ -263,87 +433,179 @@ void FusionPanel::waitForRun() {
   QCoreApplication::processEvents();
 }
 
-void FusionPanel::showOutput() {
+void FusionPanel::runFinished() {
+  output_ = watcher_.result();
   run_->setEnabled(true);
   cancel_->setEnabled(false);
-  if (!output_) return;
-  if (output_->cancelled) {
-    summary_->setText(tr("Cancelled."));
+  const FusionRunOutput& out = *output_;
+  const QString shown = runs_ && runs_->currentRun() ? runs_->currentRun()->description : tr("no run");
+  if (!out.error.isEmpty()) {
+    setStatus(tr("Failed: %1").arg(out.error));
+  } else if (out.cancelled) {
+    // What finished is in the file; it is listed, and the table and views keep the run they showed.
+    const int done = static_cast<int>(out.results.framesets.size());
+    if (done == 0) {
+      std::error_code ec;
+      std::filesystem::remove(out.path.toStdString(), ec);
+      setStatus(tr("Cancelled before the first frame-set; still showing %1.").arg(shown));
+    } else {
+      if (runs_) runs_->add(out.path, out.results, true, false);
+      setStatus(tr("Cancelled after %1 of %2 frame-sets: kept as an incomplete run in the Runs list; still showing %3.")
+                    .arg(done)
+                    .arg(started_)
+                    .arg(shown));
+    }
+  } else {
+    progress_->setValue(progress_->maximum());
+    setStatus({});  // the main window's status bar says where it went
+    if (runs_) runs_->add(out.path, out.results, false, true);
+  }
+  emit finished();
+}
+
+void FusionPanel::refresh() { showRun(runs_ ? runs_->currentRun() : nullptr); }
+
+void FusionPanel::showRun(const FusionRunEntry* run) {
+  table_->setRowCount(0);
+  if (!run) {
+    summary_->setText(dataset_ ? tr("No fusion run yet: choose the method and the detector, select frame-sets and run "
+                                    "(or File > Open results).")
+                               : QString());
+    chart_->setData({});
     return;
   }
-  if (!output_->error.isEmpty()) {
-    summary_->setText(tr("Failed: %1").arg(output_->error));
-    return;
-  }
-  progress_->setValue(progress_->maximum());
-  const PoseEvaluationReport& rep = output_->report;
-  const std::string fusedName = fusionSeriesName(output_->results);
+  // A run to read: the settings fold away unless the user opened them.
+  if (!settingsChosen_) setSettingsVisible(false);
+  const FusionResults& results = run->results;
+  const FusionResultsSummary& s = run->summary;
+  std::optional<PoseEvaluationReport> report;
+  if (truth_) report = FusionRuns::evaluate(results, *truth_);
+  const std::string fusedName = fusionSeriesName(results);
   // The single-camera baseline is the detector's best candidate: say which detector.
-  const std::string& used = output_->results.detector;
+  const std::string& used = results.detector;
   const QString detector = used == kSimulatedDetectorName ? tr("simulated")
                            : used == "pbd"                ? tr("PBD")
                                                           : QString::fromStdString(used);
-  table_->setHorizontalHeaderItem(1, new QTableWidgetItem(tr("Best detection, %1 (px)").arg(detector)));
-  // Per frame-set means of the per-picture series.
-  struct Sums {
-    double pbd = 0, fused = 0, mre = 0;
-    int npbd = 0, nfused = 0, nmre = 0;
-  };
-  std::map<int, Sums> rows;
-  auto seriesOf = [&](const std::string& name) -> const std::vector<double>* {
-    auto it = rep.perPictureErrorPx.find(name);
-    return it == rep.perPictureErrorPx.end() ? nullptr : &it->second;
-  };
-  const auto* pbd = seriesOf(kSingleCameraSeries);
-  const auto* fused = seriesOf(fusedName);
-  for (std::size_t i = 0; i < rep.pictures.size(); ++i) {
-    Sums& s = rows[rep.pictures[i].frameset];
-    if (pbd && i < pbd->size() && std::isfinite((*pbd)[i])) s.pbd += (*pbd)[i], ++s.npbd;
-    if (fused && i < fused->size() && std::isfinite((*fused)[i])) s.fused += (*fused)[i], ++s.nfused;
-    if (i < rep.reprojectionErrorPx.size() && std::isfinite(rep.reprojectionErrorPx[i])) s.mre += rep.reprojectionErrorPx[i], ++s.nmre;
-  }
-  table_->setRowCount(static_cast<int>(rows.size()));
-  int r = 0;
-  auto cell = [](double sum, int n) { return new QTableWidgetItem(n ? QString::number(sum / n, 'f', 1) : QStringLiteral("-")); };
-  for (const auto& [fs, s] : rows) {
-    auto* idx = new QTableWidgetItem(QString::number(fs));
-    idx->setData(Qt::UserRole, fs);
-    table_->setItem(r, 0, idx);
-    table_->setItem(r, 1, cell(s.pbd, s.npbd));
-    table_->setItem(r, 2, cell(s.fused, s.nfused));
-    table_->setItem(r, 3, cell(s.mre, s.nmre));
-    ++r;
-  }
 
-  auto* chart = new QChart();
-  chart->setTitle(tr("Pose error per picture (eq. 4.1)"));
-  auto addSeries = [&](const std::vector<double>* values, const QString& name, QColor color) {
-    if (!values) return;
-    auto* line = new QLineSeries(chart);
-    line->setName(name);
-    line->setColor(color);
-    for (std::size_t i = 0; i < values->size(); ++i) {
-      if (std::isfinite((*values)[i])) line->append(static_cast<double>(i + 1), (*values)[i]);
+  // What is known without ground truth first; the pose errors only where annotations exist.
+  QStringList lines;
+  lines << tr("<b>%1</b>%2").arg(run->description.toHtmlEscaped(),
+                                  results.complete ? QString() : tr(" (incomplete: stopped before the end)"));
+  QString people = tr("%n frame-set(s)", nullptr, s.framesets) + QStringLiteral(", ") + tr("%n people", nullptr, s.people);
+  if (s.people > 0) people += tr("; mean reprojection error %1 px").arg(px(s.reprojectionErrorPx));
+  lines << people;
+  if (s.floor && s.stature) {
+    QString floor = tr("Floor under %n ankle(s); statures %1 / %2 / %3 m (min / median / max)", nullptr, s.floor->support)
+                        .arg(s.stature->min, 0, 'f', 2)
+                        .arg(s.stature->median, 0, 'f', 2)
+                        .arg(s.stature->max, 0, 'f', 2);
+    if (s.implausible.empty()) {
+      floor += tr("; everybody stands on it");
+    } else {
+      QStringList who;
+      for (const auto& id : s.implausible) who << tr("frame-set %1 person %2").arg(id.frameset).arg(id.person);
+      floor += tr("; %n implausible (not standing on it): %1", nullptr, static_cast<int>(s.implausible.size())).arg(who.join(QStringLiteral(", ")));
     }
-    chart->addSeries(line);
-  };
-  addSeries(pbd, tr("Single-camera best detection (%1)").arg(detector), QColor(31, 119, 180));
-  addSeries(fused, tr("Fused (%1)").arg(QString::fromStdString(fusedName)), QColor(214, 39, 40));
-  if (!rep.reprojectionErrorPx.empty()) addSeries(&rep.reprojectionErrorPx, tr("MRE reprojection error"), QColor(44, 160, 44));
-  chart->createDefaultAxes();
-  if (!chart->axes(Qt::Horizontal).isEmpty()) chart->axes(Qt::Horizontal).first()->setTitleText(tr("Picture"));
-  if (!chart->axes(Qt::Vertical).isEmpty()) chart->axes(Qt::Vertical).first()->setTitleText(tr("Error (px)"));
-  QChart* old = chart_->chart();
-  chart_->setChart(chart);
-  delete old;
+    lines << floor;
+  } else if (s.people > 0) {
+    lines << tr("No floor found under the people (too few ankles)");
+  }
+  std::map<int, double> single, fused;
+  if (report) {
+    if (const auto* v = perPictureSeries(*report, kSingleCameraSeries)) single = frameSetMeans(*report, *v);
+    if (const auto* v = perPictureSeries(*report, fusedName)) fused = frameSetMeans(*report, *v);
+    const SeriesSummary* fs = report->find(fusedName);
+    const SeriesSummary* sc = report->find(kSingleCameraSeries);
+    lines << tr("Against the annotations (%n picture(s)): mean pose error single camera %1 px, fused %2 px", nullptr,
+                static_cast<int>(report->pictures.size()))
+                 .arg(sc ? px(sc->meanTotalErrorPx) : QStringLiteral("-"), fs ? px(fs->meanTotalErrorPx) : QStringLiteral("-"));
+  } else {
+    lines << tr("No annotated person matches a fused one: no pose error to show.");
+  }
+  summary_->setText(lines.join(QStringLiteral("<br>")));
 
-  const SeriesSummary* fs = rep.find(fusedName);
-  const SeriesSummary* single = rep.find(kSingleCameraSeries);
-  summary_->setText(tr("%1 pictures in %2 frame-set(s); mean pose error: single camera %3 px, fused %4 px")
-                        .arg(rep.pictures.size())
-                        .arg(output_->results.framesets.size())
-                        .arg(single ? single->meanTotalErrorPx : 0.0, 0, 'f', 1)
-                        .arg(fs ? fs->meanTotalErrorPx : 0.0, 0, 'f', 1));
+  QStringList headers{tr("Frame-set"), tr("People"), tr("Reprojection (px)"), tr("Implausible")};
+  if (report) headers << tr("Best detection, %1 (px)").arg(detector) << tr("Fused, %1 (px)").arg(QString::fromStdString(fusedName));
+  table_->setColumnCount(static_cast<int>(headers.size()));
+  table_->setHorizontalHeaderLabels(headers);
+  table_->setRowCount(static_cast<int>(s.perFrameSet.size()));
+  auto lookup = [](const std::map<int, double>& m, int fs) -> std::optional<double> {
+    const auto it = m.find(fs);
+    return it == m.end() ? std::nullopt : std::optional<double>(it->second);
+  };
+  for (int r = 0; r < static_cast<int>(s.perFrameSet.size()); ++r) {
+    const FrameSetFusionSummary& f = s.perFrameSet[static_cast<std::size_t>(r)];
+    auto* idx = countItem(f.frameset);
+    idx->setData(Qt::UserRole, f.frameset);
+    table_->setItem(r, 0, idx);
+    table_->setItem(r, 1, countItem(f.people));
+    table_->setItem(r, 2, numberItem(f.people ? std::optional<double>(f.reprojectionErrorPx) : std::nullopt));
+    table_->setItem(r, 3, countItem(f.implausible));
+    if (report) {
+      table_->setItem(r, 4, numberItem(lookup(single, f.frameset)));
+      table_->setItem(r, 5, numberItem(lookup(fused, f.frameset)));
+    }
+  }
+
+  // Per picture over the frame-sets: a dot per picture, a line through the frame-set means.
+  ChartData chart;
+  chart.xTitle = tr("Frame-set");
+  chart.integerX = true;
+  auto addSeries = [&](const QString& name, QColor color, const std::vector<QPointF>& points, const std::vector<QString>& labels,
+                       const std::map<int, double>& means) {
+    ChartSeries dots;
+    dots.name = name + tr(" (pictures)");
+    dots.color = color.lighter(150);
+    dots.style = ChartSeries::Style::Points;
+    dots.points = points;
+    dots.labels = labels;
+    dots.inLegend = false;
+    chart.series.push_back(dots);
+    ChartSeries line;
+    line.name = name;
+    line.color = color;
+    line.style = ChartSeries::Style::LinePoints;
+    for (const auto& [fs, v] : means) line.points.emplace_back(fs, v);
+    chart.series.push_back(line);
+  };
+  if (report) {
+    chart.title = tr("Pose error per picture (eq. 4.1), %1 detector").arg(detector);
+    chart.yTitle = tr("Error (px)");
+    auto pictures = [&](const std::vector<double>* v, std::vector<QPointF>& points, std::vector<QString>& labels) {
+      for (std::size_t i = 0; v && i < v->size() && i < report->pictures.size(); ++i) {
+        if (!std::isfinite((*v)[i])) continue;
+        points.emplace_back(report->pictures[i].frameset, (*v)[i]);
+        labels.push_back(QString::fromStdString(report->pictures[i].label()));
+      }
+    };
+    std::vector<QPointF> p;
+    std::vector<QString> l;
+    pictures(perPictureSeries(*report, kSingleCameraSeries), p, l);
+    addSeries(tr("single camera"), chartColor(0), p, l, single);
+    p.clear(), l.clear();
+    pictures(perPictureSeries(*report, fusedName), p, l);
+    addSeries(QString::fromStdString(fusedName), chartColor(1), p, l, fused);
+    if (!report->reprojectionErrorPx.empty()) {
+      p.clear(), l.clear();
+      pictures(&report->reprojectionErrorPx, p, l);
+      addSeries(tr("reprojection"), chartColor(2), p, l, frameSetMeans(*report, report->reprojectionErrorPx));
+    }
+  } else {
+    chart.title = tr("Reprojection error per person");
+    chart.yTitle = tr("Mean error (px)");
+    std::vector<QPointF> p;
+    std::vector<QString> l;
+    std::map<int, double> means;
+    for (const auto& f : results.framesets)
+      for (const auto& person : f.people) {
+        p.emplace_back(f.frameset, person.pose.meanErrorPx());
+        l.push_back(tr("person %1").arg(person.person));
+      }
+    for (const auto& f : s.perFrameSet)
+      if (f.people) means[f.frameset] = f.reprojectionErrorPx;
+    addSeries(QString::fromStdString(fusedName), chartColor(1), p, l, means);
+  }
+  chart_->setData(std::move(chart));
 }
 
 }  // namespace mvreid

@@ -2,10 +2,13 @@
 // Fusion panel: method (best, centroid, MRE with k, flip-aware, robust, robust joints) and
 // detector (PBD with a model and its detection options, simulated from the annotations, or a
 // source of imported detections);
-// runs on the selected frame-sets in the background with progress and cancel, then shows per
-// frame-set the single-camera best detection error, the fused error and MRE's reprojection
-// error against the annotations, as a table and as a chart over pictures (Figs. 4.3/4.4).
-// Selecting a row jumps to that frame-set.
+// runs on the selected frame-sets in the background with progress and cancel, saving the run in
+// the dataset's runs/ folder (or a folder the user chooses) as it goes. It shows the current
+// run (FusionRuns): a summary of what is known without ground truth (people, statures, floor,
+// implausible people, reprojection error), per frame-set a table with, given annotations, the
+// single-camera best detection's and the fused pose error, and a chart of the per-picture
+// errors over the frame-sets; clicking a row or a point jumps to that frame-set. The settings
+// are kept between sessions.
 
 #include <atomic>
 #include <functional>
@@ -32,15 +35,19 @@ class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
-namespace QtCharts {}
-class QChartView;
+class QToolButton;
 
 namespace mvreid {
 
+class ChartView;
+class FusionRuns;
+struct FusionRunEntry;
+
 struct FusionRunOutput {
   FusionResults results;
-  PoseEvaluationReport report;
-  QString error;  // non-empty when the run failed
+  PoseEvaluationReport report;  // against the annotations the run was given (empty without)
+  QString path;                 // where the run was saved
+  QString error;                // non-empty when the run failed
   bool cancelled = false;
 };
 
@@ -55,32 +62,50 @@ public:
   explicit FusionPanel(QWidget* parent = nullptr);
   ~FusionPanel() override;
 
+  // The runs the panel adds to and shows the current one of (owned by the main window).
+  void setRuns(FusionRuns* runs);
   void setDataset(const Dataset* dataset, const Annotations* truth);
   // Which frame-sets a run covers (the browser's selection).
   void setSelectionProvider(std::function<std::vector<int>()> provider) { selection_ = std::move(provider); }
 
-  // The run the panel's settings ask for: core's options, as `mvreid fuse` builds them.
+  // The run the panel's settings ask for: core's options, as `mvreid fuse` builds them (without
+  // an output file: start() names one).
   FusionRunOptions runOptions() const;
   void setMethod(FusionMethod method);
+  // Where runs are saved; empty: the dataset's runs/ folder.
+  void setRunsFolder(const QString& folder);
+  QString runsFolder() const;
   void start();
   void cancel();
   bool running() const { return watcher_.isRunning(); }
   // Waits for a started run to finish and its results to be shown (tests, screenshots).
   void waitForRun();
 
+  // The last run started here (also in FusionRuns unless it failed).
   const std::optional<FusionRunOutput>& output() const { return output_; }
   QTableWidget* table() const { return table_; }
-  QChartView* chart() const { return chart_; }
+  ChartView* chart() const { return chart_; }
+  QLabel* summary() const { return summary_; }
+  // Shows or hides the settings form (the results then take the whole panel).
+  void setSettingsVisible(bool on);
+
+  // Re-evaluates the current run (the annotations changed).
+  void refresh();
 
 signals:
   void frameSetActivated(int index);
   void finished();
 
 private:
-  void showOutput();
+  void runFinished();
+  void showRun(const FusionRunEntry* run);
+  void loadSettings();
+  void saveSettings() const;
+  void setStatus(const QString& text);
 
   const Dataset* dataset_ = nullptr;
   const Annotations* truth_ = nullptr;
+  FusionRuns* runs_ = nullptr;
   std::function<std::vector<int>()> selection_;
   QComboBox* method_;
   QSpinBox* k_;
@@ -93,15 +118,22 @@ private:
   QSpinBox* detectHeight_;
   QDoubleSpinBox* nms_;
   QSpinBox* pbdCandidates_;
+  QLineEdit* runsFolder_;
+  QToolButton* settingsButton_;
   QPushButton* run_;
   QPushButton* cancel_;
   QProgressBar* progress_;
+  QLabel* status_;
   QLabel* summary_;
   QTableWidget* table_;
-  QChartView* chart_;
+  ChartView* chart_;
   std::shared_ptr<std::atomic<bool>> cancelFlag_;
   QFutureWatcher<FusionRunOutput> watcher_;
   std::optional<FusionRunOutput> output_;
+  std::size_t started_ = 0;  // frame-sets the running run was asked for
+  QString preferredDetector_;  // "simulated", "pbd" or an imported source, as last chosen
+  bool listingDetectors_ = false;  // setDataset is refilling the detector list
+  bool settingsChosen_ = false;  // the user showed or hid the settings
 };
 
 }  // namespace mvreid

@@ -10,7 +10,8 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QGridLayout>
+#include <QGuiApplication>
+#include <QScreen>
 #include <QHBoxLayout>
 #include <QKeySequence>
 #include <QLabel>
@@ -20,6 +21,8 @@
 #include <QMessageBox>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTabBar>
+#include <QTimer>
 #include <QTextBrowser>
 #include <QUndoStack>
 #include <QUndoView>
@@ -34,9 +37,13 @@
 #include "widgets/candidate_source.hpp"
 #include "widgets/frameset_browser.hpp"
 #include "widgets/fusion_panel.hpp"
+#include "widgets/fusion_runs.hpp"
 #include "widgets/matching_panel.hpp"
 #include "fusion/fusion_evaluation.hpp"
 #include "widgets/image_cache.hpp"
+#include "widgets/run_comparison_panel.hpp"
+#include "widgets/runs_panel.hpp"
+#include "widgets/view_grid.hpp"
 #include "widgets/scene_builder.hpp"
 #include "widgets/scene_view.hpp"
 #include "widgets/studio_paths.hpp"
@@ -86,12 +93,10 @@ MainWindow::MainWindow(QWidget* parent, bool restoreLayout) : QMainWindow(parent
   connect(session_, &AnnotationSession::saveFailed, this,
           [this](const QString& message) { statusBar()->showMessage(tr("Autosave failed: %1").arg(message)); });
 
-  viewsPanel_ = new QWidget(this);
-  viewsPanel_->setObjectName("views");
-  viewsLayout_ = new QGridLayout(viewsPanel_);
-  viewsLayout_->setContentsMargins(2, 2, 2, 2);
-  viewsLayout_->setSpacing(2);
+  viewsPanel_ = new ViewGrid(this);
   setCentralWidget(viewsPanel_);
+  runs_ = new FusionRuns(this);
+  connect(runs_, &FusionRuns::currentChanged, this, &MainWindow::showCurrentRun);
 
   createDocks();
   createActions();
@@ -103,7 +108,9 @@ MainWindow::MainWindow(QWidget* parent, bool restoreLayout) : QMainWindow(parent
   statusBar()->addPermanentWidget(statusCamera_);
   statusBar()->addPermanentWidget(statusTool_);
 
-  resize(1280, 800);
+  // Most of the screen the first time; the saved geometry afterwards.
+  const QRect screen = QGuiApplication::primaryScreen() ? QGuiApplication::primaryScreen()->availableGeometry() : QRect(0, 0, 1280, 800);
+  resize(std::max(800, screen.width() * 9 / 10), std::max(600, screen.height() * 9 / 10));
   if (restoreLayout) {
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
@@ -118,33 +125,93 @@ MainWindow::~MainWindow() {
 
 void MainWindow::showEvent(QShowEvent* event) {
   QMainWindow::showEvent(event);
+  unelideDockTabs();
   if (!layoutRestored_) applyDefaultProportions();
 }
 
 void MainWindow::applyDefaultProportions() {
-  // Once the window has its size: views first, panels beside and below.
+  // Once the window has its size: the views get the middle, the panels a column beside them,
+  // tabs above the frame-set list.
   layoutRestored_ = true;
-  resizeDocks({docks_["scene"]}, {width() / 3}, Qt::Horizontal);
-  resizeDocks({docks_["fusion"]}, {height() / 3}, Qt::Vertical);
+  resizeDocks({docks_["fusion"]}, {std::min(width() / 2, std::max(460, width() * 3 / 10))}, Qt::Horizontal);
+  const int h = centralWidget()->height();
+  resizeDocks({docks_["fusion"], docks_["browser"]}, {h * 70 / 100, h * 30 / 100}, Qt::Vertical);
+}
+
+void MainWindow::arrangeDocks() {
+  // Every panel a tab of one column on the right, the frame-set list (and the edit history)
+  // below the tabs.
+  const QStringList tabs{"fusion", "runs", "compare", "matching", "annotation", "scene"};
+  for (const auto& [key, dock] : docks_) {
+    dock->setFloating(false);
+    removeDockWidget(dock);
+  }
+  addDockWidget(Qt::RightDockWidgetArea, docks_["fusion"]);
+  for (int i = 1; i < tabs.size(); ++i) tabifyDockWidget(docks_["fusion"], docks_[tabs[i]]);
+  addDockWidget(Qt::RightDockWidgetArea, docks_["browser"], Qt::Vertical);
+  tabifyDockWidget(docks_["browser"], docks_["history"]);
+  for (const auto& [key, dock] : docks_) dock->show();
+  docks_["fusion"]->raise();
+  docks_["browser"]->raise();
+  unelideDockTabs();
+}
+
+void MainWindow::resetLayout() {
+  if (viewsOnly_) {
+    viewsOnly_ = false;
+    if (viewsOnlyAction_) viewsOnlyAction_->setChecked(false);
+  }
+  arrangeDocks();
+  applyDefaultProportions();
+}
+
+void MainWindow::setViewsOnly(bool on) {
+  if (on == viewsOnly_) return;
+  viewsOnly_ = on;
+  if (on) {
+    beforeViewsOnly_ = saveState();
+    for (const auto& [key, dock] : docks_) dock->hide();
+  } else {
+    restoreState(beforeViewsOnly_);
+  }
+  if (viewsOnlyAction_ && viewsOnlyAction_->isChecked() != on) viewsOnlyAction_->setChecked(on);
+}
+
+void MainWindow::unelideDockTabs() {
+  // Whole tab titles, scrolling when the column is too narrow for all of them.
+  for (QTabBar* bar : findChildren<QTabBar*>()) {
+    if (bar->parent() != this) continue;  // only the dock areas' own tab bars
+    bar->setElideMode(Qt::ElideNone);
+    bar->setUsesScrollButtons(true);
+  }
+}
+
+QDockWidget* MainWindow::dock(const QString& panel) const {
+  const auto it = docks_.find(panel);
+  return it == docks_.end() ? nullptr : it->second;
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (session_->hasUnsavedChanges()) session_->saveNow();
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
-  settings.setValue("window/state", saveState());
+  settings.setValue("window/state", viewsOnly_ ? beforeViewsOnly_ : saveState());
   QMainWindow::closeEvent(event);
 }
 
 void MainWindow::createDocks() {
-  auto addDock = [this](const QString& key, const QString& title, QWidget* widget, Qt::DockWidgetArea area) {
+  // Placed by arrangeDocks.
+  auto addDock = [this](const QString& key, const QString& title, QWidget* widget, Qt::DockWidgetArea) {
     auto* dock = new QDockWidget(title, this);
     dock->setObjectName("dock_" + key);
     dock->setWidget(widget);
-    addDockWidget(area, dock);
+    connect(dock, &QDockWidget::dockLocationChanged, this, [this] { QTimer::singleShot(0, this, [this] { unelideDockTabs(); }); });
     docks_[key] = dock;
     return dock;
   };
+  setTabPosition(Qt::RightDockWidgetArea, QTabWidget::North);
+  // Tab bars come and go as docks move: keep their titles whole.
+  connect(this, &QMainWindow::tabifiedDockWidgetActivated, this, [this] { unelideDockTabs(); });
 
   browser_ = new FrameSetBrowser(this);
   browser_->setObjectName("browser");
@@ -205,31 +272,56 @@ void MainWindow::createDocks() {
   fusion_->setObjectName("fusion");
   fusion_->setSelectionProvider([this] { return browser_->selectedFrameSets(); });
   connect(fusion_, &FusionPanel::frameSetActivated, this, &MainWindow::setCurrentFrameSet);
+  fusion_->setRuns(runs_);
   connect(fusion_, &FusionPanel::finished, this, [this] {
     const auto& out = fusion_->output();
-    scene_->setPeopleFloor(out && out->error.isEmpty() ? out->results.floor : std::nullopt);
-    refreshFrameSet();
-    refreshStates();
-    if (out && out->error.isEmpty() && !out->cancelled) {
-      std::optional<std::array<double, kJointGroupCount>> rates;
-      if (const SeriesSummary* s = out->report.find(fusionSeriesName(out->results))) rates = s->theta;
-      matching_->setFusion(&out->results, rates);
-    }
+    if (out && out->error.isEmpty() && !out->cancelled) statusBar()->showMessage(tr("Saved the run in %1").arg(out->path), 8000);
   });
-  auto* fusionDock = addDock("fusion", tr("Fusion"), fusion_, Qt::BottomDockWidgetArea);
+  addDock("fusion", tr("Fusion"), fusion_, Qt::RightDockWidgetArea);
+
+  runsPanel_ = new RunsPanel(runs_, this);
+  runsPanel_->setObjectName("runs");
+  addDock("runs", tr("Runs"), runsPanel_, Qt::RightDockWidgetArea);
+  comparison_ = new RunComparisonPanel(runs_, this);
+  comparison_->setObjectName("compare");
+  connect(comparison_, &RunComparisonPanel::frameSetActivated, this, &MainWindow::setCurrentFrameSet);
+  addDock("compare", tr("Compare runs"), comparison_, Qt::RightDockWidgetArea);
+  connect(runsPanel_, &RunsPanel::compareRequested, this, [this](int a, int b) {
+    comparison_->compare(a, b);
+    showPanel("compare");
+  });
 
   matching_ = new MatchingPanel(this);
   matching_->setObjectName("matching");
   connect(matching_, &MatchingPanel::frameSetActivated, this, &MainWindow::setCurrentFrameSet);
-  auto* matchingDock = addDock("matching", tr("Matching"), matching_, Qt::BottomDockWidgetArea);
-  tabifyDockWidget(fusionDock, matchingDock);
-  fusionDock->raise();
+  matching_->setRuns(runs_);
+  addDock("matching", tr("Matching"), matching_, Qt::RightDockWidgetArea);
 
   undoView_ = new QUndoView(session_->undoStack(), this);
   undoView_->setObjectName("history");
-  auto* hist = addDock("history", tr("History"), undoView_, Qt::LeftDockWidgetArea);
-  tabifyDockWidget(docks_["annotation"], hist);
-  docks_["annotation"]->raise();
+  addDock("history", tr("History"), undoView_, Qt::RightDockWidgetArea);
+  arrangeDocks();
+}
+
+void MainWindow::showCurrentRun() {
+  // Everything that shows a run shows the current one: overlays, 3D scene, states.
+  const FusionRunEntry* run = runs_->currentRun();
+  scene_->setPeopleFloor(run ? run->summary.floor : std::nullopt);
+  if (dataset_) {
+    if (frameset_ >= 0) refreshFrameSet();
+    refreshStates();
+  }
+}
+
+bool MainWindow::openResults(const QString& path, QString* error) {
+  QString why;
+  if (!runs_->open(path, &why)) {
+    statusBar()->showMessage(why);
+    if (error) *error = why;
+    return false;
+  }
+  statusBar()->showMessage(tr("Opened results %1").arg(path), 5000);
+  return true;
 }
 
 void MainWindow::createActions() {
@@ -254,6 +346,39 @@ void MainWindow::createActions() {
   });
   recentMenu_ = file->addMenu(tr("Recent datasets"));
   updateRecentMenu();
+  QAction* openRes = file->addAction(tr("Open &results..."));
+  openRes->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+  auto openResultsDialog = [this] {
+    if (!dataset_) {
+      QMessageBox::information(this, tr("Open results"), tr("Open the dataset the results belong to first."));
+      return;
+    }
+    const QStringList files = QFileDialog::getOpenFileNames(this, tr("Open fusion results"), QString::fromStdString(dataset_->folder.string()),
+                                                            tr("Fusion results (*.json);;All files (*)"));
+    for (const QString& f : files) {
+      QString error;
+      if (!openResults(f, &error)) QMessageBox::warning(this, tr("Cannot open results"), error);
+    }
+  };
+  connect(openRes, &QAction::triggered, this, openResultsDialog);
+  connect(runsPanel_, &RunsPanel::openRequested, this, openResultsDialog);
+  QAction* saveRes = file->addAction(tr("Save results &as..."));
+  saveRes->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+  auto saveResultsDialog = [this] {
+    const FusionRunEntry* run = runs_->currentRun();
+    if (!run) {
+      statusBar()->showMessage(tr("No fusion run to save"), 3000);
+      return;
+    }
+    const QString f = QFileDialog::getSaveFileName(this, tr("Save fusion results"), run->path, tr("Fusion results (*.json)"));
+    QString error;
+    if (f.isEmpty()) return;
+    if (runs_->saveAs(runs_->current(), f, &error)) statusBar()->showMessage(tr("Saved %1").arg(f), 3000);
+    else QMessageBox::warning(this, tr("Cannot save results"), error);
+  };
+  connect(saveRes, &QAction::triggered, this, saveResultsDialog);
+  connect(runsPanel_, &RunsPanel::saveRequested, this, saveResultsDialog);
+  file->addSeparator();
   QAction* save = file->addAction(tr("&Save annotations"));
   save->setShortcut(QKeySequence::Save);
   connect(save, &QAction::triggered, this, [this] { session_->saveNow(); });
@@ -314,7 +439,7 @@ void MainWindow::createActions() {
     connect(a, &QAction::toggled, this, [this, k](bool on) {
       for (auto* v : views_) v->setOverlayVisible(static_cast<OverlayKind>(k), on);
       // Candidates are only computed while they are shown.
-      if (k == static_cast<int>(OverlayKind::Candidates)) refreshOverlays();
+      if (k == static_cast<int>(OverlayKind::Candidates) || k == static_cast<int>(OverlayKind::Fused)) refreshOverlays();
     });
     overlayActions_.push_back(a);
   }
@@ -333,6 +458,19 @@ void MainWindow::createActions() {
   QAction* prev = viewMenu_->addAction(tr("&Previous frame-set"));
   prev->setShortcuts({QKeySequence(Qt::Key_PageUp), QKeySequence(Qt::Key_Left)});
   connect(prev, &QAction::triggered, this, [this] { browser_->step(-1); });
+  QAction* play = viewMenu_->addAction(tr("&Play / pause"));
+  play->setShortcut(QKeySequence(Qt::Key_Space));
+  connect(play, &QAction::triggered, this, [this] { browser_->setPlaying(!browser_->playing()); });
+  viewMenu_->addSeparator();
+  QAction* maximise = viewMenu_->addAction(tr("Ma&ximise the current view"));
+  maximise->setShortcut(QKeySequence(Qt::Key_Z));
+  connect(maximise, &QAction::triggered, this, [this] { viewsPanel_->toggleMaximised(camera_); });
+  viewsOnlyAction_ = viewMenu_->addAction(tr("&Views only"));
+  viewsOnlyAction_->setCheckable(true);
+  viewsOnlyAction_->setShortcut(QKeySequence(Qt::Key_F11));
+  connect(viewsOnlyAction_, &QAction::toggled, this, &MainWindow::setViewsOnly);
+  QAction* resetLay = viewMenu_->addAction(tr("Reset &layout"));
+  connect(resetLay, &QAction::triggered, this, &MainWindow::resetLayout);
 
   QMenu* run = menuBar()->addMenu(tr("&Run"));
   run->setObjectName("runMenu");
@@ -386,7 +524,13 @@ void MainWindow::showShortcuts() {
                           "<tr><td><b>F</b></td><td>fit the views</td></tr>"
                           "<tr><td><b>Double click</b></td><td>enlarge a view / back to the grid</td></tr>"
                           "<tr><td><b>Home</b></td><td>reset the 3D view</td></tr>"
-                          "</table>");
+                          "</table>")
+                           .replace(QStringLiteral("</table>"),
+                                    tr("<tr><td><b>Z</b></td><td>maximise the current view / back to the grid</td></tr>"
+                                       "<tr><td><b>F11</b></td><td>the views only / back to the panels</td></tr>"
+                                       "<tr><td><b>Space</b></td><td>play / pause the frame-sets</td></tr>"
+                                       "<tr><td><b>Ctrl+Shift+O</b></td><td>open fusion results</td></tr>") +
+                                        QStringLiteral("</table>"));
   QMessageBox box(this);
   box.setWindowTitle(tr("Keyboard shortcuts"));
   box.setText(text);
@@ -442,8 +586,10 @@ bool MainWindow::openCalibration(const QString& path, const std::vector<std::str
     truth_ = {};
     frameset_ = -1;
     browser_->setDataset(nullptr);
+    runs_->setDataset(nullptr);
     fusion_->setDataset(nullptr, nullptr);
     matching_->setDataset(nullptr, nullptr);
+    comparison_->setAnnotations(nullptr);
     personBox_->clear();
     showRig(rig, QFileInfo(path).fileName());
     statusBar()->showMessage(tr("Opened calibration %1").arg(path), 5000);
@@ -466,6 +612,7 @@ bool MainWindow::openDataset(const QString& folder, QString* error) {
 
     session_->close();
     images_->clear();
+    runs_->setDataset(nullptr);  // the old runs go before the old dataset
     dataset_ = std::move(ds);
     truth_ = std::move(truth);
     session_->open(dataset_.get(), std::move(annotations), dir / kAnnotationsFileName);
@@ -489,14 +636,19 @@ bool MainWindow::openDataset(const QString& folder, QString* error) {
     browser_->setDataset(dataset_.get());
     fusion_->setDataset(dataset_.get(), &session_->annotations());
     matching_->setDataset(dataset_.get(), &session_->annotations());
-    refreshStates();
+    comparison_->setAnnotations(&session_->annotations());
     frameset_ = -1;
+    QStringList skipped;
+    runs_->setDataset(dataset_.get(), &skipped);  // its runs/ folder
+    refreshStates();
     if (!dataset_->framesets.empty()) {
       browser_->setCurrentFrameSet(dataset_->framesets.front().index);
       setCurrentFrameSet(dataset_->framesets.front().index);
     }
     rememberDataset(QFileInfo(folder).absoluteFilePath());
-    statusBar()->showMessage(tr("Opened dataset %1").arg(folder + label), 5000);
+    if (skipped.isEmpty()) statusBar()->showMessage(tr("Opened dataset %1").arg(folder + label), 5000);
+    else statusBar()->showMessage(tr("Opened dataset %1; skipped %n run file(s): %2", nullptr, static_cast<int>(skipped.size()))
+                                      .arg(folder + label, skipped.join(QStringLiteral("; "))));
     return true;
   } catch (const std::exception& e) {
     return openFailed(e, error);
@@ -522,11 +674,8 @@ bool MainWindow::openDemo(const QString& folder, QString* error) {
 CameraView* MainWindow::cameraView(std::size_t camera) const { return camera < views_.size() ? views_[camera] : nullptr; }
 
 void MainWindow::rebuildViews() {
-  for (auto* v : views_) v->deleteLater();
   views_.clear();
-  enlarged_ = -1;
   const int n = static_cast<int>(rig_.cameras.size());
-  const int cols = n <= 1 ? 1 : n <= 4 ? 2 : 3;
   for (int i = 0; i < n; ++i) {
     const Camera& cam = rig_.cameras[static_cast<std::size_t>(i)];
     auto* v = new CameraView(i, QString::fromStdString(cam.id), viewsPanel_);
@@ -540,20 +689,17 @@ void MainWindow::rebuildViews() {
     connect(v, &CameraView::jointMoved, this, &MainWindow::onJointMoved);
     connect(v, &CameraView::detectionPicked, this, &MainWindow::onDetectionPicked);
     connect(v, &CameraView::activated, this, &MainWindow::setCurrentCamera);
-    connect(v, &CameraView::enlargeRequested, this, [this](int cam) {
-      enlarged_ = enlarged_ == cam ? -1 : cam;
-      for (auto* w : views_) w->setVisible(enlarged_ < 0 || w->cameraIndex() == enlarged_);
-    });
-    viewsLayout_->addWidget(v, i / cols, i % cols);
+    connect(v, &CameraView::enlargeRequested, viewsPanel_, &ViewGrid::toggleMaximised);
     views_.push_back(v);
   }
+  viewsPanel_->setViews(views_);
   camera_ = std::min(camera_, std::max(0, n - 1));
   for (auto* v : views_) v->setSelected(v->cameraIndex() == camera_);
 }
 
 const FrameSetFusionRecord* MainWindow::fusedRecord() const {
-  if (!fusion_ || !fusion_->output() || !fusion_->output()->error.isEmpty()) return nullptr;
-  return fusion_->output()->results.find(frameset_);
+  const FusionRunEntry* run = runs_ ? runs_->currentRun() : nullptr;
+  return run ? run->results.find(frameset_) : nullptr;
 }
 
 QString MainWindow::imagePathOf(int frameset, std::size_t camera) const {
@@ -643,30 +789,31 @@ void MainWindow::refreshOverlays() {
     std::vector<OverlaySkeleton> overlays;
     for (const PersonAnnotation* a : annotationsInView(ann, frameset_, cam)) {
       if (a->person == person_) continue;
-      overlays.push_back({OverlayKind::GroundTruth, a->skeleton(), toQColor(scene::identityColor(personIndex(a->person))), false, std::nullopt});
+      overlays.push_back({OverlayKind::GroundTruth, a->skeleton(), toQColor(scene::identityColor(personIndex(a->person))), false, std::nullopt, std::nullopt});
     }
+    bool marked = false;
     if (const FrameSetFusionRecord* record = fusedRecord()) {
       for (const auto& person : record->people) {
         if (c >= person.pose.reprojected.size()) continue;
         const std::string& src = c < person.sourcePerson.size() ? person.sourcePerson[c] : std::string();
         const QColor color = toQColor(scene::identityColor(src.empty() ? static_cast<int>(dataset_->persons.size()) + person.person
                                                                         : personIndex(src)));
-        // Per joint: green within the detection radius of the annotation, red beyond.
-        std::optional<PerJoint<QColor>> jointColors;
+        // Per joint: a disc within the detection radius of the annotation, a cross beyond.
+        std::optional<PerJoint<bool>> far;
         if (const PersonAnnotation* truth = src.empty() ? nullptr : findAnnotation(ann, frameset_, cam, src)) {
-          PerJoint<QColor> jc;
+          PerJoint<bool> f{};
           const Skeleton2D& rp = person.pose.reprojected[c];
           for (int j = 0; j < kJointCount; ++j) {
             const auto& t = truth->joints[static_cast<std::size_t>(j)];
             const auto& q = rp.joints[static_cast<std::size_t>(j)];
-            const bool near = t.labelled() && std::hypot(q.x() - t.x, q.y() - t.y) <= kDetectionRadiusPx;
-            jc[static_cast<std::size_t>(j)] = t.labelled() ? (near ? QColor(40, 220, 60) : QColor(235, 40, 40)) : color;
+            f[static_cast<std::size_t>(j)] = t.labelled() && std::hypot(q.x() - t.x, q.y() - t.y) > kDetectionRadiusPx;
           }
-          jointColors = jc;
+          far = f;
+          marked = true;
         }
-        overlays.push_back({OverlayKind::Fused, person.pose.reprojected[c], color, false, jointColors});
+        overlays.push_back({OverlayKind::Fused, person.pose.reprojected[c], color, false, std::nullopt, far});
         if (c < person.bestDetection.size() && person.bestDetection[c]) {
-          overlays.push_back({OverlayKind::Detection, *person.bestDetection[c], color.lighter(140), true, std::nullopt});
+          overlays.push_back({OverlayKind::Detection, *person.bestDetection[c], color.lighter(140), true, std::nullopt, std::nullopt});
         }
       }
     }
@@ -676,10 +823,13 @@ void MainWindow::refreshOverlays() {
         // Faint: every candidate of the detector, under the other overlays.
         QColor color = i < set.owner.size() ? toQColor(scene::identityColor(personIndex(set.owner[i]))) : QColor(210, 230, 255);
         color.setAlpha(110);
-        overlays.insert(overlays.begin(), {OverlayKind::Candidates, set.candidates[i].skeleton, color, false, std::nullopt});
+        overlays.insert(overlays.begin(), {OverlayKind::Candidates, set.candidates[i].skeleton, color, false, std::nullopt, std::nullopt});
       }
     }
     views_[c]->setOverlays(std::move(overlays));
+    views_[c]->setLegend(marked && views_[c]->overlayVisible(OverlayKind::Fused)
+                             ? tr("fused joint: \u25cf within %1 px of the annotation, \u2715 beyond").arg(kDetectionRadiusPx)
+                             : QString());
     std::optional<PersonAnnotation> mine;
     if (const PersonAnnotation* a = findAnnotation(ann, frameset_, cam, person_)) mine = *a;
     views_[c]->setAnnotation(mine, toQColor(scene::identityColor(personIndex(person_))));
@@ -695,8 +845,8 @@ void MainWindow::refreshStates() {
   if (!dataset_) return;
   std::map<int, FrameSetState> states;
   for (const auto& item : session_->annotations().items) states[item.frameset].annotatedViews++;
-  if (fusion_->output()) {
-    for (const auto& record : fusion_->output()->results.framesets) states[record.frameset].fused = true;
+  if (const FusionRunEntry* run = runs_->currentRun()) {
+    for (const auto& record : run->results.framesets) states[record.frameset].fused = true;
   }
   browser_->setStates(states);
 }
@@ -820,17 +970,17 @@ void MainWindow::editCurrentJoint(int action) {
 }
 
 QStringList MainWindow::panelNames() {
-  return {QStringLiteral("views"), QStringLiteral("scene"), QStringLiteral("browser"), QStringLiteral("annotation"),
-          QStringLiteral("fusion"), QStringLiteral("matching")};
+  return {QStringLiteral("views"),  QStringLiteral("scene"),   QStringLiteral("browser"), QStringLiteral("annotation"),
+          QStringLiteral("fusion"), QStringLiteral("runs"),    QStringLiteral("compare"), QStringLiteral("matching")};
 }
 
 void MainWindow::showPanel(const QString& panel, bool enlarge) {
   if (auto it = docks_.find(panel); it != docks_.end()) {
     it->second->show();
     it->second->raise();
-    // Screenshots of a result panel below the views: give it most of the height.
+    // Screenshots of a result panel: give its column most of the window's width.
     if (enlarge && !layoutRestored_) applyDefaultProportions();  // not later, over this
-    if (enlarge && dockWidgetArea(it->second) == Qt::BottomDockWidgetArea) resizeDocks({it->second}, {height() * 3 / 5}, Qt::Vertical);
+    if (enlarge && dockWidgetArea(it->second) == Qt::RightDockWidgetArea) resizeDocks({it->second}, {width() * 3 / 5}, Qt::Horizontal);
   }
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// The studio's main window. It owns the open dataset (or bare calibration) and arranges the
-// panels in dock widgets the user can rearrange (layout kept in QSettings); every computation
-// is delegated to core.
+// The studio's main window. It owns the open dataset (or bare calibration) and its fusion runs,
+// gives the camera views the middle of the window and tabs the panels in one dock area beside
+// them (the user can rearrange them; the layout is kept in QSettings, View > Reset layout brings
+// the default back, F11 shows the views alone); every computation is delegated to core.
 
 #include <exception>
 #include <map>
@@ -35,7 +36,11 @@ class AnnotationSession;
 struct FrameSetFusionRecord;
 class FrameSetBrowser;
 class FusionPanel;
+class FusionRuns;
 class ImageCache;
+class RunComparisonPanel;
+class RunsPanel;
+class ViewGrid;
 class CandidateSource;
 class MatchingPanel;
 class SceneView;
@@ -54,6 +59,9 @@ public:
   bool openDataset(const QString& folder, QString* error = nullptr);
   // The built-in demo folder: its dataset if it holds one, else the Panoptic demo cameras.
   bool openDemo(const QString& folder, QString* error = nullptr);
+  // Opens a fusion results file of the open dataset and shows it; refuses one of another
+  // recording with core's message (checkFusionResultsMatchDataset).
+  bool openResults(const QString& path, QString* error = nullptr);
 
   bool hasDataset() const { return dataset_ != nullptr; }
   const Dataset* dataset() const { return dataset_.get(); }
@@ -64,6 +72,11 @@ public:
   FrameSetBrowser* browser() const { return browser_; }
   FusionPanel* fusionPanel() const { return fusion_; }
   MatchingPanel* matchingPanel() const { return matching_; }
+  FusionRuns* runs() const { return runs_; }
+  RunsPanel* runsPanel() const { return runsPanel_; }
+  RunComparisonPanel* comparisonPanel() const { return comparison_; }
+  ViewGrid* viewGrid() const { return viewsPanel_; }
+  QDockWidget* dock(const QString& panel) const;
   CameraView* cameraView(std::size_t camera) const;
   std::size_t cameraViewCount() const { return views_.size(); }
 
@@ -94,6 +107,12 @@ public:
 
   static QStringList recentDatasets();
 
+  // The default arrangement of the docks and their proportions (View > Reset layout).
+  void resetLayout();
+  // Only the camera views (F11), and back to the docks as they were.
+  void setViewsOnly(bool on);
+  bool viewsOnly() const { return viewsOnly_; }
+
 protected:
   void closeEvent(QCloseEvent* event) override;
   void showEvent(QShowEvent* event) override;
@@ -101,7 +120,10 @@ protected:
 private:
   bool openFailed(const std::exception& e, QString* error);
   void createDocks();
+  void arrangeDocks();
+  void unelideDockTabs();
   void applyDefaultProportions();
+  void showCurrentRun();
   void createActions();
   void showRig(const Rig& rig, const QString& title);
   void rebuildViews();
@@ -130,7 +152,8 @@ private:
   int armed_ = 0;
   bool sequence_ = true;
   bool layoutRestored_ = false;
-  int enlarged_ = -1;
+  bool viewsOnly_ = false;
+  QByteArray beforeViewsOnly_;
   struct PickedDetection {
     int frameset = -1, camera = -1;
     Skeleton2D skeleton;
@@ -143,8 +166,11 @@ private:
   FrameSetBrowser* browser_ = nullptr;
   FusionPanel* fusion_ = nullptr;
   MatchingPanel* matching_ = nullptr;
-  QWidget* viewsPanel_ = nullptr;
-  QGridLayout* viewsLayout_ = nullptr;
+  FusionRuns* runs_ = nullptr;
+  RunsPanel* runsPanel_ = nullptr;
+  RunComparisonPanel* comparison_ = nullptr;
+  ViewGrid* viewsPanel_ = nullptr;
+  QAction* viewsOnlyAction_ = nullptr;
   std::vector<CameraView*> views_;
   QListWidget* jointList_ = nullptr;
   QComboBox* personBox_ = nullptr;

@@ -3,15 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include <QChart>
-#include <QChartView>
 #include <QComboBox>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
-#include <QLineSeries>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSplitter>
@@ -23,7 +21,11 @@
 #include <QToolButton>
 #include <opencv2/imgproc.hpp>
 
+#include "fusion/fusion_evaluation.hpp"
 #include "reid/dataset_observations.hpp"
+#include "widgets/adaptive_splitter.hpp"
+#include "widgets/chart_view.hpp"
+#include "widgets/fusion_runs.hpp"
 #include "widgets/ranking_browser.hpp"
 
 namespace mvreid {
@@ -120,8 +122,12 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   strategy_->addItem(tr("Full skeleton matching (FSM)"), static_cast<int>(MatchingStrategy::Fsm));
   strategy_->addItem(tr("FSM, same camera"), static_cast<int>(MatchingStrategy::FsmSameCamera));
   source_ = new QComboBox(this);
-  source_->addItem(tr("Annotated skeletons"));
-  source_->addItem(tr("Fused skeletons (last fusion run)"));
+  source_->setObjectName(QStringLiteral("skeletonSource"));
+  source_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  source_->setMinimumContentsLength(16);
+  source_->setToolTip(tr("The skeletons whose joints the descriptors are taken at: the annotated ones or a fusion run's"));
+  source_->addItem(tr("Annotated skeletons"), -1);
+  connect(source_, &QComboBox::currentIndexChanged, this, [this] { thetaFromRates_->setEnabled(skeletonSource() >= 0); });
   gallery_ = new QLineEdit(QStringLiteral("0"), this);
   gallery_->setObjectName("gallery");
   gallery_->setToolTip(tr("Gallery frame-sets, e.g. 0 or 0-2,5, or per person p1=0;p2=3"));
@@ -163,10 +169,19 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   theta_->verticalHeader()->setDefaultSectionSize(24);
   theta_->setMinimumHeight(kJointGroupCount * 24 + 30);
   thetaFromRates_ = new QPushButton(tr("From detection rates"), this);
+  thetaFromRates_->setToolTip(tr("Theta = the chosen run's detection rate per joint group against the annotations (Table 4.1)"));
   thetaFromRates_->setEnabled(false);
   connect(thetaFromRates_, &QPushButton::clicked, this, [this] {
-    if (!rates_) return;
-    for (int g = 0; g < kJointGroupCount; ++g) theta_->item(g, 0)->setText(QString::number((*rates_)[static_cast<std::size_t>(g)], 'f', 2));
+    const int run = skeletonSource();
+    if (!runs_ || run < 0 || !annotations_) return;
+    const FusionResults& results = runs_->at(run).results;
+    const auto report = FusionRuns::evaluate(results, *annotations_);
+    const SeriesSummary* s = report ? report->find(fusionSeriesName(results)) : nullptr;
+    if (!s) {
+      status_->setText(tr("No annotated person matches that run's people: no detection rates."));
+      return;
+    }
+    for (int g = 0; g < kJointGroupCount; ++g) theta_->item(g, 0)->setText(QString::number(s->theta[static_cast<std::size_t>(g)], 'f', 2));
   });
   thetaBox->addWidget(theta_);
   thetaBox->addWidget(thetaFromRates_);
@@ -187,13 +202,11 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   settingsScroll->setWidget(settings);
   settingsScroll->setWidgetResizable(true);
   settingsScroll->setFrameShape(QFrame::NoFrame);
-  settingsScroll->setMinimumWidth(360);
+  settingsScroll->setMinimumHeight(80);
 
-  auto* split = new QSplitter(Qt::Horizontal, this);
-  chart_ = new QChartView(this);
+  auto* split = new AdaptiveSplitter(this, 1.6);
+  chart_ = new ChartView(this);
   chart_->setObjectName("cmcChart");
-  chart_->setRenderHint(QPainter::Antialiasing);
-  chart_->setMinimumHeight(140);
   summary_ = new QTableWidget(this);
   summary_->setColumnCount(5);
   summary_->setHorizontalHeaderLabels({tr("Method"), tr("Rank-1 (%)"), tr("nAUC (%)"), tr("mAP (%)"), tr("Queries")});
@@ -214,11 +227,10 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   browserScroll->setWidget(browser_);
   browserScroll->setWidgetResizable(false);
   browserScroll->setMinimumHeight(120);
-  auto* rankSplit = new QSplitter(Qt::Horizontal, rankBox);
+  auto* rankSplit = new AdaptiveSplitter(rankBox, 1.4);
   rankSplit->addWidget(rankings_);
   rankSplit->addWidget(browserScroll);
-  rankSplit->setStretchFactor(0, 1);
-  rankSplit->setStretchFactor(1, 2);
+  rankSplit->setWeights({1, 2});
   rl->addWidget(rankingMethod_);
   rl->addWidget(rankSplit, 1);
   connect(rankings_, &QTableWidget::currentCellChanged, this, [this](int row, int, int, int) { showQuery(row); });
@@ -228,19 +240,17 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   });
   split->addWidget(chart_);
   split->addWidget(summary_);
-  split->setStretchFactor(0, 1);
-  split->setStretchFactor(1, 1);
+  split->setWeights({3, 2});
   // Settings on the left (scrolling); on the right the curves and the summary above the rankings.
   auto* results = new QSplitter(Qt::Vertical, this);
   results->addWidget(split);
   results->addWidget(rankBox);
-  results->setStretchFactor(0, 2);
-  results->setStretchFactor(1, 3);
-  auto* outer = new QSplitter(Qt::Horizontal, this);
+  results->setStretchFactor(0, 3);
+  results->setStretchFactor(1, 2);
+  auto* outer = new AdaptiveSplitter(this, 1.4);
   outer->addWidget(settingsScroll);
   outer->addWidget(results);
-  outer->setStretchFactor(0, 0);
-  outer->setStretchFactor(1, 1);
+  outer->setWeights({1, 3});
   layout->addWidget(outer, 1);
 
   connect(run_, &QPushButton::clicked, this, &MatchingPanel::start);
@@ -257,7 +267,6 @@ void MatchingPanel::setDataset(const Dataset* dataset, const Annotations* annota
   watcher_.waitForFinished();
   dataset_ = dataset;
   annotations_ = annotations;
-  fusion_ = nullptr;
   output_.reset();
   summary_->setRowCount(0);
   rankings_->setRowCount(0);
@@ -284,16 +293,40 @@ void MatchingPanel::setDataset(const Dataset* dataset, const Annotations* annota
       }
   }
   pickerFromGallery();
-  QChart* old = chart_->chart();
-  chart_->setChart(new QChart());
-  delete old;
+  chart_->setData({});
 }
 
-void MatchingPanel::setFusion(const FusionResults* results, std::optional<std::array<double, kJointGroupCount>> rates) {
-  fusion_ = results;
-  rates_ = rates;
-  thetaFromRates_->setEnabled(rates_.has_value());
+void MatchingPanel::setRuns(FusionRuns* runs) {
+  if (runs_) disconnect(runs_, nullptr, this, nullptr);
+  runs_ = runs;
+  if (runs_) {
+    connect(runs_, &FusionRuns::listChanged, this, &MatchingPanel::fillSources);
+    // A run just made current is the one to match, unless the user chose otherwise.
+    connect(runs_, &FusionRuns::currentChanged, this, [this](int run) {
+      if (skeletonSource() >= 0 && run >= 0) setSkeletonSource(run);
+    });
+  }
+  fillSources();
 }
+
+void MatchingPanel::fillSources() {
+  const QString chosen = skeletonSource() >= 0 && runs_ && skeletonSource() < runs_->count() ? runs_->at(skeletonSource()).path : QString();
+  QSignalBlocker block(source_);
+  source_->clear();
+  source_->addItem(tr("Annotated skeletons"), -1);
+  for (int i = 0; runs_ && i < runs_->count(); ++i)
+    source_->addItem(tr("Fused: %1").arg(runs_->at(i).description), i);
+  const int keep = runs_ && !chosen.isEmpty() ? runs_->indexOf(chosen) : -1;
+  source_->setCurrentIndex(keep + 1);
+  thetaFromRates_->setEnabled(skeletonSource() >= 0);
+}
+
+void MatchingPanel::setSkeletonSource(int run) {
+  const int i = source_->findData(run);
+  source_->setCurrentIndex(i >= 0 ? i : 0);
+}
+
+int MatchingPanel::skeletonSource() const { return source_->currentIndex() >= 0 ? source_->currentData().toInt() : -1; }
 
 void MatchingPanel::setDescriptors(const std::vector<DescriptorKind>& kinds) {
   for (int i = 0; i < descriptors_->count(); ++i) {
@@ -317,7 +350,7 @@ MatchingRunRequest MatchingPanel::request() const {
     if (ok) r.groupTheta[static_cast<std::size_t>(g)] = v;
   }
   r.gallery = gallery_->text().toStdString();
-  r.useFusion = source_->currentIndex() == 1;
+  r.useFusion = skeletonSource() >= 0;
   return r;
 }
 
@@ -332,7 +365,8 @@ void MatchingPanel::start() {
   status_->setText(tr("Matching..."));
   auto dataset = std::make_shared<Dataset>(*dataset_);
   auto annotations = std::make_shared<Annotations>(*annotations_);
-  auto fusion = fusion_ ? std::make_shared<FusionResults>(*fusion_) : nullptr;
+  const int run = skeletonSource();
+  auto fusion = runs_ && run >= 0 && run < runs_->count() ? std::make_shared<FusionResults>(runs_->at(run).results) : nullptr;
   watcher_.setFuture(QtConcurrent::run([dataset, annotations, fusion, r] {
     return runMatching(*dataset, *annotations, fusion.get(), r);
   }));
@@ -351,18 +385,24 @@ void MatchingPanel::showOutput() {
     return;
   }
   status_->setText(tr("%n method(s) evaluated", nullptr, static_cast<int>(output_->methods.size())));
-  auto* chart = new QChart();
-  chart->setTitle(tr("Cumulative matching characteristic"));
+  ChartData cmc;
+  cmc.title = tr("Cumulative matching characteristic");
+  cmc.xTitle = tr("Rank");
+  cmc.yTitle = tr("Recognition rate (%)");
+  cmc.integerX = true;
+  cmc.yRange = std::make_pair(0.0, 100.0);
   summary_->setRowCount(static_cast<int>(output_->methods.size()));
   QSignalBlocker block(rankingMethod_);
   rankingMethod_->clear();
   int row = 0;
   for (const auto& m : output_->methods) {
-    auto* line = new QLineSeries(chart);
-    line->setName(m.name);
+    ChartSeries line;
+    line.name = m.name;
+    line.color = chartColor(row);
+    line.style = ChartSeries::Style::LinePoints;
     const auto& rate = m.evaluation.metrics.cmc.rate;
-    for (std::size_t r = 0; r < rate.size(); ++r) line->append(static_cast<double>(r + 1), 100.0 * rate[r]);
-    chart->addSeries(line);
+    for (std::size_t r = 0; r < rate.size(); ++r) line.points.emplace_back(static_cast<double>(r + 1), 100.0 * rate[r]);
+    cmc.series.push_back(std::move(line));
     const auto& mt = m.evaluation.metrics;
     summary_->setItem(row, 0, new QTableWidgetItem(m.name));
     summary_->setItem(row, 1, new QTableWidgetItem(QString::number(100.0 * mt.rank1, 'f', 1)));
@@ -372,15 +412,9 @@ void MatchingPanel::showOutput() {
     rankingMethod_->addItem(m.name);
     ++row;
   }
-  chart->createDefaultAxes();
-  if (!chart->axes(Qt::Horizontal).isEmpty()) chart->axes(Qt::Horizontal).first()->setTitleText(tr("Rank"));
-  if (!chart->axes(Qt::Vertical).isEmpty()) {
-    chart->axes(Qt::Vertical).first()->setTitleText(tr("Recognition rate (%)"));
-    chart->axes(Qt::Vertical).first()->setRange(0, 100);
-  }
-  QChart* old = chart_->chart();
-  chart_->setChart(chart);
-  delete old;
+  if (!cmc.series.empty() && !cmc.series.front().points.empty())
+    cmc.xRange = std::make_pair(1.0, std::max(2.0, cmc.series.front().points.back().x()));
+  chart_->setData(std::move(cmc));
   showRankings(0);
 }
 

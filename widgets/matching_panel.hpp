@@ -1,8 +1,9 @@
 #pragma once
 // Matching panel (§3.3, §4.2.2): descriptors, distance, strategy (SPM, FSM), theta per joint
-// group (editable, or the detection rates of the last fusion run), the gallery frame-sets;
-// runs in the background over the annotated or fused skeletons, then shows the CMC curves of
-// the chosen descriptors, a Table 4.2-style summary and a ranking browser per query.
+// group (editable, or the detection rates of a fusion run), the gallery frame-sets; runs in
+// the background over the annotated skeletons or those of any fusion run, then shows the CMC
+// curves of the chosen descriptors (integer ranks; enlarge and export from the chart's context
+// menu), a Table 4.2-style summary and a ranking browser per query.
 
 #include <array>
 #include <atomic>
@@ -23,7 +24,6 @@
 #include "reid/signature_matching.hpp"
 #include "skeleton/skeleton.hpp"
 
-class QChartView;
 class QComboBox;
 class QLabel;
 class QLineEdit;
@@ -40,7 +40,7 @@ struct MatchingRunRequest {
   MatchingStrategy strategy = MatchingStrategy::Spm;
   std::array<double, kJointGroupCount> groupTheta = defaultGroupTheta();
   std::string gallery = "0";  // parseGallerySelection syntax
-  bool useFusion = false;
+  bool useFusion = false;  // the skeletons of a fusion run instead of the annotated ones
 };
 
 inline constexpr int kRankingTopK = 5;  // gallery identities shown per query
@@ -68,6 +68,9 @@ QImage personCrop(const cv::Mat& image, const Skeleton2D& skeleton, int height =
 MatchingRunOutput runMatching(const Dataset& dataset, const Annotations& annotations, const FusionResults* fusion,
                               const MatchingRunRequest& request);
 
+class ChartView;
+class FusionRuns;
+
 class MatchingPanel : public QWidget {
   Q_OBJECT
 public:
@@ -75,8 +78,11 @@ public:
   ~MatchingPanel() override;
 
   void setDataset(const Dataset* dataset, const Annotations* annotations);
-  // The last fusion results and their per-group detection rates (for theta), if any.
-  void setFusion(const FusionResults* results, std::optional<std::array<double, kJointGroupCount>> detectionRates);
+  // The fusion runs whose skeletons can be matched (owned by the main window).
+  void setRuns(FusionRuns* runs);
+  // Matches the skeletons of fusion run `index` (-1: the annotated skeletons).
+  void setSkeletonSource(int run);
+  int skeletonSource() const;
 
   MatchingRunRequest request() const;
   void setDescriptors(const std::vector<DescriptorKind>& kinds);
@@ -85,7 +91,7 @@ public:
   void waitForRun();
 
   const std::optional<MatchingRunOutput>& output() const { return output_; }
-  QChartView* chart() const { return chart_; }
+  ChartView* chart() const { return chart_; }
   QTableWidget* summary() const { return summary_; }
   QTableWidget* rankings() const { return rankings_; }
   class RankingBrowser* rankingBrowser() const { return browser_; }
@@ -104,11 +110,11 @@ private:
   void showRankings(int method);
   void galleryFromPicker();
   void pickerFromGallery();
+  void fillSources();
 
   const Dataset* dataset_ = nullptr;
   const Annotations* annotations_ = nullptr;
-  const FusionResults* fusion_ = nullptr;
-  std::optional<std::array<double, kJointGroupCount>> rates_;
+  FusionRuns* runs_ = nullptr;
   QListWidget* descriptors_;
   QComboBox* distance_;
   QComboBox* strategy_;
@@ -118,7 +124,7 @@ private:
   QPushButton* thetaFromRates_;
   QPushButton* run_;
   QLabel* status_;
-  QChartView* chart_;
+  ChartView* chart_;
   QTableWidget* summary_;
   QComboBox* rankingMethod_;
   QTableWidget* rankings_;

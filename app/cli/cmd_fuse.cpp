@@ -3,7 +3,6 @@
 // progress bar on stderr. Ctrl-C cancels it between views; the results file, rewritten after
 // every frame-set, stays valid ("complete": false).
 
-#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -12,7 +11,7 @@
 
 #include "cli/command.hpp"
 #include "dataset/dataset.hpp"
-#include "fusion/floor_plane.hpp"
+#include "fusion/fusion_summary.hpp"
 #include "fusion/fusion_result_io.hpp"
 #include "pipeline/fusion_run.hpp"
 #include "util/error.hpp"
@@ -43,26 +42,6 @@ void drawProgress(std::size_t done, std::size_t total, const std::string& label)
   std::cerr << "\rfuse [" << std::string(filled, '#') << std::string(width - filled, '.') << "] " << done << "/"
             << total << " " << label << "   " << std::flush;
   if (done == total) std::cerr << "\n";
-}
-
-// A check that needs no ground truth: the run's floor under all fused people, their statures
-// above it, and the people who do not stand on it plausibly (worth a look in the studio).
-nlohmann::json floorSummary(const FusionResults& results) {
-  const auto& floor = results.floor;
-  if (!floor) return nullptr;
-  std::vector<double> statures;
-  nlohmann::json implausible = nlohmann::json::array();
-  for (const auto& f : results.framesets)
-    for (const auto& p : f.people) {
-      statures.push_back(statureAbove(*floor, p.pose.skeleton));
-      if (!standsPlausibly(*floor, p.pose.skeleton)) implausible.push_back({{"frameset", f.frameset}, {"person", p.person}});
-    }
-  std::sort(statures.begin(), statures.end());
-  return {{"normal", {floor->normal.x(), floor->normal.y(), floor->normal.z()}},
-          {"offset_m", floor->offset},
-          {"ankles", floor->support},
-          {"stature_m", {{"min", statures.front()}, {"median", statures[statures.size() / 2]}, {"max", statures.back()}}},
-          {"implausible_people", std::move(implausible)}};
 }
 
 struct FuseOptions {
@@ -127,7 +106,7 @@ void runFuse(const FuseOptions& o) {
             {"method", o.method},
             {"framesets", done.results.framesets.size()},
             {"people", done.people()},
-            {"floor", floorSummary(done.results)},
+            {"floor", floorSummaryToJson(summarizeFusionResults(done.results))},
             {"seconds", seconds}},
            "-");
 }

@@ -1,5 +1,6 @@
-// mvreid-studio: opens the main window on a dataset, a calibration or the built-in demo.
-// With --screenshot it renders the window (or one panel) into a PNG and exits.
+// mvreid-studio: opens the main window on a dataset (and fusion results files of it), a
+// calibration or the built-in demo. With --screenshot it renders the window (or one panel) into
+// a PNG and exits.
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -131,6 +132,7 @@ int main(int argc, char** argv) {
   const QCommandLineOption calibrationOpt("calibration", QApplication::translate("main", "Show the cameras of a calibration file."), "file");
   const QCommandLineOption camerasOpt("cameras", QApplication::translate("main", "Only these camera ids (comma separated)."), "ids");
   const QCommandLineOption datasetOpt("dataset", QApplication::translate("main", "Open a dataset folder."), "folder");
+  const QCommandLineOption resultsOpt("results", QApplication::translate("main", "With --dataset: open these fusion results files (mvreid fuse --output); more may follow as arguments."), "file");
   const QCommandLineOption framesetOpt("frameset", QApplication::translate("main", "Show this frame-set index."), "index");
   const QCommandLineOption demoOpt("demo", QApplication::translate("main", "Open the built-in demo folder."), "folder");
   const QCommandLineOption screenshotOpt("screenshot", QApplication::translate("main", "Render into a PNG file and exit."), "png");
@@ -138,7 +140,8 @@ int main(int argc, char** argv) {
   const QCommandLineOption runOpt("run", QApplication::translate("main", "Before --screenshot: run fusion and/or matching (comma separated) on all frame-sets."), "what");
   const QCommandLineOption languageOpt("language", QApplication::translate("main", "User interface language (en, it); default: the system's."), "code");
   const QCommandLineOption sizeOpt("size", QApplication::translate("main", "Window size for --screenshot, WxH."), "WxH", "1280x800");
-  parser.addOptions({calibrationOpt, camerasOpt, datasetOpt, framesetOpt, demoOpt, screenshotOpt, panelOpt, sizeOpt, languageOpt, runOpt});
+  parser.addPositionalArgument(QStringLiteral("results"), QApplication::translate("main", "More results files for --results."), QStringLiteral("[file...]"));
+  parser.addOptions({calibrationOpt, camerasOpt, datasetOpt, resultsOpt, framesetOpt, demoOpt, screenshotOpt, panelOpt, sizeOpt, languageOpt, runOpt});
   // Test only, hidden from --help: see runSelftestEditLoop.
   QCommandLineOption selftestOpt(QStringLiteral("selftest-edit-loop"), QString(), QStringLiteral("edits-done"));
   selftestOpt.setFlags(QCommandLineOption::HiddenFromHelp);
@@ -162,6 +165,24 @@ int main(int argc, char** argv) {
     qCritical("%s", qPrintable(error));
     if (parser.isSet(screenshotOpt)) {
       return 1;
+    }
+  }
+
+  QStringList results = parser.values(resultsOpt);
+  if (!results.isEmpty()) results += parser.positionalArguments();
+  else if (!parser.positionalArguments().isEmpty()) {
+    qCritical("unexpected arguments %s (results files follow --results)", qPrintable(parser.positionalArguments().join(' ')));
+    return 2;
+  }
+  if (ok && !results.isEmpty() && !window.dataset()) {
+    qCritical("--results needs --dataset (the recording the results belong to)");
+    return 2;
+  }
+  for (const QString& file : results) {
+    if (!ok) break;
+    if (!window.openResults(file, &error)) {
+      qCritical("%s", qPrintable(error));
+      if (parser.isSet(screenshotOpt)) return 1;
     }
   }
 

@@ -59,15 +59,28 @@ std::string fusionSeriesName(const FusionResults& results) {
   return name;
 }
 
+std::vector<std::string> fusionSeriesNames(const std::vector<FusionResults>& results) {
+  std::vector<std::string> names;
+  for (const auto& r : results) {
+    const std::string base = fusionSeriesName(r);
+    std::string name = base;
+    for (int n = 2; std::find(names.begin(), names.end(), name) != names.end(); ++n)
+      name = base + " (" + std::to_string(n) + ")";
+    names.push_back(name);
+  }
+  return names;
+}
+
 FusionEvaluation evaluateFusionResults(const Annotations& truth, const std::vector<FusionResults>& results,
                                        const FusionEvaluationOptions& options) {
   FusionEvaluation out;
   const FusionResults* mre = nullptr;
   for (const auto& r : results)
     if (!mre && r.options.method == FusionMethod::MinimumReprojectionError) mre = &r;
+  const std::vector<std::string> names = fusionSeriesNames(results);
   for (std::size_t ri = 0; ri < results.size(); ++ri) {
     const FusionResults& res = results[ri];
-    const std::string series = fusionSeriesName(res);
+    const std::string& series = names[ri];
     for (const auto& f : res.framesets) {
       std::set<std::string> personSet;
       for (const auto& a : truth.items)

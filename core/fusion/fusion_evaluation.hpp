@@ -23,6 +23,9 @@ struct FusionEvaluationOptions {
 
 // Name of a results file's series: the method, "+flip" / "+robust" for the options.
 std::string fusionSeriesName(const FusionResults& results);
+// The series names of results files compared side by side: fusionSeriesName, made unique by
+// " (2)", " (3)" ... where runs share it (e.g. MRE on two detectors), so no series merges.
+std::vector<std::string> fusionSeriesNames(const std::vector<FusionResults>& results);
 
 struct FusionEvaluation {
   PoseEvaluation evaluation;

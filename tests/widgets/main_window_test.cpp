@@ -24,6 +24,7 @@
 #include "widgets/fusion_panel.hpp"
 #include "widgets/matching_panel.hpp"
 #include "widgets/camera_view.hpp"
+#include "widgets/chart_view.hpp"
 #include "widgets/main_window.hpp"
 #include "widgets/scene_builder.hpp"
 #include "widgets/scene_view.hpp"
@@ -240,8 +241,10 @@ private slots:
     QVERIFY2(panel->output()->error.isEmpty(), qPrintable(panel->output()->error));
     QCOMPARE(panel->table()->rowCount(), static_cast<int>(w.dataset()->framesets.size()));
     // The single-camera baseline names its detector: simulated here, never "PBD".
-    QCOMPARE(panel->table()->horizontalHeaderItem(1)->text(), QStringLiteral("Best detection, simulated (px)"));
-    QCOMPARE(panel->chart()->chart()->series().size(), 3);  // single camera, fused, MRE reprojection
+    QCOMPARE(panel->table()->horizontalHeaderItem(4)->text(), QStringLiteral("Best detection, simulated (px)"));
+    // Single camera, fused and MRE reprojection: a dot per picture and a line of frame-set means each.
+    QCOMPARE(panel->chart()->data().series.size(), std::size_t(6));
+    QCOMPARE(panel->chart()->chart()->series().size(), 6);
 
     QVERIFY(!panel->runOptions().fusion.fusion.robustJoints);
     panel->findChild<QCheckBox*>("robustJoints")->setChecked(true);

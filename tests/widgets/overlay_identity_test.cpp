@@ -73,6 +73,8 @@ private slots:
     temp_ = std::make_unique<test::TempDir>();
     demo_ = test::freshSettingsAndDemo(*temp_, 2);
   }
+  // The fusion panel keeps its detector between sessions: every test starts from the defaults.
+  void init() { QSettings().clear(); }
 
   void allCandidatesDrawnAtCandidatePositions() {
     MainWindow w;

@@ -55,6 +55,14 @@ inline int countNear(const QImage& image, QPointF centre, int radius, const std:
   return count;
 }
 
+// Where image pixel `px` of `cam` lands in a fitted view: the fit transform computed here from
+// the widget and image sizes (independently of CameraView's own).
+inline QPointF fittedPoint(const QWidget* view, int imageWidth, int imageHeight, double x, double y) {
+  const double s = std::min(view->width() / double(imageWidth), view->height() / double(imageHeight));
+  const QPointF off((view->width() - imageWidth * s) / 2.0, (view->height() - imageHeight * s) / 2.0);
+  return off + QPointF(x + 0.5, y + 0.5) * s;
+}
+
 // A widget test's start: settings in Qt's test location, cleared (no layout or recent
 // datasets from an earlier run), and a fresh demo of `framesets` frame-sets in `temp`.
 inline std::filesystem::path freshSettingsAndDemo(const TempDir& temp, int framesets) {
