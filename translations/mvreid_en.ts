@@ -1137,10 +1137,6 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Gallery frame-sets, e.g. 0 or 0-2,5, or per person p1=0;p2=3</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>Per person...</source>
         <translation type="unfinished" />
     </message>
@@ -1174,6 +1170,18 @@
     </message>
     <message>
         <source>Fused: %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Gallery frame-sets, e.g. 0 or 0-2,5, per person p1=0;p2=3, or leave-one-out</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Leave one out</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Each frame-set in turn gives the queries, all the others the gallery</source>
         <translation type="unfinished" />
     </message>
 </context>

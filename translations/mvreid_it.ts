@@ -1137,10 +1137,6 @@
         <translation>assente</translation>
     </message>
     <message>
-        <source>Gallery frame-sets, e.g. 0 or 0-2,5, or per person p1=0;p2=3</source>
-        <translation>Frame-set della galleria, ad es. 0 oppure 0-2,5, o per persona p1:0;p2:3</translation>
-    </message>
-    <message>
         <source>Per person...</source>
         <translation>Per persona...</translation>
     </message>
@@ -1175,6 +1171,18 @@
     <message>
         <source>Fused: %1</source>
         <translation>Fusi: %1</translation>
+    </message>
+    <message>
+        <source>Gallery frame-sets, e.g. 0 or 0-2,5, per person p1=0;p2=3, or leave-one-out</source>
+        <translation>Frame-set della galleria, ad es. 0 oppure 0-2,5, per persona p1=0;p2=3, o leave-one-out</translation>
+    </message>
+    <message>
+        <source>Leave one out</source>
+        <translation>Uno escluso</translation>
+    </message>
+    <message>
+        <source>Each frame-set in turn gives the queries, all the others the gallery</source>
+        <translation>Ogni frame-set a turno fornisce le interrogazioni, tutti gli altri la galleria</translation>
     </message>
 </context>
 <context>

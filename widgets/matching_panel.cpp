@@ -130,8 +130,13 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   connect(source_, &QComboBox::currentIndexChanged, this, [this] { thetaFromRates_->setEnabled(skeletonSource() >= 0); });
   gallery_ = new QLineEdit(QStringLiteral("0"), this);
   gallery_->setObjectName("gallery");
-  gallery_->setToolTip(tr("Gallery frame-sets, e.g. 0 or 0-2,5, or per person p1=0;p2=3"));
+  gallery_->setToolTip(tr("Gallery frame-sets, e.g. 0 or 0-2,5, per person p1=0;p2=3, or leave-one-out"));
   connect(gallery_, &QLineEdit::editingFinished, this, &MatchingPanel::pickerFromGallery);
+  leaveOneOut_ = new QToolButton(this);
+  leaveOneOut_->setObjectName(QStringLiteral("leaveOneOut"));
+  leaveOneOut_->setText(tr("Leave one out"));
+  leaveOneOut_->setToolTip(tr("Each frame-set in turn gives the queries, all the others the gallery"));
+  leaveOneOut_->setCheckable(true);
   pickGallery_ = new QToolButton(this);
   pickGallery_->setText(tr("Per person..."));
   pickGallery_->setToolTip(tr("Pick the model frame-sets of each person"));
@@ -139,6 +144,7 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   pickGallery_->setChecked(true);
   auto* galleryRow = new QHBoxLayout();
   galleryRow->addWidget(gallery_, 1);
+  galleryRow->addWidget(leaveOneOut_);
   galleryRow->addWidget(pickGallery_);
   form->addRow(tr("Descriptors"), descriptors_);
   form->addRow(tr("Distance"), distance_);
@@ -155,6 +161,12 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   galleryTable_->setMinimumHeight(130);
   connect(galleryTable_, &QTableWidget::itemChanged, this, &MatchingPanel::galleryFromPicker);
   connect(pickGallery_, &QToolButton::toggled, galleryTable_, &QWidget::setVisible);
+  connect(leaveOneOut_, &QToolButton::toggled, this, [this](bool on) {
+    // The frame-sets typed before stay for when leave-one-out is switched off again.
+    if (on == (gallery_->text() == QLatin1String(kLeaveOneOutGallery))) return;
+    if (on) fixedGallery_ = gallery_->text();
+    setGallery(on ? QString::fromLatin1(kLeaveOneOutGallery) : (fixedGallery_.isEmpty() ? QStringLiteral("0") : fixedGallery_));
+  });
   top->addWidget(galleryTable_);
 
   auto* thetaBox = new QVBoxLayout();
@@ -210,7 +222,9 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   summary_ = new QTableWidget(this);
   summary_->setColumnCount(5);
   summary_->setHorizontalHeaderLabels({tr("Method"), tr("Rank-1 (%)"), tr("nAUC (%)"), tr("mAP (%)"), tr("Queries")});
-  summary_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  // The numbers at their natural width, the method's name takes what is left.
+  summary_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  summary_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
   summary_->verticalHeader()->hide();
   summary_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   auto* rankBox = new QWidget(this);
@@ -538,6 +552,14 @@ void MatchingPanel::pickerFromGallery() {
     status_->setText(QString::fromStdString(e.what()));
     return;
   }
+  {
+    const QSignalBlocker blockToggle(leaveOneOut_);
+    leaveOneOut_->setChecked(selection->leaveOneOut);
+  }
+  // Leave-one-out has no fixed model frame-sets to pick.
+  gallery_->setEnabled(!selection->leaveOneOut);
+  pickGallery_->setEnabled(!selection->leaveOneOut);
+  galleryTable_->setEnabled(!selection->leaveOneOut);
   QSignalBlocker block(galleryTable_);
   for (int r = 0; r < galleryTable_->rowCount(); ++r)
     for (int c = 0; c < galleryTable_->columnCount(); ++c) {

@@ -97,6 +97,7 @@ public:
   class RankingBrowser* rankingBrowser() const { return browser_; }
   // Persons x frame-sets, checked = that frame-set supplies the person's gallery model.
   QTableWidget* galleryPicker() const { return galleryTable_; }
+  QToolButton* leaveOneOutButton() const { return leaveOneOut_; }
   void setGallery(const QString& text);
   // Shows query `row` of the current method in the ranking browser.
   void showQuery(int row);
@@ -130,6 +131,8 @@ private:
   QTableWidget* rankings_;
   QTableWidget* galleryTable_;
   QToolButton* pickGallery_;
+  QToolButton* leaveOneOut_;
+  QString fixedGallery_;  // the frame-sets typed before leave-one-out was switched on
   class RankingBrowser* browser_;
   QFutureWatcher<MatchingRunOutput> watcher_;
   std::optional<MatchingRunOutput> output_;

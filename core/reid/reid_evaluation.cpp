@@ -47,7 +47,7 @@ int GallerySelection::framesetCount() const {
 
 GallerySelection parseGallerySelection(const std::string& text, const std::string& field) {
   GallerySelection g;
-  if (text == "leave-one-out") {
+  if (text == kLeaveOneOutGallery) {
     g.leaveOneOut = true;
     return g;
   }

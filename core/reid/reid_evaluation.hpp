@@ -69,6 +69,8 @@ struct GallerySelection {
 // The frame-sets the observations come from, sorted.
 std::vector<int> observedFramesets(const std::vector<PersonObservation>& observations);
 
+inline constexpr const char* kLeaveOneOutGallery = "leave-one-out";
+
 // Parses "0-2,7" (frame-sets for everybody), "p1=0,4;p2=3" (per person, ';'-separated,
 // ":" accepted for "=") or "leave-one-out";
 // throws Error naming `field`.

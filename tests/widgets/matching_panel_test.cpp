@@ -4,11 +4,13 @@
 // choice reaching core's gallery selection.
 
 #include <cmath>
+#include <set>
 
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTableWidget>
+#include <QToolButton>
 #include <QtTest>
 
 #include "synthetic/synthetic_demo.hpp"
@@ -132,6 +134,30 @@ private slots:
     QVERIFY(it != ev.galleryIdentities.end());
     const auto& used = ev.galleryObservations[static_cast<std::size_t>(it - ev.galleryIdentities.begin())];
     QCOMPARE(used.size(), std::size_t(1));
+  }
+
+  void leaveOneOutQueriesEveryAppearanceOnce() {
+    MainWindow w;
+    QString error;
+    QVERIFY2(test::showWithDataset(w, demo_, &error), qPrintable(error));
+    MatchingPanel* panel = w.matchingPanel();
+    panel->setGallery("1");
+    panel->leaveOneOutButton()->click();
+    QCOMPARE(QString::fromStdString(panel->request().gallery), QString(kLeaveOneOutGallery));
+    QVERIFY(!panel->galleryPicker()->isEnabled());
+    panel->setDescriptors({DescriptorKind::HistRgb});
+    QVERIFY(run(panel));
+    // Every annotated person of every frame-set is a query once (the demo's people are in all
+    // frame-sets, so each has a true match among the other frame-sets).
+    std::set<std::pair<int, std::string>> truth, queried;
+    for (const PersonPose3D& pose : w.groundTruth().poses) truth.insert({pose.frameset, pose.person});
+    const ReidEvaluation& ev = panel->output()->methods.front().evaluation;
+    for (const ReidQueryResult& q : ev.queries) QVERIFY(queried.insert({q.frameset, q.person}).second);
+    QVERIFY(queried == truth);
+    // Off again: the frame-sets typed before.
+    panel->leaveOneOutButton()->click();
+    QCOMPARE(QString::fromStdString(panel->request().gallery), QString("1"));
+    QVERIFY(panel->galleryPicker()->isEnabled());
   }
 };
 
