@@ -222,9 +222,10 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   summary_ = new QTableWidget(this);
   summary_->setColumnCount(5);
   summary_->setHorizontalHeaderLabels({tr("Method"), tr("Rank-1 (%)"), tr("nAUC (%)"), tr("mAP (%)"), tr("Queries")});
-  // The numbers at their natural width, the method's name takes what is left.
-  summary_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  summary_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+  summary_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  // Narrow (the panel in its column): the method's name wraps, whole in its tooltip.
+  summary_->setWordWrap(true);
+  summary_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   summary_->verticalHeader()->hide();
   summary_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   auto* rankBox = new QWidget(this);
@@ -418,7 +419,9 @@ void MatchingPanel::showOutput() {
     for (std::size_t r = 0; r < rate.size(); ++r) line.points.emplace_back(static_cast<double>(r + 1), 100.0 * rate[r]);
     cmc.series.push_back(std::move(line));
     const auto& mt = m.evaluation.metrics;
-    summary_->setItem(row, 0, new QTableWidgetItem(m.name));
+    auto* name = new QTableWidgetItem(m.name);
+    name->setToolTip(m.name);
+    summary_->setItem(row, 0, name);
     summary_->setItem(row, 1, new QTableWidgetItem(QString::number(100.0 * mt.rank1, 'f', 1)));
     summary_->setItem(row, 2, new QTableWidgetItem(QString::number(100.0 * mt.nAuc, 'f', 1)));
     summary_->setItem(row, 3, new QTableWidgetItem(QString::number(100.0 * mt.mAP, 'f', 1)));
