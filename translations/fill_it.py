@@ -33,6 +33,12 @@ IT = {
         "Sovrapposizione della soppressione dei non massimi (l'originale usa 0.1); spenta tiene i candidati attorno a ogni persona per il raggruppamento",
     "Detection size": "Dimensione di rilevamento",
     "Robust joints (per joint, drop a dominating view)": "Articolazioni robuste (per articolazione, scarta una vista dominante)",
+    "MRE search": "Ricerca MRE",
+    "Auto (exact on small spaces)": "Automatica (esatta sugli spazi piccoli)",
+    "Exact": "Esatta",
+    "Fast (large rigs)": "Veloce (molte telecamere)",
+    "Exact is proven minimal; fast scales to many cameras and says per person whether its answer is proven":
+        "L'esatta è minima per dimostrazione; la veloce regge molte telecamere e dice per ogni persona se la sua risposta è dimostrata",
     "NMS overlap": "Sovrapposizione NMS",
     "Detector candidates per view": "Candidati del rilevatore per vista",
     "%1 (%2 px)": "%1 (%2 px)",

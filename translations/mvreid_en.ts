@@ -571,6 +571,26 @@
         <source>Imported: %1</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Auto (exact on small spaces)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Exact</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Fast (large rigs)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Exact is proven minimal; fast scales to many cameras and says per person whether its answer is proven</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>MRE search</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>mvreid::FusionRuns</name>

@@ -571,6 +571,26 @@
         <source>Imported: %1</source>
         <translation>Importato: %1</translation>
     </message>
+    <message>
+        <source>Auto (exact on small spaces)</source>
+        <translation>Automatica (esatta sugli spazi piccoli)</translation>
+    </message>
+    <message>
+        <source>Exact</source>
+        <translation>Esatta</translation>
+    </message>
+    <message>
+        <source>Fast (large rigs)</source>
+        <translation>Veloce (molte telecamere)</translation>
+    </message>
+    <message>
+        <source>Exact is proven minimal; fast scales to many cameras and says per person whether its answer is proven</source>
+        <translation>L'esatta è minima per dimostrazione; la veloce regge molte telecamere e dice per ogni persona se la sua risposta è dimostrata</translation>
+    </message>
+    <message>
+        <source>MRE search</source>
+        <translation>Ricerca MRE</translation>
+    </message>
 </context>
 <context>
     <name>mvreid::FusionRuns</name>

@@ -127,6 +127,14 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   robustJoints_ = new QCheckBox(tr("Robust joints"), settings);
   robustJoints_->setToolTip(tr("Per joint seen in 3 or more views, leave out the view that dominates its error"));
   robustJoints_->setObjectName(QStringLiteral("robustJoints"));
+  // The MRE search, as `mvreid fuse --search` takes it.
+  search_ = new QComboBox(settings);
+  search_->setObjectName(QStringLiteral("mreSearch"));
+  search_->addItem(tr("Auto (exact on small spaces)"), QStringLiteral("auto"));
+  search_->addItem(tr("Exact"), QStringLiteral("exact"));
+  search_->addItem(tr("Fast (large rigs)"), QStringLiteral("fast"));
+  search_->setToolTip(tr("Exact is proven minimal; fast scales to many cameras and says per person whether its "
+                         "answer is proven"));
   detector_ = new QComboBox(settings);
   detector_->setObjectName(QStringLiteral("detector"));
   // Item data: "simulated", "pbd", or an imported source's name (added by setDataset).
@@ -203,6 +211,7 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   ol->setSpacing(2);
   for (QCheckBox* box : {flip_, robust_, robustJoints_}) ol->addWidget(box);
   form->addRow(tr("Options"), options);
+  form->addRow(tr("MRE search"), search_);
   form->addRow(tr("Detector"), detector_);
   form->addRow(tr("Model"), row(model_, browse));
   form->addRow(tr("Detection size"), row(detectWidth_, new QLabel(QStringLiteral("x"), settings), detectHeight_));
@@ -277,6 +286,7 @@ void FusionPanel::loadSettings() {
   flip_->setChecked(s.value("flip", false).toBool());
   robust_->setChecked(s.value("robust", false).toBool());
   robustJoints_->setChecked(s.value("robust_joints", false).toBool());
+  search_->setCurrentIndex(std::max(0, search_->findData(s.value("search", QStringLiteral("auto")).toString())));
   // An imported source is only listed once its dataset is open (setDataset).
   preferredDetector_ = s.value("detector", QStringLiteral("simulated")).toString();
   listingDetectors_ = true;
@@ -299,6 +309,7 @@ void FusionPanel::saveSettings() const {
   s.setValue("flip", flip_->isChecked());
   s.setValue("robust", robust_->isChecked());
   s.setValue("robust_joints", robustJoints_->isChecked());
+  s.setValue("search", search_->currentData());
   s.setValue("detector", preferredDetector_);
   s.setValue("model", model_->text());
   s.setValue("target_width", detectWidth_->value());
@@ -357,6 +368,7 @@ FusionRunOptions FusionPanel::runOptions() const {
   fusion.flipAware = flip_->isChecked();
   fusion.robust = robust_->isChecked();
   fusion.robustJoints = robustJoints_->isChecked();
+  fusion.search = mreSearchModeFromName(search_->currentData().toString().toStdString());
   const int d = detector_->currentIndex();
   r.detector = d == 0 ? FusionDetector::Simulated : d == 1 ? FusionDetector::Pbd : FusionDetector::Imported;
   if (r.detector == FusionDetector::Imported) r.source = detector_->currentData().toString().toStdString();

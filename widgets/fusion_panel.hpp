@@ -112,6 +112,7 @@ private:
   QCheckBox* flip_;
   QCheckBox* robust_;
   QCheckBox* robustJoints_;
+  QComboBox* search_;
   QComboBox* detector_;
   QLineEdit* model_;
   QSpinBox* detectWidth_;

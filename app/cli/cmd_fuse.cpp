@@ -44,8 +44,27 @@ void drawProgress(std::size_t done, std::size_t total, const std::string& label)
   if (done == total) std::cerr << "\n";
 }
 
+// How the MRE searches of the run went: the people each search found, how many of them are
+// proven to have the smallest error, and the largest gap to a proven lower bound.
+nlohmann::json searchSummary(const FusionResults& results) {
+  int exact = 0, fast = 0, certified = 0;
+  double maxGap = 0.0;
+  for (const auto& f : results.framesets)
+    for (const auto& p : f.people) {
+      if (p.pose.method != FusionMethod::MinimumReprojectionError) continue;
+      (p.pose.search == MreSearchMode::Fast ? fast : exact) += 1;
+      certified += p.pose.searchCertified;
+      maxGap = std::max(maxGap, p.pose.searchGapPx);
+    }
+  return {{"mode", mreSearchModeName(results.options.search)},
+          {"people_exact", exact},
+          {"people_fast", fast},
+          {"certified", certified},
+          {"max_gap_px", maxGap}};
+}
+
 struct FuseOptions {
-  std::string dataset, method = "mre", detector = "simulated", model, framesets, output;
+  std::string dataset, method = "mre", search = "auto", detector = "simulated", model, framesets, output;
   int k = 10;
   bool flip = false, robust = false, robustJoints = false, quiet = false;
   double noise = 4.0, swap = 0.1, outlier = 0.05;
@@ -62,6 +81,9 @@ void runFuse(const FuseOptions& o) {
   FusionRunOptions run;
   run.fusion.fusion.method = fusionMethodFromName(o.method, "--method");
   run.fusion.fusion.k = o.k;
+  run.fusion.fusion.search = mreSearchModeFromName(o.search, "--search");
+  if (run.fusion.fusion.search == MreSearchMode::BruteForce)
+    throw Error("", "", "--search", "expected exact, fast or auto, got \"" + o.search + "\"");
   run.fusion.fusion.flipAware = o.flip;
   run.fusion.fusion.robust = o.robust;
   run.fusion.fusion.robustJoints = o.robustJoints;
@@ -106,6 +128,7 @@ void runFuse(const FuseOptions& o) {
             {"method", o.method},
             {"framesets", done.results.framesets.size()},
             {"people", done.people()},
+            {"search", searchSummary(done.results)},
             {"floor", floorSummaryToJson(summarizeFusionResults(done.results))},
             {"seconds", seconds}},
            "-");
@@ -117,6 +140,11 @@ void setupFuse(CLI::App& app) {
   cmd->add_option("--dataset,-d", o->dataset, "Dataset folder")->required();
   cmd->add_option("--method,-m", o->method, "best | centroid | mre")->capture_default_str();
   cmd->add_option("--k", o->k, "Candidates per person and view")->capture_default_str();
+  cmd->add_option("--search", o->search,
+                  "mre: exact | fast | auto. exact: branch and bound, proven minimal; fast: polynomial in views and "
+                  "candidates, proven minimal when a short exact check closes the gap; auto: exact up to " +
+                      std::to_string(kAutoExactTuples) + " tuples")
+      ->capture_default_str();
   cmd->add_flag("--flip", o->flip, "Also try every candidate with left and right exchanged");
   cmd->add_flag("--robust", o->robust, "Drop a view whose error dominates (3 or more views)");
   cmd->add_flag("--robust-joints", o->robustJoints,

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fusion/mre_search.hpp"
 #include "geometry/camera.hpp"
 #include "skeleton/skeleton.hpp"
 
@@ -41,6 +42,11 @@ struct FusedPose {
   std::vector<bool> viewUsed;          // views whose observations entered triangulation
   std::size_t tuplesEvaluated = 0;     // MRE: candidate n-tuples whose error was computed
   std::size_t tuplesTotal = 0;         // MRE: size of the search space
+  // MRE: the search that ran (exact or fast), whether its tuple is proven to have the smallest
+  // error and, when not, how far above the proven lower bound its error may be.
+  MreSearchMode search = MreSearchMode::Pruned;
+  bool searchCertified = true;
+  double searchGapPx = 0.0;
 
   std::size_t viewCount() const { return observed.size(); }
   int usedViewCount() const;

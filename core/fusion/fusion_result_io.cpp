@@ -76,6 +76,33 @@ bool readBool(const JsonReader& r, const Json& obj, const std::string& field, bo
   return obj[field].get<bool>();
 }
 
+// The MRE search of one person: its size, the search that ran, whether its tuple is proven to
+// have the smallest error and otherwise the gap to the proven lower bound.
+Json searchToJson(const FusedPose& pose) {
+  Json j = {{"tuples_evaluated", pose.tuplesEvaluated}, {"tuples_total", pose.tuplesTotal}};
+  if (pose.method != FusionMethod::ClusterCentroids) {
+    j["strategy"] = mreSearchModeName(pose.search);
+    j["certified"] = pose.searchCertified;
+    j["gap_px"] = pose.searchGapPx;
+  }
+  return j;
+}
+
+// Files written before the fast search existed have only the counts: exact, certified.
+void readSearch(const JsonReader& r, const Json& j, FusedPose& pose) {
+  pose.tuplesEvaluated = j.value("tuples_evaluated", std::size_t{0});
+  pose.tuplesTotal = j.value("tuples_total", std::size_t{0});
+  if (j.contains("strategy")) {
+    try {
+      pose.search = mreSearchModeFromName(r.string(j, "strategy"), "search.strategy");
+    } catch (const Error& e) {
+      r.fail("search.strategy", e.reason());
+    }
+  }
+  pose.searchCertified = readBool(r, j, "certified", true);
+  pose.searchGapPx = r.number(j, "gap_px", 0.0);
+}
+
 }  // namespace
 
 Json fusionResultsToJson(const FusionResults& results) {
@@ -113,7 +140,7 @@ Json fusionResultsToJson(const FusionResults& results) {
                         {"mean_error_px", p.pose.meanErrorPx()},
                         {"joint_error_px", perJointToJson(p.pose.jointErrorPx)},
                         {"association_error", p.associationErrorFraction},
-                        {"search", {{"tuples_evaluated", p.pose.tuplesEvaluated}, {"tuples_total", p.pose.tuplesTotal}}},
+                        {"search", searchToJson(p.pose)},
                         {"views", std::move(views)}});
     }
     Json record = {{"frameset", f.frameset}, {"people", std::move(people)}};
@@ -160,6 +187,13 @@ FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
   out.options.robustJoints = fusion.value("robust_joints", false);
   out.options.robustRatio = fusion.value("robust_ratio", out.options.robustRatio);
   out.options.robustMinErrorPx = fusion.value("robust_min_error_px", out.options.robustMinErrorPx);
+  if (fusion.contains("search")) {
+    try {
+      out.options.search = mreSearchModeFromName(fr.string(fusion, "search"), "search");
+    } catch (const Error& e) {
+      throw Error(file, "fusion", "search", e.reason());
+    }
+  }
   if (json.contains("floor") && !json["floor"].is_null()) {
     const Json& fj = json["floor"];
     const JsonReader flr(file, "floor");
@@ -208,10 +242,7 @@ FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
       for (double& e : p.pose.jointErrorPx)
         if (!std::isfinite(e)) e = 0.0;
       p.associationErrorFraction = pr.number(pj, "association_error", 0.0);
-      if (pj.contains("search") && pj["search"].is_object()) {
-        p.pose.tuplesEvaluated = pj["search"].value("tuples_evaluated", std::size_t{0});
-        p.pose.tuplesTotal = pj["search"].value("tuples_total", std::size_t{0});
-      }
+      if (pj.contains("search") && pj["search"].is_object()) readSearch(pr, pj["search"], p.pose);
       const Json& views = pr.require(pj, "views");
       if (!views.is_object()) pr.fail("views", "expected an object keyed by camera id");
       p.pose.observed.assign(n, Skeleton2D{});

@@ -163,13 +163,15 @@ std::optional<Eigen::Vector3d> solveNormal(const double* A) {
   return normal.solve();
 }
 
-// Error of one joint given its accumulated normal matrix and the chosen candidates.
+// Error of one joint given its accumulated normal matrix and the chosen candidates (views with
+// choice -1 are not assigned).
 double jointError(const Problem& p, const std::vector<int>& choice, int j, const double* A, int observers) {
   if (observers < 2) return 0.0;
   const auto X = solveNormal(A);
   if (!X) return kFailedJointPenaltyPx * observers;
   double e = 0.0;
   for (int a = 0; a < p.m; ++a) {
+    if (choice[a] < 0) continue;
     const std::size_t i = p.at(choice[a], j);
     if (!p.valid[a][i]) continue;
     e += (p.projection[a](*X) - p.pixel[a][i]).norm();
@@ -177,12 +179,14 @@ double jointError(const Problem& p, const std::vector<int>& choice, int j, const
   return e;
 }
 
-double fullObjective(const Problem& p, const std::vector<int>& choice) {
+// The objective of a tuple; views with choice -1 are left out (a partial tuple).
+double tupleObjective(const Problem& p, const std::vector<int>& choice) {
   double total = 0.0;
   for (int j = 0; j < kJointCount; ++j) {
     PackedNormal A{};
     int observers = 0;
     for (int a = 0; a < p.m; ++a) {
+      if (choice[a] < 0) continue;
       const std::size_t i = p.at(choice[a], j);
       if (!p.valid[a][i]) continue;
       for (int q = 0; q < kPacked; ++q) A[q] += p.Q[a][i][q];
@@ -198,13 +202,18 @@ constexpr std::size_t kCancelCheckInterval = 4096;
 
 bool cancelRequested(const std::atomic<bool>* cancel) { return cancel && cancel->load(std::memory_order_relaxed); }
 
+// Ties go to the lexicographically smaller tuple, as in brute force, whichever search finds it.
+bool better(double value, const std::vector<int>& choice, double than, const std::vector<int>& thanChoice) {
+  return value < than || (value == than && choice < thanChoice);
+}
+
 MreSearchResult bruteForce(const Problem& p, const std::atomic<bool>* cancel) {
   MreSearchResult r;
   std::vector<int> choice(p.m, 0);
   r.objectivePx = kInf;
   std::vector<int> best = choice;
   while (true) {
-    const double e = fullObjective(p, choice);
+    const double e = tupleObjective(p, choice);
     if (++r.evaluated % kCancelCheckInterval == 0 && cancelRequested(cancel)) throw Cancelled();
     if (e < r.objectivePx) {
       r.objectivePx = e;
@@ -299,19 +308,30 @@ public:
   // ... of their bound order. `shared` is the smallest objective any worker has found so far;
   // pruning against it stays exact because it is the value of a real tuple.
   // A set `cancel` makes every worker unwind; the caller throws.
-  void run(int worker, int workers, std::atomic<double>* shared, const std::atomic<bool>* cancel) {
+  // Returns the smallest bound of what this worker left open, or the value of its best tuple
+  // when it left nothing open: with a leaf budget (set, exhausted) a proven lower bound of the
+  // minimum over its share.
+  double run(int worker, int workers, std::atomic<double>* shared, const std::atomic<bool>* cancel) {
     worker_ = worker;
     workers_ = workers;
     shared_ = shared;
     cancel_ = cancel;
-    dfs(0, 0.0);
+    return std::min(dfs(0, 0.0), bestValue_);
   }
   bool stopped() const { return stopped_; }
+  // After this many leaves no subtree is entered any more (0: no limit).
+  void setLeafBudget(std::size_t leaves) { budget_ = leaves; }
+  bool exhausted() const { return exhausted_; }
+  // A real tuple to prune against from the start (the fast search's answer).
+  void setIncumbent(const std::vector<int>& choice, double value) {
+    best_ = choice;
+    bestValue_ = value;
+  }
 
   // A good tuple first (coordinate descent from the best-score tuple) so the bound bites early.
   void initialUpperBound() {
     std::vector<int> c(m_, 0);
-    double value = fullObjective(p_, c);
+    double value = tupleObjective(p_, c);
     ++evaluated_;
     for (int round = 0; round < 4; ++round) {
       bool improved = false;
@@ -321,7 +341,7 @@ public:
         for (int x = 0; x < p_.counts[a]; ++x) {
           if (x == keep) continue;
           c[a] = x;
-          const double e = fullObjective(p_, c);
+          const double e = tupleObjective(p_, c);
           ++evaluated_;
           if (e < value) {
             value = e;
@@ -335,11 +355,6 @@ public:
     }
     best_ = c;
     bestValue_ = value;
-  }
-
-  // Ties go to the lexicographically smaller tuple, as in brute force, whichever worker finds it.
-  static bool better(double value, const std::vector<int>& choice, double than, const std::vector<int>& thanChoice) {
-    return value < than || (value == than && choice < thanChoice);
   }
 
   MreSearchResult result() const {
@@ -396,12 +411,12 @@ private:
     return lambda;
   }
 
-  void dfs(int d, double assigned) {
-    if (stopped_) return;
-    if (d == m_) {
-      leaf();
-      return;
-    }
+  // Returns a lower bound of every tuple below (the minimum over what it evaluated and the
+  // bounds of what it pruned or, with the budget exhausted, left unvisited).
+  double dfs(int d, double assigned) {
+    if (stopped_) return kInf;
+    if (d == m_) return leaf();
+    double lower = kInf;
     const int k = p_.counts[d];
     const auto& accD = acc_[d][d];
     std::vector<int>& order = order_[d];
@@ -411,7 +426,7 @@ private:
       return accD[x] + suffix_[d][x] < accD[y] + suffix_[d][y];
     });
     for (std::size_t position = 0; position < order.size(); ++position) {
-      if (stopped_) return;
+      if (stopped_) return lower;
       if (d == 0 && static_cast<int>(position % workers_) != worker_) continue;
       const int c = order[position];
       const double assignedNext = assigned + accD[c];
@@ -430,7 +445,10 @@ private:
         }
         bound += mn;
       }
-      if (bound > incumbent()) continue;
+      if (bound > incumbent() || exhausted_) {
+        lower = std::min(lower, bound);
+        continue;
+      }
       choice_[d] = c;
       // Per-joint bounds of the pairs within the assigned views, for the leaf's early cut.
       PerJoint<double>& jb = jointAcc_[d + 1];
@@ -450,15 +468,17 @@ private:
           observers_[d + 1][j] = observers_[d][j];
         }
       }
-      dfs(d + 1, assignedNext);
+      lower = std::min(lower, dfs(d + 1, assignedNext));
     }
+    return lower;
   }
 
-  void leaf() {
+  double leaf() {
     if (++evaluated_ % kCancelCheckInterval == 0 && cancelRequested(cancel_)) {
       stopped_ = true;
-      return;
+      return kInf;
     }
+    if (budget_ && evaluated_ >= budget_) exhausted_ = true;
     // Per-joint bounds of this tuple let the exact evaluation stop as soon as it cannot win.
     const PerJoint<double>& jb = jointAcc_[m_];
     double remaining = 0.0;
@@ -471,7 +491,8 @@ private:
     for (int j : order) {
       value += jointError(p_, choice_, j, normals_[m_][j].data(), observers_[m_][j]);
       remaining -= jb[j];
-      if (value + std::max(0.0, remaining) > incumbent()) return;
+      // Still a lower bound of the tuple's value: the bounds hold per joint.
+      if (value + std::max(0.0, remaining) > incumbent()) return value + std::max(0.0, remaining);
     }
     if (better(value, choice_, bestValue_, best_)) {
       bestValue_ = value;
@@ -482,6 +503,7 @@ private:
         }
       }
     }
+    return value;
   }
 
   const Problem& p_;
@@ -503,26 +525,35 @@ private:
   std::atomic<double>* shared_ = nullptr;
   const std::atomic<bool>* cancel_ = nullptr;
   bool stopped_ = false;
+  std::size_t budget_ = 0;
+  bool exhausted_ = false;
 };
 
 // Below this many tuples a second thread costs more than it saves.
 constexpr std::size_t kParallelTuples = 20000;
 
-MreSearchResult prunedSearch(const Problem& p, int threads, std::size_t total, const std::atomic<bool>* cancel) {
+// The exact search, from `start` (a real tuple) instead of its own first tuple when given. With
+// a leaf budget (0: none) it runs on one thread, so that what it visits within the budget, and
+// the bound it proves, do not depend on timing. The result is certified when the smallest bound
+// left open is not below its objective.
+MreSearchResult prunedSearch(const Problem& p, int threads, std::size_t total, const std::atomic<bool>* cancel,
+                             const MreSearchResult* start = nullptr, std::size_t leafBudget = 0) {
   PrunedSearch first(p);
-  first.initialUpperBound();
-  const int workers = total >= kParallelTuples ? std::clamp(threads, 1, std::max(1, p.counts[0])) : 1;
-  if (workers == 1) {
-    first.run(0, 1, nullptr, cancel);
-    if (first.stopped()) throw Cancelled();
-    return first.result();
-  }
-  std::atomic<double> shared{first.result().objectivePx};
+  if (start)
+    first.setIncumbent(start->choice, start->objectivePx);
+  else
+    first.initialUpperBound();
+  const int workers = total >= kParallelTuples && !leafBudget ? std::clamp(threads, 1, std::max(1, p.counts[0])) : 1;
+  first.setLeafBudget(leafBudget);
   std::vector<PrunedSearch> others(workers - 1, first);
   for (auto& o : others) o.resetEvaluated();
+  std::atomic<double> shared{first.result().objectivePx};
+  std::atomic<double>* sharedIncumbent = workers > 1 ? &shared : nullptr;
+  std::vector<double> lower(workers, kInf);
   std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back([&, w] { others[w - 1].run(w, workers, &shared, cancel); });
-  first.run(0, workers, &shared, cancel);
+  for (int w = 1; w < workers; ++w)
+    pool.emplace_back([&, w] { lower[w] = others[w - 1].run(w, workers, sharedIncumbent, cancel); });
+  lower[0] = first.run(0, workers, sharedIncumbent, cancel);
   for (auto& t : pool) t.join();
   // Exceptions stay on this thread: the workers only stop.
   if (first.stopped() || std::any_of(others.begin(), others.end(), [](const PrunedSearch& o) { return o.stopped(); }))
@@ -530,16 +561,258 @@ MreSearchResult prunedSearch(const Problem& p, int threads, std::size_t total, c
   MreSearchResult r = first.result();
   for (const auto& o : others) {
     const MreSearchResult x = o.result();
-    if (PrunedSearch::better(x.objectivePx, x.choice, r.objectivePx, r.choice)) {
+    if (better(x.objectivePx, x.choice, r.objectivePx, r.choice)) {
       r.choice = x.choice;
       r.objectivePx = x.objectivePx;
     }
     r.evaluated += x.evaluated;
   }
+  const double bound = *std::min_element(lower.begin(), lower.end());
+  r.certified = !(bound < r.objectivePx);
+  r.lowerBoundPx = r.certified ? r.objectivePx : bound;
+  r.strategy = MreSearchMode::Pruned;
+  return r;
+}
+
+// Counts the tuples whose error is computed and looks at the cancel flag now and then; a
+// worker thread only stops (the caller throws).
+struct TupleEvaluator {
+  const Problem& p;
+  const std::atomic<bool>* cancel = nullptr;
+  std::size_t evaluated = 0;
+  bool stopped = false;
+
+  double operator()(const std::vector<int>& choice) {
+    if (++evaluated % kCancelCheckInterval == 0 && cancelRequested(cancel)) stopped = true;
+    return tupleObjective(p, choice);
+  }
+};
+
+struct Tuple {
+  std::vector<int> choice;
+  double value = kInf;
+};
+
+bool better(const Tuple& x, const Tuple& than) { return better(x.value, x.choice, than.value, than.choice); }
+
+// Seeds of the fast search: per view pair the candidate pair with the smallest two-view error,
+// the `beam` best pairs (value, then views, as tie-break).
+std::vector<Tuple> pairSeeds(TupleEvaluator& eval, int beam) {
+  const Problem& p = eval.p;
+  std::vector<Tuple> seeds;
+  std::vector<int> choice(p.m, -1);
+  for (int a = 0; a < p.m && !eval.stopped; ++a)
+    for (int b = a + 1; b < p.m; ++b) {
+      Tuple best;
+      for (int ca = 0; ca < p.counts[a]; ++ca)
+        for (int cb = 0; cb < p.counts[b]; ++cb) {
+          choice[a] = ca;
+          choice[b] = cb;
+          const Tuple t{choice, eval(choice)};
+          if (better(t, best)) best = t;
+        }
+      choice[a] = choice[b] = -1;
+      seeds.push_back(std::move(best));
+    }
+  std::stable_sort(seeds.begin(), seeds.end(), [](const Tuple& x, const Tuple& y) { return x.value < y.value; });
+  if (static_cast<int>(seeds.size()) > beam) seeds.resize(beam);
+  return seeds;
+}
+
+// Adds the unassigned view and candidate that raise the error least until every view has one.
+void grow(TupleEvaluator& eval, Tuple& t) {
+  const Problem& p = eval.p;
+  while (!eval.stopped) {
+    int bestView = -1, bestCandidate = -1;
+    double bestValue = kInf;
+    for (int v = 0; v < p.m; ++v) {
+      if (t.choice[v] >= 0) continue;
+      for (int c = 0; c < p.counts[v]; ++c) {
+        t.choice[v] = c;
+        const double e = eval(t.choice);
+        if (e < bestValue || bestView < 0) {
+          bestValue = e;
+          bestView = v;
+          bestCandidate = c;
+        }
+      }
+      t.choice[v] = -1;
+    }
+    if (bestView < 0) return;
+    t.choice[bestView] = bestCandidate;
+    t.value = bestValue;
+  }
+}
+
+// Changes one view's candidate at a time (the best change per view) until no change helps.
+void improveByOneView(TupleEvaluator& eval, Tuple& t) {
+  const Problem& p = eval.p;
+  for (bool moved = true; moved && !eval.stopped;) {
+    moved = false;
+    for (int v = 0; v < p.m; ++v) {
+      Tuple best = t;
+      Tuple trial = t;
+      for (int c = 0; c < p.counts[v]; ++c) {
+        if (c == t.choice[v]) continue;
+        trial.choice[v] = c;
+        trial.value = eval(trial.choice);
+        if (better(trial, best)) best = trial;
+      }
+      if (best.choice != t.choice) {
+        t = std::move(best);
+        moved = true;
+      }
+    }
+  }
+}
+
+// The problem restricted to some candidates per view (`keep[a]`, ascending, so that ties still go
+// to the lexicographically smallest tuple of the full problem).
+Problem restrictProblem(const Problem& p, const std::vector<std::vector<int>>& keep) {
+  Problem r;
+  r.rig = p.rig;
+  r.views = p.views;
+  r.m = p.m;
+  r.projection = p.projection;
+  r.Q.resize(p.m);
+  r.pixel.resize(p.m);
+  r.valid.resize(p.m);
+  r.worldRay.resize(p.m);
+  for (int a = 0; a < p.m; ++a) {
+    r.counts.push_back(static_cast<int>(keep[a].size()));
+    for (int c : keep[a]) {
+      const auto from = static_cast<std::ptrdiff_t>(p.at(c, 0)), to = from + kJointCount;
+      r.Q[a].insert(r.Q[a].end(), p.Q[a].begin() + from, p.Q[a].begin() + to);
+      r.pixel[a].insert(r.pixel[a].end(), p.pixel[a].begin() + from, p.pixel[a].begin() + to);
+      r.valid[a].insert(r.valid[a].end(), p.valid[a].begin() + from, p.valid[a].begin() + to);
+      r.worldRay[a].insert(r.worldRay[a].end(), p.worldRay[a].begin() + from, p.worldRay[a].begin() + to);
+    }
+  }
+  return r;
+}
+
+// Tuples of the neighbourhood searched exactly around a local optimum.
+constexpr std::size_t kNeighbourhoodTuples = 40000;
+
+// Moves of several views at once that single changes cannot reach. Around `t` (a local optimum
+// of single changes) every view keeps its candidate and gains the alternatives whose single
+// change costs least, cheapest first over all views, while the product of the counts stays
+// within kNeighbourhoodTuples; that space is searched exactly, then single changes again, until
+// it holds nothing better. Returns the tuples the exact searches evaluated.
+std::size_t improveInNeighbourhood(TupleEvaluator& eval, Tuple& t, int threads) {
+  const Problem& p = eval.p;
+  std::size_t evaluated = 0;
+  while (!eval.stopped) {
+    struct Alternative {
+      double cost;
+      int view, candidate;
+    };
+    std::vector<Alternative> alternatives;
+    Tuple trial = t;
+    for (int v = 0; v < p.m; ++v) {
+      for (int c = 0; c < p.counts[v]; ++c) {
+        if (c == t.choice[v]) continue;
+        trial.choice[v] = c;
+        alternatives.push_back({eval(trial.choice), v, c});
+      }
+      trial.choice[v] = t.choice[v];
+    }
+    std::stable_sort(alternatives.begin(), alternatives.end(),
+                     [](const Alternative& x, const Alternative& y) { return x.cost < y.cost; });
+    std::vector<std::vector<int>> keep(p.m);
+    for (int v = 0; v < p.m; ++v) keep[v].push_back(t.choice[v]);
+    double space = 1.0;
+    for (const Alternative& a : alternatives) {
+      const double size = static_cast<double>(keep[a.view].size());
+      if (space / size * (size + 1) > static_cast<double>(kNeighbourhoodTuples)) continue;
+      space = space / size * (size + 1);
+      keep[a.view].push_back(a.candidate);
+    }
+    if (space < 2) break;
+    MreSearchResult start;
+    start.objectivePx = t.value;
+    for (int v = 0; v < p.m; ++v) {
+      std::sort(keep[v].begin(), keep[v].end());
+      start.choice.push_back(static_cast<int>(std::find(keep[v].begin(), keep[v].end(), t.choice[v]) - keep[v].begin()));
+    }
+    const MreSearchResult found =
+        prunedSearch(restrictProblem(p, keep), threads, static_cast<std::size_t>(space), eval.cancel, &start);
+    evaluated += found.evaluated;
+    Tuple next;
+    next.value = found.objectivePx;
+    for (int v = 0; v < p.m; ++v) next.choice.push_back(keep[v][found.choice[v]]);
+    if (!better(next, t)) break;
+    t = std::move(next);
+    improveByOneView(eval, t);
+  }
+  return evaluated;
+}
+
+// Seeds kept by the fast search, and the leaves the exact search gets to certify its answer:
+// enough to settle spaces of some ten thousand tuples, a few milliseconds on large rigs, where
+// the pair bound (about half the true error) leaves the gap open at any affordable budget.
+constexpr int kFastBeam = 8;
+constexpr std::size_t kCertifyLeaves = 10000;
+
+// The fast search (see the header); its seeds are shared among the threads.
+MreSearchResult fastSearch(const Problem& p, int threads, std::size_t total, const std::atomic<bool>* cancel) {
+  TupleEvaluator seedEval{p, cancel};
+  const std::vector<Tuple> seeds = pairSeeds(seedEval, kFastBeam);
+  if (seedEval.stopped) throw Cancelled();
+  const int workers = std::clamp(threads, 1, static_cast<int>(seeds.size()));
+  std::vector<TupleEvaluator> evals(workers, TupleEvaluator{p, cancel});
+  std::vector<Tuple> found(workers);
+  auto work = [&](int w) {
+    for (std::size_t s = w; s < seeds.size(); s += workers) {
+      Tuple t = seeds[s];
+      grow(evals[w], t);
+      improveByOneView(evals[w], t);
+      if (better(t, found[w])) found[w] = std::move(t);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
+  work(0);
+  for (auto& t : pool) t.join();
+  Tuple best;
+  std::size_t evaluated = seedEval.evaluated;
+  for (int w = 0; w < workers; ++w) {
+    if (evals[w].stopped) throw Cancelled();
+    if (better(found[w], best)) best = found[w];
+    evaluated += evals[w].evaluated;
+  }
+  TupleEvaluator finalEval{p, cancel};
+  evaluated += improveInNeighbourhood(finalEval, best, threads);
+  if (finalEval.stopped) throw Cancelled();
+  evaluated += finalEval.evaluated;
+
+  MreSearchResult start;
+  start.choice = best.choice;
+  start.objectivePx = best.value;
+  MreSearchResult r = prunedSearch(p, threads, total, cancel, &start, kCertifyLeaves);
+  r.evaluated += evaluated;
+  r.strategy = MreSearchMode::Fast;
   return r;
 }
 
 }  // namespace
+
+std::string_view mreSearchModeName(MreSearchMode mode) {
+  switch (mode) {
+    case MreSearchMode::BruteForce: return "brute_force";
+    case MreSearchMode::Pruned: return "exact";
+    case MreSearchMode::Fast: return "fast";
+    case MreSearchMode::Auto: return "auto";
+  }
+  return "exact";
+}
+
+MreSearchMode mreSearchModeFromName(std::string_view name, const std::string& field) {
+  for (MreSearchMode m : {MreSearchMode::BruteForce, MreSearchMode::Pruned, MreSearchMode::Fast, MreSearchMode::Auto})
+    if (name == mreSearchModeName(m)) return m;
+  if (name == "pruned") return MreSearchMode::Pruned;  // the exact search's name in older results
+  throw Error("", "", field, "expected exact, fast or auto, got \"" + std::string(name) + "\"");
+}
 
 double pixelsPerRadianLowerBound(const Camera& camera) {
   Eigen::Matrix2d K2;
@@ -570,6 +843,8 @@ MreSearchResult searchMinimumReprojectionError(const Rig& rig, const std::vector
   MreSearchResult r;
   r.total = p.m ? 1 : 0;
   for (int k : p.counts) r.total *= static_cast<std::size_t>(k);
+  if (mode == MreSearchMode::Auto) mode = r.total <= kAutoExactTuples ? MreSearchMode::Pruned : MreSearchMode::Fast;
+  if (cancelRequested(cancel)) throw Cancelled();
   MreSearchResult inner;
   if (p.m < 2) {
     // Nothing to triangulate: every view keeps its best candidate.
@@ -578,11 +853,17 @@ MreSearchResult searchMinimumReprojectionError(const Rig& rig, const std::vector
     inner.evaluated = p.m ? 1 : 0;
   } else if (mode == MreSearchMode::BruteForce) {
     inner = bruteForce(p, cancel);
+    inner.lowerBoundPx = inner.objectivePx;
+  } else if (mode == MreSearchMode::Fast) {
+    inner = fastSearch(p, threads, r.total, cancel);
   } else {
     inner = prunedSearch(p, threads, r.total, cancel);
   }
   r.objectivePx = inner.objectivePx;
   r.evaluated = inner.evaluated;
+  r.strategy = mode;
+  r.certified = inner.certified;
+  r.lowerBoundPx = inner.certified ? inner.objectivePx : inner.lowerBoundPx;
   r.choice.assign(perView.size(), -1);
   for (int a = 0; a < p.m; ++a) r.choice[p.views[a]] = inner.choice[a];
   return r;
@@ -599,7 +880,7 @@ double reprojectionObjective(const Rig& rig, const std::vector<std::vector<Skele
   }
   const Problem p = buildProblem(rig, chosen);
   if (p.m < 2) return 0.0;
-  return fullObjective(p, std::vector<int>(p.m, 0));
+  return tupleObjective(p, std::vector<int>(p.m, 0));
 }
 
 }  // namespace mvreid

@@ -75,6 +75,9 @@ FusedPose searchAndTriangulate(const Rig& rig, const std::vector<Expanded>& view
   out.chosen = chosen;
   out.tuplesEvaluated = r.evaluated;
   out.tuplesTotal = r.total;
+  out.search = r.strategy;
+  out.searchCertified = r.certified;
+  out.searchGapPx = r.gapPx();
   return out;
 }
 
@@ -96,7 +99,7 @@ Json fusionOptionsToJson(const FusionOptions& o) {
             {"k", o.k},
             {"flip_aware", o.flipAware},
             {"robust", o.robust},
-            {"search", o.search == MreSearchMode::Pruned ? "pruned" : "brute_force"}};
+            {"search", mreSearchModeName(o.search)}};
   if (o.robustJoints) j["robust_joints"] = true;
   if (o.robust || o.robustJoints) {
     j["robust_ratio"] = o.robustRatio;
@@ -220,6 +223,9 @@ FusedPose dropDominatingJointViews(const Rig& rig, const FusedPose& pose, const 
   out.chosen = pose.chosen;
   out.tuplesEvaluated = pose.tuplesEvaluated;
   out.tuplesTotal = pose.tuplesTotal;
+  out.search = pose.search;
+  out.searchCertified = pose.searchCertified;
+  out.searchGapPx = pose.searchGapPx;
   return out;
 }
 
@@ -273,6 +279,10 @@ FusedPose fusePoseViews(const Rig& rig, const std::vector<ViewCandidates>& candi
   out.chosen[worst] = pose.chosen[worst];
   out.tuplesEvaluated = pose.tuplesEvaluated + again.tuplesEvaluated;
   out.tuplesTotal = again.tuplesTotal;
+  // The view left out was chosen from the first search's tuple: both must be proven.
+  out.search = again.search;
+  out.searchCertified = pose.searchCertified && again.searchCertified;
+  out.searchGapPx = std::max(pose.searchGapPx, again.searchGapPx);
   return out;
 }
 

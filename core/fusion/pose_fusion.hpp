@@ -29,8 +29,9 @@ struct FusionOptions {
   // ratio and minimum as above), e.g. an ankle the detector put on the knee of a person whose
   // legs leave the image. The view still counts for the other joints.
   bool robustJoints = false;
-  MreSearchMode search = MreSearchMode::Pruned;
-  int searchThreads = 2;  // threads of a large pruned search; the result does not depend on them
+  // Auto: the exact search while its space is small (kAutoExactTuples), the fast one beyond.
+  MreSearchMode search = MreSearchMode::Auto;
+  int searchThreads = 2;  // threads of a large search; the result does not depend on them
   // When set, a long MRE search stops with Cancelled (runs pass their Progress::cancel).
   const std::atomic<bool>* cancel = nullptr;
 };

@@ -266,6 +266,50 @@ TEST(FuseCliPbd, FusesPanopticWithThePartsDetectorsOptions) {
   EXPECT_GE(checked, 2);
 }
 
+// --search fast picks the tuple the exact search picks for every person of the demo; the file
+// and the summary say which search ran and that each answer is proven optimal (the demo's
+// spaces are small enough for the fast search's exact check), auto runs the exact search there.
+TEST_F(FuseCli, FastSearchAgreesWithTheExactSearchAndSaysSo) {
+  std::map<std::string, Json> files, summaries;
+  for (const std::string mode : {"exact", "fast", "auto"}) {
+    const std::string out = (dir() / ("search-" + mode + ".json")).string();
+    const auto r = runCli({"fuse", "--dataset", demo(), "--flip", "--search", mode, "--quiet", "--output", out});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    summaries[mode] = Json::parse(r.out)["search"];
+    files[mode] = readJsonFile(out);
+    EXPECT_EQ(files[mode]["fusion"]["search"], mode);
+  }
+  int people = 0;
+  for (std::size_t f = 0; f < files["exact"]["framesets"].size(); ++f) {
+    const Json& exact = files["exact"]["framesets"][f]["people"];
+    const Json& fast = files["fast"]["framesets"][f]["people"];
+    ASSERT_EQ(exact.size(), fast.size()) << "frame-set " << f;
+    for (std::size_t i = 0; i < exact.size(); ++i, ++people) {
+      EXPECT_EQ(exact[i]["search"]["strategy"], "exact");
+      EXPECT_EQ(fast[i]["search"]["strategy"], "fast");
+      EXPECT_TRUE(fast[i]["search"]["certified"].get<bool>());
+      EXPECT_EQ(fast[i]["search"]["gap_px"].get<double>(), 0.0);
+      EXPECT_EQ(files["auto"]["framesets"][f]["people"][i]["search"]["strategy"], "exact");
+      for (auto it = exact[i]["views"].begin(); it != exact[i]["views"].end(); ++it) {
+        EXPECT_EQ((*it)["candidate"], fast[i]["views"][it.key()]["candidate"]) << "frame-set " << f << " " << it.key();
+        EXPECT_EQ((*it)["mirrored"], fast[i]["views"][it.key()]["mirrored"]) << "frame-set " << f << " " << it.key();
+      }
+      EXPECT_EQ(exact[i]["total_error_px"], fast[i]["total_error_px"]);
+    }
+  }
+  EXPECT_GE(people, 6);
+  EXPECT_EQ(summaries["fast"]["people_fast"], people);
+  EXPECT_EQ(summaries["fast"]["certified"], people);
+  EXPECT_EQ(summaries["fast"]["max_gap_px"], 0.0);
+  EXPECT_EQ(summaries["auto"]["people_exact"], people);
+  EXPECT_EQ(summaries["exact"]["mode"], "exact");
+
+  const auto r = runCli({"fuse", "--dataset", demo(), "--search", "greedy", "--output", (dir() / "never.json").string()});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("--search"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("exact, fast or auto"), std::string::npos) << r.err;
+}
+
 // Detector options belong to the pbd detector and must be in range.
 TEST_F(FuseCli, RejectsDetectorOptionsThatCannotApply) {
   const std::string out = (dir() / "never.json").string();

@@ -60,6 +60,10 @@ TEST(FusionResultIo, RoundTripsThroughAFile) {
   EXPECT_EQ(b.pose.method, FusionMethod::MinimumReprojectionError);
   EXPECT_DOUBLE_EQ(b.pose.totalErrorPx, a.pose.totalErrorPx);
   EXPECT_EQ(b.sourcePerson[0], "p1");
+  EXPECT_EQ(back.options.search, MreSearchMode::Auto);
+  EXPECT_EQ(b.pose.search, MreSearchMode::Pruned);  // auto on a small space: the exact search
+  EXPECT_TRUE(b.pose.searchCertified);
+  EXPECT_EQ(b.pose.tuplesTotal, a.pose.tuplesTotal);
   for (int j = 0; j < kJointCount; ++j) {
     EXPECT_EQ(b.pose.skeleton.valid[j], a.pose.skeleton.valid[j]);
     EXPECT_EQ(b.pose.skeleton.joints[j], a.pose.skeleton.joints[j]);
@@ -75,6 +79,47 @@ TEST(FusionResultIo, RoundTripsThroughAFile) {
       EXPECT_EQ(std::isfinite(b.pose.errorPx[v][j]), std::isfinite(a.pose.errorPx[v][j]));
       EXPECT_EQ(b.bestDetection[v]->joints[j], a.bestDetection[v]->joints[j]);
     }
+  }
+}
+
+// A fast search that could not prove its answer keeps the gap; files without the search's
+// strategy (written before the fast search) read as exact and certified.
+TEST(FusionResultIo, KeepsTheSearchOutcome) {
+  FusionResults res = sampleResults();
+  res.options.search = MreSearchMode::Fast;
+  FusedPose& pose = res.framesets[0].people[0].pose;
+  pose.search = MreSearchMode::Fast;
+  pose.searchCertified = false;
+  pose.searchGapPx = 123.25;
+  test::TempDir dir;
+  saveFusionResults(res, dir / "fused.json");
+  const FusionResults back = loadFusionResults(dir / "fused.json");
+  EXPECT_EQ(back.options.search, MreSearchMode::Fast);
+  const FusedPose& b = back.find(7)->people[0].pose;
+  EXPECT_EQ(b.search, MreSearchMode::Fast);
+  EXPECT_FALSE(b.searchCertified);
+  EXPECT_EQ(b.searchGapPx, 123.25);
+
+  Json old = readJsonFile(dir / "fused.json");
+  old["fusion"]["search"] = "pruned";
+  Json& search = old["framesets"][0]["people"][0]["search"];
+  search.erase("strategy");
+  search.erase("certified");
+  search.erase("gap_px");
+  writeJsonFileAtomic(dir / "old.json", old);
+  const FusionResults earlier = loadFusionResults(dir / "old.json");
+  EXPECT_EQ(earlier.options.search, MreSearchMode::Pruned);
+  EXPECT_EQ(earlier.find(7)->people[0].pose.search, MreSearchMode::Pruned);
+  EXPECT_TRUE(earlier.find(7)->people[0].pose.searchCertified);
+
+  old["framesets"][0]["people"][0]["search"]["strategy"] = "guess";
+  writeJsonFileAtomic(dir / "bad.json", old);
+  try {
+    loadFusionResults(dir / "bad.json");
+    ADD_FAILURE() << "accepted strategy \"guess\"";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field(), "search.strategy");
+    EXPECT_NE(std::string(e.what()).find("person 0"), std::string::npos) << e.what();
   }
 }
 

@@ -137,6 +137,8 @@ TEST(MreSearch, CancelStopsTheSearch) {
   EXPECT_THROW(searchMinimumReprojectionError(rig, perView, MreSearchMode::BruteForce, 1, &cancel), Cancelled);
   EXPECT_THROW(searchMinimumReprojectionError(rig, perView, MreSearchMode::Pruned, 1, &cancel), Cancelled);
   EXPECT_THROW(searchMinimumReprojectionError(rig, perView, MreSearchMode::Pruned, 2, &cancel), Cancelled);
+  EXPECT_THROW(searchMinimumReprojectionError(rig, perView, MreSearchMode::Fast, 1, &cancel), Cancelled);
+  EXPECT_THROW(searchMinimumReprojectionError(rig, perView, MreSearchMode::Fast, 2, &cancel), Cancelled);
   std::vector<ViewCandidates> candidates(perView.size());
   for (std::size_t v = 0; v < perView.size(); ++v)
     for (std::size_t c = 0; c < perView[v].size(); ++c)
@@ -148,6 +150,129 @@ TEST(MreSearch, CancelStopsTheSearch) {
   cancel = false;
   const auto pruned = searchMinimumReprojectionError(rig, perView, MreSearchMode::Pruned, 2, &cancel);
   EXPECT_EQ(pruned.choice, searchMinimumReprojectionError(rig, perView, MreSearchMode::BruteForce).choice);
+}
+
+// The fast search against brute force on small random instances: whatever it answers, the
+// lower bound it proves holds (below the true minimum), a certified answer is the brute-force
+// tuple, and it finds that tuple on nearly all instances.
+TEST(MreSearch, FastSearchBoundsHoldAndCertifiedAnswersAreOptimal) {
+  std::mt19937 rng(515);
+  std::uniform_int_distribution<int> views(2, 5), ks(2, 6);
+  int same = 0, certified = 0;
+  const int trials = 120;
+  for (int trial = 0; trial < trials; ++trial) {
+    Rig rig = circleRig(views(rng), 3.0 + trial % 3, 0.13 * trial);
+    if (trial % 6 == 0)
+      for (auto& c : rig.cameras) c.distortion = {-0.12, 0.03, 0.001, -0.0005, 0.0};
+    const auto perView = randomInstance(rig, ks(rng), rng, 2.0 + trial % 7);
+    const auto brute = searchMinimumReprojectionError(rig, perView, MreSearchMode::BruteForce);
+    const auto fast = searchMinimumReprojectionError(rig, perView, MreSearchMode::Fast);
+    EXPECT_EQ(fast.strategy, MreSearchMode::Fast);
+    EXPECT_NEAR(reprojectionObjective(rig, perView, fast.choice), fast.objectivePx, 1e-9 * (1 + fast.objectivePx));
+    EXPECT_GE(fast.objectivePx, brute.objectivePx - 1e-9 * (1 + brute.objectivePx)) << "trial " << trial;
+    EXPECT_LE(fast.lowerBoundPx, brute.objectivePx + 1e-9 * (1 + brute.objectivePx)) << "trial " << trial;
+    EXPECT_GE(fast.gapPx(), 0.0);
+    if (fast.certified) {
+      EXPECT_EQ(fast.choice, brute.choice) << "trial " << trial;
+      EXPECT_EQ(fast.gapPx(), 0.0);
+      ++certified;
+    }
+    same += fast.choice == brute.choice;
+  }
+  // These spaces are small enough for the certification budget to settle most of them.
+  EXPECT_GE(certified, trials * 9 / 10);
+  EXPECT_GE(same, trials * 98 / 100);
+}
+
+// Spaces of a million tuples, where neither the fast search's neighbourhood nor its check can
+// cover the space: it must still find the exact search's tuple, having evaluated a few percent.
+TEST(MreSearch, FastSearchFindsTheExactTupleInLargeSpaces) {
+  std::mt19937 rng(1606);
+  int same = 0;
+  const int trials = 8;
+  for (int trial = 0; trial < trials; ++trial) {
+    const Rig rig = circleRig(6, 4.0, 0.21 * trial);
+    const auto perView = randomInstance(rig, 10, rng, 4.0);
+    const auto exact = searchMinimumReprojectionError(rig, perView, MreSearchMode::Pruned, 2);
+    const auto fast = searchMinimumReprojectionError(rig, perView, MreSearchMode::Fast, 2);
+    EXPECT_GE(fast.objectivePx, exact.objectivePx - 1e-9 * exact.objectivePx);
+    EXPECT_LT(fast.evaluated, exact.total / 10);
+    EXPECT_LE(fast.lowerBoundPx, exact.objectivePx);
+    same += fast.choice == exact.choice;
+  }
+  EXPECT_GE(same, trials - 1);
+}
+
+// A person seen exactly (one candidate per view is the true projection, the others noisy,
+// swapped or with outlier joints) on a rig far too large for the exact search: the fast search
+// must find the exact projections, whose error is zero.
+TEST(MreSearch, FastSearchFindsTheExactProjectionsOnALargeRig) {
+  std::mt19937 rng(77);
+  for (int views : {9, 12, 16}) {
+    const Rig rig = circleRig(views, 4.0, 0.05 * views);
+    const Skeleton3D truth = standingPerson(Eigen::Vector3d(0.3, -0.2, 0));
+    std::vector<std::vector<Skeleton2D>> perView(views);
+    std::vector<int> planted(views);
+    for (int v = 0; v < views; ++v) {
+      const Skeleton2D exact = projectSkeleton(rig.cameras[v], truth);
+      for (const auto& c : noisyCandidates(exact, 9, 4.0, 0.2, 0.1, rng)) perView[v].push_back(c.skeleton);
+      planted[v] = static_cast<int>(rng() % 10);
+      perView[v].insert(perView[v].begin() + planted[v], exact);
+    }
+    for (int threads : {1, 2}) {
+      const auto fast = searchMinimumReprojectionError(rig, perView, MreSearchMode::Fast, threads);
+      EXPECT_EQ(fast.choice, planted) << views << " views";
+      EXPECT_LT(fast.objectivePx, 1e-6) << views << " views";
+      EXPECT_LT(fast.evaluated, fast.total / 1000);
+    }
+  }
+}
+
+// The fast search shares its seeds between threads and checks its answer on budgets split
+// between them: nothing of its outcome may depend on the thread count.
+TEST(MreSearch, FastSearchDoesNotDependOnTheThreadCount) {
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 4; ++trial) {
+    const Rig rig = circleRig(7 + trial, 3.5, 0.4 * trial);
+    const auto perView = randomInstance(rig, 6, rng, 3.0 + trial);
+    const auto one = searchMinimumReprojectionError(rig, perView, MreSearchMode::Fast, 1);
+    for (int threads : {2, 3}) {
+      const auto more = searchMinimumReprojectionError(rig, perView, MreSearchMode::Fast, threads);
+      EXPECT_EQ(one.choice, more.choice) << "trial " << trial;
+      EXPECT_EQ(one.objectivePx, more.objectivePx);
+      EXPECT_EQ(one.certified, more.certified);
+      EXPECT_EQ(one.lowerBoundPx, more.lowerBoundPx);
+    }
+  }
+}
+
+TEST(MreSearch, AutoIsExactForSmallSpacesAndFastBeyond) {
+  std::mt19937 rng(12);
+  const Rig small = circleRig(4);
+  const auto a = randomInstance(small, 5, rng, 3.0);  // 625 tuples
+  const auto exact = searchMinimumReprojectionError(small, a, MreSearchMode::Auto);
+  EXPECT_EQ(exact.strategy, MreSearchMode::Pruned);
+  EXPECT_TRUE(exact.certified);
+  EXPECT_EQ(exact.lowerBoundPx, exact.objectivePx);
+  EXPECT_EQ(exact.choice, searchMinimumReprojectionError(small, a, MreSearchMode::BruteForce).choice);
+  const Rig large = circleRig(9);
+  const auto b = randomInstance(large, 5, rng, 3.0);  // 2e6 tuples
+  ASSERT_GT(std::size_t{1953125}, kAutoExactTuples);
+  EXPECT_EQ(searchMinimumReprojectionError(large, b, MreSearchMode::Auto).strategy, MreSearchMode::Fast);
+}
+
+TEST(MreSearch, SearchModesHaveNames) {
+  for (MreSearchMode m : {MreSearchMode::BruteForce, MreSearchMode::Pruned, MreSearchMode::Fast, MreSearchMode::Auto})
+    EXPECT_EQ(mreSearchModeFromName(mreSearchModeName(m)), m);
+  EXPECT_EQ(mreSearchModeName(MreSearchMode::Pruned), "exact");
+  EXPECT_EQ(mreSearchModeFromName("pruned"), MreSearchMode::Pruned);  // results of earlier versions
+  try {
+    mreSearchModeFromName("quick", "--search");
+    ADD_FAILURE() << "accepted \"quick\"";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field(), "--search");
+    EXPECT_NE(std::string(e.what()).find("quick"), std::string::npos);
+  }
 }
 
 TEST(MreSearch, WrongNumberOfViewsIsAnError) {

@@ -4,6 +4,7 @@
 
 #include <QChartView>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QLineSeries>
 #include <QSettings>
 #include <QSignalSpy>
@@ -250,6 +251,12 @@ private slots:
     panel->findChild<QCheckBox*>("robustJoints")->setChecked(true);
     QVERIFY(panel->runOptions().fusion.fusion.robustJoints);
     panel->findChild<QCheckBox*>("robustJoints")->setChecked(false);
+    // The search defaults to auto, as on the command line.
+    QCOMPARE(panel->runOptions().fusion.fusion.search, MreSearchMode::Auto);
+    auto* search = panel->findChild<QComboBox*>("mreSearch");
+    search->setCurrentIndex(search->findData(QStringLiteral("fast")));
+    QCOMPARE(panel->runOptions().fusion.fusion.search, MreSearchMode::Fast);
+    search->setCurrentIndex(search->findData(QStringLiteral("auto")));
 
     const auto out = temp_->path() / "cli_results.json";
     const auto cli = test::runCli({"fuse", "--dataset", demo_.string(), "--method", "mre", "--output", out.string(), "--quiet"});
