@@ -19,6 +19,7 @@ if(MVREID_BUILD_GUI)
   add_custom_target(docs-screenshots
     COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:mvreid> -DSTUDIO=$<TARGET_FILE:mvreid-studio>
             -DWORK=${CMAKE_BINARY_DIR}/docs-demo -DOUT=${CMAKE_SOURCE_DIR}/docs/screenshots
+            -DSHARED=${MVREID_SHARED_DIR} -DEXAMPLE=${CMAKE_SOURCE_DIR}/docs/examples/panoptic-annotations.json
             -P ${CMAKE_SOURCE_DIR}/cmake/DocsScreenshots.cmake
     DEPENDS mvreid mvreid-studio
     COMMENT "Rendering the studio screenshots of the README"

@@ -2,7 +2,8 @@
 # a fresh demo dataset with two fusion runs of the CLI in its runs/ folder (best detections and
 # MRE+flip, so the studio opens on them and compares them), then mvreid-studio's screenshot mode
 # once per picture, under xvfb-run when there is no display. Inputs: CLI, STUDIO (binaries),
-# WORK (scratch folder), OUT.
+# WORK (scratch folder), OUT; optional SHARED (the shared data) and EXAMPLE (annotations of the
+# Panoptic demo) for the annotation shot.
 foreach(var CLI STUDIO WORK OUT)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "DocsScreenshots.cmake: ${var} not set")
@@ -64,3 +65,31 @@ foreach(shot ${shots})
   endif()
   message(STATUS "wrote ${OUT}/${name}.png")
 endforeach()
+
+# Annotation on the real Panoptic demo (when the shared data is there): the import as a user
+# makes it, three people, and the annotations of docs/examples (A half done: marked in two
+# views, proposed in the other three).
+if(DEFINED SHARED AND DEFINED EXAMPLE AND EXISTS "${SHARED}/data/panoptic-demo/camera_parameters.json")
+  set(pan "${WORK}/panoptic")
+  execute_process(COMMAND "${CLI}" import panoptic "${SHARED}/data/panoptic-demo" --cameras 00_03,00_06,00_12,00_13,00_23
+                          --output "${pan}" --quiet RESULT_VARIABLE rc OUTPUT_QUIET)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "mvreid import panoptic failed (${rc})")
+  endif()
+  foreach(person "grey T-shirt, beige shorts" "light blue hoodie, jeans" "dark sweater, beige trousers")
+    execute_process(COMMAND "${CLI}" persons add --dataset "${pan}" --description "${person}" RESULT_VARIABLE rc OUTPUT_QUIET)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "mvreid persons add failed (${rc})")
+    endif()
+  endforeach()
+  file(COPY_FILE "${EXAMPLE}" "${pan}/annotations.json")
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env "XDG_CONFIG_HOME=${WORK}/config" ${wrap} "${STUDIO}" --dataset "${pan}"
+                          --frameset 0 --size 1600x1000 --language en --screenshot "${OUT}/annotation.png"
+                  RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0 OR NOT EXISTS "${OUT}/annotation.png")
+    message(FATAL_ERROR "screenshot annotation failed (${rc})")
+  endif()
+  message(STATUS "wrote ${OUT}/annotation.png")
+else()
+  message(WARNING "no Panoptic demo under SHARED: docs/screenshots/annotation.png left as it is")
+endif()

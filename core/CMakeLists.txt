@@ -37,6 +37,7 @@ mvreid_core_module(features   DEPENDS skeleton util LIBS ${MVREID_OPENCV} opencv
 mvreid_core_module(reid       DEPENDS features skeleton eval dataset pose fusion util)
 mvreid_core_module(pipeline   DEPENDS pose fusion reid dataset eval util)
 mvreid_core_module(synthetic  DEPENDS dataset geometry skeleton util LIBS ${MVREID_OPENCV})
+mvreid_core_module(annotation DEPENDS dataset geometry skeleton util)
 
 # PUBLIC for a compiled module, INTERFACE while a module has no sources yet.
 function(mvreid_scope target out)
@@ -57,5 +58,5 @@ endif()
 add_library(mvreid_core INTERFACE)
 target_link_libraries(mvreid_core INTERFACE
   mvreid_util mvreid_geometry mvreid_calibration mvreid_skeleton mvreid_pose mvreid_eval
-  mvreid_dataset mvreid_fusion mvreid_features mvreid_reid mvreid_pipeline mvreid_synthetic)
+  mvreid_dataset mvreid_fusion mvreid_features mvreid_reid mvreid_pipeline mvreid_synthetic mvreid_annotation)
 target_compile_definitions(mvreid_util PUBLIC MVREID_VERSION="${PROJECT_VERSION}")

@@ -8,6 +8,65 @@
     </message>
 </context>
 <context>
+    <name>joint initials</name>
+    <message>
+        <source>H</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>N</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RS</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RE</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RW</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>LS</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>LE</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>LW</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RH</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RK</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>RA</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>LH</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>LK</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>LA</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
     <name>joints</name>
     <message>
         <source>Head</source>
@@ -122,37 +181,359 @@
     </message>
 </context>
 <context>
-    <name>mvreid::AnnotationSession</name>
+    <name>mvreid::AnnotationHistoryView</name>
     <message>
-        <source>Place %1</source>
+        <source>Select an entry to undo or redo up to it</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Clear %1</source>
+        <source>&lt;opened&gt;</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>mvreid::AnnotationPanel</name>
+    <message>
+        <source>People: the person being annotated; the colour is theirs in every view</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Toggle visibility of %1</source>
+        <source>Add</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Swap left and right</source>
+        <source>Add a person and annotate them (P)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>From detection</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>A new person whose annotation is the detection picked with Shift+click</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Merge...</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Make every annotation of this person another person's</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Remove this person and their annotations</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>shown instead of the id</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>clothing, role: what tells them apart</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Name</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Description</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Identity</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Identity to give the current person's annotation</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Assign identity</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Give the current annotation the chosen identity (I)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>in every view</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Assign in every view of the frame-set, not only the current one</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Sequence mode</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>After each click, arm the next joint still missing in that view</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Carry forward</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Propose the previous frame-set's skeleton for the joints this one cannot triangulate yet</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source> px</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Proposals whose marks disagree by more than this are drawn as warnings and left out of Accept all</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Warn above</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>● placed, ◐ occluded, ○ proposed, ! proposed with a warning, · missing, ✕ no image; click a cell to arm the joint in that view</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Accept (A)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>This view</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Accept every proposal of this person in the current view (Ctrl+A)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Every view</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Accept every proposal of this person in every view (Shift+A)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Added a person from the detection</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Accepted the proposal</source>
         <translation type="unfinished" />
     </message>
     <message numerus="yes">
-        <source>Copy %n annotation(s) from the previous frame-set</source>
-        <translation><numerusform>Copy %n annotation from the previous frame-set</numerusform><numerusform>Copy %n annotations from the previous frame-set</numerusform></translation>
+        <source>Accepted %n proposed joint(s)</source>
+        <translation><numerusform>Accepted %n proposed joint</numerusform><numerusform>Accepted %n proposed joints</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>Accepted %n proposed joint(s) in every view</source>
+        <translation><numerusform>Accepted %n proposed joint in every view</numerusform><numerusform>Accepted %n proposed joints in every view</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>Assigned identity %1 in %n view(s)</source>
+        <translation><numerusform>Assigned identity %1 in %n view</numerusform><numerusform>Assigned identity %1 in %n views</numerusform></translation>
     </message>
     <message>
-        <source>Assign identity %1</source>
+        <source>Added person %1 from the detection</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Accept proposed %1</source>
+        <source>Added person %1: mark their joints</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>%1; %n left out for their warning</source>
+        <translation><numerusform>%1; %n left out for its warning</numerusform><numerusform>%1; %n left out for their warning</numerusform></translation>
+    </message>
+    <message>
+        <source>Merging needs two people</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Annotate %1 from a detection</source>
+        <source>Merge person</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Merge %1 into:</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>Merged %1 into %2 (%n view(s))</source>
+        <translation><numerusform>Merged %1 into %2 (%n view)</numerusform><numerusform>Merged %1 into %2 (%n views)</numerusform></translation>
+    </message>
+    <message>
+        <source>Remove person</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>Remove %1 and their %n annotated view(s)? (Undo brings them back.)</source>
+        <translation><numerusform>Remove %1 and their %n annotated view? (Undo brings it back.)</numerusform><numerusform>Remove %1 and their %n annotated views? (Undo brings them back.)</numerusform></translation>
+    </message>
+    <message>
+        <source>Removed %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>Frame-set %1: %2/%3 views, %n person(s), %4/%5 joints</source>
+        <translation><numerusform>Frame-set %1: %2/%3 views, %n person, %4/%5 joints</numerusform><numerusform>Frame-set %1: %2/%3 views, %n persons, %4/%5 joints</numerusform></translation>
+    </message>
+    <message>
+        <source> — complete</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Nobody is listed yet: Add a person (P) to start</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>mvreid::AnnotationSession</name>
+    <message>
+        <source>frame-set %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>person %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>place %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>move %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>clear %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>mark %1 occluded</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>mark %1 visible</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>swap left and right</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>accept proposed %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>accept %n proposed joint(s)</source>
+        <translation><numerusform>accept %n proposed joint</numerusform><numerusform>accept %n proposed joints</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>accept %n proposed joint(s) in every view</source>
+        <translation><numerusform>accept %n proposed joint in every view</numerusform><numerusform>accept %n proposed joints in every view</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>copy %n joint(s) from frame-set %1</source>
+        <translation><numerusform>copy %n joint from frame-set %1</numerusform><numerusform>copy %n joints from frame-set %1</numerusform></translation>
+    </message>
+    <message>
+        <source>give identity %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>annotate %n joint(s) from a detection</source>
+        <translation><numerusform>annotate %n joint from a detection</numerusform><numerusform>annotate %n joints from a detection</numerusform></translation>
+    </message>
+    <message>
+        <source>add person</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>clear the name</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>name "%1"</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>describe as "%1"</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>new id %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>merge into %1 (%n view(s))</source>
+        <translation><numerusform>merge into %1 (%n view)</numerusform><numerusform>merge into %1 (%n views)</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>remove with %n annotated view(s)</source>
+        <translation><numerusform>remove with %n annotated view</numerusform><numerusform>remove with %n annotated views</numerusform></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Open a dataset first</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Add a person first (People: Add, or P)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>No such view</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The image of %1 cannot be shown: nothing is placed there</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Click outside the image of %1: nothing placed</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Not marked in this view</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>%n proposal(s) left out: their error is above the warning threshold (A accepts one)</source>
+        <translation><numerusform>%n proposal left out: its error is above the warning threshold (A accepts it)</numerusform><numerusform>%n proposals left out: their error is above the warning threshold (A accepts one)</numerusform></translation>
+    </message>
+    <message>
+        <source>No proposal here</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Nothing to copy from the previous frame-set</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Pick a detection first (Shift+click)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 is already annotated in camera %2</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Nothing changed</source>
         <translation type="unfinished" />
     </message>
 </context>
@@ -164,6 +545,18 @@
     </message>
     <message>
         <source>%1 (%2 px)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 (%2 px)!</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>⚠ %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 (no image)</source>
         <translation type="unfinished" />
     </message>
 </context>
@@ -229,10 +622,6 @@
 <context>
     <name>mvreid::FrameSetBrowser</name>
     <message>
-        <source>Filter (index, state: annotated, fused, matched)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>Frame-set</source>
         <translation type="unfinished" />
     </message>
@@ -243,10 +632,6 @@
     <message>
         <source>State</source>
         <translation type="unfinished" />
-    </message>
-    <message numerus="yes">
-        <source>annotated (%n view(s))</source>
-        <translation><numerusform>annotated (%n view)</numerusform><numerusform>annotated (%n views)</numerusform></translation>
     </message>
     <message>
         <source>fused</source>
@@ -274,6 +659,30 @@
     </message>
     <message>
         <source>Pause</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Filter (index, state: annotated, partly annotated, fused, matched)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Incomplete only</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Only the frame-sets where someone is not annotated in every view yet (N goes to the next one)</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>%1/%2 views, %n person(s), %3/%4 joints</source>
+        <translation><numerusform>%1/%2 views, %n person, %3/%4 joints</numerusform><numerusform>%1/%2 views, %n persons, %3/%4 joints</numerusform></translation>
+    </message>
+    <message>
+        <source>annotated</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>partly annotated</source>
         <translation type="unfinished" />
     </message>
 </context>
@@ -626,22 +1035,6 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Person identity being annotated</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Sequence mode (arm the next joint after placing)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Person</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Joint</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>Annotation</source>
         <translation type="unfinished" />
     </message>
@@ -725,10 +1118,6 @@
         <source>&amp;Copy from previous frame-set</source>
         <translation type="unfinished" />
     </message>
-    <message numerus="yes">
-        <source>Copied %n annotation(s)</source>
-        <translation><numerusform>Copied %n annotation</numerusform><numerusform>Copied %n annotations</numerusform></translation>
-    </message>
     <message>
         <source>&amp;View</source>
         <translation type="unfinished" />
@@ -810,10 +1199,6 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Cannot read image %1</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>Frame-set %1</source>
         <translation type="unfinished" />
     </message>
@@ -832,10 +1217,6 @@
     <message>
         <source>View</source>
         <translation type="unfinished" />
-    </message>
-    <message numerus="yes">
-        <source>Accepted %n proposal(s)</source>
-        <translation><numerusform>Accepted %n proposal</numerusform><numerusform>Accepted %n proposals</numerusform></translation>
     </message>
     <message>
         <source>Fusion</source>
@@ -858,64 +1239,12 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Identity to give the current person's annotation</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Assign identity</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Give the current annotation the chosen identity (I)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>in every view</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Assign in every view of the frame-set, not only the current one</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Identity</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>Assign &amp;identity</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>No dataset open</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Choose an identity to assign</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>The annotation already has identity %1</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>No annotation of %1 to assign</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>%1 is already annotated in camera %2</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Assign identity %1</source>
         <translation type="unfinished" />
     </message>
     <message numerus="yes">
         <source>Assigned identity %1 in %n view(s)</source>
         <translation><numerusform>Assigned identity %1 in %n view</numerusform><numerusform>Assigned identity %1 in %n views</numerusform></translation>
-    </message>
-    <message>
-        <source>Detection picked: choose its identity and press I</source>
-        <translation type="unfinished" />
     </message>
     <message>
         <source>Saved the run in %1</source>
@@ -993,21 +1322,109 @@
         <source>Reset &amp;layout</source>
         <translation type="unfinished" />
     </message>
-    <message numerus="yes">
-        <source>Opened dataset %1; skipped %n run file(s): %2</source>
-        <translation><numerusform>Opened dataset %1; skipped %n run file: %2</numerusform><numerusform>Opened dataset %1; skipped %n run files: %2</numerusform></translation>
-    </message>
     <message>
         <source>fused joint: ● within %1 px of the annotation, ✕ beyond</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <source>&lt;table&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Down, Right&lt;/b&gt;&lt;/td&gt;&lt;td&gt;next frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Up, Left&lt;/b&gt;&lt;/td&gt;&lt;td&gt;previous frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;place the armed joint&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;move a joint&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Delete&lt;/b&gt;&lt;/td&gt;&lt;td&gt;clear the armed joint in the current view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;V&lt;/b&gt;&lt;/td&gt;&lt;td&gt;toggle visible/occluded&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;M&lt;/b&gt;&lt;/td&gt;&lt;td&gt;swap left and right&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the proposed joint in the other views&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;I&lt;/b&gt;&lt;/td&gt;&lt;td&gt;assign the chosen identity to the current annotation&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Shift+click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;pick a detection (then I makes it an annotation)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Z, Ctrl+Shift+Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;undo, redo&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Wheel, right drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;zoom, pan a view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F&lt;/b&gt;&lt;/td&gt;&lt;td&gt;fit the views&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Double click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;enlarge a view / back to the grid&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Home&lt;/b&gt;&lt;/td&gt;&lt;td&gt;reset the 3D view&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
+        <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;maximise the current view / back to the grid&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F11&lt;/b&gt;&lt;/td&gt;&lt;td&gt;the views only / back to the panels&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Space&lt;/b&gt;&lt;/td&gt;&lt;td&gt;play / pause the frame-sets&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+O&lt;/b&gt;&lt;/td&gt;&lt;td&gt;open fusion results&lt;/td&gt;&lt;/tr&gt;</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;maximise the current view / back to the grid&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F11&lt;/b&gt;&lt;/td&gt;&lt;td&gt;the views only / back to the panels&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Space&lt;/b&gt;&lt;/td&gt;&lt;td&gt;play / pause the frame-sets&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+O&lt;/b&gt;&lt;/td&gt;&lt;td&gt;open fusion results&lt;/td&gt;&lt;/tr&gt;</source>
+        <source>Undo the last edit and go to where it was made</source>
         <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Undone: %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Redone: %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Accept proposals in this &amp;view</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Accept proposals in &amp;every view</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>Accepted %n proposed joint(s) in every view</source>
+        <translation><numerusform>Accepted %n proposed joint in every view</numerusform><numerusform>Accepted %n proposed joints in every view</numerusform></translation>
+    </message>
+    <message>
+        <source>Add &amp;person</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>Copied %n joint(s) from the previous frame-set</source>
+        <translation><numerusform>Copied %n joint from the previous frame-set</numerusform><numerusform>Copied %n joints from the previous frame-set</numerusform></translation>
+    </message>
+    <message>
+        <source>Next &amp;incomplete frame-set</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Every other frame-set is complete</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Joint &amp;initials</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Write each annotated joint's initials beside it (always shown under the mouse)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&lt;table&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Down, Right&lt;/b&gt;&lt;/td&gt;&lt;td&gt;next frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Up, Left&lt;/b&gt;&lt;/td&gt;&lt;td&gt;previous frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;N&lt;/b&gt;&lt;/td&gt;&lt;td&gt;next incomplete frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;P&lt;/b&gt;&lt;/td&gt;&lt;td&gt;add a person (from the picked detection, if any)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;place the armed joint (on the image only)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;move a joint (kept on the image)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td colspan=2&gt;Keys act on the view under the mouse and on the joint under it, else the armed one:&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Delete&lt;/b&gt;&lt;/td&gt;&lt;td&gt;clear the joint&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;V&lt;/b&gt;&lt;/td&gt;&lt;td&gt;toggle visible/occluded&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;M&lt;/b&gt;&lt;/td&gt;&lt;td&gt;swap left and right&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the proposal (under the mouse, else the armed joint's)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the person's proposals in this view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Shift+A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the person's proposals in every view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+C&lt;/b&gt;&lt;/td&gt;&lt;td&gt;copy the previous frame-set's joints where they are missing&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;I&lt;/b&gt;&lt;/td&gt;&lt;td&gt;assign the chosen identity to the current annotation&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Shift+click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;pick a detection (then I makes it an annotation)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Z; Ctrl+Y, Ctrl+Shift+Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;undo; redo (both go to where the edit was made)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;J&lt;/b&gt;&lt;/td&gt;&lt;td&gt;joint initials always shown&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Wheel, right drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;zoom, pan a view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F&lt;/b&gt;&lt;/td&gt;&lt;td&gt;fit the views&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Double click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;enlarge a view / back to the grid (places nothing)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Home&lt;/b&gt;&lt;/td&gt;&lt;td&gt;reset the 3D view&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>%n image(s) missing, first: %1</source>
+        <translation><numerusform>%n image missing: %1</numerusform><numerusform>%n images missing, first: %1</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>skipped %n run file(s): %1</source>
+        <translation><numerusform>skipped %n run file: %1</numerusform><numerusform>skipped %n run files: %1</numerusform></translation>
+    </message>
+    <message>
+        <source>Opened dataset %1; %2</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>image missing: %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>cannot read %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Cannot show an image: %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Add a person to annotate (P)</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>%1; %n left out for their warning</source>
+        <translation><numerusform>%1; %n left out for its warning</numerusform><numerusform>%1; %n left out for their warning</numerusform></translation>
+    </message>
+    <message>
+        <source>Detection picked: choose its identity and press I, or add a person from it (P)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Accepted the proposal</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>Accepted %n proposed joint(s)</source>
+        <translation><numerusform>Accepted %n proposed joint</numerusform><numerusform>Accepted %n proposed joints</numerusform></translation>
     </message>
 </context>
 <context>

@@ -8,6 +8,65 @@
     </message>
 </context>
 <context>
+    <name>joint initials</name>
+    <message>
+        <source>H</source>
+        <translation>T</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation>C</translation>
+    </message>
+    <message>
+        <source>RS</source>
+        <translation>SD</translation>
+    </message>
+    <message>
+        <source>RE</source>
+        <translation>GD</translation>
+    </message>
+    <message>
+        <source>RW</source>
+        <translation>PD</translation>
+    </message>
+    <message>
+        <source>LS</source>
+        <translation>SS</translation>
+    </message>
+    <message>
+        <source>LE</source>
+        <translation>GS</translation>
+    </message>
+    <message>
+        <source>LW</source>
+        <translation>PS</translation>
+    </message>
+    <message>
+        <source>RH</source>
+        <translation>AD</translation>
+    </message>
+    <message>
+        <source>RK</source>
+        <translation>GiD</translation>
+    </message>
+    <message>
+        <source>RA</source>
+        <translation>CD</translation>
+    </message>
+    <message>
+        <source>LH</source>
+        <translation>AS</translation>
+    </message>
+    <message>
+        <source>LK</source>
+        <translation>GiS</translation>
+    </message>
+    <message>
+        <source>LA</source>
+        <translation>CS</translation>
+    </message>
+</context>
+<context>
     <name>joints</name>
     <message>
         <source>Head</source>
@@ -122,38 +181,360 @@
     </message>
 </context>
 <context>
-    <name>mvreid::AnnotationSession</name>
+    <name>mvreid::AnnotationHistoryView</name>
     <message>
-        <source>Place %1</source>
-        <translation>Posiziona %1</translation>
+        <source>Select an entry to undo or redo up to it</source>
+        <translation>Seleziona una voce per annullare o ripetere fino a essa</translation>
     </message>
     <message>
-        <source>Clear %1</source>
-        <translation>Cancella %1</translation>
+        <source>&lt;opened&gt;</source>
+        <translation>&lt;aperto&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>mvreid::AnnotationPanel</name>
+    <message>
+        <source>People: the person being annotated; the colour is theirs in every view</source>
+        <translation>Persone: la persona che si annota; il colore è il suo in ogni vista</translation>
     </message>
     <message>
-        <source>Toggle visibility of %1</source>
-        <translation>Cambia la visibilità di %1</translation>
+        <source>Add</source>
+        <translation>Aggiungi</translation>
     </message>
     <message>
-        <source>Swap left and right</source>
-        <translation>Scambia sinistra e destra</translation>
+        <source>Add a person and annotate them (P)</source>
+        <translation>Aggiunge una persona per annotarla (P)</translation>
+    </message>
+    <message>
+        <source>From detection</source>
+        <translation>Da rilevamento</translation>
+    </message>
+    <message>
+        <source>A new person whose annotation is the detection picked with Shift+click</source>
+        <translation>Una nuova persona annotata con il rilevamento scelto con Maiusc+clic</translation>
+    </message>
+    <message>
+        <source>Merge...</source>
+        <translation>Unisci...</translation>
+    </message>
+    <message>
+        <source>Make every annotation of this person another person's</source>
+        <translation>Fa di ogni annotazione di questa persona un'annotazione di un'altra</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Rimuovi</translation>
+    </message>
+    <message>
+        <source>Remove this person and their annotations</source>
+        <translation>Rimuove questa persona e le sue annotazioni</translation>
+    </message>
+    <message>
+        <source>shown instead of the id</source>
+        <translation>mostrato al posto dell'identificativo</translation>
+    </message>
+    <message>
+        <source>clothing, role: what tells them apart</source>
+        <translation>abiti, ruolo: ciò che la distingue</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Nome</translation>
+    </message>
+    <message>
+        <source>Description</source>
+        <translation>Descrizione</translation>
+    </message>
+    <message>
+        <source>Identity</source>
+        <translation>Identità</translation>
+    </message>
+    <message>
+        <source>Identity to give the current person's annotation</source>
+        <translation>Identità da dare all'annotazione della persona corrente</translation>
+    </message>
+    <message>
+        <source>Assign identity</source>
+        <translation>Assegna identità</translation>
+    </message>
+    <message>
+        <source>Give the current annotation the chosen identity (I)</source>
+        <translation>Dà all'annotazione corrente l'identità scelta (I)</translation>
+    </message>
+    <message>
+        <source>in every view</source>
+        <translation>in ogni vista</translation>
+    </message>
+    <message>
+        <source>Assign in every view of the frame-set, not only the current one</source>
+        <translation>Assegna in ogni vista del frame-set, non solo in quella corrente</translation>
+    </message>
+    <message>
+        <source>Sequence mode</source>
+        <translation>Modalità sequenza</translation>
+    </message>
+    <message>
+        <source>After each click, arm the next joint still missing in that view</source>
+        <translation>Dopo ogni clic arma il giunto successivo ancora mancante in quella vista</translation>
+    </message>
+    <message>
+        <source>Carry forward</source>
+        <translation>Riporta avanti</translation>
+    </message>
+    <message>
+        <source>Propose the previous frame-set's skeleton for the joints this one cannot triangulate yet</source>
+        <translation>Propone lo scheletro del frame-set precedente per i giunti che questo non può ancora triangolare</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>Proposals whose marks disagree by more than this are drawn as warnings and left out of Accept all</source>
+        <translation>Le proposte i cui punti discordano più di così sono disegnate come avvisi ed escluse da Accetta tutte</translation>
+    </message>
+    <message>
+        <source>Warn above</source>
+        <translation>Avviso oltre</translation>
+    </message>
+    <message>
+        <source>● placed, ◐ occluded, ○ proposed, ! proposed with a warning, · missing, ✕ no image; click a cell to arm the joint in that view</source>
+        <translation>● posizionato, ◐ occluso, ○ proposto, ! proposto con un avviso, · mancante, ✕ nessuna immagine; un clic su una cella arma il giunto in quella vista</translation>
+    </message>
+    <message>
+        <source>Accept (A)</source>
+        <translation>Accetta (A)</translation>
+    </message>
+    <message>
+        <source>This view</source>
+        <translation>Questa vista</translation>
+    </message>
+    <message>
+        <source>Accept every proposal of this person in the current view (Ctrl+A)</source>
+        <translation>Accetta ogni proposta di questa persona nella vista corrente (Ctrl+A)</translation>
+    </message>
+    <message>
+        <source>Every view</source>
+        <translation>Ogni vista</translation>
+    </message>
+    <message>
+        <source>Accept every proposal of this person in every view (Shift+A)</source>
+        <translation>Accetta ogni proposta di questa persona in ogni vista (Maiusc+A)</translation>
+    </message>
+    <message>
+        <source>Added a person from the detection</source>
+        <translation>Aggiunta una persona dal rilevamento</translation>
+    </message>
+    <message>
+        <source>Accepted the proposal</source>
+        <translation>Proposta accettata</translation>
     </message>
     <message numerus="yes">
-        <source>Copy %n annotation(s) from the previous frame-set</source>
-        <translation><numerusform>Copia %n annotazione dal frame-set precedente</numerusform><numerusform>Copia %n annotazioni dal frame-set precedente</numerusform></translation>
+        <source>Accepted %n proposed joint(s)</source>
+        <translation><numerusform>Accettata %n articolazione proposta</numerusform><numerusform>Accettate %n articolazioni proposte</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>Accepted %n proposed joint(s) in every view</source>
+        <translation><numerusform>Accettata %n articolazione proposta in ogni vista</numerusform><numerusform>Accettate %n articolazioni proposte in ogni vista</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>Assigned identity %1 in %n view(s)</source>
+        <translation><numerusform>Identità %1 assegnata in %n vista</numerusform><numerusform>Identità %1 assegnata in %n viste</numerusform></translation>
     </message>
     <message>
-        <source>Assign identity %1</source>
-        <translation>Assegna l'identità %1</translation>
+        <source>Added person %1 from the detection</source>
+        <translation>Aggiunta la persona %1 dal rilevamento</translation>
     </message>
     <message>
-        <source>Accept proposed %1</source>
-        <translation>Accetta %1 proposto</translation>
+        <source>Added person %1: mark their joints</source>
+        <translation>Aggiunta la persona %1: segna le sue articolazioni</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1; %n left out for their warning</source>
+        <translation><numerusform>%1; %n esclusa per il suo avviso</numerusform><numerusform>%1; %n escluse per il loro avviso</numerusform></translation>
     </message>
     <message>
-        <source>Annotate %1 from a detection</source>
-        <translation>Annota %1 da un rilevamento</translation>
+        <source>Merging needs two people</source>
+        <translation>Per unire servono due persone</translation>
+    </message>
+    <message>
+        <source>Merge person</source>
+        <translation>Unisci persona</translation>
+    </message>
+    <message>
+        <source>Merge %1 into:</source>
+        <translation>Unisci %1 a:</translation>
+    </message>
+    <message numerus="yes">
+        <source>Merged %1 into %2 (%n view(s))</source>
+        <translation><numerusform>%1 unita a %2 (%n vista)</numerusform><numerusform>%1 unita a %2 (%n viste)</numerusform></translation>
+    </message>
+    <message>
+        <source>Remove person</source>
+        <translation>Rimuovi persona</translation>
+    </message>
+    <message numerus="yes">
+        <source>Remove %1 and their %n annotated view(s)? (Undo brings them back.)</source>
+        <translation><numerusform>Rimuovere %1 e la sua %n vista annotata? (Annulla la riporta.)</numerusform><numerusform>Rimuovere %1 e le sue %n viste annotate? (Annulla le riporta.)</numerusform></translation>
+    </message>
+    <message>
+        <source>Removed %1</source>
+        <translation>Rimossa %1</translation>
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation>Giunto</translation>
+    </message>
+    <message numerus="yes">
+        <source>Frame-set %1: %2/%3 views, %n person(s), %4/%5 joints</source>
+        <translation><numerusform>Frame-set %1: %2/%3 viste, %n persona, %4/%5 articolazioni</numerusform><numerusform>Frame-set %1: %2/%3 viste, %n persone, %4/%5 articolazioni</numerusform></translation>
+    </message>
+    <message>
+        <source> — complete</source>
+        <translation> — completo</translation>
+    </message>
+    <message>
+        <source>Nobody is listed yet: Add a person (P) to start</source>
+        <translation>Nessuna persona ancora: Aggiungi una persona (P) per iniziare</translation>
+    </message>
+</context>
+<context>
+    <name>mvreid::AnnotationSession</name>
+    <message>
+        <source>frame-set %1</source>
+        <translation>frame-set %1</translation>
+    </message>
+    <message>
+        <source>person %1</source>
+        <translation>persona %1</translation>
+    </message>
+    <message>
+        <source>place %1</source>
+        <translation>posiziona %1</translation>
+    </message>
+    <message>
+        <source>move %1</source>
+        <translation>sposta %1</translation>
+    </message>
+    <message>
+        <source>clear %1</source>
+        <translation>cancella %1</translation>
+    </message>
+    <message>
+        <source>mark %1 occluded</source>
+        <translation>segna %1 come occluso</translation>
+    </message>
+    <message>
+        <source>mark %1 visible</source>
+        <translation>segna %1 come visibile</translation>
+    </message>
+    <message>
+        <source>swap left and right</source>
+        <translation>scambia sinistra e destra</translation>
+    </message>
+    <message>
+        <source>accept proposed %1</source>
+        <translation>accetta %1 proposto</translation>
+    </message>
+    <message numerus="yes">
+        <source>accept %n proposed joint(s)</source>
+        <translation><numerusform>accetta %n articolazione proposta</numerusform><numerusform>accetta %n articolazioni proposte</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>accept %n proposed joint(s) in every view</source>
+        <translation><numerusform>accetta %n articolazione proposta in ogni vista</numerusform><numerusform>accetta %n articolazioni proposte in ogni vista</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>copy %n joint(s) from frame-set %1</source>
+        <translation><numerusform>copia %n articolazione dal frame-set %1</numerusform><numerusform>copia %n articolazioni dal frame-set %1</numerusform></translation>
+    </message>
+    <message>
+        <source>give identity %1</source>
+        <translation>dà l'identità %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>annotate %n joint(s) from a detection</source>
+        <translation><numerusform>annota %n articolazione da un rilevamento</numerusform><numerusform>annota %n articolazioni da un rilevamento</numerusform></translation>
+    </message>
+    <message>
+        <source>add person</source>
+        <translation>aggiunge la persona</translation>
+    </message>
+    <message>
+        <source>clear the name</source>
+        <translation>cancella il nome</translation>
+    </message>
+    <message>
+        <source>name "%1"</source>
+        <translation>chiama "%1"</translation>
+    </message>
+    <message>
+        <source>describe as "%1"</source>
+        <translation>descrive come "%1"</translation>
+    </message>
+    <message>
+        <source>new id %1</source>
+        <translation>nuovo identificativo %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>merge into %1 (%n view(s))</source>
+        <translation><numerusform>unisce a %1 (%n vista)</numerusform><numerusform>unisce a %1 (%n viste)</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>remove with %n annotated view(s)</source>
+        <translation><numerusform>rimuove con %n vista annotata</numerusform><numerusform>rimuove con %n viste annotate</numerusform></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Open a dataset first</source>
+        <translation>Apri prima un dataset</translation>
+    </message>
+    <message>
+        <source>Add a person first (People: Add, or P)</source>
+        <translation>Aggiungi prima una persona (Persone: Aggiungi, o P)</translation>
+    </message>
+    <message>
+        <source>No such view</source>
+        <translation>Vista inesistente</translation>
+    </message>
+    <message>
+        <source>The image of %1 cannot be shown: nothing is placed there</source>
+        <translation>L'immagine di %1 non può essere mostrata: lì non si posiziona nulla</translation>
+    </message>
+    <message>
+        <source>Click outside the image of %1: nothing placed</source>
+        <translation>Clic fuori dall'immagine di %1: nulla posizionato</translation>
+    </message>
+    <message>
+        <source>Not marked in this view</source>
+        <translation>Non segnato in questa vista</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n proposal(s) left out: their error is above the warning threshold (A accepts one)</source>
+        <translation><numerusform>%n proposta esclusa: il suo errore supera la soglia di avviso (A ne accetta una)</numerusform><numerusform>%n proposte escluse: il loro errore supera la soglia di avviso (A ne accetta una)</numerusform></translation>
+    </message>
+    <message>
+        <source>No proposal here</source>
+        <translation>Nessuna proposta qui</translation>
+    </message>
+    <message>
+        <source>Nothing to copy from the previous frame-set</source>
+        <translation>Nulla da copiare dal frame-set precedente</translation>
+    </message>
+    <message>
+        <source>Pick a detection first (Shift+click)</source>
+        <translation>Scegli prima un rilevamento (Maiusc+clic)</translation>
+    </message>
+    <message>
+        <source>%1 is already annotated in camera %2</source>
+        <translation>%1 è già annotato nella telecamera %2</translation>
+    </message>
+    <message>
+        <source>Nothing changed</source>
+        <translation>Nulla è cambiato</translation>
     </message>
 </context>
 <context>
@@ -165,6 +546,18 @@
     <message>
         <source>%1 (%2 px)</source>
         <translation>%1 (%2 px)</translation>
+    </message>
+    <message>
+        <source>%1 (%2 px)!</source>
+        <translation>%1 (%2 px)!</translation>
+    </message>
+    <message>
+        <source>⚠ %1</source>
+        <translation>⚠ %1</translation>
+    </message>
+    <message>
+        <source>%1 (no image)</source>
+        <translation>%1 (nessuna immagine)</translation>
     </message>
 </context>
 <context>
@@ -229,10 +622,6 @@
 <context>
     <name>mvreid::FrameSetBrowser</name>
     <message>
-        <source>Filter (index, state: annotated, fused, matched)</source>
-        <translation>Filtro (indice, stato: annotato, fuso, confrontato)</translation>
-    </message>
-    <message>
         <source>Frame-set</source>
         <translation>Frame-set</translation>
     </message>
@@ -243,10 +632,6 @@
     <message>
         <source>State</source>
         <translation>Stato</translation>
-    </message>
-    <message numerus="yes">
-        <source>annotated (%n view(s))</source>
-        <translation><numerusform>annotato (%n vista)</numerusform><numerusform>annotato (%n viste)</numerusform></translation>
     </message>
     <message>
         <source>fused</source>
@@ -275,6 +660,30 @@
     <message>
         <source>Pause</source>
         <translation>Pausa</translation>
+    </message>
+    <message>
+        <source>Filter (index, state: annotated, partly annotated, fused, matched)</source>
+        <translation>Filtro (indice, stato: annotato, annotato in parte, fuso, confrontato)</translation>
+    </message>
+    <message>
+        <source>Incomplete only</source>
+        <translation>Solo incompleti</translation>
+    </message>
+    <message>
+        <source>Only the frame-sets where someone is not annotated in every view yet (N goes to the next one)</source>
+        <translation>Solo i frame-set dove qualcuno non è ancora annotato in ogni vista (N va al successivo)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1/%2 views, %n person(s), %3/%4 joints</source>
+        <translation><numerusform>%1/%2 viste, %n persona, %3/%4 articolazioni</numerusform><numerusform>%1/%2 viste, %n persone, %3/%4 articolazioni</numerusform></translation>
+    </message>
+    <message>
+        <source>annotated</source>
+        <translation>annotato</translation>
+    </message>
+    <message>
+        <source>partly annotated</source>
+        <translation>annotato in parte</translation>
     </message>
 </context>
 <context>
@@ -626,22 +1035,6 @@
         <translation>Scena 3D</translation>
     </message>
     <message>
-        <source>Person identity being annotated</source>
-        <translation>Identità della persona che si sta annotando</translation>
-    </message>
-    <message>
-        <source>Sequence mode (arm the next joint after placing)</source>
-        <translation>Modalità sequenza (dopo il posizionamento arma il giunto successivo)</translation>
-    </message>
-    <message>
-        <source>Person</source>
-        <translation>Persona</translation>
-    </message>
-    <message>
-        <source>Joint</source>
-        <translation>Giunto</translation>
-    </message>
-    <message>
         <source>Annotation</source>
         <translation>Annotazione</translation>
     </message>
@@ -725,10 +1118,6 @@
         <source>&amp;Copy from previous frame-set</source>
         <translation>&amp;Copia dal frame-set precedente</translation>
     </message>
-    <message numerus="yes">
-        <source>Copied %n annotation(s)</source>
-        <translation><numerusform>Copiata %n annotazione</numerusform><numerusform>Copiate %n annotazioni</numerusform></translation>
-    </message>
     <message>
         <source>&amp;View</source>
         <translation>&amp;Visualizza</translation>
@@ -810,10 +1199,6 @@
         <translation>Nessun dataset demo in %1 e nessuna calibrazione demo Panoptic in %2</translation>
     </message>
     <message>
-        <source>Cannot read image %1</source>
-        <translation>Impossibile leggere l'immagine %1</translation>
-    </message>
-    <message>
         <source>Frame-set %1</source>
         <translation>Frame-set %1</translation>
     </message>
@@ -832,10 +1217,6 @@
     <message>
         <source>View</source>
         <translation>Vista</translation>
-    </message>
-    <message numerus="yes">
-        <source>Accepted %n proposal(s)</source>
-        <translation><numerusform>Accettata %n proposta</numerusform><numerusform>Accettate %n proposte</numerusform></translation>
     </message>
     <message>
         <source>Fusion</source>
@@ -858,64 +1239,12 @@
         <translation>&amp;Confronto</translation>
     </message>
     <message>
-        <source>Identity to give the current person's annotation</source>
-        <translation>Identità da dare all'annotazione della persona corrente</translation>
-    </message>
-    <message>
-        <source>Assign identity</source>
-        <translation>Assegna identità</translation>
-    </message>
-    <message>
-        <source>Give the current annotation the chosen identity (I)</source>
-        <translation>Dà all'annotazione corrente l'identità scelta (I)</translation>
-    </message>
-    <message>
-        <source>in every view</source>
-        <translation>in ogni vista</translation>
-    </message>
-    <message>
-        <source>Assign in every view of the frame-set, not only the current one</source>
-        <translation>Assegna in ogni vista del frame-set, non solo in quella corrente</translation>
-    </message>
-    <message>
-        <source>Identity</source>
-        <translation>Identità</translation>
-    </message>
-    <message>
         <source>Assign &amp;identity</source>
         <translation>Assegna &amp;identità</translation>
-    </message>
-    <message>
-        <source>No dataset open</source>
-        <translation>Nessun dataset aperto</translation>
-    </message>
-    <message>
-        <source>Choose an identity to assign</source>
-        <translation>Scegli un'identità da assegnare</translation>
-    </message>
-    <message>
-        <source>The annotation already has identity %1</source>
-        <translation>L'annotazione ha già l'identità %1</translation>
-    </message>
-    <message>
-        <source>No annotation of %1 to assign</source>
-        <translation>Nessuna annotazione di %1 da assegnare</translation>
-    </message>
-    <message>
-        <source>%1 is already annotated in camera %2</source>
-        <translation>%1 è già annotato nella telecamera %2</translation>
-    </message>
-    <message>
-        <source>Assign identity %1</source>
-        <translation>Assegna l'identità %1</translation>
     </message>
     <message numerus="yes">
         <source>Assigned identity %1 in %n view(s)</source>
         <translation><numerusform>Identità %1 assegnata in %n vista</numerusform><numerusform>Identità %1 assegnata in %n viste</numerusform></translation>
-    </message>
-    <message>
-        <source>Detection picked: choose its identity and press I</source>
-        <translation>Rilevamento scelto: scegli la sua identità e premi I</translation>
     </message>
     <message>
         <source>Saved the run in %1</source>
@@ -993,21 +1322,109 @@
         <source>Reset &amp;layout</source>
         <translation>Ripristina la &amp;disposizione</translation>
     </message>
-    <message numerus="yes">
-        <source>Opened dataset %1; skipped %n run file(s): %2</source>
-        <translation><numerusform>Aperto il dataset %1; saltato %n file di esecuzione: %2</numerusform><numerusform>Aperto il dataset %1; saltati %n file di esecuzione: %2</numerusform></translation>
-    </message>
     <message>
         <source>fused joint: ● within %1 px of the annotation, ✕ beyond</source>
         <translation>giunto fuso: ● entro %1 px dall'annotazione, ✕ oltre</translation>
     </message>
     <message>
-        <source>&lt;table&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Down, Right&lt;/b&gt;&lt;/td&gt;&lt;td&gt;next frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Up, Left&lt;/b&gt;&lt;/td&gt;&lt;td&gt;previous frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;place the armed joint&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;move a joint&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Delete&lt;/b&gt;&lt;/td&gt;&lt;td&gt;clear the armed joint in the current view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;V&lt;/b&gt;&lt;/td&gt;&lt;td&gt;toggle visible/occluded&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;M&lt;/b&gt;&lt;/td&gt;&lt;td&gt;swap left and right&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the proposed joint in the other views&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;I&lt;/b&gt;&lt;/td&gt;&lt;td&gt;assign the chosen identity to the current annotation&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Shift+click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;pick a detection (then I makes it an annotation)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Z, Ctrl+Shift+Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;undo, redo&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Wheel, right drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;zoom, pan a view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F&lt;/b&gt;&lt;/td&gt;&lt;td&gt;fit the views&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Double click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;enlarge a view / back to the grid&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Home&lt;/b&gt;&lt;/td&gt;&lt;td&gt;reset the 3D view&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
-        <translation>&lt;table&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Pag giù, Destra&lt;/b&gt;&lt;/td&gt;&lt;td&gt;frame-set successivo&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Pag su, Sinistra&lt;/b&gt;&lt;/td&gt;&lt;td&gt;frame-set precedente&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Clic&lt;/b&gt;&lt;/td&gt;&lt;td&gt;posiziona il giunto armato&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Trascina&lt;/b&gt;&lt;/td&gt;&lt;td&gt;sposta un giunto&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Canc&lt;/b&gt;&lt;/td&gt;&lt;td&gt;cancella il giunto armato nella vista corrente&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;V&lt;/b&gt;&lt;/td&gt;&lt;td&gt;alterna visibile/occluso&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;M&lt;/b&gt;&lt;/td&gt;&lt;td&gt;scambia sinistra e destra&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accetta il giunto proposto nelle altre viste&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;I&lt;/b&gt;&lt;/td&gt;&lt;td&gt;assegna l'identità scelta all'annotazione corrente&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Maiusc+clic&lt;/b&gt;&lt;/td&gt;&lt;td&gt;sceglie un rilevamento (poi I lo rende un'annotazione)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Z, Ctrl+Maiusc+Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;annulla, ripeti&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Rotellina, trascinamento destro&lt;/b&gt;&lt;/td&gt;&lt;td&gt;zoom, sposta una vista&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F&lt;/b&gt;&lt;/td&gt;&lt;td&gt;adatta le viste&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Doppio clic&lt;/b&gt;&lt;/td&gt;&lt;td&gt;ingrandisce una vista / torna alla griglia&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Home&lt;/b&gt;&lt;/td&gt;&lt;td&gt;ripristina la vista 3D&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</translation>
-    </message>
-    <message>
         <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;maximise the current view / back to the grid&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F11&lt;/b&gt;&lt;/td&gt;&lt;td&gt;the views only / back to the panels&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Space&lt;/b&gt;&lt;/td&gt;&lt;td&gt;play / pause the frame-sets&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+O&lt;/b&gt;&lt;/td&gt;&lt;td&gt;open fusion results&lt;/td&gt;&lt;/tr&gt;</source>
         <translation>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;massimizza la vista corrente / torna alla griglia&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F11&lt;/b&gt;&lt;/td&gt;&lt;td&gt;solo le viste / torna ai pannelli&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Spazio&lt;/b&gt;&lt;/td&gt;&lt;td&gt;riproduci / metti in pausa i frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Maiusc+O&lt;/b&gt;&lt;/td&gt;&lt;td&gt;apre i risultati della fusione&lt;/td&gt;&lt;/tr&gt;</translation>
+    </message>
+    <message>
+        <source>Undo the last edit and go to where it was made</source>
+        <translation>Annulla l'ultima modifica e va dove è stata fatta</translation>
+    </message>
+    <message>
+        <source>Undone: %1</source>
+        <translation>Annullato: %1</translation>
+    </message>
+    <message>
+        <source>Redone: %1</source>
+        <translation>Ripetuto: %1</translation>
+    </message>
+    <message>
+        <source>Accept proposals in this &amp;view</source>
+        <translation>Accetta le proposte in questa &amp;vista</translation>
+    </message>
+    <message>
+        <source>Accept proposals in &amp;every view</source>
+        <translation>Accetta le proposte in &amp;ogni vista</translation>
+    </message>
+    <message numerus="yes">
+        <source>Accepted %n proposed joint(s) in every view</source>
+        <translation><numerusform>Accettata %n articolazione proposta in ogni vista</numerusform><numerusform>Accettate %n articolazioni proposte in ogni vista</numerusform></translation>
+    </message>
+    <message>
+        <source>Add &amp;person</source>
+        <translation>Aggiungi &amp;persona</translation>
+    </message>
+    <message numerus="yes">
+        <source>Copied %n joint(s) from the previous frame-set</source>
+        <translation><numerusform>Copiata %n articolazione dal frame-set precedente</numerusform><numerusform>Copiate %n articolazioni dal frame-set precedente</numerusform></translation>
+    </message>
+    <message>
+        <source>Next &amp;incomplete frame-set</source>
+        <translation>Frame-set &amp;incompleto successivo</translation>
+    </message>
+    <message>
+        <source>Every other frame-set is complete</source>
+        <translation>Ogni altro frame-set è completo</translation>
+    </message>
+    <message>
+        <source>Joint &amp;initials</source>
+        <translation>&amp;Iniziali delle articolazioni</translation>
+    </message>
+    <message>
+        <source>Write each annotated joint's initials beside it (always shown under the mouse)</source>
+        <translation>Scrive le iniziali di ogni articolazione annotata accanto a essa (sotto il mouse sempre)</translation>
+    </message>
+    <message>
+        <source>&lt;table&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Down, Right&lt;/b&gt;&lt;/td&gt;&lt;td&gt;next frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Up, Left&lt;/b&gt;&lt;/td&gt;&lt;td&gt;previous frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;N&lt;/b&gt;&lt;/td&gt;&lt;td&gt;next incomplete frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;P&lt;/b&gt;&lt;/td&gt;&lt;td&gt;add a person (from the picked detection, if any)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;place the armed joint (on the image only)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;move a joint (kept on the image)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td colspan=2&gt;Keys act on the view under the mouse and on the joint under it, else the armed one:&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Delete&lt;/b&gt;&lt;/td&gt;&lt;td&gt;clear the joint&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;V&lt;/b&gt;&lt;/td&gt;&lt;td&gt;toggle visible/occluded&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;M&lt;/b&gt;&lt;/td&gt;&lt;td&gt;swap left and right&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the proposal (under the mouse, else the armed joint's)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the person's proposals in this view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Shift+A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the person's proposals in every view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+C&lt;/b&gt;&lt;/td&gt;&lt;td&gt;copy the previous frame-set's joints where they are missing&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;I&lt;/b&gt;&lt;/td&gt;&lt;td&gt;assign the chosen identity to the current annotation&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Shift+click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;pick a detection (then I makes it an annotation)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Z; Ctrl+Y, Ctrl+Shift+Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;undo; redo (both go to where the edit was made)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;J&lt;/b&gt;&lt;/td&gt;&lt;td&gt;joint initials always shown&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Wheel, right drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;zoom, pan a view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F&lt;/b&gt;&lt;/td&gt;&lt;td&gt;fit the views&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Double click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;enlarge a view / back to the grid (places nothing)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Home&lt;/b&gt;&lt;/td&gt;&lt;td&gt;reset the 3D view&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
+        <translation>&lt;table&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Pag Giù, Destra&lt;/b&gt;&lt;/td&gt;&lt;td&gt;frame-set successivo&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Pag Su, Sinistra&lt;/b&gt;&lt;/td&gt;&lt;td&gt;frame-set precedente&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;N&lt;/b&gt;&lt;/td&gt;&lt;td&gt;frame-set incompleto successivo&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;P&lt;/b&gt;&lt;/td&gt;&lt;td&gt;aggiunge una persona (dal rilevamento scelto, se c'è)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Clic&lt;/b&gt;&lt;/td&gt;&lt;td&gt;posiziona il giunto armato (solo sull'immagine)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Trascinamento&lt;/b&gt;&lt;/td&gt;&lt;td&gt;sposta un giunto (tenuto sull'immagine)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td colspan=2&gt;I tasti agiscono sulla vista sotto il mouse e sul giunto sotto di esso, altrimenti su quello armato:&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Canc&lt;/b&gt;&lt;/td&gt;&lt;td&gt;cancella il giunto&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;V&lt;/b&gt;&lt;/td&gt;&lt;td&gt;alterna visibile/occluso&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;M&lt;/b&gt;&lt;/td&gt;&lt;td&gt;scambia sinistra e destra&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accetta la proposta (sotto il mouse, altrimenti quella del giunto armato)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accetta le proposte della persona in questa vista&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Maiusc+A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accetta le proposte della persona in ogni vista&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Maiusc+C&lt;/b&gt;&lt;/td&gt;&lt;td&gt;copia i giunti del frame-set precedente dove mancano&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;I&lt;/b&gt;&lt;/td&gt;&lt;td&gt;assegna l'identità scelta all'annotazione corrente&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Maiusc+clic&lt;/b&gt;&lt;/td&gt;&lt;td&gt;sceglie un rilevamento (poi I ne fa un'annotazione)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Z; Ctrl+Y, Ctrl+Maiusc+Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;annulla; ripeti (entrambi vanno dove la modifica è stata fatta)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;J&lt;/b&gt;&lt;/td&gt;&lt;td&gt;iniziali dei giunti sempre visibili&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Rotella, trascinamento destro&lt;/b&gt;&lt;/td&gt;&lt;td&gt;zoom, spostamento di una vista&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F&lt;/b&gt;&lt;/td&gt;&lt;td&gt;adatta le viste&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Doppio clic&lt;/b&gt;&lt;/td&gt;&lt;td&gt;ingrandisce una vista / torna alla griglia (non posiziona nulla)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Home&lt;/b&gt;&lt;/td&gt;&lt;td&gt;ripristina la vista 3D&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n image(s) missing, first: %1</source>
+        <translation><numerusform>%n immagine mancante: %1</numerusform><numerusform>%n immagini mancanti, la prima: %1</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>skipped %n run file(s): %1</source>
+        <translation><numerusform>saltato %n file di esecuzione: %1</numerusform><numerusform>saltati %n file di esecuzione: %1</numerusform></translation>
+    </message>
+    <message>
+        <source>Opened dataset %1; %2</source>
+        <translation>Aperto il dataset %1; %2</translation>
+    </message>
+    <message>
+        <source>image missing: %1</source>
+        <translation>immagine mancante: %1</translation>
+    </message>
+    <message>
+        <source>cannot read %1</source>
+        <translation>impossibile leggere %1</translation>
+    </message>
+    <message>
+        <source>Cannot show an image: %1</source>
+        <translation>Impossibile mostrare un'immagine: %1</translation>
+    </message>
+    <message>
+        <source>Add a person to annotate (P)</source>
+        <translation>Aggiungi una persona da annotare (P)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1; %n left out for their warning</source>
+        <translation><numerusform>%1; %n esclusa per il suo avviso</numerusform><numerusform>%1; %n escluse per il loro avviso</numerusform></translation>
+    </message>
+    <message>
+        <source>Detection picked: choose its identity and press I, or add a person from it (P)</source>
+        <translation>Rilevamento scelto: scegli la sua identità e premi I, o aggiungi da esso una persona (P)</translation>
+    </message>
+    <message>
+        <source>Accepted the proposal</source>
+        <translation>Proposta accettata</translation>
+    </message>
+    <message numerus="yes">
+        <source>Accepted %n proposed joint(s)</source>
+        <translation><numerusform>Accettata %n articolazione proposta</numerusform><numerusform>Accettate %n articolazioni proposte</numerusform></translation>
     </message>
 </context>
 <context>

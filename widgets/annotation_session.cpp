@@ -1,31 +1,19 @@
 #include "annotation_session.hpp"
 
 #include <QCoreApplication>
-#include <QUndoCommand>
-
-#include "geometry/projection.hpp"
-#include "geometry/triangulation.hpp"
-#include "util/error.hpp"
 
 namespace mvreid {
 
-// Replaces the annotation of one (frame-set, camera, person) and puts the previous one back on undo.
-class AnnotationEditCommand : public QUndoCommand {
-public:
-  AnnotationEditCommand(AnnotationSession* session, int frameset, std::string camera, std::string person,
-                        std::optional<PersonAnnotation> before, std::optional<PersonAnnotation> after,
-                        const QString& text, QUndoCommand* parent = nullptr)
-      : QUndoCommand(text, parent), session_(session), frameset_(frameset), camera_(std::move(camera)),
-        person_(std::move(person)), before_(std::move(before)), after_(std::move(after)) {}
-  void redo() override { session_->replace(frameset_, camera_, person_, after_); }
-  void undo() override { session_->replace(frameset_, camera_, person_, before_); }
+namespace {
 
-private:
-  AnnotationSession* session_;
-  int frameset_;
-  std::string camera_, person_;
-  std::optional<PersonAnnotation> before_, after_;
-};
+QString jointText(int joint) {
+  return joint >= 0 && joint < kJointCount ? QCoreApplication::translate("joints", jointLabel(joint).data()).toLower()
+                                           : QString();
+}
+
+QString id(const std::string& s) { return QString::fromStdString(s); }
+
+}  // namespace
 
 AnnotationSession::AnnotationSession(QObject* parent) : QObject(parent) {
   autosave_.setSingleShot(true);
@@ -33,181 +21,167 @@ AnnotationSession::AnnotationSession(QObject* parent) : QObject(parent) {
   connect(&autosave_, &QTimer::timeout, this, [this] { saveNow(); });
 }
 
-void AnnotationSession::open(const Dataset* dataset, Annotations annotations, std::filesystem::path file) {
-  dataset_ = dataset;
-  annotations_ = std::move(annotations);
+void AnnotationSession::open(Dataset* dataset, Annotations annotations, std::filesystem::path file) {
+  autosave_.stop();
+  tool_.open(dataset, std::move(annotations));
   file_ = std::move(file);
-  undo_.clear();
-  dirty_ = false;
+  emit personsChanged();
+  emit located();
+  emit stateChanged();
 }
 
 void AnnotationSession::close() {
-  if (dirty_) saveNow();
-  dataset_ = nullptr;
-  annotations_ = {};
-  undo_.clear();
+  if (hasUnsavedChanges()) saveNow();
+  autosave_.stop();
+  tool_.close();
+  file_.clear();
 }
 
-void AnnotationSession::touched(int frameset) {
-  dirty_ = true;
-  if (!autosave_.isActive()) autosave_.start();
-  emit changed(frameset);
+AnnotationSession::Snapshot AnnotationSession::snapshot() const {
+  return {tool_.history().revision(), tool_.frameset(), tool_.camera(), tool_.armedJoint(), tool_.person(), tool_.persons()};
 }
 
-void AnnotationSession::replace(int frameset, const std::string& camera, const std::string& person,
-                                const std::optional<PersonAnnotation>& value) {
-  if (value) {
-    putAnnotation(annotations_, *value);
-  } else {
-    removeAnnotation(annotations_, frameset, camera, person);
+void AnnotationSession::notify(const Snapshot& before, int editedFrameSet) {
+  if (tool_.history().revision() != before.revision) {
+    if (!autosave_.isActive()) autosave_.start();
+    emit changed(editedFrameSet);
   }
-  touched(frameset);
+  if (tool_.persons() != before.persons) emit personsChanged();
+  if (tool_.frameset() != before.frameset || tool_.camera() != before.camera || tool_.person() != before.person ||
+      tool_.armedJoint() != before.joint)
+    emit located();
+  emit stateChanged();
 }
 
-PersonAnnotation AnnotationSession::current(int frameset, const std::string& camera, const std::string& person) const {
-  if (const PersonAnnotation* a = findAnnotation(annotations_, frameset, camera, person)) return *a;
-  PersonAnnotation fresh;
-  fresh.frameset = frameset;
-  fresh.camera = camera;
-  fresh.person = person;
-  return fresh;
+ToolResult AnnotationSession::run(const std::function<ToolResult(AnnotationTool&)>& step) {
+  const Snapshot before = snapshot();
+  const ToolResult r = step(tool_);
+  const auto& edits = tool_.history().edits();
+  const bool edited = tool_.history().revision() != before.revision && tool_.history().position() > 0;
+  notify(before, edited ? edits[tool_.history().position() - 1].frameset : tool_.frameset());
+  return r;
 }
 
-void AnnotationSession::edit(int frameset, const std::string& camera, const std::string& person,
-                             const PersonAnnotation& after, const QString& text) {
-  std::optional<PersonAnnotation> before;
-  if (const PersonAnnotation* a = findAnnotation(annotations_, frameset, camera, person)) before = *a;
-  std::optional<PersonAnnotation> next = after;
-  const bool empty = std::none_of(after.joints.begin(), after.joints.end(), [](const auto& j) { return j.labelled(); });
-  if (empty) next.reset();
-  if (before == next) return;
-  undo_.push(new AnnotationEditCommand(this, frameset, camera, person, before, next, text));
+void AnnotationSession::update(const std::function<void(AnnotationTool&)>& step) {
+  const Snapshot before = snapshot();
+  step(tool_);
+  notify(before, tool_.frameset());
+}
+
+const AnnotationEdit* AnnotationSession::undo() {
+  const Snapshot before = snapshot();
+  const AnnotationEdit* e = tool_.undo();
+  notify(before, e ? e->frameset : tool_.frameset());
+  return e;
+}
+
+const AnnotationEdit* AnnotationSession::redo() {
+  const Snapshot before = snapshot();
+  const AnnotationEdit* e = tool_.redo();
+  notify(before, e ? e->frameset : tool_.frameset());
+  return e;
+}
+
+const AnnotationEdit* AnnotationSession::jumpTo(std::size_t position) {
+  const Snapshot before = snapshot();
+  const AnnotationEdit* e = tool_.jumpTo(position);
+  notify(before, e ? e->frameset : tool_.frameset());
+  return e;
 }
 
 void AnnotationSession::setJoint(int frameset, const std::string& camera, const std::string& person, int joint,
                                  QPointF pixel) {
-  PersonAnnotation a = current(frameset, camera, person);
-  auto& j = a.joints.at(static_cast<std::size_t>(joint));
-  const Visibility vis = j.labelled() ? j.visibility : Visibility::Visible;
-  j = JointAnnotation{pixel.x(), pixel.y(), vis};
-  edit(frameset, camera, person, a, tr("Place %1").arg(QCoreApplication::translate("joints", jointLabel(joint).data())));
+  run([&](AnnotationTool& t) {
+    const Snapshot keep = snapshot();
+    const auto c = t.dataset() ? t.dataset()->rig.indexOf(camera) : std::nullopt;
+    t.setFrameSet(frameset);
+    t.setPerson(person);
+    t.armJoint(joint);
+    const bool sequence = t.sequenceMode();
+    t.setSequenceMode(false);
+    const ToolResult r = c ? t.place(*c, {pixel.x(), pixel.y()}) : ToolResult{ToolStatus::NoView};
+    t.setSequenceMode(sequence);
+    t.setFrameSet(keep.frameset);
+    t.setCamera(keep.camera);
+    t.setPerson(keep.person);
+    t.armJoint(keep.joint);
+    return r;
+  });
 }
 
 void AnnotationSession::clearJoint(int frameset, const std::string& camera, const std::string& person, int joint) {
-  PersonAnnotation a = current(frameset, camera, person);
-  a.joints.at(static_cast<std::size_t>(joint)) = JointAnnotation{};
-  edit(frameset, camera, person, a, tr("Clear %1").arg(QCoreApplication::translate("joints", jointLabel(joint).data())));
+  run([&](AnnotationTool& t) {
+    const Snapshot keep = snapshot();
+    const auto c = t.dataset() ? t.dataset()->rig.indexOf(camera) : std::nullopt;
+    t.setFrameSet(frameset);
+    t.setPerson(person);
+    const ToolResult r = c ? t.clear(*c, joint) : ToolResult{ToolStatus::NoView};
+    t.setFrameSet(keep.frameset);
+    t.setPerson(keep.person);
+    return r;
+  });
 }
 
-void AnnotationSession::toggleVisibility(int frameset, const std::string& camera, const std::string& person, int joint) {
-  PersonAnnotation a = current(frameset, camera, person);
-  auto& j = a.joints.at(static_cast<std::size_t>(joint));
-  if (!j.labelled()) return;
-  j.visibility = j.visibility == Visibility::Visible ? Visibility::Occluded : Visibility::Visible;
-  edit(frameset, camera, person, a, tr("Toggle visibility of %1").arg(QCoreApplication::translate("joints", jointLabel(joint).data())));
-}
-
-void AnnotationSession::swapLeftRight(int frameset, const std::string& camera, const std::string& person) {
-  PersonAnnotation a = current(frameset, camera, person);
-  PersonAnnotation swapped = a;
-  for (int j = 0; j < kJointCount; ++j) {
-    swapped.joints[static_cast<std::size_t>(mirroredJoint(j))] = a.joints[static_cast<std::size_t>(j)];
-  }
-  edit(frameset, camera, person, swapped, tr("Swap left and right"));
-}
-
-int AnnotationSession::copyFromFrameSet(int from, int to) {
-  std::vector<PersonAnnotation> copies;
-  for (const auto& item : annotations_.items) {
-    if (item.frameset == from && !findAnnotation(annotations_, to, item.camera, item.person)) {
-      PersonAnnotation c = item;
-      c.frameset = to;
-      copies.push_back(c);
+QString AnnotationSession::describe(const AnnotationEdit& e) const {
+  QStringList where;
+  if (e.frameset >= 0) where << tr("frame-set %1").arg(e.frameset);
+  if (!e.camera.empty()) where << id(e.camera);
+  if (!e.person.empty()) where << tr("person %1").arg(id(e.person));
+  const QString joint = jointText(e.joint);
+  QString what;
+  switch (e.action) {
+    case EditAction::Place: what = tr("place %1").arg(joint); break;
+    case EditAction::Move: what = tr("move %1").arg(joint); break;
+    case EditAction::Clear: what = tr("clear %1").arg(joint); break;
+    case EditAction::ToggleVisibility: {
+      const bool occluded = !e.changes.empty() && e.changes.front().after &&
+                            e.changes.front().after->joints[static_cast<std::size_t>(e.joint)].visibility == Visibility::Occluded;
+      what = occluded ? tr("mark %1 occluded").arg(joint) : tr("mark %1 visible").arg(joint);
+      break;
     }
+    case EditAction::SwapLeftRight: what = tr("swap left and right"); break;
+    case EditAction::AcceptProposal: what = tr("accept proposed %1").arg(joint); break;
+    case EditAction::AcceptViewProposals: what = tr("accept %n proposed joint(s)", nullptr, e.count); break;
+    case EditAction::AcceptAllProposals: what = tr("accept %n proposed joint(s) in every view", nullptr, e.count); break;
+    case EditAction::CopyPrevious: what = tr("copy %n joint(s) from frame-set %1", nullptr, e.count).arg(id(e.argument)); break;
+    case EditAction::AssignIdentity: what = tr("give identity %1").arg(id(e.argument)); break;
+    case EditAction::AnnotateFromDetection: what = tr("annotate %n joint(s) from a detection", nullptr, e.count); break;
+    case EditAction::AddPerson: what = tr("add person"); break;
+    case EditAction::NamePerson: what = e.argument.empty() ? tr("clear the name") : tr("name \"%1\"").arg(id(e.argument)); break;
+    case EditAction::DescribePerson: what = tr("describe as \"%1\"").arg(id(e.argument)); break;
+    case EditAction::ChangePersonId: what = tr("new id %1").arg(id(e.argument)); break;
+    case EditAction::MergePersons: what = tr("merge into %1 (%n view(s))", nullptr, e.count).arg(id(e.argument)); break;
+    case EditAction::RemovePerson: what = tr("remove with %n annotated view(s)", nullptr, e.count); break;
   }
-  if (copies.empty()) return 0;
-  undo_.beginMacro(tr("Copy %n annotation(s) from the previous frame-set", nullptr, static_cast<int>(copies.size())));
-  for (const auto& c : copies) {
-    undo_.push(new AnnotationEditCommand(this, to, c.camera, c.person, std::nullopt, c, QString()));
-  }
-  undo_.endMacro();
-  return static_cast<int>(copies.size());
+  return where.isEmpty() ? what : tr("%1: %2").arg(where.join(QStringLiteral(", ")), what);
 }
 
-void AnnotationSession::assignIdentity(int frameset, const std::string& camera, const std::string& person,
-                                       const std::string& newPerson) {
-  const PersonAnnotation* a = findAnnotation(annotations_, frameset, camera, person);
-  if (!a || person == newPerson) return;
-  if (findAnnotation(annotations_, frameset, camera, newPerson)) {
-    throw Error("annotations", "frame-set " + std::to_string(frameset) + " camera \"" + camera + "\"", "person",
-                "\"" + newPerson + "\" is already annotated in this view");
+QString AnnotationSession::explain(const ToolResult& r) const {
+  switch (r.status) {
+    case ToolStatus::Done: return {};
+    case ToolStatus::NoDataset: return tr("Open a dataset first");
+    case ToolStatus::NoPerson: return tr("Add a person first (People: Add, or P)");
+    case ToolStatus::NoView: return tr("No such view");
+    case ToolStatus::NoImage: return tr("The image of %1 cannot be shown: nothing is placed there").arg(id(r.camera));
+    case ToolStatus::OutsideImage: return tr("Click outside the image of %1: nothing placed").arg(id(r.camera));
+    case ToolStatus::NotLabelled: return tr("Not marked in this view");
+    case ToolStatus::NoProposal:
+      return r.skipped > 0 ? tr("%n proposal(s) left out: their error is above the warning threshold (A accepts one)", nullptr, r.skipped)
+                           : tr("No proposal here");
+    case ToolStatus::NothingToCopy: return tr("Nothing to copy from the previous frame-set");
+    case ToolStatus::NothingPicked: return tr("Pick a detection first (Shift+click)");
+    case ToolStatus::IdentityTaken: return tr("%1 is already annotated in camera %2").arg(id(r.person), id(r.camera));
+    case ToolStatus::Unchanged: return tr("Nothing changed");
+    case ToolStatus::Refused: return id(r.message);
   }
-  PersonAnnotation renamed = *a;
-  renamed.person = newPerson;
-  const PersonAnnotation old = *a;
-  undo_.beginMacro(tr("Assign identity %1").arg(QString::fromStdString(newPerson)));
-  undo_.push(new AnnotationEditCommand(this, frameset, camera, person, old, std::nullopt, QString()));
-  undo_.push(new AnnotationEditCommand(this, frameset, camera, newPerson, std::nullopt, renamed, QString()));
-  undo_.endMacro();
-}
-
-void AnnotationSession::annotateFromSkeleton(int frameset, const std::string& camera, const std::string& person,
-                                             const Skeleton2D& skeleton) {
-  PersonAnnotation a;
-  a.frameset = frameset;
-  a.camera = camera;
-  a.person = person;
-  for (int j = 0; j < kJointCount; ++j) {
-    if (!skeleton.valid[static_cast<std::size_t>(j)]) continue;
-    const auto& q = skeleton.joints[static_cast<std::size_t>(j)];
-    a.joints[static_cast<std::size_t>(j)] = JointAnnotation{q.x(), q.y(), Visibility::Visible};
-  }
-  edit(frameset, camera, person, a, tr("Annotate %1 from a detection").arg(QString::fromStdString(person)));
-}
-
-std::vector<ViewProposal> AnnotationSession::proposals(int frameset, const std::string& person, int joint) const {
-  std::vector<ViewProposal> out;
-  if (!dataset_ || joint < 0 || joint >= kJointCount) return out;
-  const Rig& rig = dataset_->rig;
-  std::vector<Observation> obs;
-  std::vector<bool> marked(rig.cameras.size(), false);
-  for (std::size_t c = 0; c < rig.cameras.size(); ++c) {
-    const PersonAnnotation* a = findAnnotation(annotations_, frameset, rig.cameras[c].id, person);
-    if (!a) continue;
-    const auto& j = a->joints[static_cast<std::size_t>(joint)];
-    if (!j.labelled()) continue;
-    obs.push_back(Observation{c, Eigen::Vector2d(j.x, j.y), 1.0});
-    marked[c] = true;
-  }
-  if (obs.size() < 2) return out;
-  const TriangulatedPoint tp = triangulate(rig, obs);
-  if (!tp) return out;
-  for (std::size_t c = 0; c < rig.cameras.size(); ++c) {
-    if (marked[c]) continue;
-    const auto px = projectPoint(rig.cameras[c], *tp.point);
-    if (!px) continue;
-    out.push_back(ViewProposal{c, JointProposal{joint, QPointF(px->x(), px->y()), tp.meanReprojectionErrorPx()}});
-  }
-  return out;
-}
-
-int AnnotationSession::acceptProposals(int frameset, const std::string& person, int joint) {
-  const auto props = proposals(frameset, person, joint);
-  if (props.empty()) return 0;
-  undo_.beginMacro(tr("Accept proposed %1").arg(QCoreApplication::translate("joints", jointLabel(joint).data())));
-  for (const auto& p : props) {
-    setJoint(frameset, dataset_->rig.cameras[p.camera].id, person, joint, p.proposal.pixel);
-  }
-  undo_.endMacro();
-  return static_cast<int>(props.size());
+  return {};
 }
 
 bool AnnotationSession::saveNow() {
   autosave_.stop();
-  if (file_.empty() || !dataset_) return false;
+  if (file_.empty() || !tool_.isOpen()) return false;
   try {
-    saveAnnotations(annotations_, file_);
-    dirty_ = false;
+    tool_.save(file_);
     emit saved(QString::fromStdString(file_.string()));
     return true;
   } catch (const std::exception& e) {

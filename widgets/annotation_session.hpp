@@ -1,62 +1,59 @@
 #pragma once
-// The user's state while annotating: the dataset's annotations with an undo stack around every
-// edit, autosave (atomic, through core's saveAnnotations) shortly after each change, and
-// triangulated proposals for a joint marked in two or more views.
+// The studio's side of the annotation tool: it owns core's AnnotationTool, autosaves (through
+// the tool's save, atomic) shortly after each change, tells the widgets what changed, and says
+// what an edit or a refusal was in the user's language. State and rules are the tool's.
 
 #include <filesystem>
-#include <optional>
+#include <functional>
 #include <string>
-#include <vector>
 
 #include <QObject>
+#include <QPointF>
+#include <QString>
 #include <QTimer>
-#include <QUndoStack>
 
-#include "dataset/annotations.hpp"
-#include "dataset/dataset.hpp"
-#include "widgets/camera_view.hpp"
+#include "annotation/annotation_tool.hpp"
 
 namespace mvreid {
-
-struct ViewProposal {
-  std::size_t camera = 0;  // rig index
-  JointProposal proposal;
-};
 
 class AnnotationSession : public QObject {
   Q_OBJECT
 public:
   explicit AnnotationSession(QObject* parent = nullptr);
 
-  // Starts editing `annotations` of `dataset`, saved to `file`; clears the undo history.
-  void open(const Dataset* dataset, Annotations annotations, std::filesystem::path file);
+  // Starts editing `annotations` of `dataset` (whose persons the tool edits), saved to `file`.
+  void open(Dataset* dataset, Annotations annotations, std::filesystem::path file);
   void close();
-  bool isOpen() const { return dataset_ != nullptr; }
+  bool isOpen() const { return tool_.isOpen(); }
 
-  const Annotations& annotations() const { return annotations_; }
+  const AnnotationTool& tool() const { return tool_; }
+  const Annotations& annotations() const { return tool_.annotations(); }
   const std::filesystem::path& file() const { return file_; }
-  QUndoStack* undoStack() { return &undo_; }
 
-  // Edits, each one undoable. `person` must be non-empty.
+  // Runs one step of the tool (an edit or a change of state) and tells the widgets what
+  // changed: changed() after an edit, personsChanged() when the people did, located() when
+  // the frame-set, view, person or joint moved, stateChanged() always.
+  ToolResult run(const std::function<ToolResult(AnnotationTool&)>& step);
+  // A change of state only (arm a joint, choose a person, a view, an option).
+  void update(const std::function<void(AnnotationTool&)>& step);
+  // Each returns the edit it crossed (nullptr when there was none); the tool is then where
+  // that edit was made.
+  const AnnotationEdit* undo();
+  const AnnotationEdit* redo();
+  const AnnotationEdit* jumpTo(std::size_t position);
+
+  // Scripted edits at a given place (tests, the studio's self-test); the tool's state is kept.
   void setJoint(int frameset, const std::string& camera, const std::string& person, int joint, QPointF pixel);
   void clearJoint(int frameset, const std::string& camera, const std::string& person, int joint);
-  void toggleVisibility(int frameset, const std::string& camera, const std::string& person, int joint);
-  void swapLeftRight(int frameset, const std::string& camera, const std::string& person);
-  // Copies every annotation of `from` that `to` lacks (one undo step); returns how many.
-  int copyFromFrameSet(int from, int to);
-  void assignIdentity(int frameset, const std::string& camera, const std::string& person, const std::string& newPerson);
-  // Annotates `person` in one view with a detection's valid joints (as visible); one undo step.
-  void annotateFromSkeleton(int frameset, const std::string& camera, const std::string& person, const Skeleton2D& skeleton);
-  // Accepts the proposals of one joint in every view lacking it (one undo step); returns how many.
-  int acceptProposals(int frameset, const std::string& person, int joint);
 
-  // Where joint `joint` of `person` lands in the views that lack it, triangulated from the views
-  // where it is marked (at least two); empty otherwise.
-  std::vector<ViewProposal> proposals(int frameset, const std::string& person, int joint) const;
+  // What an edit was, for the History: "frame-set 3, 00_12, person B: move left wrist".
+  QString describe(const AnnotationEdit& edit) const;
+  // What happened, for the status bar ("Placed ...", "Click outside the image of 00_12: ...").
+  QString explain(const ToolResult& result) const;
 
   // Writes now (also called by the autosave timer). Returns false and emits saveFailed on error.
   bool saveNow();
-  bool hasUnsavedChanges() const { return dirty_; }
+  bool hasUnsavedChanges() const { return tool_.modified(); }
   // The autosave runs this long after the first unsaved change (not the last: a stream of
   // edits must not postpone it), so at most about this much work is lost to a crash.
   static constexpr int kAutosaveDelayMs = 1000;
@@ -64,24 +61,25 @@ public:
 
 signals:
   void changed(int frameset);
+  void personsChanged();
+  void located();
+  void stateChanged();
   void saved(const QString& path);
   void saveFailed(const QString& message);
 
 private:
-  friend class AnnotationEditCommand;
-  void replace(int frameset, const std::string& camera, const std::string& person,
-               const std::optional<PersonAnnotation>& value);
-  void edit(int frameset, const std::string& camera, const std::string& person, const PersonAnnotation& after,
-            const QString& text);
-  PersonAnnotation current(int frameset, const std::string& camera, const std::string& person) const;
-  void touched(int frameset);
+  struct Snapshot {
+    std::uint64_t revision;
+    int frameset, camera, joint;
+    std::string person;
+    Persons persons;
+  };
+  Snapshot snapshot() const;
+  void notify(const Snapshot& before, int editedFrameSet);
 
-  const Dataset* dataset_ = nullptr;
-  Annotations annotations_;
+  AnnotationTool tool_;
   std::filesystem::path file_;
-  QUndoStack undo_;
   QTimer autosave_;
-  bool dirty_ = false;
 };
 
 }  // namespace mvreid

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QApplication>
 #include <QCoreApplication>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <QPointer>
+#include <QStyleHints>
 #include <QToolTip>
 #include <QWheelEvent>
 
@@ -14,7 +17,56 @@ namespace mvreid {
 
 namespace {
 constexpr double kPickRadiusPx = 8.0;  // widget pixels
+
+// The view whose click waits for a possible double click: a press anywhere reports it first.
+QPointer<CameraView>& pendingView() {
+  static QPointer<CameraView> view;
+  return view;
 }
+
+// A press on any other widget (the joint list, a button) happens after the waiting click.
+class PendingClickFlusher : public QObject {
+public:
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    // Widgets only: the window system's press reaches the top-level window first.
+    if (event->type() == QEvent::MouseButtonPress || event->type() == QEvent::KeyPress) {
+      CameraView* waiting = pendingView();
+      if (waiting && watched != waiting && qobject_cast<QWidget*>(watched)) waiting->flushPendingClick();
+    }
+    return false;
+  }
+};
+
+void watchPresses() {
+  static PendingClickFlusher* flusher = [] {
+    auto* f = new PendingClickFlusher;
+    QCoreApplication::instance()->installEventFilter(f);
+    return f;
+  }();
+  (void)flusher;
+}
+
+bool leftSide(int joint) { return jointName(joint).starts_with("left_"); }
+bool rightSide(int joint) { return jointName(joint).starts_with("right_"); }
+
+// Left joints and bones in a lighter tint of the person's colour.
+QColor leftTint(const QColor& c) { return c.lighter(160); }
+
+constexpr const char* kInitials[kJointCount] = {
+    QT_TRANSLATE_NOOP("joint initials", "H"),  QT_TRANSLATE_NOOP("joint initials", "N"),
+    QT_TRANSLATE_NOOP("joint initials", "RS"), QT_TRANSLATE_NOOP("joint initials", "RE"),
+    QT_TRANSLATE_NOOP("joint initials", "RW"), QT_TRANSLATE_NOOP("joint initials", "LS"),
+    QT_TRANSLATE_NOOP("joint initials", "LE"), QT_TRANSLATE_NOOP("joint initials", "LW"),
+    QT_TRANSLATE_NOOP("joint initials", "RH"), QT_TRANSLATE_NOOP("joint initials", "RK"),
+    QT_TRANSLATE_NOOP("joint initials", "RA"), QT_TRANSLATE_NOOP("joint initials", "LH"),
+    QT_TRANSLATE_NOOP("joint initials", "LK"), QT_TRANSLATE_NOOP("joint initials", "LA"),
+};
+
+QString jointText(int joint) { return QCoreApplication::translate("joints", jointLabel(joint).data()); }
+
+}  // namespace
+
+QString jointInitials(int joint) { return QCoreApplication::translate("joint initials", kInitials[joint]); }
 
 CameraView::CameraView(int cameraIndex, const QString& name, QWidget* parent)
     : QWidget(parent), camera_(cameraIndex), name_(name) {
@@ -22,6 +74,8 @@ CameraView::CameraView(int cameraIndex, const QString& name, QWidget* parent)
   setFocusPolicy(Qt::ClickFocus);
   setMinimumSize(160, 120);
   setAttribute(Qt::WA_OpaquePaintEvent);
+  pendingTimer_.setSingleShot(true);
+  connect(&pendingTimer_, &QTimer::timeout, this, &CameraView::flushPendingClick);
 }
 
 void CameraView::setImageSize(QSize size) {
@@ -35,6 +89,12 @@ void CameraView::setImageSize(QSize size) {
 void CameraView::setImage(const QImage& image) {
   image_ = image;
   if (!image_.isNull()) setImageSize(image_.size());
+  update();
+}
+
+void CameraView::setImageProblem(const QString& problem) {
+  problem_ = problem;
+  setToolTip(problem);
   update();
 }
 
@@ -88,6 +148,7 @@ void CameraView::setOverlayVisible(OverlayKind kind, bool visible) {
 }
 
 void CameraView::setAnnotation(const std::optional<PersonAnnotation>& annotation, QColor color) {
+  if (dragging_) return;  // the drag shows its own position until it is dropped
   annotation_ = annotation;
   annotationColor_ = color;
   update();
@@ -101,6 +162,16 @@ void CameraView::setProposals(std::vector<JointProposal> proposals) {
 void CameraView::setLegend(const QString& legend) {
   if (legend == legend_) return;
   legend_ = legend;
+  update();
+}
+
+void CameraView::setArmedJoint(int joint) {
+  armed_ = joint;
+  update();
+}
+
+void CameraView::setShowInitials(bool always) {
+  initials_ = always;
   update();
 }
 
@@ -119,13 +190,9 @@ void CameraView::fit() {
   update();
 }
 
-QPointF CameraView::imageToWidget(QPointF pixel) const {
-  return offset_ + (pixel + QPointF(0.5, 0.5)) * scale_;
-}
+QPointF CameraView::imageToWidget(QPointF pixel) const { return offset_ + (pixel + QPointF(0.5, 0.5)) * scale_; }
 
-QPointF CameraView::widgetToImage(QPointF point) const {
-  return (point - offset_) / scale_ - QPointF(0.5, 0.5);
-}
+QPointF CameraView::widgetToImage(QPointF point) const { return (point - offset_) / scale_ - QPointF(0.5, 0.5); }
 
 void CameraView::resizeEvent(QResizeEvent*) {
   if (fitted_) fit();
@@ -135,15 +202,14 @@ void CameraView::drawSkeleton(QPainter& p, const Skeleton2D& s, const QColor& co
                               const std::optional<PerJoint<QColor>>& jointColors, double radius,
                               const std::optional<PerJoint<bool>>& jointFar) const {
   // Small discs (candidates) get thin bones.
-  QPen bone(color, radius > 0.0 && radius < 3.0 ? 1.0 : 2.0);
-  if (dashed) bone.setStyle(Qt::DashLine);
-  p.setPen(bone);
   for (const auto& [a, b] : skeletonBones()) {
-    if (s.valid[static_cast<std::size_t>(a)] && s.valid[static_cast<std::size_t>(b)]) {
-      const auto& ja = s.joints[static_cast<std::size_t>(a)];
-      const auto& jb = s.joints[static_cast<std::size_t>(b)];
-      p.drawLine(imageToWidget({ja.x(), ja.y()}), imageToWidget({jb.x(), jb.y()}));
-    }
+    if (!s.valid[static_cast<std::size_t>(a)] || !s.valid[static_cast<std::size_t>(b)]) continue;
+    QPen bone(leftSide(b) ? leftTint(color) : color, radius > 0.0 && radius < 3.0 ? 1.0 : 2.0);
+    if (dashed) bone.setStyle(Qt::DashLine);
+    p.setPen(bone);
+    const auto& ja = s.joints[static_cast<std::size_t>(a)];
+    const auto& jb = s.joints[static_cast<std::size_t>(b)];
+    p.drawLine(imageToWidget({ja.x(), ja.y()}), imageToWidget({jb.x(), jb.y()}));
   }
   for (int j = 0; j < kJointCount; ++j) {
     if (!s.valid[static_cast<std::size_t>(j)]) continue;
@@ -160,6 +226,17 @@ void CameraView::drawSkeleton(QPainter& p, const Skeleton2D& s, const QColor& co
       }
       continue;
     }
+    if (leftSide(j) && radius >= 3.0) {
+      // Left joints are hollow: a ring of the same colour that hides nothing under its centre.
+      p.setBrush(Qt::NoBrush);
+      p.setPen(QPen(c, radius * 0.6));
+      p.drawEllipse(at, radius * 0.7, radius * 0.7);
+      if (jointFar) {
+        p.setPen(QPen(Qt::white, 1.2));
+        p.drawEllipse(at, radius, radius);
+      }
+      continue;
+    }
     p.setPen(jointFar ? QPen(Qt::white, 1.2) : QPen(Qt::NoPen));
     p.setBrush(c);
     p.drawEllipse(at, radius, radius);
@@ -167,18 +244,102 @@ void CameraView::drawSkeleton(QPainter& p, const Skeleton2D& s, const QColor& co
   p.setBrush(Qt::NoBrush);
 }
 
+void CameraView::drawAnnotation(QPainter& p) const {
+  const Skeleton2D sk = annotation_->skeleton();
+  drawSkeleton(p, sk, annotationColor_, false, std::nullopt, 0.0);
+  QFont small = font();
+  small.setPointSizeF(std::max(6.0, small.pointSizeF() * 0.8));
+  small.setBold(true);
+  for (int j = 0; j < kJointCount; ++j) {
+    const auto& ja = annotation_->joints[static_cast<std::size_t>(j)];
+    if (!ja.labelled()) continue;
+    const QPointF w = imageToWidget({ja.x, ja.y});
+    const bool occluded = ja.visibility == Visibility::Occluded;
+    QColor fill = annotationColor_;
+    if (occluded) fill.setAlpha(110);
+    // Right (and centre) joints solid, left joints hollow rings: the convention of the field.
+    if (leftSide(j)) {
+      p.setPen(QPen(Qt::black, 1.0));
+      p.setBrush(Qt::NoBrush);
+      p.drawEllipse(w, 6.5, 6.5);
+      p.setPen(QPen(occluded ? fill : leftTint(annotationColor_), 3.0));
+      p.drawEllipse(w, 5.0, 5.0);
+    } else {
+      p.setPen(QPen(Qt::black, 1.0));
+      p.setBrush(fill);
+      p.drawEllipse(w, 5.5, 5.5);
+    }
+    if (occluded) {
+      QPen ring(Qt::white, 1.2, Qt::DotLine);
+      p.setPen(ring);
+      p.setBrush(Qt::NoBrush);
+      p.drawEllipse(w, 8.5, 8.5);
+    }
+    if (j == armed_) {
+      p.setPen(QPen(QColor(255, 230, 80), 1.5));
+      p.setBrush(Qt::NoBrush);
+      p.drawEllipse(w, 10.5, 10.5);
+    }
+    if (initials_ || j == hoveredJoint_) {
+      p.setFont(small);
+      const QString text = j == hoveredJoint_ ? jointText(j) : jointInitials(j);
+      const QPointF at = w + QPointF(rightSide(j) ? -9.0 - QFontMetricsF(small).horizontalAdvance(text) : 9.0, 4.0);
+      p.setPen(Qt::black);
+      p.drawText(at + QPointF(1, 1), text);
+      p.setPen(rightSide(j) || !leftSide(j) ? annotationColor_.lighter(130) : leftTint(annotationColor_));
+      p.drawText(at, text);
+    }
+  }
+  p.setBrush(Qt::NoBrush);
+  p.setFont(font());
+}
+
+void CameraView::drawProposals(QPainter& p) const {
+  QFont small = font();
+  small.setPointSizeF(std::max(6.0, small.pointSizeF() * 0.8));
+  p.setFont(small);
+  for (const auto& prop : proposals_) {
+    const QPointF w = imageToWidget({prop.pixel.x(), prop.pixel.y()});
+    // A proposal whose marks disagree is drawn as a warning.
+    const QColor color = prop.warning ? QColor(255, 120, 40) : QColor(255, 255, 255);
+    const bool hovered = prop.joint == hoveredProposal_;
+    p.setPen(QPen(color, hovered || prop.joint == armed_ ? 2.5 : 1.5, Qt::DashLine));
+    p.setBrush(Qt::NoBrush);
+    p.drawEllipse(w, 7.0, 7.0);
+    const QString what = hovered || prop.joint == armed_ ? jointText(prop.joint) : jointInitials(prop.joint);
+    const QString text = prop.warning ? tr("%1 (%2 px)!").arg(what).arg(prop.errorPx, 0, 'f', 1)
+                                      : tr("%1 (%2 px)").arg(what).arg(prop.errorPx, 0, 'f', 1);
+    p.setPen(Qt::black);
+    p.drawText(w + QPointF(10, -5), text);
+    p.setPen(color);
+    p.drawText(w + QPointF(9, -6), text);
+  }
+  p.setFont(font());
+}
+
+void CameraView::drawPlaceholder(QPainter& p, const QRectF& target) const {
+  p.fillRect(target, QColor(45, 47, 52));
+  if (problem_.isEmpty()) {
+    p.setPen(QColor(150, 150, 150));
+    p.drawText(target, Qt::AlignCenter, tr("loading..."));
+    return;
+  }
+  // A missing or unreadable image: hatched, with the reason.
+  p.fillRect(target, QBrush(QColor(110, 70, 20), Qt::BDiagPattern));
+  p.setPen(QColor(255, 190, 90));
+  p.drawText(target.adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap, tr("\u26a0 %1").arg(problem_));
+}
+
 void CameraView::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), QColor(28, 30, 34));
   const QSize s = contentSize();
   const QRectF target(imageToWidget({-0.5, -0.5}), QSizeF(s.width() * scale_, s.height() * scale_));
-  if (!image_.isNull()) {
+  if (!image_.isNull() && problem_.isEmpty()) {
     p.setRenderHint(QPainter::SmoothPixmapTransform, scale_ < 1.0);
     p.drawImage(target, image_);
   } else {
-    p.fillRect(target, QColor(45, 47, 52));
-    p.setPen(QColor(150, 150, 150));
-    p.drawText(target, Qt::AlignCenter, tr("loading..."));
+    drawPlaceholder(p, target);
   }
   p.setRenderHint(QPainter::Antialiasing, true);
 
@@ -193,28 +354,13 @@ void CameraView::paintEvent(QPaintEvent*) {
     drawSkeleton(p, o.skeleton, o.color, false, o.jointColors, 3.0, o.jointFar);
   }
 
-  if (annotation_) {
-    const Skeleton2D sk = annotation_->skeleton();
-    drawSkeleton(p, sk, annotationColor_, false, std::nullopt, 0.0);
-    for (int j = 0; j < kJointCount; ++j) {
-      const auto& ja = annotation_->joints[static_cast<std::size_t>(j)];
-      if (!ja.labelled()) continue;
-      const QPointF w = imageToWidget({ja.x, ja.y});
-      p.setPen(QPen(Qt::black, 1.0));
-      p.setBrush(ja.visibility == Visibility::Visible ? annotationColor_ : QColor(Qt::transparent));
-      if (ja.visibility == Visibility::Occluded) p.setPen(QPen(annotationColor_, 2.0));
-      p.drawEllipse(w, 5.0, 5.0);
-    }
-    p.setBrush(Qt::NoBrush);
-  }
-
-  for (const auto& prop : proposals_) {
-    const QPointF w = imageToWidget(prop.pixel);
-    QPen pen(QColor(255, 255, 255), 1.5, Qt::DashLine);
-    p.setPen(pen);
-    p.drawEllipse(w, 7.0, 7.0);
-    p.drawText(w + QPointF(9, -6), tr("%1 (%2 px)").arg(QCoreApplication::translate("joints", jointLabel(prop.joint).data()))
-                                        .arg(prop.errorPx, 0, 'f', 1));
+  if (annotation_) drawAnnotation(p);
+  drawProposals(p);
+  if (pendingClick_) {
+    const QPointF w = imageToWidget(pendingClick_->pixel);
+    p.setPen(QPen(annotationColor_, 1.5));
+    p.drawLine(w - QPointF(6, 0), w + QPointF(6, 0));
+    p.drawLine(w - QPointF(0, 6), w + QPointF(0, 6));
   }
 
   if (!legend_.isEmpty()) {
@@ -229,9 +375,9 @@ void CameraView::paintEvent(QPaintEvent*) {
 
   p.setPen(selected_ ? QColor(255, 200, 60) : QColor(90, 90, 90));
   p.drawRect(rect().adjusted(0, 0, -1, -1));
-  p.setPen(Qt::white);
-  QString label = name_;
-  if (armed_ >= 0) label += QStringLiteral("  \u2022  ") + QCoreApplication::translate("joints", jointLabel(armed_).data());
+  p.setPen(problem_.isEmpty() ? QColor(Qt::white) : QColor(255, 190, 90));
+  QString label = problem_.isEmpty() ? name_ : tr("%1 (no image)").arg(name_);
+  if (armed_ >= 0) label += QStringLiteral("  \u2022  ") + jointText(armed_);
   p.drawText(QRectF(6, 4, width() - 12, 20), Qt::AlignLeft | Qt::AlignVCenter, label);
 }
 
@@ -252,6 +398,39 @@ int CameraView::jointNear(QPointF widgetPoint) const {
   return best;
 }
 
+int CameraView::proposalNear(QPointF widgetPoint) const {
+  int best = -1;
+  double bestD = kPickRadiusPx;
+  for (const JointProposal& prop : proposals_) {
+    const QPointF d = imageToWidget({prop.pixel.x(), prop.pixel.y()}) - widgetPoint;
+    if (const double dist = std::hypot(d.x(), d.y()); dist <= bestD) {
+      bestD = dist;
+      best = prop.joint;
+    }
+  }
+  return best;
+}
+
+void CameraView::updateHover(QPointF widgetPoint) {
+  const int joint = jointNear(widgetPoint);
+  const int proposal = joint >= 0 ? -1 : proposalNear(widgetPoint);
+  if (joint != hoveredJoint_ || proposal != hoveredProposal_) {
+    hoveredJoint_ = joint;
+    hoveredProposal_ = proposal;
+    update();
+  }
+}
+
+void CameraView::flushPendingClick() {
+  pendingTimer_.stop();
+  if (pendingView() == this) pendingView() = nullptr;
+  if (!pendingClick_) return;
+  const PendingClick click = *pendingClick_;
+  pendingClick_.reset();
+  update();
+  emit jointPlaced(camera_, click.joint, click.pixel);
+}
+
 void CameraView::wheelEvent(QWheelEvent* event) {
   const double factor = std::pow(1.2, event->angleDelta().y() / 120.0);
   const QPointF anchor = event->position();
@@ -263,8 +442,30 @@ void CameraView::wheelEvent(QWheelEvent* event) {
   event->accept();
 }
 
+void CameraView::enterEvent(QEnterEvent* event) {
+  emit hovered(camera_);
+  QWidget::enterEvent(event);
+}
+
+void CameraView::leaveEvent(QEvent* event) {
+  hoveredJoint_ = hoveredProposal_ = -1;
+  update();
+  QWidget::leaveEvent(event);
+}
+
 void CameraView::mousePressEvent(QMouseEvent* event) {
-  lastMouse_ = event->position().toPoint();
+  const QPoint pos = event->position().toPoint();
+  // The second press of a double click comes before the double-click event: wait for it.
+  if (pendingClick_ && event->button() == Qt::LeftButton && pendingTimer_.isActive() &&
+      (pos - pendingClick_->at).manhattanLength() <= QGuiApplication::styleHints()->mouseDoubleClickDistance()) {
+    secondPress_ = true;
+    button_ = Qt::NoButton;
+    event->accept();
+    return;
+  }
+  // A press elsewhere (or here, too late for a double click) reports a waiting click first.
+  if (CameraView* waiting = pendingView()) waiting->flushPendingClick();
+  lastMouse_ = pressAt_ = pos;
   button_ = event->button();
   emit activated(camera_);
   if (button_ == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier)) {
@@ -278,6 +479,7 @@ void CameraView::mousePressEvent(QMouseEvent* event) {
   }
   if (button_ == Qt::LeftButton) {
     dragJoint_ = jointNear(event->position());
+    dragging_ = false;
     if (dragJoint_ >= 0) {
       const auto& ja = annotation_->joints[static_cast<std::size_t>(dragJoint_)];
       dragFrom_ = QPointF(ja.x, ja.y);
@@ -288,48 +490,68 @@ void CameraView::mousePressEvent(QMouseEvent* event) {
 
 void CameraView::mouseMoveEvent(QMouseEvent* event) {
   const QPoint pos = event->position().toPoint();
+  emit hovered(camera_);
   if (button_ == Qt::RightButton || button_ == Qt::MiddleButton) {
     offset_ += pos - lastMouse_;
     fitted_ = false;
     update();
   } else if (button_ == Qt::LeftButton && dragJoint_ >= 0 && annotation_) {
-    const QPointF px = widgetToImage(event->position());
-    auto& ja = annotation_->joints[static_cast<std::size_t>(dragJoint_)];
-    ja.x = px.x();
-    ja.y = px.y();
-    update();
-  } else if (button_ == Qt::NoButton) {
-    const int j = jointNear(event->position());
-    if (j >= 0) {
-      QToolTip::showText(event->globalPosition().toPoint(), QCoreApplication::translate("joints", jointLabel(j).data()), this);
-    } else {
-      QToolTip::hideText();
+    // A drag starts beyond the platform's drag distance: a click on a joint is still a click.
+    if (!dragging_ && (pos - pressAt_).manhattanLength() >= QApplication::startDragDistance()) dragging_ = true;
+    if (dragging_) {
+      const QPointF px = widgetToImage(event->position());
+      auto& ja = annotation_->joints[static_cast<std::size_t>(dragJoint_)];
+      ja.x = px.x();
+      ja.y = px.y();
+      update();
     }
+  } else if (button_ == Qt::NoButton) {
+    updateHover(event->position());
   }
   lastMouse_ = pos;
   event->accept();
 }
 
 void CameraView::mouseReleaseEvent(QMouseEvent* event) {
+  if (secondPress_) {
+    // No double click followed: the first click counts, and this one is a click of its own.
+    secondPress_ = false;
+    flushPendingClick();
+    button_ = Qt::LeftButton;
+    dragJoint_ = -1;
+  }
   if (button_ == Qt::LeftButton && event->button() == Qt::LeftButton) {
     const QPointF px = widgetToImage(event->position());
-    if (dragJoint_ >= 0) {
-      if (px != dragFrom_) emit jointMoved(camera_, dragJoint_, dragFrom_, px);
+    if (dragging_) {
+      dragging_ = false;
+      emit jointMoved(camera_, dragJoint_, dragFrom_, px);
     } else if (armed_ >= 0) {
-      emit jointPlaced(camera_, armed_, px);
+      pendingClick_ = PendingClick{armed_, px, event->position().toPoint()};
+      pendingView() = this;
+      watchPresses();
+      pendingTimer_.start(QGuiApplication::styleHints()->mouseDoubleClickInterval());
+      update();
     }
   }
   dragJoint_ = -1;
+  dragging_ = false;
   button_ = Qt::NoButton;
   event->accept();
 }
 
 void CameraView::mouseDoubleClickEvent(QMouseEvent* event) {
+  // The first click of the pair placed nothing yet; the pair only enlarges.
+  pendingTimer_.stop();
+  pendingClick_.reset();
+  secondPress_ = false;
+  if (pendingView() == this) pendingView() = nullptr;
+  button_ = Qt::NoButton;
   if (event->button() == Qt::LeftButton) {
     emit enlargeRequested(camera_);
   } else {
     fit();
   }
+  update();
   event->accept();
 }
 

@@ -1,7 +1,9 @@
 #pragma once
-// One camera's image with switchable overlays (skeletons of several kinds, annotated joints,
-// reprojection proposals). Zoom with the wheel, pan with the right or middle button, fit on
-// double click. A left click places the armed joint, a left drag moves a placed one.
+// One camera's image with switchable overlays (skeletons of several kinds, the annotation being
+// edited, proposals). Zoom with the wheel, pan with the right or middle button, a double click
+// enlarges the view (and never places anything). A left click reports the armed joint's pixel
+// once it cannot be the start of a double click; a left drag moves a placed joint. The view only
+// reports: what a click does is the annotation tool's rule.
 
 #include <optional>
 #include <vector>
@@ -9,8 +11,10 @@
 #include <QColor>
 #include <QImage>
 #include <QString>
+#include <QTimer>
 #include <QWidget>
 
+#include "annotation/joint_proposals.hpp"
 #include "dataset/annotations.hpp"
 #include "skeleton/skeleton.hpp"
 
@@ -29,14 +33,11 @@ struct OverlaySkeleton {
   // drawn as crosses, the others as discs ringed in white (shape, not colour, so the identity
   // colour stays readable).
   std::optional<PerJoint<bool>> jointFar;
+  int source = -1;  // Fused: the fused person's index in its frame-set record
 };
 
-// A proposed joint position from triangulation of the other views.
-struct JointProposal {
-  int joint = 0;
-  QPointF pixel;
-  double errorPx = 0.0;  // mean reprojection error in the views that were marked
-};
+// The joint's initials as drawn beside it ("H", "RW", ...), translated.
+QString jointInitials(int joint);
 
 class CameraView : public QWidget {
   Q_OBJECT
@@ -48,32 +49,47 @@ public:
   QSize imageSize() const { return imageSize_; }
   void setImage(const QImage& image);
   const QImage& image() const { return image_; }
+  // Why the image cannot be shown (missing, unreadable); drawn as a placeholder. Empty: none.
+  void setImageProblem(const QString& problem);
+  const QString& imageProblem() const { return problem_; }
 
   void setOverlays(std::vector<OverlaySkeleton> overlays);
   const std::vector<OverlaySkeleton>& overlays() const { return overlays_; }
   void setOverlayVisible(OverlayKind kind, bool visible);
   bool overlayVisible(OverlayKind kind) const { return visible_[static_cast<int>(kind)]; }
-  // The editable annotation of the current person in this view (drawn on top, draggable).
+  // The editable annotation of the current person in this view (drawn on top, draggable): right
+  // joints solid, left joints hollow, bones of the left side lighter.
   void setAnnotation(const std::optional<PersonAnnotation>& annotation, QColor color);
+  // The proposals in this view (their camera field is ignored).
   void setProposals(std::vector<JointProposal> proposals);
-  void setArmedJoint(int joint) { armed_ = joint; }
+  const std::vector<JointProposal>& proposals() const { return proposals_; }
+  void setArmedJoint(int joint);
+  void setShowInitials(bool always);
   void setSelected(bool selected);
   // A line explaining the overlay's marks, drawn in the bottom left corner (empty: none).
   void setLegend(const QString& legend);
   // The detection (overlay index) picked with Shift+click, drawn highlighted; -1 for none.
   int pickedOverlay() const { return picked_; }
   void clearPickedOverlay();
+  // Under the mouse: a joint of the annotation, or a proposal's joint; -1 for none.
+  int hoveredJoint() const { return hoveredJoint_; }
+  int hoveredProposal() const { return hoveredProposal_; }
 
   // Image pixel (0-based, pixel centres at integers) <-> widget coordinates.
   QPointF imageToWidget(QPointF pixel) const;
   QPointF widgetToImage(QPointF point) const;
   void fit();
   double zoom() const { return scale_; }
+  // A click waiting to tell whether a second one makes it a double click; reported now.
+  void flushPendingClick();
+  bool hasPendingClick() const { return pendingClick_.has_value(); }
 
 signals:
   void jointPlaced(int camera, int joint, QPointF pixel);
   void jointMoved(int camera, int joint, QPointF from, QPointF to);
   void activated(int camera);
+  // The mouse entered the view or moved in it: keys now act here.
+  void hovered(int camera);
   void enlargeRequested(int camera);
   // Shift+click near a joint of a shown detection, candidate or fused skeleton.
   void detectionPicked(int camera, const Skeleton2D& skeleton);
@@ -86,18 +102,26 @@ protected:
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
   void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void enterEvent(QEnterEvent* event) override;
+  void leaveEvent(QEvent* event) override;
 
 private:
   void drawSkeleton(QPainter& p, const Skeleton2D& s, const QColor& color, bool dashed,
                     const std::optional<PerJoint<QColor>>& jointColors, double radius,
                     const std::optional<PerJoint<bool>>& jointFar = std::nullopt) const;
+  void drawAnnotation(QPainter& p) const;
+  void drawProposals(QPainter& p) const;
+  void drawPlaceholder(QPainter& p, const QRectF& target) const;
   int jointNear(QPointF widgetPoint) const;
+  int proposalNear(QPointF widgetPoint) const;
   int overlayNear(QPointF widgetPoint) const;
+  void updateHover(QPointF widgetPoint);
   QSize contentSize() const;
 
   int camera_;
   QString name_;
   QImage image_;
+  QString problem_;
   QSize imageSize_{640, 480};
   std::vector<OverlaySkeleton> overlays_;
   bool visible_[static_cast<int>(OverlayKind::Count)] = {true, true, false, true};
@@ -107,14 +131,28 @@ private:
   QString legend_;
   int armed_ = -1;
   int picked_ = -1;
+  int hoveredJoint_ = -1;
+  int hoveredProposal_ = -1;
+  bool initials_ = false;
   bool selected_ = false;
   bool fitted_ = true;
   double scale_ = 1.0;
   QPointF offset_;  // widget position of image pixel (-0.5, -0.5)
   QPoint lastMouse_;
+  QPoint pressAt_;
   Qt::MouseButton button_ = Qt::NoButton;
   int dragJoint_ = -1;
+  bool dragging_ = false;
   QPointF dragFrom_;
+  // A click on the image waits for the double-click interval: a second click enlarges instead.
+  struct PendingClick {
+    int joint;
+    QPointF pixel;
+    QPoint at;  // widget position
+  };
+  bool secondPress_ = false;  // a press that may turn into a double click
+  std::optional<PendingClick> pendingClick_;
+  QTimer pendingTimer_;
 };
 
 }  // namespace mvreid

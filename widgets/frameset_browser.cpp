@@ -1,5 +1,6 @@
 #include "frameset_browser.hpp"
 
+#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -15,8 +16,11 @@ FrameSetBrowser::FrameSetBrowser(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   filter_ = new QLineEdit(this);
-  filter_->setPlaceholderText(tr("Filter (index, state: annotated, fused, matched)"));
+  filter_->setPlaceholderText(tr("Filter (index, state: annotated, partly annotated, fused, matched)"));
   filter_->setClearButtonEnabled(true);
+  incomplete_ = new QCheckBox(tr("Incomplete only"), this);
+  incomplete_->setObjectName("incompleteOnly");
+  incomplete_->setToolTip(tr("Only the frame-sets where someone is not annotated in every view yet (N goes to the next one)"));
   table_ = new QTableWidget(this);
   table_->setColumnCount(3);
   table_->setHorizontalHeaderLabels({tr("Frame-set"), tr("Time (s)"), tr("State")});
@@ -46,6 +50,7 @@ FrameSetBrowser::FrameSetBrowser(QWidget* parent) : QWidget(parent) {
   top->addWidget(play_);
   top->addWidget(rate_);
   top->addWidget(filter_, 1);
+  top->addWidget(incomplete_);
   layout->addLayout(top);
   layout->addWidget(table_);
   connect(play_, &QToolButton::toggled, this, &FrameSetBrowser::setPlaying);
@@ -55,6 +60,7 @@ FrameSetBrowser::FrameSetBrowser(QWidget* parent) : QWidget(parent) {
     if (!step(1)) setPlaying(false);
   });
   connect(filter_, &QLineEdit::textChanged, this, &FrameSetBrowser::applyFilter);
+  connect(incomplete_, &QCheckBox::toggled, this, &FrameSetBrowser::applyFilter);
   connect(table_, &QTableWidget::currentCellChanged, this, [this](int row, int, int previous, int) {
     if (row != previous && row >= 0) emit currentFrameSetChanged(table_->item(row, 0)->data(Qt::UserRole).toInt());
   });
@@ -83,7 +89,15 @@ void FrameSetBrowser::setStates(const std::map<int, FrameSetState>& states) {
     const int index = table_->item(r, 0)->data(Qt::UserRole).toInt();
     QStringList parts;
     if (auto it = states_.find(index); it != states_.end()) {
-      if (it->second.annotatedViews > 0) parts << tr("annotated (%n view(s))", nullptr, it->second.annotatedViews);
+      const FrameSetProgress& a = it->second.annotation;
+      if (a.persons > 0) {
+        parts << tr("%1/%2 views, %n person(s), %3/%4 joints", nullptr, a.persons)
+                     .arg(a.annotatedViews)
+                     .arg(a.views)
+                     .arg(a.joints)
+                     .arg(a.expectedJoints);
+        parts << (a.complete() ? tr("annotated") : tr("partly annotated"));
+      }
       if (it->second.fused) parts << tr("fused");
       if (it->second.matched) parts << tr("matched");
     }
@@ -95,7 +109,11 @@ void FrameSetBrowser::setStates(const std::map<int, FrameSetState>& states) {
 void FrameSetBrowser::applyFilter() {
   const QString f = filter_->text().trimmed();
   for (int r = 0; r < table_->rowCount(); ++r) {
-    const bool show = f.isEmpty() || table_->item(r, 0)->text() == f || table_->item(r, 2)->text().contains(f, Qt::CaseInsensitive);
+    bool show = f.isEmpty() || table_->item(r, 0)->text() == f || table_->item(r, 2)->text().contains(f, Qt::CaseInsensitive);
+    if (incomplete_->isChecked()) {
+      const auto it = states_.find(table_->item(r, 0)->data(Qt::UserRole).toInt());
+      show = show && (it == states_.end() || !it->second.annotation.complete());
+    }
     table_->setRowHidden(r, !show);
   }
 }

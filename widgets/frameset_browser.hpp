@@ -1,7 +1,8 @@
 #pragma once
-// The dataset's frame-sets with timestamps and their state (annotated, fused, matched), a text
-// filter and multi-selection. Page Up/Down and the arrow keys move the current frame-set; Play
-// steps through the visible frame-sets at a chosen rate (the list scrolls along).
+// The dataset's frame-sets with timestamps and their state (how far annotated, fused, matched),
+// a text filter, an "incomplete only" filter and multi-selection. Page Up/Down and the arrow
+// keys move the current frame-set; Play steps through the visible frame-sets at a chosen rate
+// (the list scrolls along).
 
 #include <map>
 #include <set>
@@ -9,9 +10,11 @@
 
 #include <QWidget>
 
+#include "annotation/annotation_progress.hpp"
 #include "dataset/dataset.hpp"
 
 class QDoubleSpinBox;
+class QCheckBox;
 class QLineEdit;
 class QTableWidget;
 class QTimer;
@@ -20,7 +23,7 @@ class QToolButton;
 namespace mvreid {
 
 struct FrameSetState {
-  int annotatedViews = 0;
+  FrameSetProgress annotation;
   bool fused = false;
   bool matched = false;
 };
@@ -56,6 +59,7 @@ private:
 
   const Dataset* dataset_ = nullptr;
   QLineEdit* filter_;
+  QCheckBox* incomplete_;
   QTableWidget* table_;
   QToolButton* play_;
   QDoubleSpinBox* rate_;

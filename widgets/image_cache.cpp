@@ -1,8 +1,12 @@
 #include "image_cache.hpp"
 
-#include <QImageReader>
+#include <QCoreApplication>
 #include <QMetaObject>
 #include <QPointer>
+
+#include <opencv2/imgproc.hpp>
+
+#include "util/image_file.hpp"
 
 namespace mvreid {
 
@@ -42,22 +46,30 @@ void ImageCache::schedule(const QString& path) {
   pending_.insert(path);
   QPointer<ImageCache> self(this);
   pool_.start([self, path] {
-    QImageReader reader(path);
-    QImage image = reader.read();
-    if (!image.isNull()) image = image.convertToFormat(QImage::Format_RGB32);
+    QImage image;
+    QString error;
+    try {
+      ImageReadOptions options;
+      options.allowGrey = true;  // shown as they are; the detector checks for itself
+      const cv::Mat bgr = readColourImage(path.toStdString(), options);
+      image = QImage(bgr.data, bgr.cols, bgr.rows, static_cast<qsizetype>(bgr.step), QImage::Format_BGR888)
+                  .convertToFormat(QImage::Format_RGB32);
+    } catch (const std::exception& e) {
+      error = QString::fromStdString(e.what());
+    }
     if (!self) return;
-    QMetaObject::invokeMethod(self, [self, path, image] {
-      if (self) self->store(path, image);
+    QMetaObject::invokeMethod(self, [self, path, image, error] {
+      if (self) self->store(path, image, error);
     }, Qt::QueuedConnection);
   });
 }
 
-void ImageCache::store(const QString& path, const QImage& image) {
+void ImageCache::store(const QString& path, const QImage& image, const QString& error) {
   pending_.remove(path);
   if (!image.isNull()) {
     cache_.insert(path, new QImage(image), static_cast<qsizetype>(std::max<qint64>(1, image.sizeInBytes() >> 10)));
   }
-  emit imageReady(path, image);
+  emit imageReady(path, image, error);
 }
 
 }  // namespace mvreid

@@ -1,6 +1,8 @@
 #pragma once
 // Decodes dataset images on worker threads and keeps the most recent ones, so moving between
-// frame-sets stays fluid. Results arrive through a queued signal on the GUI thread.
+// frame-sets stays fluid. Results arrive through a queued signal on the GUI thread. Decoding is
+// core's (readColourImage): a missing, truncated or unreadable file comes back as a null image
+// with the reason, never as a silently grey picture.
 
 #include <QCache>
 #include <QImage>
@@ -27,11 +29,12 @@ public:
   void waitForIdle();
 
 signals:
-  void imageReady(const QString& path, const QImage& image);
+  // `error` says why `image` is null (empty when it is not).
+  void imageReady(const QString& path, const QImage& image, const QString& error);
 
 private:
   void schedule(const QString& path);
-  void store(const QString& path, const QImage& image);
+  void store(const QString& path, const QImage& image, const QString& error);
 
   QCache<QString, QImage> cache_;
   QSet<QString> pending_;

@@ -4,9 +4,7 @@
 #include <filesystem>
 
 #include <QApplication>
-#include <QCheckBox>
 #include <QCloseEvent>
-#include <QComboBox>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -15,17 +13,14 @@
 #include <QHBoxLayout>
 #include <QKeySequence>
 #include <QLabel>
-#include <QListWidget>
-#include <QPushButton>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabBar>
 #include <QTimer>
 #include <QTextBrowser>
-#include <QUndoStack>
-#include <QUndoView>
 #include <QVBoxLayout>
 #include <opencv2/core/version.hpp>
 #include <pcl/pcl_config.h>
@@ -33,6 +28,8 @@
 
 #include "calibration/calibration_io.hpp"
 #include "geometry/projection.hpp"
+#include "widgets/annotation_history_view.hpp"
+#include "widgets/annotation_panel.hpp"
 #include "widgets/annotation_session.hpp"
 #include "widgets/candidate_source.hpp"
 #include "widgets/frameset_browser.hpp"
@@ -69,7 +66,8 @@ constexpr double kDetectionRadiusPx = 30.0;  // §4.2.1's R
     QT_TRANSLATE_NOOP("joints", "Left knee"),      QT_TRANSLATE_NOOP("joints", "Left ankle"),
 };
 
-enum EditAction { ClearJoint, ToggleVisibility, SwapLeftRight, AcceptProposal };
+// The keys that act on the view under the mouse.
+enum ViewKey { ClearJoint, ToggleVisibility, SwapLeftRight, AcceptProposal, AcceptViewProposals };
 
 }  // namespace
 
@@ -87,6 +85,19 @@ MainWindow::MainWindow(QWidget* parent, bool restoreLayout) : QMainWindow(parent
   connect(session_, &AnnotationSession::changed, this, [this](int fs) {
     if (fs == frameset_) refreshOverlays();
     refreshStates();
+  });
+  connect(session_, &AnnotationSession::located, this, &MainWindow::followTool);
+  connect(session_, &AnnotationSession::personsChanged, this, &MainWindow::refreshOverlays);
+  connect(session_, &AnnotationSession::stateChanged, this, [this] {
+    for (auto* v : views_) {
+      v->setArmedJoint(dataset_ ? session_->tool().armedJoint() : -1);
+      if (!session_->tool().picked()) v->clearPickedOverlay();
+    }
+    if (undoAction_) {
+      undoAction_->setEnabled(session_->tool().history().canUndo());
+      redoAction_->setEnabled(session_->tool().history().canRedo());
+    }
+    refreshStatus();
   });
   connect(session_, &AnnotationSession::saved, this,
           [this](const QString& path) { statusBar()->showMessage(tr("Saved %1").arg(path), 2000); });
@@ -223,50 +234,15 @@ void MainWindow::createDocks() {
   connect(scene_, &SceneView::cameraClicked, this, &MainWindow::setCurrentCamera);
   addDock("scene", tr("3D scene"), scene_, Qt::RightDockWidgetArea);
 
-  auto* annot = new QWidget(this);
-  annot->setObjectName("annotation");
-  auto* al = new QVBoxLayout(annot);
-  personBox_ = new QComboBox(annot);
-  personBox_->setToolTip(tr("Person identity being annotated"));
-  connect(personBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
-    if (i >= 0) setCurrentPerson(personBox_->itemData(i).toString().toStdString());
-  });
-  sequenceBox_ = new QCheckBox(tr("Sequence mode (arm the next joint after placing)"), annot);
-  sequenceBox_->setChecked(sequence_);
-  connect(sequenceBox_, &QCheckBox::toggled, this, &MainWindow::setSequenceMode);
-  jointList_ = new QListWidget(annot);
-  jointList_->setObjectName("jointList");
-  for (int j = 0; j < kJointCount; ++j) {
-    jointList_->addItem(QCoreApplication::translate("joints", jointLabel(j).data()));
-  }
-  connect(jointList_, &QListWidget::currentRowChanged, this, [this](int row) {
-    if (row >= 0 && row != armed_) armJoint(row);
-  });
-  al->addWidget(new QLabel(tr("Person"), annot));
-  al->addWidget(personBox_);
-  al->addWidget(sequenceBox_);
-  al->addWidget(new QLabel(tr("Joint"), annot));
-  al->addWidget(jointList_);
-  auto* assignRow = new QHBoxLayout();
-  assignBox_ = new QComboBox(annot);
-  assignBox_->setObjectName("assignIdentity");
-  assignBox_->setToolTip(tr("Identity to give the current person's annotation"));
-  auto* assign = new QPushButton(tr("Assign identity"), annot);
-  assign->setObjectName("assignButton");
-  assign->setToolTip(tr("Give the current annotation the chosen identity (I)"));
-  assignAllViews_ = new QCheckBox(tr("in every view"), annot);
-  assignAllViews_->setToolTip(tr("Assign in every view of the frame-set, not only the current one"));
-  connect(assign, &QPushButton::clicked, this, [this] {
-    QString error;
-    if (!assignIdentity(assignBox_->currentData().toString().toStdString(), assignAllViews_->isChecked(), &error))
-      statusBar()->showMessage(error, 5000);
-  });
-  assignRow->addWidget(assignBox_, 1);
-  assignRow->addWidget(assign);
-  al->addWidget(new QLabel(tr("Identity"), annot));
-  al->addLayout(assignRow);
-  al->addWidget(assignAllViews_);
-  addDock("annotation", tr("Annotation"), annot, Qt::LeftDockWidgetArea);
+  annotationPanel_ = new AnnotationPanel(session_, this);
+  annotationPanel_->setObjectName("annotation");
+  connect(annotationPanel_, &AnnotationPanel::message, this, [this](const QString& m) { statusBar()->showMessage(m, 5000); });
+  // Scrolled rather than squeezed when the dock is short.
+  auto* annotationScroll = new QScrollArea(this);
+  annotationScroll->setWidget(annotationPanel_);
+  annotationScroll->setWidgetResizable(true);
+  annotationScroll->setFrameShape(QFrame::NoFrame);
+  addDock("annotation", tr("Annotation"), annotationScroll, Qt::LeftDockWidgetArea);
 
   fusion_ = new FusionPanel(this);
   fusion_->setObjectName("fusion");
@@ -297,9 +273,9 @@ void MainWindow::createDocks() {
   matching_->setRuns(runs_);
   addDock("matching", tr("Matching"), matching_, Qt::RightDockWidgetArea);
 
-  undoView_ = new QUndoView(session_->undoStack(), this);
-  undoView_->setObjectName("history");
-  addDock("history", tr("History"), undoView_, Qt::RightDockWidgetArea);
+  historyView_ = new AnnotationHistoryView(session_, this);
+  historyView_->setObjectName("history");
+  addDock("history", tr("History"), historyView_, Qt::RightDockWidgetArea);
   arrangeDocks();
 }
 
@@ -388,42 +364,48 @@ void MainWindow::createActions() {
   connect(quit, &QAction::triggered, this, &QWidget::close);
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  QAction* undo = session_->undoStack()->createUndoAction(this, tr("&Undo"));
-  undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = session_->undoStack()->createRedoAction(this, tr("&Redo"));
-  redo->setShortcut(QKeySequence::Redo);
-  edit->addAction(undo);
-  edit->addAction(redo);
+  undoAction_ = edit->addAction(tr("&Undo"));
+  undoAction_->setShortcut(QKeySequence::Undo);
+  undoAction_->setToolTip(tr("Undo the last edit and go to where it was made"));
+  connect(undoAction_, &QAction::triggered, this, [this] {
+    flushClicks();
+    if (const AnnotationEdit* e = session_->undo()) statusBar()->showMessage(tr("Undone: %1").arg(session_->describe(*e)), 5000);
+  });
+  redoAction_ = edit->addAction(tr("&Redo"));
+  redoAction_->setShortcuts({QKeySequence(Qt::CTRL | Qt::Key_Y), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)});
+  connect(redoAction_, &QAction::triggered, this, [this] {
+    flushClicks();
+    if (const AnnotationEdit* e = session_->redo()) statusBar()->showMessage(tr("Redone: %1").arg(session_->describe(*e)), 5000);
+  });
+  undoAction_->setEnabled(false);
+  redoAction_->setEnabled(false);
   edit->addSeparator();
-  auto addEdit = [this, edit](const QString& text, const QKeySequence& key, int action) {
+  auto addEdit = [this, edit](const QString& text, const QKeySequence& key, const std::function<void()>& f) {
     QAction* a = edit->addAction(text);
     a->setShortcut(key);
     a->setShortcutContext(Qt::WindowShortcut);
-    connect(a, &QAction::triggered, this, [this, action] { editCurrentJoint(action); });
+    connect(a, &QAction::triggered, this, [this, f] {
+      flushClicks();
+      f();
+    });
     addAction(a);
     return a;
   };
-  addEdit(tr("&Delete joint"), QKeySequence(Qt::Key_Delete), ClearJoint);
-  addEdit(tr("Toggle &visible/occluded"), QKeySequence(Qt::Key_V), ToggleVisibility);
-  addEdit(tr("Swap &left and right"), QKeySequence(Qt::Key_M), SwapLeftRight);
-  addEdit(tr("&Accept proposed joint"), QKeySequence(Qt::Key_A), AcceptProposal);
-  QAction* assignAct = edit->addAction(tr("Assign &identity"));
-  assignAct->setShortcut(QKeySequence(Qt::Key_I));
-  assignAct->setShortcutContext(Qt::WindowShortcut);
-  connect(assignAct, &QAction::triggered, this, [this] {
-    QString error;
-    if (!assignIdentity(assignBox_->currentData().toString().toStdString(), assignAllViews_->isChecked(), &error))
-      statusBar()->showMessage(error, 5000);
+  addEdit(tr("&Delete joint"), QKeySequence(Qt::Key_Delete), [this] { editCurrentJoint(ClearJoint); });
+  addEdit(tr("Toggle &visible/occluded"), QKeySequence(Qt::Key_V), [this] { editCurrentJoint(ToggleVisibility); });
+  addEdit(tr("Swap &left and right"), QKeySequence(Qt::Key_M), [this] { editCurrentJoint(SwapLeftRight); });
+  addEdit(tr("&Accept proposed joint"), QKeySequence(Qt::Key_A), [this] { editCurrentJoint(AcceptProposal); });
+  addEdit(tr("Accept proposals in this &view"), QKeySequence(Qt::CTRL | Qt::Key_A), [this] { editCurrentJoint(AcceptViewProposals); });
+  addEdit(tr("Accept proposals in &every view"), QKeySequence(Qt::SHIFT | Qt::Key_A), [this] {
+    const ToolResult r = session_->run([](AnnotationTool& t) { return t.acceptAllProposals(); });
+    showResult(r, tr("Accepted %n proposed joint(s) in every view", nullptr, r.count));
   });
-  addAction(assignAct);
-  QAction* copyPrev = edit->addAction(tr("&Copy from previous frame-set"));
-  copyPrev->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C));
-  connect(copyPrev, &QAction::triggered, this, [this] {
-    if (!dataset_) return;
-    const auto pos = dataset_->frameSetPosition(frameset_);
-    if (!pos || *pos == 0) return;
-    const int n = session_->copyFromFrameSet(dataset_->framesets[*pos - 1].index, frameset_);
-    statusBar()->showMessage(tr("Copied %n annotation(s)", nullptr, n), 3000);
+  edit->addSeparator();
+  addEdit(tr("Add &person"), QKeySequence(Qt::Key_P), [this] { annotationPanel_->addPerson(); });
+  addEdit(tr("Assign &identity"), QKeySequence(Qt::Key_I), [this] { annotationPanel_->assignChosenIdentity(); });
+  addEdit(tr("&Copy from previous frame-set"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C), [this] {
+    const ToolResult r = session_->run([](AnnotationTool& t) { return t.copyPrevious(); });
+    showResult(r, tr("Copied %n joint(s) from the previous frame-set", nullptr, r.count));
   });
 
   viewMenu_ = menuBar()->addMenu(tr("&View"));
@@ -464,13 +446,29 @@ void MainWindow::createActions() {
   viewMenu_->addSeparator();
   QAction* maximise = viewMenu_->addAction(tr("Ma&ximise the current view"));
   maximise->setShortcut(QKeySequence(Qt::Key_Z));
-  connect(maximise, &QAction::triggered, this, [this] { viewsPanel_->toggleMaximised(camera_); });
+  connect(maximise, &QAction::triggered, this, [this] { viewsPanel_->toggleMaximised(session_->tool().camera()); });
   viewsOnlyAction_ = viewMenu_->addAction(tr("&Views only"));
   viewsOnlyAction_->setCheckable(true);
   viewsOnlyAction_->setShortcut(QKeySequence(Qt::Key_F11));
   connect(viewsOnlyAction_, &QAction::toggled, this, &MainWindow::setViewsOnly);
   QAction* resetLay = viewMenu_->addAction(tr("Reset &layout"));
   connect(resetLay, &QAction::triggered, this, &MainWindow::resetLayout);
+  QAction* incomplete = viewMenu_->addAction(tr("Next &incomplete frame-set"));
+  incomplete->setShortcut(QKeySequence(Qt::Key_N));
+  connect(incomplete, &QAction::triggered, this, [this] {
+    if (const auto next = session_->tool().nextIncomplete(frameset_)) {
+      setCurrentFrameSet(*next);
+    } else {
+      statusBar()->showMessage(tr("Every other frame-set is complete"), 3000);
+    }
+  });
+  initialsAction_ = viewMenu_->addAction(tr("Joint &initials"));
+  initialsAction_->setCheckable(true);
+  initialsAction_->setShortcut(QKeySequence(Qt::Key_J));
+  initialsAction_->setToolTip(tr("Write each annotated joint's initials beside it (always shown under the mouse)"));
+  connect(initialsAction_, &QAction::toggled, this, [this](bool on) {
+    for (auto* v : views_) v->setShowInitials(on);
+  });
 
   QMenu* run = menuBar()->addMenu(tr("&Run"));
   run->setObjectName("runMenu");
@@ -511,18 +509,25 @@ void MainWindow::showShortcuts() {
   const QString text = tr("<table>"
                           "<tr><td><b>Page Down, Right</b></td><td>next frame-set</td></tr>"
                           "<tr><td><b>Page Up, Left</b></td><td>previous frame-set</td></tr>"
-                          "<tr><td><b>Click</b></td><td>place the armed joint</td></tr>"
-                          "<tr><td><b>Drag</b></td><td>move a joint</td></tr>"
-                          "<tr><td><b>Delete</b></td><td>clear the armed joint in the current view</td></tr>"
+                          "<tr><td><b>N</b></td><td>next incomplete frame-set</td></tr>"
+                          "<tr><td><b>P</b></td><td>add a person (from the picked detection, if any)</td></tr>"
+                          "<tr><td><b>Click</b></td><td>place the armed joint (on the image only)</td></tr>"
+                          "<tr><td><b>Drag</b></td><td>move a joint (kept on the image)</td></tr>"
+                          "<tr><td colspan=2>Keys act on the view under the mouse and on the joint under it, else the armed one:</td></tr>"
+                          "<tr><td><b>Delete</b></td><td>clear the joint</td></tr>"
                           "<tr><td><b>V</b></td><td>toggle visible/occluded</td></tr>"
                           "<tr><td><b>M</b></td><td>swap left and right</td></tr>"
-                          "<tr><td><b>A</b></td><td>accept the proposed joint in the other views</td></tr>"
+                          "<tr><td><b>A</b></td><td>accept the proposal (under the mouse, else the armed joint's)</td></tr>"
+                          "<tr><td><b>Ctrl+A</b></td><td>accept the person's proposals in this view</td></tr>"
+                          "<tr><td><b>Shift+A</b></td><td>accept the person's proposals in every view</td></tr>"
+                          "<tr><td><b>Ctrl+Shift+C</b></td><td>copy the previous frame-set's joints where they are missing</td></tr>"
                           "<tr><td><b>I</b></td><td>assign the chosen identity to the current annotation</td></tr>"
                           "<tr><td><b>Shift+click</b></td><td>pick a detection (then I makes it an annotation)</td></tr>"
-                          "<tr><td><b>Ctrl+Z, Ctrl+Shift+Z</b></td><td>undo, redo</td></tr>"
+                          "<tr><td><b>Ctrl+Z; Ctrl+Y, Ctrl+Shift+Z</b></td><td>undo; redo (both go to where the edit was made)</td></tr>"
+                          "<tr><td><b>J</b></td><td>joint initials always shown</td></tr>"
                           "<tr><td><b>Wheel, right drag</b></td><td>zoom, pan a view</td></tr>"
                           "<tr><td><b>F</b></td><td>fit the views</td></tr>"
-                          "<tr><td><b>Double click</b></td><td>enlarge a view / back to the grid</td></tr>"
+                          "<tr><td><b>Double click</b></td><td>enlarge a view / back to the grid (places nothing)</td></tr>"
                           "<tr><td><b>Home</b></td><td>reset the 3D view</td></tr>"
                           "</table>")
                            .replace(QStringLiteral("</table>"),
@@ -590,7 +595,7 @@ bool MainWindow::openCalibration(const QString& path, const std::vector<std::str
     fusion_->setDataset(nullptr, nullptr);
     matching_->setDataset(nullptr, nullptr);
     comparison_->setAnnotations(nullptr);
-    personBox_->clear();
+    imageProblems_.clear();
     showRig(rig, QFileInfo(path).fileName());
     statusBar()->showMessage(tr("Opened calibration %1").arg(path), 5000);
     return true;
@@ -603,32 +608,31 @@ bool MainWindow::openDataset(const QString& folder, QString* error) {
   try {
     const std::filesystem::path dir(folder.toStdString());
     DatasetLoadOptions options;
-    options.checkImageSizes = false;  // headers are read lazily by the image cache
+    // A missing image is a placeholder with a warning, not a refused dataset; the cache
+    // decodes (and checks) each image when it is shown.
+    options.checkImages = false;
+    options.checkImageSizes = false;
     auto ds = std::make_unique<Dataset>(loadDataset(dir, options));
     Annotations annotations;
     if (std::filesystem::exists(dir / kAnnotationsFileName)) annotations = loadAnnotations(dir / kAnnotationsFileName);
     GroundTruth3D truth;
     if (std::filesystem::exists(dir / kGroundTruthFileName)) truth = loadGroundTruth3D(dir / kGroundTruthFileName);
 
+    // The tool's moves are followed once everything below shows the new dataset.
+    opening_ = true;
+    struct Opened {
+      bool& flag;
+      ~Opened() { flag = false; }
+    } opened{opening_};
     session_->close();
     images_->clear();
     runs_->setDataset(nullptr);  // the old runs go before the old dataset
     dataset_ = std::move(ds);
     truth_ = std::move(truth);
-    session_->open(dataset_.get(), std::move(annotations), dir / kAnnotationsFileName);
-
-    {
-      QSignalBlocker block(personBox_);
-      personBox_->clear();
-      for (const auto& p : dataset_->persons) {
-        personBox_->addItem(QString::fromStdString(p.name.empty() ? p.id : p.name), QString::fromStdString(p.id));
-      }
-      if (personBox_->count() == 0) personBox_->addItem(QStringLiteral("p1"), QStringLiteral("p1"));
-      assignBox_->clear();
-      for (int i = 0; i < personBox_->count(); ++i) assignBox_->addItem(personBox_->itemText(i), personBox_->itemData(i));
-    }
+    imageProblems_.clear();
     candidates_->clear();
-    person_ = personBox_->itemData(0).toString().toStdString();
+    session_->open(dataset_.get(), std::move(annotations), dir / kAnnotationsFileName);
+    markMissingImages();
 
     // The synthetic label goes wherever the dataset is named.
     const QString label = dataset_->isSynthetic() ? QStringLiteral(" (") + QString::fromStdString(dataset_->synthetic) + ')' : QString();
@@ -646,9 +650,13 @@ bool MainWindow::openDataset(const QString& folder, QString* error) {
       setCurrentFrameSet(dataset_->framesets.front().index);
     }
     rememberDataset(QFileInfo(folder).absoluteFilePath());
-    if (skipped.isEmpty()) statusBar()->showMessage(tr("Opened dataset %1").arg(folder + label), 5000);
-    else statusBar()->showMessage(tr("Opened dataset %1; skipped %n run file(s): %2", nullptr, static_cast<int>(skipped.size()))
-                                      .arg(folder + label, skipped.join(QStringLiteral("; "))));
+    QStringList problems;
+    if (!imageProblems_.empty())
+      problems << tr("%n image(s) missing, first: %1", nullptr, static_cast<int>(imageProblems_.size())).arg(imageProblems_.begin()->first);
+    if (!skipped.isEmpty())
+      problems << tr("skipped %n run file(s): %1", nullptr, static_cast<int>(skipped.size())).arg(skipped.join(QStringLiteral("; ")));
+    if (problems.isEmpty()) statusBar()->showMessage(tr("Opened dataset %1").arg(folder + label), 5000);
+    else statusBar()->showMessage(tr("Opened dataset %1; %2").arg(folder + label, problems.join(QStringLiteral("; "))));
     return true;
   } catch (const std::exception& e) {
     return openFailed(e, error);
@@ -684,17 +692,21 @@ void MainWindow::rebuildViews() {
     for (int k = 0; k < static_cast<int>(OverlayKind::Count); ++k) {
       v->setOverlayVisible(static_cast<OverlayKind>(k), overlayActions_[static_cast<std::size_t>(k)]->isChecked());
     }
-    v->setArmedJoint(dataset_ ? armed_ : -1);
+    v->setArmedJoint(dataset_ ? session_->tool().armedJoint() : -1);
+    v->setShowInitials(initialsAction_->isChecked());
     connect(v, &CameraView::jointPlaced, this, &MainWindow::onJointPlaced);
     connect(v, &CameraView::jointMoved, this, &MainWindow::onJointMoved);
     connect(v, &CameraView::detectionPicked, this, &MainWindow::onDetectionPicked);
     connect(v, &CameraView::activated, this, &MainWindow::setCurrentCamera);
     connect(v, &CameraView::enlargeRequested, viewsPanel_, &ViewGrid::toggleMaximised);
+    // Keys act on the view under the mouse.
+    connect(v, &CameraView::hovered, this, &MainWindow::setCurrentCamera);
     views_.push_back(v);
   }
   viewsPanel_->setViews(views_);
-  camera_ = std::min(camera_, std::max(0, n - 1));
-  for (auto* v : views_) v->setSelected(v->cameraIndex() == camera_);
+  const int camera = std::min(session_->tool().camera(), std::max(0, n - 1));
+  session_->update([camera](AnnotationTool& t) { t.setCamera(camera); });
+  for (auto* v : views_) v->setSelected(v->cameraIndex() == camera);
 }
 
 const FrameSetFusionRecord* MainWindow::fusedRecord() const {
@@ -711,8 +723,9 @@ QString MainWindow::imagePathOf(int frameset, std::size_t camera) const {
 
 void MainWindow::setCurrentFrameSet(int index) {
   if (!dataset_ || index == frameset_ || !dataset_->findFrameSet(index)) return;
+  flushClicks();
   frameset_ = index;
-  picked_.reset();
+  session_->update([index](AnnotationTool& t) { t.setFrameSet(index); });
   for (auto* v : views_) v->clearPickedOverlay();
   browser_->setCurrentFrameSet(index);
   refreshFrameSet();
@@ -720,7 +733,10 @@ void MainWindow::setCurrentFrameSet(int index) {
 
 void MainWindow::refreshFrameSet() {
   for (std::size_t c = 0; c < views_.size(); ++c) {
-    views_[c]->setImage(images_->request(imagePathOf(frameset_, c)));
+    const QString path = imagePathOf(frameset_, c);
+    const auto problem = imageProblems_.find(path);
+    views_[c]->setImageProblem(problem == imageProblems_.end() ? QString() : problem->second);
+    views_[c]->setImage(problem == imageProblems_.end() ? images_->request(path) : QImage());
   }
   // Look ahead one frame-set each way.
   if (const auto pos = dataset_->frameSetPosition(frameset_)) {
@@ -757,12 +773,38 @@ void MainWindow::refreshFrameSet() {
   refreshStatus();
 }
 
-void MainWindow::onImageReady(const QString& path, const QImage& image) {
-  for (std::size_t c = 0; c < views_.size(); ++c) {
-    if (imagePathOf(frameset_, c) == path) {
-      views_[c]->setImage(image);
-      if (image.isNull()) statusBar()->showMessage(tr("Cannot read image %1").arg(path));
+void MainWindow::markMissingImages() {
+  // A quick look at every image at open: the views of a missing one are marked at once.
+  std::vector<std::pair<int, std::size_t>> missing;
+  for (const FrameSet& f : dataset_->framesets) {
+    for (std::size_t c = 0; c < dataset_->rig.cameras.size(); ++c) {
+      const std::filesystem::path file = dataset_->imagePath(f, dataset_->rig.cameras[c].id);
+      std::error_code ec;
+      if (std::filesystem::is_regular_file(file, ec)) continue;
+      imageProblems_[QString::fromStdString(file.string())] = tr("image missing: %1").arg(QString::fromStdString(file.string()));
+      missing.emplace_back(f.index, c);
     }
+  }
+  session_->update([&](AnnotationTool& t) {
+    for (const auto& [frameset, camera] : missing) t.setImageUnavailable(frameset, camera, true);
+  });
+}
+
+void MainWindow::onImageReady(const QString& path, const QImage& image, const QString& error) {
+  if (!dataset_) return;
+  if (image.isNull() && !imageProblems_.count(path)) {
+    imageProblems_[path] = error.isEmpty() ? tr("cannot read %1").arg(path) : error;
+    // The tool refuses to place anything on an image nobody can see.
+    for (const FrameSet& f : dataset_->framesets)
+      for (std::size_t c = 0; c < rig_.cameras.size(); ++c)
+        if (imagePathOf(f.index, c) == path) session_->update([&](AnnotationTool& t) { t.setImageUnavailable(f.index, c, true); });
+    statusBar()->showMessage(tr("Cannot show an image: %1").arg(imageProblems_[path]));
+  }
+  for (std::size_t c = 0; c < views_.size(); ++c) {
+    if (imagePathOf(frameset_, c) != path) continue;
+    const auto problem = imageProblems_.find(path);
+    views_[c]->setImageProblem(problem == imageProblems_.end() ? QString() : problem->second);
+    views_[c]->setImage(image);
   }
 }
 
@@ -772,7 +814,7 @@ void MainWindow::waitForImages() {
 }
 
 void MainWindow::refreshOverlays() {
-  if (!dataset_ || frameset_ < 0) return;
+  if (!dataset_ || frameset_ < 0 || opening_) return;
   const Annotations& ann = session_->annotations();
   auto personIndex = [this](const std::string& id) {
     for (std::size_t i = 0; i < dataset_->persons.size(); ++i) {
@@ -787,9 +829,10 @@ void MainWindow::refreshOverlays() {
   for (std::size_t c = 0; c < views_.size(); ++c) {
     const std::string& cam = rig_.cameras[c].id;
     std::vector<OverlaySkeleton> overlays;
+    const std::string& person = session_->tool().person();
     for (const PersonAnnotation* a : annotationsInView(ann, frameset_, cam)) {
-      if (a->person == person_) continue;
-      overlays.push_back({OverlayKind::GroundTruth, a->skeleton(), toQColor(scene::identityColor(personIndex(a->person))), false, std::nullopt, std::nullopt});
+      if (a->person == person) continue;
+      overlays.push_back({OverlayKind::GroundTruth, a->skeleton(), toQColor(scene::identityColor(personIndex(a->person))), false, std::nullopt, std::nullopt, -1});
     }
     bool marked = false;
     if (const FrameSetFusionRecord* record = fusedRecord()) {
@@ -811,9 +854,9 @@ void MainWindow::refreshOverlays() {
           far = f;
           marked = true;
         }
-        overlays.push_back({OverlayKind::Fused, person.pose.reprojected[c], color, false, std::nullopt, far});
+        overlays.push_back({OverlayKind::Fused, person.pose.reprojected[c], color, false, std::nullopt, far, person.person});
         if (c < person.bestDetection.size() && person.bestDetection[c]) {
-          overlays.push_back({OverlayKind::Detection, *person.bestDetection[c], color.lighter(140), true, std::nullopt, std::nullopt});
+          overlays.push_back({OverlayKind::Detection, *person.bestDetection[c], color.lighter(140), true, std::nullopt, std::nullopt, -1});
         }
       }
     }
@@ -823,7 +866,7 @@ void MainWindow::refreshOverlays() {
         // Faint: every candidate of the detector, under the other overlays.
         QColor color = i < set.owner.size() ? toQColor(scene::identityColor(personIndex(set.owner[i]))) : QColor(210, 230, 255);
         color.setAlpha(110);
-        overlays.insert(overlays.begin(), {OverlayKind::Candidates, set.candidates[i].skeleton, color, false, std::nullopt, std::nullopt});
+        overlays.insert(overlays.begin(), {OverlayKind::Candidates, set.candidates[i].skeleton, color, false, std::nullopt, std::nullopt, -1});
       }
     }
     views_[c]->setOverlays(std::move(overlays));
@@ -831,20 +874,20 @@ void MainWindow::refreshOverlays() {
                              ? tr("fused joint: \u25cf within %1 px of the annotation, \u2715 beyond").arg(kDetectionRadiusPx)
                              : QString());
     std::optional<PersonAnnotation> mine;
-    if (const PersonAnnotation* a = findAnnotation(ann, frameset_, cam, person_)) mine = *a;
-    views_[c]->setAnnotation(mine, toQColor(scene::identityColor(personIndex(person_))));
-    views_[c]->setProposals({});
+    if (const PersonAnnotation* a = findAnnotation(ann, frameset_, cam, person)) mine = *a;
+    views_[c]->setAnnotation(mine, toQColor(scene::identityColor(personIndex(person))));
   }
-  for (const auto& p : session_->proposals(frameset_, person_, armed_)) {
-    std::vector<JointProposal> list{p.proposal};
-    views_[p.camera]->setProposals(list);
-  }
+  // Every proposal of the current person, in every view at once.
+  std::vector<std::vector<JointProposal>> proposals(views_.size());
+  for (const JointProposal& p : session_->tool().proposals())
+    if (p.camera < proposals.size()) proposals[p.camera].push_back(p);
+  for (std::size_t c = 0; c < views_.size(); ++c) views_[c]->setProposals(std::move(proposals[c]));
 }
 
 void MainWindow::refreshStates() {
   if (!dataset_) return;
   std::map<int, FrameSetState> states;
-  for (const auto& item : session_->annotations().items) states[item.frameset].annotatedViews++;
+  for (const auto& [index, progress] : session_->tool().progress()) states[index].annotation = progress;
   if (const FusionRunEntry* run = runs_->currentRun()) {
     for (const auto& record : run->results.framesets) states[record.frameset].fused = true;
   }
@@ -853,83 +896,76 @@ void MainWindow::refreshStates() {
 
 void MainWindow::refreshStatus() {
   if (!statusFrameSet_) return;
+  const AnnotationTool& tool = session_->tool();
   statusFrameSet_->setText(frameset_ >= 0 ? tr("Frame-set %1").arg(frameset_) : tr("No frame-set"));
-  statusCamera_->setText(camera_ < static_cast<int>(rig_.cameras.size())
-                             ? tr("Camera %1").arg(QString::fromStdString(rig_.cameras[static_cast<std::size_t>(camera_)].id))
+  const int camera = tool.camera();
+  statusCamera_->setText(camera >= 0 && camera < static_cast<int>(rig_.cameras.size())
+                             ? tr("Camera %1").arg(QString::fromStdString(rig_.cameras[static_cast<std::size_t>(camera)].id))
                              : QString());
-  statusTool_->setText(dataset_ ? tr("Mark %1 of %2").arg(QCoreApplication::translate("joints", jointLabel(armed_).data()),
-                                                           QString::fromStdString(person_))
-                                : tr("View"));
+  if (!dataset_) {
+    statusTool_->setText(tr("View"));
+  } else if (!tool.personListed()) {
+    statusTool_->setText(tr("Add a person to annotate (P)"));
+  } else {
+    statusTool_->setText(tr("Mark %1 of %2").arg(QCoreApplication::translate("joints", jointLabel(tool.armedJoint()).data()),
+                                                 QString::fromStdString(tool.person())));
+  }
+}
+
+void MainWindow::followTool() {
+  const AnnotationTool& tool = session_->tool();
+  if (!dataset_ || opening_) return;
+  if (tool.frameset() != frameset_ && dataset_->findFrameSet(tool.frameset())) setCurrentFrameSet(tool.frameset());
+  const int camera = tool.camera();
+  for (auto* v : views_) v->setSelected(v->cameraIndex() == camera);
+  if (camera >= 0 && scene_->scene().selectedCamera() != camera) scene_->setSelectedCamera(camera);
+  refreshOverlays();
+  refreshStatus();
+}
+
+void MainWindow::flushClicks() {
+  for (auto* v : views_) v->flushPendingClick();
+}
+
+void MainWindow::showResult(const ToolResult& r, const QString& done) {
+  if (!r) {
+    statusBar()->showMessage(session_->explain(r), 5000);
+  } else if (!done.isEmpty()) {
+    statusBar()->showMessage(r.skipped > 0 ? tr("%1; %n left out for their warning", nullptr, r.skipped).arg(done) : done, 5000);
+  }
 }
 
 void MainWindow::setCurrentCamera(int camera) {
-  if (camera < 0 || camera >= static_cast<int>(views_.size())) return;
-  camera_ = camera;
-  for (auto* v : views_) v->setSelected(v->cameraIndex() == camera_);
-  if (scene_->scene().selectedCamera() != camera) scene_->setSelectedCamera(camera);
-  refreshStatus();
+  if (camera < 0 || camera >= static_cast<int>(views_.size()) || camera == session_->tool().camera()) return;
+  session_->update([camera](AnnotationTool& t) { t.setCamera(camera); });
 }
+
+int MainWindow::currentCamera() const { return session_->tool().camera(); }
 
 void MainWindow::setCurrentPerson(const std::string& person) {
-  person_ = person;
-  const int i = personBox_->findData(QString::fromStdString(person));
-  if (i >= 0 && personBox_->currentIndex() != i) personBox_->setCurrentIndex(i);
-  refreshOverlays();
-  refreshStatus();
+  session_->update([&](AnnotationTool& t) { t.setPerson(person); });
 }
+
+const std::string& MainWindow::currentPerson() const { return session_->tool().person(); }
 
 void MainWindow::armJoint(int joint) {
-  armed_ = ((joint % kJointCount) + kJointCount) % kJointCount;
-  if (jointList_->currentRow() != armed_) jointList_->setCurrentRow(armed_);
-  for (auto* v : views_) v->setArmedJoint(armed_);
-  refreshOverlays();
-  refreshStatus();
+  session_->update([joint](AnnotationTool& t) { t.armJoint(joint); });
 }
 
+int MainWindow::armedJoint() const { return session_->tool().armedJoint(); }
+
 void MainWindow::setSequenceMode(bool on) {
-  sequence_ = on;
-  if (sequenceBox_->isChecked() != on) sequenceBox_->setChecked(on);
+  session_->update([on](AnnotationTool& t) { t.setSequenceMode(on); });
 }
 
 bool MainWindow::assignIdentity(const std::string& person, bool everyView, QString* error) {
-  auto fail = [error](const QString& message) {
-    if (error) *error = message;
+  flushClicks();
+  const ToolResult r = session_->run([&](AnnotationTool& t) { return t.assignIdentity(person, everyView); });
+  if (!r) {
+    if (error) *error = session_->explain(r);
     return false;
-  };
-  if (!dataset_ || frameset_ < 0 || camera_ >= static_cast<int>(rig_.cameras.size())) return fail(tr("No dataset open"));
-  if (person.empty()) return fail(tr("Choose an identity to assign"));
-  const std::string& current = rig_.cameras[static_cast<std::size_t>(camera_)].id;
-  if (picked_ && picked_->frameset == frameset_ && picked_->camera == camera_) {
-    // A picked detection becomes the annotation of that identity in its view.
-    if (findAnnotation(session_->annotations(), frameset_, current, person)) {
-      return fail(tr("%1 is already annotated in camera %2").arg(QString::fromStdString(person), QString::fromStdString(current)));
-    }
-    session_->annotateFromSkeleton(frameset_, current, person, picked_->skeleton);
-    picked_.reset();
-    views_[static_cast<std::size_t>(camera_)]->clearPickedOverlay();
-    setCurrentPerson(person);
-    statusBar()->showMessage(tr("Assigned identity %1 in %n view(s)", nullptr, 1).arg(QString::fromStdString(person)), 3000);
-    return true;
   }
-  if (person == person_) return fail(tr("The annotation already has identity %1").arg(QString::fromStdString(person)));
-  std::vector<std::string> cams;
-  for (std::size_t c = 0; c < rig_.cameras.size(); ++c) {
-    if (!everyView && static_cast<int>(c) != camera_) continue;
-    if (findAnnotation(session_->annotations(), frameset_, rig_.cameras[c].id, person_)) cams.push_back(rig_.cameras[c].id);
-  }
-  if (cams.empty()) return fail(tr("No annotation of %1 to assign").arg(QString::fromStdString(person_)));
-  for (const std::string& cam : cams) {
-    if (findAnnotation(session_->annotations(), frameset_, cam, person)) {
-      return fail(tr("%1 is already annotated in camera %2").arg(QString::fromStdString(person), QString::fromStdString(cam)));
-    }
-  }
-  QUndoStack* undo = session_->undoStack();
-  undo->beginMacro(tr("Assign identity %1").arg(QString::fromStdString(person)));
-  for (const std::string& cam : cams) session_->assignIdentity(frameset_, cam, person_, person);
-  undo->endMacro();
-  setCurrentPerson(person);
-  statusBar()->showMessage(tr("Assigned identity %1 in %n view(s)", nullptr, static_cast<int>(cams.size()))
-                               .arg(QString::fromStdString(person)), 3000);
+  statusBar()->showMessage(tr("Assigned identity %1 in %n view(s)", nullptr, std::max(1, r.count)).arg(QString::fromStdString(person)), 3000);
   return true;
 }
 
@@ -937,36 +973,71 @@ void MainWindow::onDetectionPicked(int camera, const Skeleton2D& skeleton) {
   if (!dataset_ || frameset_ < 0) return;
   for (auto* v : views_)
     if (v->cameraIndex() != camera) v->clearPickedOverlay();
-  picked_ = PickedDetection{frameset_, camera, skeleton};
-  setCurrentCamera(camera);
-  statusBar()->showMessage(tr("Detection picked: choose its identity and press I"), 5000);
+  PickedSkeleton picked;
+  picked.frameset = frameset_;
+  picked.camera = static_cast<std::size_t>(camera);
+  picked.skeleton = skeleton;
+  // A fused skeleton brings its reprojection in every view.
+  const CameraView* view = views_[static_cast<std::size_t>(camera)];
+  const int overlay = view->pickedOverlay();
+  const FrameSetFusionRecord* record = fusedRecord();
+  if (overlay >= 0 && record && view->overlays()[static_cast<std::size_t>(overlay)].kind == OverlayKind::Fused) {
+    const int source = view->overlays()[static_cast<std::size_t>(overlay)].source;
+    for (const auto& person : record->people) {
+      if (person.person != source) continue;
+      picked.everyView.resize(rig_.cameras.size());
+      for (std::size_t c = 0; c < rig_.cameras.size() && c < person.pose.reprojected.size(); ++c)
+        picked.everyView[c] = person.pose.reprojected[c];
+    }
+  }
+  session_->update([&](AnnotationTool& t) {
+    t.setCamera(camera);
+    t.pick(std::move(picked));
+  });
+  statusBar()->showMessage(tr("Detection picked: choose its identity and press I, or add a person from it (P)"), 5000);
 }
 
 void MainWindow::onJointPlaced(int camera, int joint, QPointF pixel) {
-  if (!dataset_ || frameset_ < 0 || person_.empty()) return;
-  setCurrentCamera(camera);
-  session_->setJoint(frameset_, rig_.cameras[static_cast<std::size_t>(camera)].id, person_, joint, pixel);
-  if (sequence_) armJoint(joint + 1);
+  if (!dataset_ || frameset_ < 0) return;
+  const ToolResult r = session_->run([&](AnnotationTool& t) {
+    t.armJoint(joint);
+    return t.place(static_cast<std::size_t>(camera), {pixel.x(), pixel.y()});
+  });
+  showResult(r, {});
 }
 
 void MainWindow::onJointMoved(int camera, int joint, QPointF, QPointF to) {
   if (!dataset_ || frameset_ < 0) return;
-  session_->setJoint(frameset_, rig_.cameras[static_cast<std::size_t>(camera)].id, person_, joint, to);
+  const ToolResult r = session_->run([&](AnnotationTool& t) { return t.move(static_cast<std::size_t>(camera), joint, {to.x(), to.y()}); });
+  showResult(r, {});
+  if (!r) refreshOverlays();  // the view shows the annotation as it is
 }
 
 void MainWindow::editCurrentJoint(int action) {
-  if (!dataset_ || frameset_ < 0 || camera_ >= static_cast<int>(rig_.cameras.size())) return;
-  const std::string& cam = rig_.cameras[static_cast<std::size_t>(camera_)].id;
+  if (!dataset_ || frameset_ < 0) return;
+  const int camera = session_->tool().camera();
+  if (camera < 0 || camera >= static_cast<int>(views_.size())) return;
+  const std::size_t c = static_cast<std::size_t>(camera);
+  // The joint under the mouse, if any, else the armed one.
+  std::optional<int> hovered;
+  if (views_[c]->hoveredJoint() >= 0) hovered = views_[c]->hoveredJoint();
+  std::optional<int> proposal;
+  if (views_[c]->hoveredProposal() >= 0) proposal = views_[c]->hoveredProposal();
+  ToolResult r;
   switch (action) {
-    case ClearJoint: session_->clearJoint(frameset_, cam, person_, armed_); break;
-    case ToggleVisibility: session_->toggleVisibility(frameset_, cam, person_, armed_); break;
-    case SwapLeftRight: session_->swapLeftRight(frameset_, cam, person_); break;
-    case AcceptProposal: {
-      const int n = session_->acceptProposals(frameset_, person_, armed_);
-      statusBar()->showMessage(tr("Accepted %n proposal(s)", nullptr, n), 3000);
-      break;
-    }
+    case ClearJoint: r = session_->run([&](AnnotationTool& t) { return t.clear(c, hovered); }); break;
+    case ToggleVisibility: r = session_->run([&](AnnotationTool& t) { return t.toggleVisibility(c, hovered); }); break;
+    case SwapLeftRight: r = session_->run([&](AnnotationTool& t) { return t.swapLeftRight(c); }); break;
+    case AcceptProposal:
+      r = session_->run([&](AnnotationTool& t) { return t.acceptProposal(c, proposal); });
+      showResult(r, tr("Accepted the proposal"));
+      return;
+    case AcceptViewProposals:
+      r = session_->run([&](AnnotationTool& t) { return t.acceptViewProposals(c); });
+      showResult(r, tr("Accepted %n proposed joint(s)", nullptr, r.count));
+      return;
   }
+  showResult(r, {});
 }
 
 QStringList MainWindow::panelNames() {

@@ -21,18 +21,17 @@
 
 class QAction;
 class QActionGroup;
-class QComboBox;
-class QCheckBox;
 class QDockWidget;
 class QGridLayout;
 class QLabel;
-class QListWidget;
 class QMenu;
-class QUndoView;
 
 namespace mvreid {
 
+class AnnotationHistoryView;
+class AnnotationPanel;
 class AnnotationSession;
+struct ToolResult;
 struct FrameSetFusionRecord;
 class FrameSetBrowser;
 class FusionPanel;
@@ -82,18 +81,20 @@ public:
 
   void setCurrentFrameSet(int index);
   int currentFrameSet() const { return frameset_; }
+  // The annotation tool's view, person and armed joint (AnnotationTool holds them).
   void setCurrentCamera(int camera);
-  int currentCamera() const { return camera_; }
+  int currentCamera() const;
   void setCurrentPerson(const std::string& person);
-  const std::string& currentPerson() const { return person_; }
+  const std::string& currentPerson() const;
   void armJoint(int joint);
-  int armedJoint() const { return armed_; }
+  int armedJoint() const;
   void setSequenceMode(bool on);
   // Gives the identity `person` to the detection picked (Shift+click) in the current view,
   // which becomes its annotation there, or else to the current person's annotation in the
   // current view (or in every view of the frame-set); one undo step, then continues with
   // that identity. Returns false with the reason in `error` (nothing to assign, identity taken).
   bool assignIdentity(const std::string& person, bool everyView, QString* error = nullptr);
+  AnnotationPanel* annotationPanel() const { return annotationPanel_; }
 
   // Blocks until the current frame-set's images are decoded and shown (tests, screenshots).
   void waitForImages();
@@ -136,8 +137,13 @@ private:
   void onJointPlaced(int camera, int joint, QPointF pixel);
   void onJointMoved(int camera, int joint, QPointF from, QPointF to);
   void onDetectionPicked(int camera, const Skeleton2D& skeleton);
-  void onImageReady(const QString& path, const QImage& image);
+  void onImageReady(const QString& path, const QImage& image, const QString& error);
   void editCurrentJoint(int action);
+  // Follows the tool after an undo, a redo or a click: its frame-set and view become current.
+  void followTool();
+  void flushClicks();
+  void showResult(const ToolResult& result, const QString& done);
+  void markMissingImages();
   void showAbout();
   void showShortcuts();
   QString imagePathOf(int frameset, std::size_t camera) const;
@@ -147,18 +153,12 @@ private:
   Rig rig_;
   GroundTruth3D truth_;
   int frameset_ = -1;
-  int camera_ = 0;
-  std::string person_;
-  int armed_ = 0;
-  bool sequence_ = true;
   bool layoutRestored_ = false;
   bool viewsOnly_ = false;
   QByteArray beforeViewsOnly_;
-  struct PickedDetection {
-    int frameset = -1, camera = -1;
-    Skeleton2D skeleton;
-  };
-  std::optional<PickedDetection> picked_;
+  bool opening_ = false;
+  // Images that cannot be shown, with the reason (missing at open, or failed to decode).
+  std::map<QString, QString> imageProblems_;
 
   AnnotationSession* session_ = nullptr;
   ImageCache* images_ = nullptr;
@@ -172,13 +172,12 @@ private:
   ViewGrid* viewsPanel_ = nullptr;
   QAction* viewsOnlyAction_ = nullptr;
   std::vector<CameraView*> views_;
-  QListWidget* jointList_ = nullptr;
-  QComboBox* personBox_ = nullptr;
-  QComboBox* assignBox_ = nullptr;
-  QCheckBox* assignAllViews_ = nullptr;
+  AnnotationPanel* annotationPanel_ = nullptr;
+  AnnotationHistoryView* historyView_ = nullptr;
   CandidateSource* candidates_ = nullptr;
-  QCheckBox* sequenceBox_ = nullptr;
-  QUndoView* undoView_ = nullptr;
+  QAction* undoAction_ = nullptr;
+  QAction* redoAction_ = nullptr;
+  QAction* initialsAction_ = nullptr;
   std::map<QString, QDockWidget*> docks_;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;

@@ -101,13 +101,31 @@ JointAnnotation setJoint(Annotations& a, int frameset, const std::string& camera
   return previous;
 }
 
+bool identityTaken(const Annotations& a, int frameset, const std::string& camera, const std::string& person) {
+  return findAnnotation(a, frameset, camera, person) != nullptr;
+}
+
+void requireIdentityFree(const Annotations& a, int frameset, const std::string& camera, const std::string& person) {
+  if (identityTaken(a, frameset, camera, person))
+    throw Error("", viewItem(frameset, camera, person), "person", "already annotated in this view");
+}
+
+bool insideImage(const Camera& camera, double x, double y) {
+  return x >= -0.5 && y >= -0.5 && x <= camera.width - 0.5 && y <= camera.height - 0.5;
+}
+
+JointAnnotation clampToImage(const Camera& camera, JointAnnotation joint) {
+  joint.x = std::clamp(joint.x, -0.5, camera.width - 0.5);
+  joint.y = std::clamp(joint.y, -0.5, camera.height - 0.5);
+  return joint;
+}
+
 bool setIdentity(Annotations& a, int frameset, const std::string& camera, const std::string& person,
                  const std::string& newPerson) {
   PersonAnnotation* p = findMutable(a, frameset, camera, person);
   if (!p) return false;
   if (person == newPerson) return true;
-  if (findMutable(a, frameset, camera, newPerson))
-    throw Error("", viewItem(frameset, camera, newPerson), "person", "already annotated in this view");
+  requireIdentityFree(a, frameset, camera, newPerson);
   p->person = newPerson;
   return true;
 }
@@ -198,7 +216,7 @@ void validateAnnotations(const Annotations& a, const Dataset& d, const std::stri
     for (int j = 0; j < kJointCount; ++j) {
       const JointAnnotation& ja = p.joints[j];
       if (!ja.labelled()) continue;
-      if (ja.x < -0.5 || ja.y < -0.5 || ja.x > c.width - 0.5 || ja.y > c.height - 0.5)
+      if (!insideImage(c, ja.x, ja.y))
         throw Error(file, item, "joints." + std::string(jointName(j)),
                     "(" + std::to_string(ja.x) + ", " + std::to_string(ja.y) + ") is outside the " +
                         std::to_string(c.width) + "x" + std::to_string(c.height) + " image");

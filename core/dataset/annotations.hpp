@@ -55,6 +55,19 @@ std::vector<const PersonAnnotation*> annotationsInView(const Annotations& a, int
 std::vector<const PersonAnnotation*> annotationsOfPerson(const Annotations& a, int frameset,
                                                          const std::string& person);
 
+// --- rules ------------------------------------------------------------------------------------
+// The identity rule: a person is annotated at most once per view, so `person` may take a
+// skeleton in (frameset, camera) only if no other annotation there has that identity yet.
+bool identityTaken(const Annotations& a, int frameset, const std::string& camera, const std::string& person);
+// Throws Error naming the view when identityTaken.
+void requireIdentityFree(const Annotations& a, int frameset, const std::string& camera, const std::string& person);
+
+// A joint lies on the image when its pixel centre coordinates are within the image's extent
+// [-0.5, width - 0.5] x [-0.5, height - 0.5]; nothing outside it is ever written.
+bool insideImage(const Camera& camera, double x, double y);
+// The nearest point of that extent.
+JointAnnotation clampToImage(const Camera& camera, JointAnnotation joint);
+
 // --- mutations (each returns what it replaced, for undo) --------------------------------------
 // Inserts or replaces the whole annotation of (frameset, camera, person); returns the previous one.
 std::optional<PersonAnnotation> putAnnotation(Annotations& a, PersonAnnotation item);
@@ -66,7 +79,7 @@ std::optional<PersonAnnotation> removeAnnotation(Annotations& a, int frameset, c
 JointAnnotation setJoint(Annotations& a, int frameset, const std::string& camera, const std::string& person,
                          int joint, const JointAnnotation& value);
 // Renames the identity of one detection; returns false if there is none. Throws Error if the new
-// identity is already annotated in that view.
+// identity is already annotated in that view (the identity rule).
 bool setIdentity(Annotations& a, int frameset, const std::string& camera, const std::string& person,
                  const std::string& newPerson);
 

@@ -136,7 +136,11 @@ Json datasetToJson(const Dataset& d) {
   j["calibration"] = d.calibrationFile;
   j["cameras"] = d.cameras;
   Json persons = Json::array();
-  for (const DatasetPerson& p : d.persons) persons.push_back({{"id", p.id}, {"name", p.name}});
+  for (const DatasetPerson& p : d.persons) {
+    Json person = {{"id", p.id}, {"name", p.name}};
+    if (!p.description.empty()) person["description"] = p.description;
+    persons.push_back(person);
+  }
   j["persons"] = persons;
   Json framesets = Json::array();
   for (const FrameSet& f : d.framesets) {
@@ -195,6 +199,7 @@ Dataset datasetFromJson(const Json& j, const std::string& file) {
       if (p.id.empty()) pr.fail("id", "empty");
       if (!ids.insert(p.id).second) pr.fail("id", "\"" + p.id + "\" listed twice");
       p.name = persons[i].contains("name") ? pr.string(persons[i], "name") : std::string();
+      p.description = persons[i].contains("description") ? pr.string(persons[i], "description") : std::string();
       d.persons.push_back(std::move(p));
     }
   }

@@ -23,8 +23,10 @@ inline constexpr const char* kDatasetFileName = "dataset.json";
 inline constexpr const char* kSyntheticDemoLabel = "synthetic demo";
 
 struct DatasetPerson {
-  std::string id;
-  std::string name;
+  std::string id;                // what annotations refer to
+  std::string name;              // shown instead of the id when set
+  std::string description = {};  // clothing, role: what tells this person apart
+  bool operator==(const DatasetPerson&) const = default;
 };
 
 // One image per camera taken at (nearly) the same time.

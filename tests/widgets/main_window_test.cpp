@@ -11,7 +11,6 @@
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QStandardPaths>
-#include <QUndoStack>
 #include <QtTest>
 
 #include "synthetic/synthetic_demo.hpp"
@@ -85,7 +84,13 @@ private slots:
           if (!px || px->x() < 0 || px->y() < 0 || px->x() >= cam.width || px->y() >= cam.height) continue;
           ++checked;
           const QPointF at = fitted(view, cam, *px);
-          if (test::countNear(image, at, 3, [&](QRgb p) { return test::colorNear(p, c.r, c.g, c.b, 12); }) > 0) ++found;
+          // Left joints are rings (the current person's in a lighter tint, 3.5 to 6.5 px out).
+          const bool left = jointName(j).starts_with("left_");
+          const QColor tint = QColor(c.r, c.g, c.b).lighter(160);
+          const auto drawn = [&](QRgb p) {
+            return test::colorNear(p, c.r, c.g, c.b, 12) || (left && test::colorNear(p, tint.red(), tint.green(), tint.blue(), 12));
+          };
+          if (test::countNear(image, at, left ? 6 : 3, drawn) > 0) ++found;
         }
       }
     }
@@ -122,8 +127,9 @@ private slots:
       QVERIFY(px);
       const QPoint click = fitted(view, rig.cameras[v], *px).toPoint();
       QTest::mouseClick(view, Qt::LeftButton, {}, click);
+      // The click places once it cannot be the first of a double click.
+      QTRY_VERIFY(findAnnotation(w.session()->annotations(), fs, rig.cameras[v].id, person));
       const PersonAnnotation* a = findAnnotation(w.session()->annotations(), fs, rig.cameras[v].id, person);
-      QVERIFY(a);
       const auto& j = a->joints[static_cast<std::size_t>(head)];
       QCOMPARE(j.visibility, Visibility::Visible);
       // The click lands within one widget pixel of the projected head.
@@ -131,7 +137,7 @@ private slots:
       QVERIFY(std::hypot(j.x - px->x(), j.y - px->y()) <= 1.5 * std::max(1.0, perWidgetPixel));
       placed.push_back(QPointF(j.x, j.y));
     }
-    QCOMPARE(w.session()->undoStack()->count(), 2);
+    QCOMPARE(w.session()->tool().history().size(), std::size_t(2));
 
     // The proposal in the third view is the core's triangulation projected by the core.
     std::vector<Observation> obs;
@@ -140,17 +146,17 @@ private slots:
     QVERIFY(tp);
     const auto expected = projectPoint(rig.cameras[2], *tp.point);
     QVERIFY(expected);
-    const auto props = w.session()->proposals(fs, person, head);
+    const auto props = w.session()->tool().proposals();
     QCOMPARE(props.size(), rig.cameras.size() - 2);
     QCOMPARE(props.front().camera, std::size_t(2));
-    QVERIFY(std::hypot(props.front().proposal.pixel.x() - expected->x(), props.front().proposal.pixel.y() - expected->y()) < 1e-9);
-    QVERIFY(std::abs(props.front().proposal.errorPx - tp.meanReprojectionErrorPx()) < 1e-9);
+    QVERIFY(std::hypot(props.front().pixel.x() - expected->x(), props.front().pixel.y() - expected->y()) < 1e-9);
+    QVERIFY(std::abs(props.front().errorPx - tp.meanReprojectionErrorPx()) < 1e-9);
 
     // Undo removes the second mark (and its proposal); redo restores it.
-    w.session()->undoStack()->undo();
+    w.session()->undo();
     QVERIFY(!findAnnotation(w.session()->annotations(), fs, rig.cameras[1].id, person));
-    QVERIFY(w.session()->proposals(fs, person, head).empty());
-    w.session()->undoStack()->redo();
+    QVERIFY(w.session()->tool().proposals().empty());
+    w.session()->redo();
     QVERIFY(findAnnotation(w.session()->annotations(), fs, rig.cameras[1].id, person));
 
     // Accept the proposal with the A key.
@@ -166,7 +172,7 @@ private slots:
              Visibility::Occluded);
     QTest::keyClick(&w, Qt::Key_Delete);
     QVERIFY(!findAnnotation(w.session()->annotations(), fs, rig.cameras[2].id, person));
-    w.session()->undoStack()->undo();
+    w.session()->undo();
     QVERIFY(findAnnotation(w.session()->annotations(), fs, rig.cameras[2].id, person));
 
     // Autosave within two seconds of the last change, with the same content.
@@ -206,7 +212,7 @@ private slots:
     for (int j = 0; j < kJointCount; ++j) {
       QCOMPARE(after->joints[static_cast<std::size_t>(j)], before.joints[static_cast<std::size_t>(mirroredJoint(j))]);
     }
-    w.session()->undoStack()->undo();
+    w.session()->undo();
     QCOMPARE(*findAnnotation(w.session()->annotations(), fs, cam.id, before.person), before);
 
     // Drag the first labelled joint by 20 widget pixels.

@@ -112,6 +112,8 @@ private slots:
     for (const auto& c : cases) {
       // The studio reads image headers lazily (image cache), so it does not report sizes at load.
       if (c.file.filename() == "image_size_mismatch") continue;
+      // A missing image opens as a placeholder with a warning (annotation_panel_test checks it).
+      if (c.file.filename() == "missing_image") continue;
       const QString folder = QString::fromStdString(c.file.string());
       QSettings().setValue("recent/datasets", QStringList{folder});
       MainWindow w;

@@ -13,7 +13,6 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
-#include <QUndoStack>
 #include <QtTest>
 
 #include "dataset/detection_source.hpp"
@@ -295,22 +294,25 @@ private slots:
 
     auto* box = w.findChild<QComboBox*>("assignIdentity");
     box->setCurrentIndex(box->findData(QString::fromStdString(x)));
-    const int steps = w.session()->undoStack()->count();
+    const std::size_t steps = w.session()->tool().history().size();
     QTest::keyClick(&w, Qt::Key_I);
     const PersonAnnotation* made = findAnnotation(w.session()->annotations(), fs, cam0, x);
     QVERIFY(made);
+    const Camera& camera = w.rig().cameras[0];
     for (int j = 0; j < kJointCount; ++j) {
       const auto& ja = made->joints[static_cast<std::size_t>(j)];
-      QCOMPARE(ja.labelled(), chosen.valid[static_cast<std::size_t>(j)]);
+      // A detection's joints off the image are left out, never written.
+      const auto& c = chosen.joints[static_cast<std::size_t>(j)];
+      QCOMPARE(ja.labelled(), chosen.valid[static_cast<std::size_t>(j)] && insideImage(camera, c.x(), c.y()));
       if (!ja.labelled()) continue;
       QCOMPARE(ja.visibility, Visibility::Visible);
       QCOMPARE(ja.x, chosen.joints[static_cast<std::size_t>(j)].x());
       QCOMPARE(ja.y, chosen.joints[static_cast<std::size_t>(j)].y());
     }
     QCOMPARE(w.currentPerson(), x);
-    QCOMPARE(w.session()->undoStack()->count(), steps + 1);
+    QCOMPARE(w.session()->tool().history().size(), steps + 1);
     QCOMPARE(view->pickedOverlay(), -1);
-    w.session()->undoStack()->undo();
+    w.session()->undo();
     QVERIFY(!findAnnotation(w.session()->annotations(), fs, cam0, x));
   }
 
@@ -335,7 +337,7 @@ private slots:
     w.session()->setJoint(fs, cam1, a, 0, QPointF(300, 90));
     w.session()->setJoint(fs, cam1, c, 0, QPointF(400, 90));
     const Annotations before = w.session()->annotations();
-    const int steps = w.session()->undoStack()->count();
+    const std::size_t steps = w.session()->tool().history().size();
 
     // Shortcut I: the current view only.
     w.setCurrentPerson(a);
@@ -351,12 +353,12 @@ private slots:
     QCOMPARE(moved->joints, findAnnotation(before, fs, cam0, a)->joints);
     QVERIFY(findAnnotation(ann, fs, cam1, a));  // the other view keeps its identity
     QCOMPARE(w.currentPerson(), b);
-    QCOMPARE(w.session()->undoStack()->count(), steps + 1);
-    w.session()->undoStack()->undo();
+    QCOMPARE(w.session()->tool().history().size(), steps + 1);
+    w.session()->undo();
     QVERIFY(sameAnnotations(w.session()->annotations(), before));
-    w.session()->undoStack()->redo();
+    w.session()->redo();
     QVERIFY(findAnnotation(w.session()->annotations(), fs, cam0, b));
-    w.session()->undoStack()->undo();
+    w.session()->undo();
 
     // The button, in every view: refused while `c` is annotated in the second view...
     w.setCurrentPerson(a);
@@ -375,8 +377,8 @@ private slots:
     QVERIFY(!findAnnotation(w.session()->annotations(), fs, cam0, a));
     QVERIFY(!findAnnotation(w.session()->annotations(), fs, cam1, a));
     QCOMPARE(findAnnotation(w.session()->annotations(), fs, cam1, b)->joints, findAnnotation(before, fs, cam1, a)->joints);
-    QCOMPARE(w.session()->undoStack()->count(), steps + 1);
-    w.session()->undoStack()->undo();
+    QCOMPARE(w.session()->tool().history().size(), steps + 1);
+    w.session()->undo();
     QVERIFY(sameAnnotations(w.session()->annotations(), before));
   }
 };

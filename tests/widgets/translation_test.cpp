@@ -5,7 +5,7 @@
 
 #include <QFile>
 #include <QLibraryInfo>
-#include <QListWidget>
+#include <QTableWidget>
 #include <QMenuBar>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -104,10 +104,10 @@ private slots:
       QStringList menus;
       for (QAction* a : w.menuBar()->actions()) menus << a->text();
       QVERIFY2(menus.contains("&Modifica") && menus.contains("&Aiuto"), qPrintable(menus.join(",")));
-      const auto* joints = w.findChild<QListWidget*>("jointList");
+      const auto* joints = w.findChild<QTableWidget*>("jointList");
       QVERIFY(joints);
-      QCOMPARE(joints->item(0)->text(), QString("Testa"));
-      QCOMPARE(joints->item(13)->text(), QString("Caviglia sinistra"));
+      QCOMPARE(joints->item(0, 0)->text(), QString("Testa"));
+      QCOMPARE(joints->item(13, 0)->text(), QString("Caviglia sinistra"));
     }
     QCoreApplication::removeTranslator(&translator);
     MainWindow english;
