@@ -91,5 +91,5 @@ if(DEFINED SHARED AND DEFINED EXAMPLE AND EXISTS "${SHARED}/data/panoptic-demo/c
   endif()
   message(STATUS "wrote ${OUT}/annotation.png")
 else()
-  message(WARNING "no Panoptic demo under SHARED: docs/screenshots/annotation.png left as it is")
+  message(WARNING "no Panoptic demo under SHARED: docs/screenshots/annotation.png not rendered")
 endif()
