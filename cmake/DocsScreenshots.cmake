@@ -41,7 +41,8 @@ set(shots
   "views|2|1366x768|-|views"
   "fusion|2|1500x900|-|fusion"
   "compare|2|1700x900|-|compare"
-  "matching|2|1700x1000|matching|matching")
+  "matching|2|1700x1000|matching|matching"
+  "annotation-panel|0|1600x1000|-|annotation")
 foreach(shot ${shots})
   string(REPLACE "|" ";" f "${shot}")
   list(GET f 0 name)

@@ -44,7 +44,8 @@ if(MVREID_BUILD_GUI)
     target_compile_definitions(${name} PRIVATE MVREID_STUDIO_PATH="$<TARGET_FILE:mvreid-studio>")
     add_dependencies(${name} mvreid-studio)
     add_test(NAME widgets.${name} COMMAND ${name})
-    set_tests_properties(widgets.${name} PROPERTIES LABELS gui
+    # One virtual display for the whole suite: two GUI tests at once steal each other's focus.
+    set_tests_properties(widgets.${name} PROPERTIES LABELS gui RESOURCE_LOCK x_display
       ENVIRONMENT "${gui_env}")
   endforeach()
 endif()
