@@ -128,6 +128,8 @@ class AnnotationPanelTest : public QObject {
     const PersonAnnotation* p = findAnnotation(a, frameset, cam, who);
     return p && p->joints[static_cast<std::size_t>(j)].labelled() ? &p->joints[static_cast<std::size_t>(j)] : nullptr;
   }
+  // The pointer points into `a`: a temporary would leave it dangling.
+  static const JointAnnotation* joint(const Annotations&& a, int, const std::string&, const std::string&, int) = delete;
 
   // Every joint of `who` in the views that were not clicked is the core's triangulation of
   // the clicked ones, projected by the core.
@@ -324,7 +326,8 @@ private slots:
     QCOMPARE(w.session()->tool().history().size(), edits + 1);
     QCOMPARE(w.session()->tool().history().edits().back().action, EditAction::Move);
     key(w, Qt::Key_S, Qt::ControlModifier);
-    const JointAnnotation* moved = joint(loadAnnotations(dir / kAnnotationsFileName), fs0, cam.id, "A", 0);
+    const Annotations afterDrag = loadAnnotations(dir / kAnnotationsFileName);
+    const JointAnnotation* moved = joint(afterDrag, fs0, cam.id, "A", 0);
     QVERIFY(moved);
     QVERIFY(insideImage(cam, moved->x, moved->y));
     const QPointF dropped = view->widgetToImage(QPointF(margin));
