@@ -27,6 +27,7 @@ struct DetectCliOptions {
   bool timing = false;
   bool downscale = false;
   double targetWidth = 320, targetHeight = 240;
+  std::vector<double> scales = {1.0};
   int threads = 2;
   std::vector<std::string> images;
 };
@@ -44,6 +45,7 @@ void runDetect(const DetectCliOptions& o) {
   opt.downscale = o.downscale;
   opt.targetWidth = o.targetWidth;
   opt.targetHeight = o.targetHeight;
+  opt.scales = o.scales;
   opt.threads = o.threads;
   opt.nms = o.nms >= 0;
   opt.nmsOverlap = o.nms;
@@ -126,12 +128,17 @@ void setupDetect(CLI::App& app) {
   auto* nms = cmd->add_option("--nms", o->nms, "Non-maximum suppression with this overlap (the original uses 0.1)");
   auto* all = cmd->add_flag("--all", o->all, "Every candidate above the threshold, in the original's order");
   nms->excludes(all);
-  cmd->add_option("--top", o->top, "Keep at most K candidates (0: no limit)")->capture_default_str();
+  cmd->add_option("--top", o->top, "Keep at most K candidates per detection scale (0: no limit)")->capture_default_str();
   cmd->add_option("--format", o->format, "csv or json")->capture_default_str();
   cmd->add_flag("--timing", o->timing, "Per-stage milliseconds (json: timing_ms; csv: on stderr)");
   cmd->add_flag("--downscale", o->downscale, "Downscale by f = max(320/w, 240/h) first (the pipeline step)");
   cmd->add_option("--target-width", o->targetWidth, "Downscale target width")->capture_default_str();
   cmd->add_option("--target-height", o->targetHeight, "Downscale target height")->capture_default_str();
+  cmd->add_option("--scales", o->scales,
+                  "With --downscale: detection sizes relative to the target, e.g. 1,1.5 (people too small at the "
+                  "target are found at 1.5 times it); candidates of all sizes, best first")
+      ->delimiter(',')
+      ->capture_default_str();
   cmd->add_option("--threads", o->threads, "Threads")->capture_default_str();
   cmd->add_option("images", o->images, "Images")->required();
   cmd->callback([o] { runDetect(*o); });

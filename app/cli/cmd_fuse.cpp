@@ -161,6 +161,10 @@ void setupFuse(CLI::App& app) {
       cmd->add_option("--nms", o->nms, "pbd: non-maximum suppression with this overlap (the original uses 0.1)"),
       cmd->add_option("--target-width", o->pbd.targetWidth, "pbd: downscale target width")->capture_default_str(),
       cmd->add_option("--target-height", o->pbd.targetHeight, "pbd: downscale target height")->capture_default_str(),
+      cmd->add_option("--scales", o->pbd.scales,
+                      "pbd: detection sizes relative to the target, e.g. 1,1.5 for small or distant people in HD views")
+          ->delimiter(',')
+          ->capture_default_str(),
       cmd->add_option("--threads", o->pbd.threads, "pbd: detection threads")->capture_default_str()};
   std::vector<CLI::Option*> simulatedOptions{
       cmd->add_option("--noise", o->noise, "simulated: pixel noise (standard deviation)")->capture_default_str(),

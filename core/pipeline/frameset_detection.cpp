@@ -95,6 +95,7 @@ Json FrameSetDetector::options() const {
               {"threshold", d.threshold},
               {"target_width", d.targetWidth},
               {"target_height", d.targetHeight},
+              {"scales", d.scales},
               {"nms", d.nms ? Json(d.nmsOverlap) : Json()}};
     }
     case FusionDetector::Imported:

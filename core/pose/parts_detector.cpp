@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <numeric>
+#include <sstream>
 #include <thread>
 
 #include <opencv2/imgproc.hpp>
@@ -20,9 +21,16 @@
 namespace mvreid {
 
 void checkDetectOptions(const DetectOptions& d) {
+  if (d.scales.empty()) throw Error("", "", "--scales", "expected at least one detection scale");
+  for (double s : d.scales)
+    if (!(s > 0) || !std::isfinite(s))
+      throw Error("", "", "--scales", "expected positive detection scales but got " + (std::ostringstream() << s).str());
+  if (!d.downscale && d.scales != std::vector<double>{1.0})
+    throw Error("", "", "--scales", "applies to downscaled detection (scales of the target size)");
+  const double smallest = *std::min_element(d.scales.begin(), d.scales.end());
   const auto size = [&](double value, const char* option) {
-    if (d.downscale && (!(value >= 16) || !std::isfinite(value)))
-      throw Error("", "", option, "expected a detection size of at least 16x16 pixels");
+    if (d.downscale && (!(value * smallest >= 16) || !std::isfinite(value)))
+      throw Error("", "", option, "expected a detection size of at least 16x16 pixels (at every scale)");
   };
   size(d.targetWidth, "--target-width");
   size(d.targetHeight, "--target-height");
@@ -494,6 +502,33 @@ std::vector<PartsDetection> PartsDetector::detectAll(const FeaturePyramid& pyram
 std::vector<PartsDetection> PartsDetector::detectParts(const cv::Mat& bgrImage, const DetectOptions& options,
                                                        DetectionTimings* timings) const {
   if (bgrImage.empty()) throw Error("", "", "image", "is empty");
+  if (options.scales.size() == 1 && options.scales[0] == 1.0) return detectPartsAtSize(bgrImage, options, timings);
+  DetectionTimings local;
+  DetectionTimings& tm = timings ? *timings : local;
+  tm = {};
+  std::vector<PartsDetection> merged;
+  for (double s : options.scales) {
+    DetectOptions at = options;
+    at.scales = {1.0};
+    at.targetWidth *= s;
+    at.targetHeight *= s;
+    DetectionTimings t;
+    for (auto& d : detectPartsAtSize(bgrImage, at, &t)) merged.push_back(std::move(d));
+    tm.resize += t.resize;
+    tm.pyramid += t.pyramid;
+    tm.filters += t.filters;
+    tm.messages += t.messages;
+    tm.backtrack += t.backtrack;
+    tm.nms += t.nms;
+    tm.total += t.total;
+  }
+  std::stable_sort(merged.begin(), merged.end(),
+                   [](const PartsDetection& a, const PartsDetection& b) { return a.score > b.score; });
+  return merged;
+}
+
+std::vector<PartsDetection> PartsDetector::detectPartsAtSize(const cv::Mat& bgrImage, const DetectOptions& options,
+                                                             DetectionTimings* timings) const {
   const auto t0 = Clock::now();
   DetectionTimings local;
   DetectionTimings& tm = timings ? *timings : local;

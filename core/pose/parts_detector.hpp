@@ -42,13 +42,19 @@ struct DetectOptions {
   int topK = 10;
   bool nms = false;
   double nmsOverlap = 0.1;
+  // Detection sizes relative to the target (with downscale): {1, 1.5} detects at the target and
+  // at 1.5 times it, so people too small for the model at the target size are found too. Each
+  // size keeps its own candidates (suppression and topK apply per size); the lists are merged
+  // best first.
+  std::vector<double> scales = {1.0};
   int threads = 2;
   bool operator==(const DetectOptions&) const = default;
 };
 
 // Throws Error for options no detection can use, naming the command-line option: a detection
-// size under 16x16 (when downscaling), an overlap outside (0, 1], a threshold that is not
-// finite, no thread. topK is left to the caller (`detect` takes 0 for all candidates).
+// size under 16x16 (when downscaling, at every scale), an overlap outside (0, 1], a threshold
+// that is not finite, no thread, no scale or a scale that is not positive, scales without
+// downscaling. topK is left to the caller (`detect` takes 0 for all candidates).
 void checkDetectOptions(const DetectOptions& options);
 
 // Joint of the project's skeleton -> 0-based part index whose box centre it is, for the
@@ -96,6 +102,10 @@ public:
   PoseCandidate toCandidate(const PartsDetection& detection) const;
 
 private:
+  // detectParts at one detection size (options.scales ignored).
+  std::vector<PartsDetection> detectPartsAtSize(const cv::Mat& bgrImage, const DetectOptions& options,
+                                                DetectionTimings* timings) const;
+
   PartsModel model_;
   struct Packed;
   std::shared_ptr<const Packed> packed_;  // filters in the layout of the response kernel

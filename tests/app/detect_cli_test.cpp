@@ -108,6 +108,10 @@ TEST(DetectCli, UnusableOptionsFailNamingTheOption) {
       {{"--nms", "1.5"}, "--nms"},          {{"--nms", "0"}, "--nms"},
       {{"--threads", "0"}, "--threads"},    {{"--downscale", "--target-height", "8"}, "--target-height"},
       {{"--top", "-1"}, "--top"},
+      {{"--downscale", "--scales", "1,0"}, "--scales"},
+      {{"--downscale", "--scales", "1,inf"}, "--scales"},
+      {{"--scales", "1,1.5"}, "--scales"},  // scales of the target size need --downscale
+      {{"--downscale", "--target-height", "20", "--scales", "0.5,1"}, "--target-height"},  // 10 px at 0.5
   };
   for (const auto& [options, named] : cases) {
     std::vector<std::string> args = {"detect", "--model", (tmp / "missing.mat").string()};

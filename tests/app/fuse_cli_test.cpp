@@ -327,6 +327,12 @@ TEST_F(FuseCli, RejectsDetectorOptionsThatCannotApply) {
   r = runCli({"fuse", "--dataset", demo(), "--detector", "pbd", "--model", "m.mat", "--target-height", "4", "--output", out});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("--target-height"), std::string::npos) << r.err;
+  r = runCli({"fuse", "--dataset", demo(), "--detector", "pbd", "--model", "m.mat", "--scales", "1,-2", "--output", out});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("--scales"), std::string::npos) << r.err;
+  r = runCli({"fuse", "--dataset", demo(), "--scales", "1,2", "--output", out});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("--detector pbd only"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
 
   // The simulated detector's noise and probabilities, and seeds, must make sense too.

@@ -4,6 +4,7 @@
 #include "pose/parts_detector.hpp"
 
 #include "pose/filter_responses.hpp"
+#include "util/error.hpp"
 
 #include <algorithm>
 #include <array>
@@ -230,6 +231,50 @@ TEST(PartsDetector, PipelineDetectScalesBackAndKeepsTopK) {
   EXPECT_DOUBLE_EQ(c.skeleton.joints[static_cast<int>(Joint::Head)].x(), (c.parts[0].x1 + c.parts[0].x2) / 2);
   EXPECT_DOUBLE_EQ(c.skeleton.joints[static_cast<int>(Joint::RightWrist)].y(), (c.parts[6].y1 + c.parts[6].y2) / 2);
   EXPECT_DOUBLE_EQ(c.skeleton.joints[static_cast<int>(Joint::LeftAnkle)].x(), (c.parts[25].x1 + c.parts[25].x2) / 2);
+}
+
+// Several detection sizes: each size's own candidates (suppression and top-K per size), merged
+// best first; the same as detecting at each size alone.
+TEST(PartsDetector, DetectionScalesMergeEachSizesOwnCandidates) {
+  MVREID_SHARED_FILE(modelPath, "models/PARSE_model.mat");
+  MVREID_SHARED_FILE(png, "pbd-reference/im0124.png");
+  const PartsDetector detector(readPartsModel(modelPath));
+  const cv::Mat image = cv::imread(png.string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(image.empty());
+  cv::Mat big;
+  cv::resize(image, big, cv::Size(image.cols * 2, image.rows * 2), 0, 0, cv::INTER_LINEAR);
+  DetectOptions opt;
+  opt.targetWidth = image.cols / 2.0;
+  opt.targetHeight = image.rows / 2.0;
+  opt.nms = true;
+  opt.topK = 3;
+  opt.scales = {1.0, 2.0};
+  const auto merged = detector.detectParts(big, opt);
+  std::vector<PartsDetection> expected;
+  for (double s : {1.0, 2.0}) {
+    DetectOptions one = opt;
+    one.scales = {1.0};
+    one.targetWidth *= s;
+    one.targetHeight *= s;
+    const auto at = detector.detectParts(big, one);
+    ASSERT_FALSE(at.empty()) << s;
+    ASSERT_LE(at.size(), 3u) << s;
+    expected.insert(expected.end(), at.begin(), at.end());
+  }
+  std::stable_sort(expected.begin(), expected.end(),
+                   [](const PartsDetection& a, const PartsDetection& b) { return a.score > b.score; });
+  ASSERT_EQ(merged.size(), expected.size());
+  for (std::size_t i = 0; i < merged.size(); ++i) {
+    EXPECT_DOUBLE_EQ(merged[i].score, expected[i].score) << i;
+    EXPECT_DOUBLE_EQ(merged[i].parts[0].x1, expected[i].parts[0].x1) << i;
+    EXPECT_DOUBLE_EQ(merged[i].parts[25].y2, expected[i].parts[25].y2) << i;
+  }
+  DetectOptions bad = opt;
+  bad.scales = {};
+  EXPECT_THROW(checkDetectOptions(bad), Error);
+  bad.scales = {1.0, -1.0};
+  EXPECT_THROW(checkDetectOptions(bad), Error);
+  EXPECT_NO_THROW(checkDetectOptions(opt));
 }
 
 TEST(PartsDetector, NmsModeReturnsTheReferenceBest) {
