@@ -40,6 +40,9 @@ IT = {
     "Exact is proven minimal; fast scales to many cameras and says per person whether its answer is proven":
         "L'esatta è minima per dimostrazione; la veloce regge molte telecamere e dice per ogni persona se la sua risposta è dimostrata",
     "NMS overlap": "Sovrapposizione NMS",
+    "Detection scales": "Scale di rilevamento",
+    "Multiples of the detection size to detect at, separated by commas (e.g. 1,1.5,2): people too small for the model at the detection size are found at a larger one":
+        "Multipli della dimensione di rilevamento a cui rilevare, separati da virgole (es. 1,1.5,2): le persone troppo piccole per il modello alla dimensione di rilevamento sono trovate a una maggiore",
     "Detector candidates per view": "Candidati del rilevatore per vista",
     "%1 (%2 px)": "%1 (%2 px)",
     "Filter (index, state: annotated, fused, matched)": "Filtro (indice, stato: annotato, fuso, confrontato)",

@@ -1000,6 +1000,14 @@
         <source>MRE search</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Multiples of the detection size to detect at, separated by commas (e.g. 1,1.5,2): people too small for the model at the detection size are found at a larger one</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Detection scales</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>mvreid::FusionRuns</name>

@@ -1000,6 +1000,14 @@
         <source>MRE search</source>
         <translation>Ricerca MRE</translation>
     </message>
+    <message>
+        <source>Multiples of the detection size to detect at, separated by commas (e.g. 1,1.5,2): people too small for the model at the detection size are found at a larger one</source>
+        <translation>Multipli della dimensione di rilevamento a cui rilevare, separati da virgole (es. 1,1.5,2): le persone troppo piccole per il modello alla dimensione di rilevamento sono trovate a una maggiore</translation>
+    </message>
+    <message>
+        <source>Detection scales</source>
+        <translation>Scale di rilevamento</translation>
+    </message>
 </context>
 <context>
     <name>mvreid::FusionRuns</name>

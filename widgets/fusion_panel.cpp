@@ -15,6 +15,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QProgressBar>
+#include <QRegularExpressionValidator>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
@@ -52,6 +53,25 @@ QTableWidgetItem* countItem(int n) {
   auto* item = new QTableWidgetItem(QString::number(n));
   item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
   return item;
+}
+
+// "1, 1.5" <-> {1, 1.5}; a piece that is not a number reads as NaN, which the detector's option
+// check refuses with its message.
+std::vector<double> scalesFromText(const QString& text) {
+  std::vector<double> scales;
+  for (const QString& piece : text.split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+    if (piece.trimmed().isEmpty()) continue;
+    bool ok = false;
+    const double v = piece.trimmed().toDouble(&ok);
+    scales.push_back(ok ? v : std::nan(""));
+  }
+  return scales;
+}
+
+QString scalesText(const std::vector<double>& scales) {
+  QStringList pieces;
+  for (double s : scales) pieces << QString::number(s);
+  return pieces.join(QLatin1Char(','));
 }
 
 }  // namespace
@@ -176,9 +196,17 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   pbdCandidates_->setRange(1, 2000);
   pbdCandidates_->setValue(pbd.topK);
   pbdCandidates_->setEnabled(false);
+  detectScales_ = new QLineEdit(scalesText(pbd.scales), settings);
+  detectScales_->setObjectName(QStringLiteral("detectScales"));
+  detectScales_->setValidator(new QRegularExpressionValidator(
+      QRegularExpression(QStringLiteral(R"(\s*\d*\.?\d*(\s*,\s*\d*\.?\d*)*\s*)")), detectScales_));
+  detectScales_->setToolTip(tr("Multiples of the detection size to detect at, separated by commas (e.g. 1,1.5,2): "
+                               "people too small for the model at the detection size are found at a larger one"));
+  detectScales_->setEnabled(false);
   connect(detector_, &QComboBox::currentIndexChanged, this, [this, browse](int i) {
     if (!listingDetectors_) preferredDetector_ = detector_->currentData().toString();
-    for (QWidget* w : std::initializer_list<QWidget*>{model_, browse, detectWidth_, detectHeight_, nms_, pbdCandidates_})
+    for (QWidget* w : std::initializer_list<QWidget*>{model_, browse, detectWidth_, detectHeight_, detectScales_, nms_,
+                                                           pbdCandidates_})
       w->setEnabled(i == 1);
   });
   connect(browse, &QPushButton::clicked, this, [this] {
@@ -215,6 +243,7 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Detector"), detector_);
   form->addRow(tr("Model"), row(model_, browse));
   form->addRow(tr("Detection size"), row(detectWidth_, new QLabel(QStringLiteral("x"), settings), detectHeight_));
+  form->addRow(tr("Detection scales"), detectScales_);
   form->addRow(tr("NMS overlap"), nms_);
   form->addRow(tr("Detector candidates per view"), pbdCandidates_);
   form->addRow(tr("Save runs in"), row(runsFolder_, chooseFolder));
@@ -299,6 +328,7 @@ void FusionPanel::loadSettings() {
   detectHeight_->setValue(s.value("target_height", detectHeight_->value()).toInt());
   nms_->setValue(s.value("nms", nms_->value()).toDouble());
   pbdCandidates_->setValue(s.value("candidates", pbdCandidates_->value()).toInt());
+  detectScales_->setText(s.value("scales", detectScales_->text()).toString());
 }
 
 void FusionPanel::saveSettings() const {
@@ -316,6 +346,7 @@ void FusionPanel::saveSettings() const {
   s.setValue("target_height", detectHeight_->value());
   s.setValue("nms", nms_->value());
   s.setValue("candidates", pbdCandidates_->value());
+  s.setValue("scales", detectScales_->text());
 }
 
 void FusionPanel::setRuns(FusionRuns* runs) {
@@ -378,6 +409,7 @@ FusionRunOptions FusionPanel::runOptions() const {
   r.pbd.nms = nms_->value() > 0.0;
   if (r.pbd.nms) r.pbd.nmsOverlap = nms_->value();
   r.pbd.topK = pbdCandidates_->value();
+  r.pbd.scales = scalesFromText(detectScales_->text());
   if (selection_) r.framesets = selection_();
   if (r.framesets.empty() && dataset_) {
     for (const auto& fs : dataset_->framesets) r.framesets.push_back(fs.index);

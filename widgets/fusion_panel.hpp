@@ -119,6 +119,7 @@ private:
   QSpinBox* detectHeight_;
   QDoubleSpinBox* nms_;
   QSpinBox* pbdCandidates_;
+  QLineEdit* detectScales_;
   QLineEdit* runsFolder_;
   QToolButton* settingsButton_;
   QPushButton* run_;

@@ -77,6 +77,11 @@ std::string describeFusionRun(const FusionResults& results) {
     if (d.contains("model")) text += " " + number(d["model"]);
     if (d.contains("target_width") && d.contains("target_height"))
       text += " " + number(d["target_width"]) + "x" + number(d["target_height"]);
+    // Several detection sizes (one, the default 1, says nothing).
+    if (d.contains("scales") && d["scales"].is_array() && d["scales"].size() > 1) {
+      text += " scales ";
+      for (std::size_t i = 0; i < d["scales"].size(); ++i) text += (i ? "," : "") + number(d["scales"][i]);
+    }
     if (d.contains("nms")) text += d["nms"].is_null() ? " no nms" : " nms " + number(d["nms"]);
     if (d.contains("candidates")) text += " " + number(d["candidates"]) + " candidates";
   } else {

@@ -54,6 +54,10 @@ TEST(FusionRunFiles, DescriptionNamesMethodDetectorAndOptions) {
   EXPECT_EQ(describeFusionRun(r), "mre+flip+robust-joints k=10, pbd PARSE_model.mat 426x240 nms 0.1 10 candidates");
   r.detectorOptions["nms"] = nullptr;
   EXPECT_NE(describeFusionRun(r).find(" no nms "), std::string::npos);
+  r.detectorOptions["scales"] = {1.0};
+  EXPECT_EQ(describeFusionRun(r).find("scales"), std::string::npos);
+  r.detectorOptions["scales"] = {1.0, 1.5, 2.0};
+  EXPECT_NE(describeFusionRun(r).find(" 426x240 scales 1,1.5,2 "), std::string::npos) << describeFusionRun(r);
   FusionResults s;
   s.detector = "simulated";
   s.options.method = FusionMethod::BestDetections;

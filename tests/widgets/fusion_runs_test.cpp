@@ -355,6 +355,7 @@ private slots:
       p->findChild<QLineEdit*>("model")->setText(QString::fromStdString(model.string()));
       p->findChild<QSpinBox*>("detectWidth")->setValue(426);
       p->findChild<QDoubleSpinBox*>("nmsOverlap")->setValue(0.1);
+      p->findChild<QLineEdit*>("detectScales")->setText(QStringLiteral("1, 1.5,2"));
       p->findChild<QCheckBox*>("robustJoints")->setChecked(true);
     }
     MainWindow again;
@@ -364,6 +365,7 @@ private slots:
     QCOMPARE(o.pbd.targetWidth, 426.0);
     QVERIFY(o.pbd.nms);
     QCOMPARE(o.pbd.nmsOverlap, 0.1);
+    QVERIFY(o.pbd.scales == std::vector<double>({1.0, 1.5, 2.0}));
     QVERIFY(o.fusion.fusion.robustJoints);
     QSettings().clear();
   }
