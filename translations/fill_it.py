@@ -162,6 +162,9 @@ IT = {
     "Gallery frame-sets, e.g. 0 or 0-2,5, per person p1=0;p2=3, or leave-one-out": "Frame-set della galleria, ad es. 0 oppure 0-2,5, per persona p1=0;p2=3, o leave-one-out",
     "Leave one out": "Uno escluso",
     "Each frame-set in turn gives the queries, all the others the gallery": "Ogni frame-set a turno fornisce le interrogazioni, tutti gli altri la galleria",
+    "Patches from the person": "Zone prese dalla persona",
+    "Each joint's part of the 3D body, on the foreground against the median background; joints hidden by others left out":
+        "La parte del corpo 3D di ogni articolazione, sul primo piano rispetto allo sfondo mediano; articolazioni nascoste da altri escluse",
     "Descriptors": "Descrittori",
     "Distance": "Distanza",
     "Strategy": "Strategia",

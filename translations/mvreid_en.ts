@@ -1629,6 +1629,14 @@
         <source>Each frame-set in turn gives the queries, all the others the gallery</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Patches from the person</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Each joint's part of the 3D body, on the foreground against the median background; joints hidden by others left out</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>mvreid::RankingBrowser</name>

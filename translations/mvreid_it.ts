@@ -1629,6 +1629,14 @@
         <source>Each frame-set in turn gives the queries, all the others the gallery</source>
         <translation>Ogni frame-set a turno fornisce le interrogazioni, tutti gli altri la galleria</translation>
     </message>
+    <message>
+        <source>Patches from the person</source>
+        <translation>Zone prese dalla persona</translation>
+    </message>
+    <message>
+        <source>Each joint's part of the 3D body, on the foreground against the median background; joints hidden by others left out</source>
+        <translation>La parte del corpo 3D di ogni articolazione, sul primo piano rispetto allo sfondo mediano; articolazioni nascoste da altri escluse</translation>
+    </message>
 </context>
 <context>
     <name>mvreid::RankingBrowser</name>

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -23,6 +24,7 @@
 
 #include "fusion/fusion_evaluation.hpp"
 #include "reid/dataset_observations.hpp"
+#include "reid/person_sampling.hpp"
 #include "widgets/adaptive_splitter.hpp"
 #include "widgets/chart_view.hpp"
 #include "widgets/fusion_runs.hpp"
@@ -30,7 +32,7 @@
 
 namespace mvreid {
 
-QImage personCrop(const cv::Mat& image, const Skeleton2D& skeleton, int height) {
+QImage personCrop(const cv::Mat& image, const Skeleton2D& skeleton, int height, const cv::Mat& described) {
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (int j = 0; j < kJointCount; ++j) {
     if (!skeleton.valid[static_cast<std::size_t>(j)]) continue;
@@ -45,9 +47,13 @@ QImage personCrop(const cv::Mat& image, const Skeleton2D& skeleton, int height) 
                                 cv::Point(static_cast<int>(std::ceil(cx + half)), static_cast<int>(std::ceil(y1 + 0.08 * h)))) &
                        cv::Rect(0, 0, image.cols, image.rows);
   if (box.width < 2 || box.height < 2) return {};
-  cv::Mat scaled;
+  cv::Mat scaled, crop = image(box);
+  if (!described.empty() && described.size() == image.size()) {
+    crop = crop / 3;
+    image(box).copyTo(crop, described(box));
+  }
   const double f = double(height) / box.height;
-  cv::resize(image(box), scaled, cv::Size(std::max(1, static_cast<int>(std::lround(box.width * f))), height), 0, 0,
+  cv::resize(crop, scaled, cv::Size(std::max(1, static_cast<int>(std::lround(box.width * f))), height), 0, 0,
              f < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
   if (scaled.type() != CV_8UC3) return {};
   return QImage(scaled.data, scaled.cols, scaled.rows, static_cast<qsizetype>(scaled.step), QImage::Format_BGR888).copy();
@@ -57,14 +63,18 @@ MatchingRunOutput runMatching(const Dataset& dataset, const Annotations& annotat
                               const MatchingRunRequest& request) {
   MatchingRunOutput out;
   try {
-    const ViewSkeletons skeletons = request.useFusion && fusion ? skeletonsFromFusionResults(*fusion, &annotations, dataset.rig)
-                                                                : skeletonsFromAnnotations(annotations);
-    const auto observations = observationsFromSkeletons(dataset, skeletons);
+    const bool fromThePerson = request.useFusion && fusion && request.fromThePerson;
+    const auto observations =
+        fromThePerson ? observationsFromFusion(dataset, *fusion, &annotations, PersonSamplingOptions{}).observations
+                      : observationsFromSkeletons(dataset, request.useFusion && fusion
+                                                               ? skeletonsFromFusionResults(*fusion, &annotations, dataset.rig)
+                                                               : skeletonsFromAnnotations(annotations));
     const GallerySelection gallery = parseGallerySelection(request.gallery);
     out.crops.reserve(observations.size());
     for (const PersonObservation& o : observations) {
       std::vector<QImage> views;
-      for (const PersonView& v : o.views) views.push_back(personCrop(v.image, v.skeleton));
+      for (const PersonView& v : o.views)
+        views.push_back(personCrop(v.image, v.skeleton, 96, fromThePerson ? describedPixels(v) : cv::Mat()));
       out.crops.push_back(std::move(views));
     }
     MatchingOptions matching;
@@ -127,7 +137,15 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   source_->setMinimumContentsLength(16);
   source_->setToolTip(tr("The skeletons whose joints the descriptors are taken at: the annotated ones or a fusion run's"));
   source_->addItem(tr("Annotated skeletons"), -1);
-  connect(source_, &QComboBox::currentIndexChanged, this, [this] { thetaFromRates_->setEnabled(skeletonSource() >= 0); });
+  connect(source_, &QComboBox::currentIndexChanged, this, [this] {
+    thetaFromRates_->setEnabled(skeletonSource() >= 0);
+    fromThePerson_->setEnabled(skeletonSource() >= 0);
+  });
+  fromThePerson_ = new QCheckBox(tr("Patches from the person"), this);
+  fromThePerson_->setObjectName(QStringLiteral("fromThePerson"));
+  fromThePerson_->setToolTip(tr("Each joint's part of the 3D body, on the foreground against the median background; joints hidden by others left out"));
+  fromThePerson_->setChecked(MatchingRunRequest{}.fromThePerson);
+  fromThePerson_->setEnabled(false);
   gallery_ = new QLineEdit(QStringLiteral("0"), this);
   gallery_->setObjectName("gallery");
   gallery_->setToolTip(tr("Gallery frame-sets, e.g. 0 or 0-2,5, per person p1=0;p2=3, or leave-one-out"));
@@ -150,6 +168,7 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Distance"), distance_);
   form->addRow(tr("Strategy"), strategy_);
   form->addRow(tr("Skeletons"), source_);
+  form->addRow(QString(), fromThePerson_);
   form->addRow(tr("Gallery"), galleryRow);
   top->addLayout(form);
 
@@ -334,6 +353,7 @@ void MatchingPanel::fillSources() {
   const int keep = runs_ && !chosen.isEmpty() ? runs_->indexOf(chosen) : -1;
   source_->setCurrentIndex(keep + 1);
   thetaFromRates_->setEnabled(skeletonSource() >= 0);
+  fromThePerson_->setEnabled(skeletonSource() >= 0);
 }
 
 void MatchingPanel::setSkeletonSource(int run) {
@@ -366,6 +386,7 @@ MatchingRunRequest MatchingPanel::request() const {
   }
   r.gallery = gallery_->text().toStdString();
   r.useFusion = skeletonSource() >= 0;
+  r.fromThePerson = fromThePerson_->isChecked();
   return r;
 }
 

@@ -24,6 +24,7 @@
 #include "reid/signature_matching.hpp"
 #include "skeleton/skeleton.hpp"
 
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QLineEdit;
@@ -41,6 +42,10 @@ struct MatchingRunRequest {
   std::array<double, kJointGroupCount> groupTheta = defaultGroupTheta();
   std::string gallery = "0";  // parseGallerySelection syntax
   bool useFusion = false;  // the skeletons of a fusion run instead of the annotated ones
+  // With useFusion: signatures from the person, as `mvreid reid --results` samples them
+  // (reid/person_sampling.hpp, default options): each joint's part of the 3D body on the
+  // foreground against the median background, joints hidden by others left out.
+  bool fromThePerson = true;
 };
 
 inline constexpr int kRankingTopK = 5;  // gallery identities shown per query
@@ -62,7 +67,8 @@ struct MatchingRunOutput {
 
 // The person's box in one view (the valid joints' bounds, padded), cut out and scaled to
 // `height` pixels; null if no joint is valid.
-QImage personCrop(const cv::Mat& image, const Skeleton2D& skeleton, int height = 96);
+// `described` (8-bit, image size, may be empty): the pixels the signature sees; the rest is dimmed.
+QImage personCrop(const cv::Mat& image, const Skeleton2D& skeleton, int height = 96, const cv::Mat& described = {});
 
 // The work of one run, callable without GUI.
 MatchingRunOutput runMatching(const Dataset& dataset, const Annotations& annotations, const FusionResults* fusion,
@@ -123,6 +129,7 @@ private:
   QLineEdit* gallery_;
   QTableWidget* theta_;
   QPushButton* thetaFromRates_;
+  QCheckBox* fromThePerson_;
   QPushButton* run_;
   QLabel* status_;
   ChartView* chart_;

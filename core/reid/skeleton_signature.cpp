@@ -40,6 +40,23 @@ void SkeletonSignature::merge(const SkeletonSignature& other) {
       joints[static_cast<std::size_t>(j)].push_back({d.camera, d.view + base, d.values});
 }
 
+std::vector<JointKeypoint> viewKeypoints(const PersonView& view, const KeypointOptions& options) {
+  return view.keypoints ? *view.keypoints : jointKeypoints(view.skeleton, view.image.size(), options);
+}
+
+cv::Mat describedPixels(const PersonView& view, const KeypointOptions& options) {
+  cv::Mat used(view.image.size(), CV_8U, cv::Scalar(0));
+  for (const JointKeypoint& kp : viewKeypoints(view, options)) {
+    const cv::Rect patch = kp.patch & cv::Rect(0, 0, used.cols, used.rows);
+    if (patch.empty()) continue;
+    if (kp.mask.empty())
+      used(patch).setTo(255);
+    else
+      used(patch).setTo(255, kp.mask(patch - kp.patch.tl()));
+  }
+  return used;
+}
+
 SkeletonSignature extractSignature(const std::vector<PersonView>& views, const DescriptorOptions& options) {
   SkeletonSignature sig;
   sig.kind = options.kind;

@@ -46,6 +46,13 @@ struct PersonView {
   std::optional<std::vector<JointKeypoint>> keypoints;
 };
 
+// The keypoints a view is described by: its own, or the squares at its 2D joints.
+std::vector<JointKeypoint> viewKeypoints(const PersonView& view, const KeypointOptions& options = {});
+
+// The pixels of the view's image that its keypoints describe (8-bit, image size, 255 = used by
+// at least one joint): what a signature sees of the person, to show or to check.
+cv::Mat describedPixels(const PersonView& view, const KeypointOptions& options = {});
+
 // Signature of one person from its views (view i of the result = views[i]).
 SkeletonSignature extractSignature(const std::vector<PersonView>& views, const DescriptorOptions& options);
 

@@ -117,7 +117,9 @@ TEST(PanopticReidRealData, LabelsAreOnePersonEachAndAgreeAcrossViews) {
     }
     // People of one frame-set stand apart.
     for (const LocatedPerson& q : located) {
-      if (q.frameset == p.frameset && q.person != p.person) EXPECT_GT((*q.joints[1] - *p.joints[1]).norm(), 0.4);
+      if (q.frameset == p.frameset && q.person != p.person) {
+        EXPECT_GT((*q.joints[1] - *p.joints[1]).norm(), 0.4);
+      }
     }
   }
   EXPECT_EQ(people.size(), 10u);
@@ -148,12 +150,9 @@ TEST(PanopticReidRealData, SignaturesFromThePersonReidentifyThePeopleSeenAgain) 
     for (const PersonObservation& o : obs.observations)
       for (const PersonView& v : o.views) {
         const cv::Mat fg = foregroundMask(v.image, background.image(static_cast<std::size_t>(v.camera)));
-        const std::vector<JointKeypoint> kps = v.keypoints ? *v.keypoints : jointKeypoints(v.skeleton, v.image.size());
-        for (const JointKeypoint& kp : kps) {
-          const cv::Mat used = kp.mask.empty() ? cv::Mat(kp.patch.size(), CV_8U, cv::Scalar(255)) : kp.mask;
-          total += cv::countNonZero(used);
-          onBackground += cv::countNonZero(used & ~fg(kp.patch));
-        }
+        const cv::Mat described = describedPixels(v);
+        total += cv::countNonZero(described);
+        onBackground += cv::countNonZero(described & ~fg);
       }
     return onBackground / total;
   };

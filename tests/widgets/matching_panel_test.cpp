@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 
+#include <QCheckBox>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -13,9 +14,11 @@
 #include <QToolButton>
 #include <QtTest>
 
+#include "pipeline/fusion_run.hpp"
 #include "synthetic/synthetic_demo.hpp"
 #include "widget_test_support.hpp"
 #include "widgets/main_window.hpp"
+#include "widgets/fusion_runs.hpp"
 #include "widgets/matching_panel.hpp"
 #include "widgets/ranking_browser.hpp"
 
@@ -158,6 +161,71 @@ private slots:
     panel->leaveOneOutButton()->click();
     QCOMPARE(QString::fromStdString(panel->request().gallery), QString("1"));
     QVERIFY(panel->galleryPicker()->isEnabled());
+  }
+
+  // Signatures from the person in the studio: the fused people of the demo, each joint described
+  // by its part of the 3D body on the foreground; the crops show what is described at full
+  // brightness and the rest dimmed.
+  void patchesFromThePersonReidentifyTheDemoAndShowWhatTheySample() {
+    MainWindow w;
+    QString error;
+    QVERIFY2(test::showWithDataset(w, demo_, &error), qPrintable(error));
+    MatchingPanel* panel = w.matchingPanel();
+    // As `mvreid reid --results` does by default; only for a fusion run's skeletons.
+    auto* fromThePerson = panel->findChild<QCheckBox*>("fromThePerson");
+    QVERIFY(fromThePerson);
+    QVERIFY(fromThePerson->isChecked());
+    QVERIFY(!fromThePerson->isEnabled());
+    QVERIFY(!panel->request().useFusion);
+    fromThePerson->setChecked(false);
+    QVERIFY(!panel->request().fromThePerson);
+    fromThePerson->setChecked(true);
+    QVERIFY(panel->request().fromThePerson);
+
+    const Dataset& dataset = *w.dataset();
+    const Annotations annotations = loadAnnotations(dataset.folder / kAnnotationsFileName);
+    FusionRunOptions fuse;  // mvreid fuse --detector simulated
+    fuse.fusion.fusion.method = FusionMethod::MinimumReprojectionError;
+    fuse.output = temp_->path() / "matching-fused.json";
+    const FusionRun fused = fuseDataset(dataset, fuse);
+    const QString fusedFile = QString::fromStdString(fuse.output.string());
+    QVERIFY(w.openResults(fusedFile));
+    panel->setSkeletonSource(w.runs()->indexOf(fusedFile));
+    QVERIFY(fromThePerson->isEnabled());
+    QVERIFY(panel->request().useFusion && panel->request().fromThePerson);
+    MatchingRunRequest request;
+    request.descriptors = {DescriptorKind::HistHsv};
+    request.gallery = "leave-one-out";
+    request.useFusion = true;
+    request.fromThePerson = true;
+    const MatchingRunOutput person = runMatching(dataset, annotations, &fused.results, request);
+    QVERIFY2(person.error.isEmpty(), qPrintable(person.error));
+    request.fromThePerson = false;
+    const MatchingRunOutput squares = runMatching(dataset, annotations, &fused.results, request);
+    QVERIFY2(squares.error.isEmpty(), qPrintable(squares.error));
+
+    // Every demo person is found again in the other frame-sets (the demo's ground truth).
+    const ReidEvaluation& ev = person.methods.front().evaluation;
+    QCOMPARE(ev.metrics.queries, static_cast<int>(dataset.framesets.size() * dataset.persons.size()));
+    QCOMPARE(ev.metrics.rank1, 1.0);
+    for (const ReidQueryResult& q : ev.queries) QVERIFY(w.groundTruth().find(q.frameset, q.person));
+
+    // Same people, same crops, but what the signature does not see is dimmed.
+    QCOMPARE(person.crops.size(), squares.crops.size());
+    int darker = 0, views = 0;
+    for (std::size_t o = 0; o < person.crops.size(); ++o)
+      for (std::size_t v = 0; v < person.crops[o].size() && v < squares.crops[o].size(); ++v) {
+        const QImage& a = person.crops[o][v];
+        const QImage& b = squares.crops[o][v];
+        if (a.isNull() || a.size() != b.size()) continue;
+        ++views;
+        double sumA = 0, sumB = 0;
+        for (int y = 0; y < a.height(); ++y)
+          for (int x = 0; x < a.width(); ++x) sumA += qGray(a.pixel(x, y)), sumB += qGray(b.pixel(x, y));
+        if (sumA < 0.9 * sumB) ++darker;
+      }
+    QVERIFY(views > 0);
+    QCOMPARE(darker, views);
   }
 };
 
