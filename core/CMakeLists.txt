@@ -35,7 +35,8 @@ mvreid_core_module(dataset    DEPENDS calibration geometry skeleton util LIBS ${
 mvreid_core_module(fusion     DEPENDS geometry skeleton pose dataset eval util)
 mvreid_core_module(features   DEPENDS skeleton util LIBS ${MVREID_OPENCV} opencv_features2d)
 mvreid_core_module(reid       DEPENDS features skeleton eval dataset pose fusion util)
-mvreid_core_module(pipeline   DEPENDS pose fusion reid dataset eval util)
+mvreid_core_module(tracking   DEPENDS fusion geometry skeleton util)
+mvreid_core_module(pipeline   DEPENDS pose fusion tracking reid dataset eval util)
 mvreid_core_module(synthetic  DEPENDS dataset geometry skeleton util LIBS ${MVREID_OPENCV})
 mvreid_core_module(annotation DEPENDS dataset geometry skeleton util)
 
@@ -58,5 +59,5 @@ endif()
 add_library(mvreid_core INTERFACE)
 target_link_libraries(mvreid_core INTERFACE
   mvreid_util mvreid_geometry mvreid_calibration mvreid_skeleton mvreid_pose mvreid_eval
-  mvreid_dataset mvreid_fusion mvreid_features mvreid_reid mvreid_pipeline mvreid_synthetic mvreid_annotation)
+  mvreid_dataset mvreid_fusion mvreid_tracking mvreid_features mvreid_reid mvreid_pipeline mvreid_synthetic mvreid_annotation)
 target_compile_definitions(mvreid_util PUBLIC MVREID_VERSION="${PROJECT_VERSION}")

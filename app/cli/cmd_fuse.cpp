@@ -3,10 +3,13 @@
 // progress bar on stderr. Ctrl-C cancels it between views; the results file, rewritten after
 // every frame-set, stays valid ("complete": false).
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <iostream>
+#include <map>
 #include <memory>
 
 #include "cli/command.hpp"
@@ -14,6 +17,8 @@
 #include "fusion/fusion_summary.hpp"
 #include "fusion/fusion_result_io.hpp"
 #include "pipeline/fusion_run.hpp"
+#include "tracking/bone_lengths.hpp"
+#include "tracking/tracking_options.hpp"
 #include "util/error.hpp"
 #include "util/index_list.hpp"
 #include "util/progress.hpp"
@@ -63,6 +68,44 @@ nlohmann::json searchSummary(const FusionResults& results) {
           {"max_gap_px", maxGap}};
 }
 
+// Tracking: per track its length, fillings and, for the limb bones, how much their lengths vary
+// (coefficient of variation) and the reprojection error, as fused and once tracked.
+nlohmann::json trackingSummary(const FusionResults& results) {
+  if (results.tracking.is_null()) return nullptr;
+  nlohmann::json tracks = nlohmann::json::array();
+  for (const TrackRecord& t : results.tracks) {
+    nlohmann::json fused = nlohmann::json::object(), tracked = nlohmann::json::object();
+    for (int b : limbBones()) {
+      const auto shown = [](const std::vector<double>& v, int i) {
+        return i < static_cast<int>(v.size()) && std::isfinite(v[i]) ? nlohmann::json(v[i]) : nlohmann::json(nullptr);
+      };
+      fused[boneName(b)] = shown(t.boneCvFused, b);
+      tracked[boneName(b)] = shown(t.boneCvTracked, b);
+    }
+    tracks.push_back({{"track", t.track},
+                      {"first_frameset", t.firstFrameset},
+                      {"last_frameset", t.lastFrameset},
+                      {"framesets", t.framesets},
+                      {"filled", t.filled},
+                      {"limb_bone_cv_fused", std::move(fused)},
+                      {"limb_bone_cv", std::move(tracked)},
+                      {"reprojection_px", {{"fused", t.reprojectionFusedPx}, {"tracked", t.reprojectionTrackedPx}}}});
+  }
+  return {{"tracks", results.tracks.size()}, {"per_track", std::move(tracks)}};
+}
+
+// Core names the fields of TrackingOptions; the user knows them by their flags.
+Error withTrackingFlag(const Error& e) {
+  static const std::map<std::string, std::string> flags = {
+      {"gate_m", "--gate"},      {"max_speed_mps", "--max-speed"}, {"max_gap", "--max-gap"},
+      {"filter", "--filter"},    {"cutoff_hz", "--cutoff"},        {"min_cutoff_hz", "--cutoff"},
+      {"order", "--order"},      {"beta", "--beta"},               {"derivative_cutoff_hz", "--derivative-cutoff"},
+      {"bone_prior", "--bone-prior"}, {"bone_tolerance_m", "--bone-tolerance"}};
+  const auto it = flags.find(e.field());
+  if (!e.file().empty() || it == flags.end()) return e;
+  return Error(e.file(), e.item(), it->second, e.reason());
+}
+
 struct FuseOptions {
   std::string dataset, method = "mre", search = "auto", detector = "simulated", model, framesets, output;
   int k = 10;
@@ -75,10 +118,31 @@ struct FuseOptions {
   std::string source;
   double minConfidence = kDefaultMinConfidence;
   std::vector<std::string> pbdOptionsGiven, simulatedOptionsGiven, importedOptionsGiven;
+  TrackingOptions tracking;
+  std::string filter = "none";
+  std::vector<std::string> trackingOptionsGiven;
 };
 
 void runFuse(const FuseOptions& o) {
   FusionRunOptions run;
+  if (!o.tracking.enabled && !o.trackingOptionsGiven.empty())
+    throw Error("", "", o.trackingOptionsGiven.front(), "applies with --track only");
+  run.tracking = o.tracking;
+  run.tracking.filter = temporalFilterFromName(o.filter, "--filter");
+  const auto given = [&](const char* flag) {
+    return std::find(o.trackingOptionsGiven.begin(), o.trackingOptionsGiven.end(), flag) != o.trackingOptionsGiven.end();
+  };
+  if (given("--cutoff") && run.tracking.filter == TemporalFilter::None)
+    throw Error("", "", "--cutoff", "applies with --filter butterworth or one-euro only");
+  if (given("--order") && run.tracking.filter != TemporalFilter::Butterworth)
+    throw Error("", "", "--order", "applies with --filter butterworth only");
+  for (const char* flag : {"--beta", "--derivative-cutoff"})
+    if (given(flag) && run.tracking.filter != TemporalFilter::OneEuro)
+      throw Error("", "", flag, "applies with --filter one-euro only");
+  if (given("--bone-tolerance") && !run.tracking.bonePrior)
+    throw Error("", "", "--bone-tolerance", "applies with --bone-prior only");
+  // One cut-off flag: Butterworth's cut-off, or One-Euro's cut-off of a still joint.
+  if (run.tracking.filter == TemporalFilter::OneEuro && given("--cutoff")) run.tracking.oneEuro.minCutoffHz = o.tracking.cutoffHz;
   run.fusion.fusion.method = fusionMethodFromName(o.method, "--method");
   run.fusion.fusion.k = o.k;
   run.fusion.fusion.search = mreSearchModeFromName(o.search, "--search");
@@ -106,7 +170,11 @@ void runFuse(const FuseOptions& o) {
   run.simulated.seed = o.seed;
   if (!o.framesets.empty()) run.framesets = parseIndexList(o.framesets, "--framesets");
   run.output = o.output;
-  checkFusionRunOptions(run);  // before the dataset is read, so option errors come first
+  try {
+    checkFusionRunOptions(run);  // before the dataset is read, so option errors come first
+  } catch (const Error& e) {
+    throw withTrackingFlag(e);
+  }
   const Dataset dataset = loadDataset(o.dataset);
 
   InterruptGuard guard;
@@ -115,7 +183,13 @@ void runFuse(const FuseOptions& o) {
   progress.cancel = &gInterrupted;
   if (!o.quiet) progress.report = drawProgress;
   const auto start = std::chrono::steady_clock::now();
-  const FusionRun done = fuseDataset(dataset, run, progress);
+  const FusionRun done = [&] {
+    try {
+      return fuseDataset(dataset, run, progress);
+    } catch (const Error& e) {
+      throw withTrackingFlag(e);
+    }
+  }();
   if (done.cancelled) {
     if (!o.quiet) std::cerr << "\n";
     std::cerr << "mvreid: interrupted after " << done.results.framesets.size() << " of " << done.selected
@@ -130,6 +204,7 @@ void runFuse(const FuseOptions& o) {
             {"people", done.people()},
             {"search", searchSummary(done.results)},
             {"floor", floorSummaryToJson(summarizeFusionResults(done.results))},
+            {"tracking", trackingSummary(done.results)},
             {"seconds", seconds}},
            "-");
 }
@@ -175,10 +250,39 @@ void setupFuse(CLI::App& app) {
       cmd->add_option("--source", o->source, "imported: detection source of the dataset (default: the only one)"),
       cmd->add_option("--min-confidence", o->minConfidence, "imported: joints below this confidence are left out")
           ->capture_default_str()};
+  cmd->add_flag("--track", o->tracking.enabled,
+                "Follow people over the frame-sets: a track id per person, gaps filled, filters and priors per track");
+  std::vector<CLI::Option*> trackingOptions{
+      cmd->add_option("--gate", o->tracking.gateMetres,
+                      "track: metres a person may be from where the track is expected (plus --max-speed per second "
+                      "unseen)")
+          ->capture_default_str(),
+      cmd->add_option("--max-speed", o->tracking.maxSpeed, "track: fastest motion in metres per second")
+          ->capture_default_str(),
+      cmd->add_option("--max-gap", o->tracking.maxGap,
+                      "track: frame-sets a track may miss; joints and people missing this long are filled in")
+          ->capture_default_str(),
+      cmd->add_option("--filter", o->filter,
+                      "track: butterworth (zero-lag, forward-backward) | one-euro (causal, for live use) | none")
+          ->capture_default_str(),
+      cmd->add_option("--cutoff", o->tracking.cutoffHz,
+                      "track: Butterworth cut-off in Hz, below half the frame-set rate (default 6); with one-euro "
+                      "the cut-off of a still joint (default 1)"),
+      cmd->add_option("--order", o->tracking.order, "track: Butterworth order of each pass")->capture_default_str(),
+      cmd->add_option("--beta", o->tracking.oneEuro.beta, "track: One-Euro cut-off added per m/s of speed")
+          ->capture_default_str(),
+      cmd->add_option("--derivative-cutoff", o->tracking.oneEuro.derivativeCutoffHz,
+                      "track: One-Euro cut-off of its speed estimate in Hz")
+          ->capture_default_str(),
+      cmd->add_flag("--bone-prior", o->tracking.bonePrior,
+                    "track: fuse again with each track's median bone lengths as a soft prior"),
+      cmd->add_option("--bone-tolerance", o->tracking.boneToleranceMetres,
+                      "track: metres off its length at which a bone costs as much as a typical observation's error")
+          ->capture_default_str()};
   cmd->add_option("--framesets", o->framesets, "Frame-set indices, e.g. 0-4,7 (default all)");
   cmd->add_option("--output,-o", o->output, "Results file (JSON)")->required();
   cmd->add_flag("--quiet,-q", o->quiet, "No progress bar on stderr");
-  cmd->callback([o, pbdOptions, simulatedOptions, importedOptions] {
+  cmd->callback([o, pbdOptions, simulatedOptions, importedOptions, trackingOptions] {
     auto given = [](const std::vector<CLI::Option*>& options) {
       std::vector<std::string> names;
       for (const CLI::Option* opt : options)
@@ -188,6 +292,7 @@ void setupFuse(CLI::App& app) {
     o->pbdOptionsGiven = given(pbdOptions);
     o->simulatedOptionsGiven = given(simulatedOptions);
     o->importedOptionsGiven = given(importedOptions);
+    o->trackingOptionsGiven = given(trackingOptions);
     runFuse(*o);
   });
 }

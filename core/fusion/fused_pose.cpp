@@ -45,6 +45,11 @@ double FusedPose::meanErrorPx() const {
   return count ? sum / count : 0.0;
 }
 
+bool FusedPose::triangulates(std::size_t view, int joint) const {
+  return view < viewUsed.size() && viewUsed[view] && observed[view].valid[joint] &&
+         (excluded.empty() || !excluded[view][joint]);
+}
+
 FusedPose triangulateSkeletons(const Rig& rig, const std::vector<Skeleton2D>& observed, const std::vector<bool>& use) {
   return triangulateSkeletons(rig, observed, use, {});
 }
@@ -59,13 +64,9 @@ FusedPose triangulateSkeletons(const Rig& rig, const std::vector<Skeleton2D>& ob
   if (!excluded.empty() && excluded.size() != n) throw Error("", "", "views", "expected one exclusion mask per camera");
   FusedPose out;
   out.observed = observed;
-  out.reprojected.assign(n, Skeleton2D{});
-  out.errorPx.assign(n, PerJoint<double>{});
-  out.viewErrorPx.assign(n, 0.0);
   out.chosen.assign(n, CandidateChoice{});
   out.viewUsed.assign(n, false);
   for (std::size_t v = 0; v < n; ++v) {
-    out.errorPx[v].fill(std::numeric_limits<double>::quiet_NaN());
     const bool any = [&] {
       for (bool b : observed[v].valid)
         if (b) return true;
@@ -73,6 +74,7 @@ FusedPose triangulateSkeletons(const Rig& rig, const std::vector<Skeleton2D>& ob
     }();
     out.viewUsed[v] = any && (use.empty() || use[v]);
   }
+  out.excluded = excluded;
   std::vector<Matrix34d> poses(n);
   for (std::size_t v = 0; v < n; ++v) poses[v] = rig.cameras[v].extrinsics();
 
@@ -80,7 +82,7 @@ FusedPose triangulateSkeletons(const Rig& rig, const std::vector<Skeleton2D>& ob
     TriangulationNormal normal;
     int views = 0;
     for (std::size_t v = 0; v < n; ++v) {
-      if (!out.viewUsed[v] || !observed[v].valid[j] || (!excluded.empty() && excluded[v][j])) continue;
+      if (!out.triangulates(v, j)) continue;
       normal.add(poses[v], pixelToRay(rig.cameras[v], observed[v].joints[j]), observed[v].confidence[j]);
       ++views;
     }
@@ -89,22 +91,38 @@ FusedPose triangulateSkeletons(const Rig& rig, const std::vector<Skeleton2D>& ob
     if (!X) continue;
     out.skeleton.joints[j] = *X;
     out.skeleton.valid[j] = true;
+  }
+  reprojectPose(rig, out);
+  return out;
+}
+
+void reprojectPose(const Rig& rig, FusedPose& pose) {
+  const std::size_t n = rig.cameras.size();
+  pose.reprojected.assign(n, Skeleton2D{});
+  PerJoint<double> unmeasured;
+  unmeasured.fill(std::numeric_limits<double>::quiet_NaN());
+  pose.errorPx.assign(n, unmeasured);
+  pose.viewErrorPx.assign(n, 0.0);
+  pose.jointErrorPx.fill(0.0);
+  pose.totalErrorPx = 0.0;
+  for (int j = 0; j < kJointCount; ++j) {
+    if (!pose.skeleton.valid[j]) continue;
+    const Eigen::Vector3d& X = pose.skeleton.joints[j];
     for (std::size_t v = 0; v < n; ++v) {
-      const Eigen::Vector2d p = projectPointUnchecked(rig.cameras[v], *X);
+      const Eigen::Vector2d p = projectPointUnchecked(rig.cameras[v], X);
       if (!p.allFinite()) continue;
-      out.reprojected[v].joints[j] = p;
-      out.reprojected[v].valid[j] = depthInCamera(rig.cameras[v], *X) > 0.0;
-      if (!observed[v].valid[j]) continue;
-      const double e = (p - observed[v].joints[j]).norm();
-      out.errorPx[v][j] = e;
-      out.viewErrorPx[v] += e;
-      if (out.viewUsed[v]) {
-        out.jointErrorPx[j] += e;
-        out.totalErrorPx += e;
+      pose.reprojected[v].joints[j] = p;
+      pose.reprojected[v].valid[j] = depthInCamera(rig.cameras[v], X) > 0.0;
+      if (v >= pose.observed.size() || !pose.observed[v].valid[j]) continue;
+      const double e = (p - pose.observed[v].joints[j]).norm();
+      pose.errorPx[v][j] = e;
+      pose.viewErrorPx[v] += e;
+      if (v < pose.viewUsed.size() && pose.viewUsed[v]) {
+        pose.jointErrorPx[j] += e;
+        pose.totalErrorPx += e;
       }
     }
   }
-  return out;
 }
 
 }  // namespace mvreid

@@ -40,6 +40,8 @@ struct FusedPose {
   double totalErrorPx = 0.0;           // sum over views used and joints: the MRE objective
   std::vector<CandidateChoice> chosen; // per view
   std::vector<bool> viewUsed;          // views whose observations entered triangulation
+  // Per view: observations of a used view left out of triangulation (robust joints); empty = none.
+  std::vector<PerJoint<bool>> excluded;
   std::size_t tuplesEvaluated = 0;     // MRE: candidate n-tuples whose error was computed
   std::size_t tuplesTotal = 0;         // MRE: size of the search space
   // MRE: the search that ran (exact or fast), whether its tuple is proven to have the smallest
@@ -52,6 +54,8 @@ struct FusedPose {
   int usedViewCount() const;
   // Mean reprojection error per observed joint over the views used (0 if none).
   double meanErrorPx() const;
+  // Whether observation (v, j) entered triangulation: a used view, observed, not excluded.
+  bool triangulates(std::size_t view, int joint) const;
 };
 
 // Triangulates each joint from the views that observe it (at least two, among `use`), with the
@@ -65,5 +69,11 @@ FusedPose triangulateSkeletons(const Rig& rig, const std::vector<Skeleton2D>& ob
 // empty = none); they are still measured against the triangulated joint.
 FusedPose triangulateSkeletons(const Rig& rig, const std::vector<Skeleton2D>& observed, const std::vector<bool>& use,
                                const std::vector<PerJoint<bool>>& excluded);
+
+// Projects `pose.skeleton` into every view (distortion applied; a joint behind a camera is not
+// valid there) and measures it against the observations: errorPx of every observed joint,
+// viewErrorPx per view, jointErrorPx and totalErrorPx over the views used. For a skeleton that
+// changed after triangulation (tracking's filters and priors).
+void reprojectPose(const Rig& rig, FusedPose& pose);
 
 }  // namespace mvreid

@@ -18,20 +18,6 @@ std::string number(double v, const char* format = "%.6f") {
   return buf;
 }
 
-// Seconds per frame-set: the median interval of the timestamps (1 without two of them).
-double framePeriod(const FusionResults& results) {
-  std::vector<double> times;
-  for (const auto& f : results.framesets)
-    if (f.timestamp) times.push_back(*f.timestamp);
-  std::sort(times.begin(), times.end());
-  std::vector<double> steps;
-  for (std::size_t i = 1; i < times.size(); ++i)
-    if (times[i] > times[i - 1]) steps.push_back(times[i] - times[i - 1]);
-  if (steps.empty()) return 1.0;
-  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
-  return steps[steps.size() / 2];
-}
-
 const FusedPersonRecord* personOf(const FrameSetFusionRecord& f, int person) {
   for (const auto& p : f.people)
     if (p.person == person) return &p;
@@ -59,7 +45,7 @@ Eigen::Vector3d trcCoordinates(const FusionResults& results, const Eigen::Vector
 
 std::string toTrc(const FusionResults& results, const TrcOptions& o) {
   if (results.framesets.empty()) throw Error("", "", "framesets", "the results have no frame-set to export");
-  const double period = framePeriod(results);
+  const double period = results.framePeriod();
   const double rate = 1.0 / period;
   const double t0 = results.framesets.front().timestamp.value_or(0.0);
   const std::size_t frames = results.framesets.size();

@@ -1,5 +1,6 @@
 #include "fusion/fusion_result.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -11,6 +12,23 @@ const FrameSetFusionRecord* FusionResults::find(int frameset) const {
   for (const auto& f : framesets)
     if (f.frameset == frameset) return &f;
   return nullptr;
+}
+
+double medianFramePeriod(std::vector<double> times) {
+  std::sort(times.begin(), times.end());
+  std::vector<double> steps;
+  for (std::size_t i = 1; i < times.size(); ++i)
+    if (times[i] > times[i - 1]) steps.push_back(times[i] - times[i - 1]);
+  if (steps.empty()) return 1.0;
+  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+  return steps[steps.size() / 2];
+}
+
+double FusionResults::framePeriod() const {
+  std::vector<double> times;
+  for (const auto& f : framesets)
+    if (f.timestamp) times.push_back(*f.timestamp);
+  return medianFramePeriod(std::move(times));
 }
 
 std::vector<Skeleton3D> FusionResults::skeletons() const {

@@ -21,6 +21,12 @@ struct FusedPersonRecord {
   std::vector<std::optional<Skeleton2D>> bestDetection;  // per view: the hypothesis' top candidate
   std::vector<std::string> sourcePerson;            // per view: who the detections belong to, if known
   double associationErrorFraction = 0.0;
+  // Tracking over frame-sets (core/tracking): the person's track, the joints filled in from the
+  // track's neighbouring frame-sets, and whether the whole person is such a filling (a frame-set
+  // of a gap in which fusion did not find the person: no observations).
+  std::optional<int> track;
+  PerJoint<bool> interpolated{};
+  bool filled = false;
 };
 
 struct FrameSetFusionRecord {
@@ -29,6 +35,19 @@ struct FrameSetFusionRecord {
   // recording; files written before it was recorded have none.
   std::optional<double> timestamp;
   std::vector<FusedPersonRecord> people;
+};
+
+// One person followed over the frame-sets of a run, as tracking leaves it: where it starts and
+// ends, its bone lengths (skeletonBones() order, NaN where unknown) and how much they vary
+// (coefficient of variation over the track) and how far it reprojects from the observations
+// (median px) as fused and once tracked (filtered, bone prior).
+struct TrackRecord {
+  int track = 0;
+  int firstFrameset = 0, lastFrameset = 0;
+  int framesets = 0;  // frame-sets with the person, fillings included
+  int filled = 0;     // of them, fillings
+  std::vector<double> boneLengths, boneCvFused, boneCvTracked;
+  double reprojectionFusedPx = 0.0, reprojectionTrackedPx = 0.0;
 };
 
 struct FusionResults {
@@ -41,10 +60,18 @@ struct FusionResults {
   std::vector<FrameSetFusionRecord> framesets;
   // Under every fused person of the run (up taken from the people), once the run completes.
   std::optional<FloorPlane> floor;
+  // Tracking's options (null when the run did not track) and its tracks.
+  Json tracking = nullptr;
+  std::vector<TrackRecord> tracks;
 
   const FrameSetFusionRecord* find(int frameset) const;
+  // Seconds per frame-set: medianFramePeriod of the frame-sets' timestamps.
+  double framePeriod() const;
   std::vector<Skeleton3D> skeletons() const;  // every fused person's, in frame-set order
 };
+
+// The median interval between consecutive distinct timestamps (in any order); 1 s without two.
+double medianFramePeriod(std::vector<double> timestamps);
 
 // A record from fuseFrameSet's output (best detection = each hypothesis' seed).
 FusedPersonRecord makePersonRecord(int index, const FusedPerson& person);

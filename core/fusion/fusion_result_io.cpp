@@ -70,6 +70,81 @@ PerJoint<double> readPerJoint(const JsonReader& r, const Json& obj, const std::s
   return out;
 }
 
+// Joints flagged true, by name; absent when none is.
+Json jointList(const PerJoint<bool>& flags) {
+  Json list = Json::array();
+  for (int j = 0; j < kJointCount; ++j)
+    if (flags[j]) list.push_back(std::string(jointName(j)));
+  return list;
+}
+
+PerJoint<bool> readJointList(const JsonReader& r, const Json& obj, const std::string& field) {
+  PerJoint<bool> flags{};
+  const Json& list = r.require(obj, field);
+  if (!list.is_array()) r.fail(field, "expected a list of joint names");
+  for (const auto& name : list) {
+    const auto joint = name.is_string() ? jointFromName(name.get<std::string>()) : std::nullopt;
+    if (!joint) r.fail(field, "expected joint names, got " + name.dump());
+    flags[*joint] = true;
+  }
+  return flags;
+}
+
+// Per bone (skeletonBones() order) by name; NaN is null.
+Json perBoneToJson(const std::vector<double>& values) {
+  Json j = Json::object();
+  for (std::size_t b = 0; b < values.size(); ++b)
+    j[boneName(static_cast<int>(b))] = std::isfinite(values[b]) ? Json(values[b]) : Json(nullptr);
+  return j;
+}
+
+std::vector<double> readPerBone(const JsonReader& r, const Json& obj, const std::string& field) {
+  std::vector<double> out(skeletonBones().size(), std::numeric_limits<double>::quiet_NaN());
+  if (!obj.contains(field)) return out;
+  const Json& j = obj[field];
+  if (!j.is_object()) r.fail(field, "expected an object of bones");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const auto bone = boneFromName(it.key());
+    if (!bone) r.fail(field, "unknown bone \"" + it.key() + "\"");
+    if (it->is_null()) continue;
+    if (!it->is_number()) r.fail(field, "bone \"" + it.key() + "\": expected a number or null");
+    out[*bone] = it->get<double>();
+  }
+  return out;
+}
+
+Json trackToJson(const TrackRecord& t) {
+  return {{"track", t.track},
+          {"first_frameset", t.firstFrameset},
+          {"last_frameset", t.lastFrameset},
+          {"framesets", t.framesets},
+          {"filled", t.filled},
+          {"bone_length_m", perBoneToJson(t.boneLengths)},
+          {"bone_cv_fused", perBoneToJson(t.boneCvFused)},
+          {"bone_cv", perBoneToJson(t.boneCvTracked)},
+          {"reprojection_px", {{"fused", t.reprojectionFusedPx}, {"tracked", t.reprojectionTrackedPx}}}};
+}
+
+TrackRecord readTrack(const JsonReader& r, const Json& j) {
+  TrackRecord t;
+  t.track = r.integer(j, "track");
+  const JsonReader tr = r.withItem("track " + std::to_string(t.track));
+  t.firstFrameset = tr.integer(j, "first_frameset");
+  t.lastFrameset = tr.integer(j, "last_frameset");
+  t.framesets = tr.integer(j, "framesets");
+  t.filled = j.contains("filled") ? tr.integer(j, "filled") : 0;
+  t.boneLengths = readPerBone(tr, j, "bone_length_m");
+  t.boneCvFused = readPerBone(tr, j, "bone_cv_fused");
+  t.boneCvTracked = readPerBone(tr, j, "bone_cv");
+  if (j.contains("reprojection_px")) {
+    const Json& e = j["reprojection_px"];
+    if (!e.is_object()) tr.fail("reprojection_px", "expected {\"fused\": px, \"tracked\": px}");
+    t.reprojectionFusedPx = tr.number(e, "fused", 0.0);
+    t.reprojectionTrackedPx = tr.number(e, "tracked", 0.0);
+  }
+  return t;
+}
+
 bool readBool(const JsonReader& r, const Json& obj, const std::string& field, bool fallback) {
   if (!obj.contains(field)) return fallback;
   if (!obj[field].is_boolean()) r.fail(field, "expected true or false");
@@ -131,17 +206,26 @@ Json fusionResultsToJson(const FusionResults& results) {
         }
         if (v < p.bestDetection.size() && p.bestDetection[v]) view["best_detection"] = skeleton2DToJson(*p.bestDetection[v]);
         if (v < p.sourcePerson.size() && !p.sourcePerson[v].empty()) view["source_person"] = p.sourcePerson[v];
+        if (v < p.pose.excluded.size()) {
+          Json excluded = jointList(p.pose.excluded[v]);
+          if (!excluded.empty()) view["excluded"] = std::move(excluded);
+        }
         views[results.cameras[v]] = std::move(view);
       }
-      people.push_back({{"person", p.person},
-                        {"method", fusionMethodName(p.pose.method)},
-                        {"skeleton3d", skeleton3DToJson(p.pose.skeleton)},
-                        {"total_error_px", p.pose.totalErrorPx},
-                        {"mean_error_px", p.pose.meanErrorPx()},
-                        {"joint_error_px", perJointToJson(p.pose.jointErrorPx)},
-                        {"association_error", p.associationErrorFraction},
-                        {"search", searchToJson(p.pose)},
-                        {"views", std::move(views)}});
+      Json person = {{"person", p.person},
+                     {"method", fusionMethodName(p.pose.method)},
+                     {"skeleton3d", skeleton3DToJson(p.pose.skeleton)},
+                     {"total_error_px", p.pose.totalErrorPx},
+                     {"mean_error_px", p.pose.meanErrorPx()},
+                     {"joint_error_px", perJointToJson(p.pose.jointErrorPx)},
+                     {"association_error", p.associationErrorFraction},
+                     {"search", searchToJson(p.pose)},
+                     {"views", std::move(views)}};
+      if (p.track) person["track"] = *p.track;
+      Json interpolated = jointList(p.interpolated);
+      if (!interpolated.empty()) person["interpolated"] = std::move(interpolated);
+      if (p.filled) person["filled"] = true;
+      people.push_back(std::move(person));
     }
     Json record = {{"frameset", f.frameset}, {"people", std::move(people)}};
     if (f.timestamp) record["timestamp"] = *f.timestamp;
@@ -156,6 +240,13 @@ Json fusionResultsToJson(const FusionResults& results) {
               {"cameras", results.cameras},
               {"complete", results.complete},
               {"framesets", std::move(framesets)}};
+  if (!results.tracking.is_null()) {
+    Json tracking = results.tracking;
+    Json tracks = Json::array();
+    for (const TrackRecord& t : results.tracks) tracks.push_back(trackToJson(t));
+    tracking["tracks"] = std::move(tracks);
+    out["tracking"] = std::move(tracking);
+  }
   if (results.floor) {
     const Eigen::Vector3d& n = results.floor->normal;
     out["floor"] = {{"normal", {n.x(), n.y(), n.z()}}, {"offset_m", results.floor->offset}, {"ankles", results.floor->support}};
@@ -211,6 +302,20 @@ FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
     floor.support = flr.integer(fj, "ankles");
     out.floor = floor;
   }
+  if (json.contains("tracking") && !json["tracking"].is_null()) {
+    const JsonReader tr(file, "tracking");
+    if (!json["tracking"].is_object()) r.fail("tracking", "expected an object or null");
+    out.tracking = json["tracking"];
+    if (out.tracking.contains("tracks")) {
+      const Json& tracks = out.tracking["tracks"];
+      if (!tracks.is_array()) tr.fail("tracks", "expected an array");
+      for (const auto& t : tracks) {
+        if (!t.is_object()) tr.fail("tracks", "expected objects");
+        out.tracks.push_back(readTrack(tr, t));
+      }
+      out.tracking.erase("tracks");
+    }
+  }
   const Json& cameras = r.require(json, "cameras");
   if (!cameras.is_array()) r.fail("cameras", "expected an array of camera ids");
   for (const auto& c : cameras) {
@@ -243,6 +348,9 @@ FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
         if (!std::isfinite(e)) e = 0.0;
       p.associationErrorFraction = pr.number(pj, "association_error", 0.0);
       if (pj.contains("search") && pj["search"].is_object()) readSearch(pr, pj["search"], p.pose);
+      if (pj.contains("track")) p.track = pr.integer(pj, "track");
+      if (pj.contains("interpolated")) p.interpolated = readJointList(pr, pj, "interpolated");
+      p.filled = readBool(pr, pj, "filled", false);
       const Json& views = pr.require(pj, "views");
       if (!views.is_object()) pr.fail("views", "expected an object keyed by camera id");
       p.pose.observed.assign(n, Skeleton2D{});
@@ -278,6 +386,10 @@ FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
         p.pose.viewErrorPx[v] = vr.number(vj, "error_sum_px");
         if (vj.contains("best_detection")) p.bestDetection[v] = readSkeleton2D(vr, vj, "best_detection");
         if (vj.contains("source_person")) p.sourcePerson[v] = vr.string(vj, "source_person");
+        if (vj.contains("excluded")) {
+          p.pose.excluded.resize(n, PerJoint<bool>{});
+          p.pose.excluded[v] = readJointList(vr, vj, "excluded");
+        }
       }
       f.people.push_back(std::move(p));
     }

@@ -12,8 +12,15 @@
 //  {"head": [x, y, z] | null, ...}, "total_error_px": ..., "views": {"cam1": {"used": true,
 //  "candidate": 3, "mirrored": false, "centroid": false, "observed": {...}, "reprojected": {...},
 //  "best_detection": {...}, "error_px": {"head": e | null, ...}, "error_sum_px": ...,
-//  "observed_confidence": {"head": c | null, ...} for detectors that give confidences}}}]}]},
-//  and once complete "floor": {"normal": [x, y, z], "offset_m": d, "ankles": n} (see floor_plane).
+//  "observed_confidence": {"head": c | null, ...} for detectors that give confidences,
+//  "excluded": ["left_ankle", ...] observations robust joints left out of triangulation}},
+//  with tracking: "track": id, "interpolated": [joints filled from the track], "filled": true for
+//  a person filled into a gap}]}],
+//  and once complete "floor": {"normal": [x, y, z], "offset_m": d, "ankles": n} (see floor_plane)
+//  and, with tracking, "tracking": {options..., "tracks": [{"track", "first_frameset",
+//  "last_frameset", "framesets", "filled", "bone_length_m": {"right_shoulder-right_elbow": m, ...},
+//  "bone_cv_fused": {...}, "bone_cv": {...}, "reprojection_px": {"fused": px, "tracked": px}}]}.
+// Every field added since version 1 is optional, so older files read as they are.
 
 #include <filesystem>
 #include <optional>

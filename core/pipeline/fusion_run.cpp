@@ -1,6 +1,7 @@
 #include "pipeline/fusion_run.hpp"
 
 #include "fusion/fusion_result_io.hpp"
+#include "tracking/people_tracking.hpp"
 #include "util/error.hpp"
 
 namespace mvreid {
@@ -33,6 +34,7 @@ DetectorSpec FusionRunOptions::detectorSpec() const {
 void checkFusionRunOptions(const FusionRunOptions& options) {
   if (options.fusion.fusion.k < 1) throw Error("", "", "--k", "expected at least 1 candidate per view");
   checkDetectorSpec(options.detectorSpec());
+  checkTrackingOptions(options.tracking);
 }
 
 GroupingOptions separateDetectionsGrouping() {
@@ -71,6 +73,11 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, c
   FusionRun run;
   const std::vector<const FrameSet*> selected = selectFrameSets(dataset, options.framesets);
   run.selected = selected.size();
+  {
+    std::vector<double> times;
+    for (const FrameSet* f : selected) times.push_back(f->timestamp);
+    checkTrackingRate(options.tracking, 1.0 / medianFramePeriod(std::move(times)));  // before a long run, not after
+  }
 
   const FrameSetDetector detector(dataset, options.detectorSpec(), truth);
   FusionResults& results = run.results;
@@ -105,6 +112,7 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, c
     if (onFrameSet) onFrameSet(results.framesets.back());
   }
   progress(selected.size(), selected.size(), "done");
+  trackPeople(results, dataset.rig, options.tracking);
   results.complete = true;
   results.floor = estimateFloorPlane(results.skeletons());
   if (save) saveFusionResults(results, options.output);

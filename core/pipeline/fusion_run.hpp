@@ -18,6 +18,7 @@
 #include "fusion/fusion_result.hpp"
 #include "fusion/person_association.hpp"
 #include "pipeline/frameset_detection.hpp"
+#include "tracking/tracking_options.hpp"
 #include "util/progress.hpp"
 
 namespace mvreid {
@@ -26,6 +27,7 @@ namespace mvreid {
 // detector's k is the fusion's (fusion.fusion.k), whatever simulated.k says.
 struct FusionRunOptions : DetectorSpec {
   FrameSetFusionOptions fusion;        // method, k, flip-aware, robust; grouping, association
+  TrackingOptions tracking;            // people followed over the frame-sets, once all are fused
   std::vector<int> framesets;          // frame-set indices; empty = every frame-set
   std::filesystem::path output;        // results file; empty = nothing written
 
@@ -40,7 +42,7 @@ struct FusionRun {
   std::size_t people() const;
 };
 
-// Throws Error for options no run can use (k < 1, checkDetectorSpec), naming the CLI option.
+// Throws Error for options no run can use (k < 1, checkDetectorSpec, checkTrackingOptions).
 void checkFusionRunOptions(const FusionRunOptions& options);
 
 // Grouping for detectors that report each person once per view (imported detections): every
@@ -56,7 +58,8 @@ FrameSetFusionRecord fuseDetectedFrameSet(const Dataset& dataset, const FrameSet
 // Reports (frame-sets done, selected, "frame-set N") before each frame-set and (selected,
 // selected, "done") at the end; checks progress.cancel before every view. Bad options or input
 // (checkFusionRunOptions, unknown frame-sets, a missing model) throw Error before anything is
-// written. The simulated detector takes the ground truth from
+// written. With tracking the finished run's people are tracked (trackPeople) before the last
+// save; a cancelled run's file has no tracks. The simulated detector takes the ground truth from
 // `truth`, or from the dataset's annotations file when it is null. `onFrameSet` sees each
 // finished frame-set (after it is saved).
 FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, const Progress& progress = {},

@@ -59,6 +59,18 @@ const std::vector<std::pair<int, int>>& skeletonBones() {
   return bones;
 }
 
+std::string boneName(int bone) {
+  const auto& bones = skeletonBones();
+  if (bone < 0 || bone >= static_cast<int>(bones.size())) throw std::out_of_range("bone index " + std::to_string(bone));
+  return std::string(kNames[bones[bone].first]) + "-" + std::string(kNames[bones[bone].second]);
+}
+
+std::optional<int> boneFromName(std::string_view name) {
+  for (int b = 0; b < static_cast<int>(skeletonBones().size()); ++b)
+    if (boneName(b) == name) return b;
+  return std::nullopt;
+}
+
 const std::vector<int>& stableJoints() {
   static const std::vector<int> joints = {0, 1, 2, 5, 8, 11};
   return joints;

@@ -51,6 +51,9 @@ int mirroredJoint(int joint);
 
 // Bones as (parent, child) joint pairs, for drawing and bone-length statistics.
 const std::vector<std::pair<int, int>>& skeletonBones();
+// A bone's name in files: its joints' names, "right_shoulder-right_elbow".
+std::string boneName(int bone);
+std::optional<int> boneFromName(std::string_view name);
 
 // Joints that the detector finds most stably (§2.3): head, neck, shoulders, hips.
 const std::vector<int>& stableJoints();
