@@ -138,7 +138,12 @@ TEST(PanopticRealData, PeoplePerFrameSetStandOnALevelFloor) {
   std::vector<Found> found;
   std::vector<int> perFrameSet;
   const auto t0 = std::chrono::steady_clock::now();
-  for (std::size_t f = 0; f < d.framesets.size(); ++f) {
+  // The sanitizer build detects in frame-sets 0 and 2 only, with the same assertions (the
+  // foreground masks still use all five); release detects in all five.
+  std::vector<std::size_t> detected(d.framesets.size());
+  std::iota(detected.begin(), detected.end(), std::size_t{0});
+  if (test::leanRealDataTests()) detected = {0, 2};
+  for (std::size_t f : detected) {
     std::vector<ViewCandidates> candidates;
     for (const auto& cam : d.cameras) candidates.push_back(detector.detect(loadDatasetImage(d, d.framesets[f], cam), detect));
     const auto people = fuseFrameSet(d.rig, candidates, fusion);
@@ -146,7 +151,7 @@ TEST(PanopticRealData, PeoplePerFrameSetStandOnALevelFloor) {
     for (const auto& p : people) found.push_back({f, p});
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("detection + fusion of %zu images: %.1f s\n", d.framesets.size() * d.cameras.size(), seconds);
+  std::printf("detection + fusion of %zu images: %.1f s\n", detected.size() * d.cameras.size(), seconds);
 
   // The floor under every fused person of every frame-set (the rig and the studio do not move),
   // level along gravity (world -y) first. Fitted freely to the ankles near that level, it must
@@ -214,8 +219,8 @@ TEST(PanopticRealData, PeoplePerFrameSetStandOnALevelFloor) {
   // reported above, not asserted. What holds: three people are in the studio, never more are
   // reported, and at least two in every frame-set.
   for (std::size_t f = 0; f < perFrameSet.size(); ++f) {
-    EXPECT_LE(perFrameSet[f], 3) << "frame-set " << f;
-    EXPECT_GE(perFrameSet[f], 2) << "frame-set " << f;
+    EXPECT_LE(perFrameSet[f], 3) << "frame-set " << detected[f];
+    EXPECT_GE(perFrameSet[f], 2) << "frame-set " << detected[f];
   }
 }
 

@@ -44,9 +44,14 @@ TEST(Pose2SimRealData, OnePersonPerFrameSetWithStableBones) {
   fusion.fusion.flipAware = true;
   fusion.fusion.robustJoints = true;
 
+  // The sanitizer build runs the ends of the recording (frame-sets 0, 1, 8, 9), with the same
+  // assertions; release runs all ten.
+  std::vector<FrameSet> framesets = d.framesets;
+  if (test::leanRealDataTests()) framesets = {d.framesets[0], d.framesets[1], d.framesets[8], d.framesets[9]};
+
   std::map<std::pair<int, int>, std::vector<double>> bones;
   int withPerson = 0;  // (parent, child) -> length per frame-set
-  for (const auto& fs : d.framesets) {
+  for (const auto& fs : framesets) {
     std::vector<ViewCandidates> candidates;
     for (const auto& cam : d.cameras) candidates.push_back(detector.detect(loadDatasetImage(d, fs, cam), detect));
     const auto people = fuseFrameSet(d.rig, candidates, fusion);
@@ -64,7 +69,7 @@ TEST(Pose2SimRealData, OnePersonPerFrameSetWithStableBones) {
   // The issue asks for the person in every frame-set with every bone's CV under 10%. The parts
   // detector does not reach that on these poses (lunges with raised arms, shirtless; see the
   // printed numbers): what holds is checked, the rest is reported.
-  std::printf("person found in %d of %zu frame-sets\n", withPerson, d.framesets.size());
+  std::printf("person found in %d of %zu frame-sets\n", withPerson, framesets.size());
   EXPECT_GE(withPerson, 3);
   int stable = 0;
   for (const auto& [bone, lengths] : bones) {

@@ -22,6 +22,18 @@ bool sharedRequired() {
   return env && std::string(env) == "1";
 }
 
+bool leanRealDataTests() {
+#if defined(__SANITIZE_ADDRESS__)
+  return true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  return true;
+#endif
+#endif
+  const char* env = std::getenv("MVREID_LEAN_TESTS");
+  return env && std::string(env) == "1";
+}
+
 fs::path sharedFile(const std::string& relative) {
   fs::path p = sharedRoot() / relative;
   std::error_code ec;

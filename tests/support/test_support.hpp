@@ -15,6 +15,10 @@ std::filesystem::path sharedRoot();
 bool sharedRequired();
 // Path of a file under the shared root, or empty if it does not exist.
 std::filesystem::path sharedFile(const std::string& relative);
+// True in the sanitizer build (or with MVREID_LEAN_TESTS=1, to try it in release): there the parts
+// detector costs 20-30 times more, so tests that run it over many real images use a subset; the
+// release build runs the whole sets.
+bool leanRealDataTests();
 
 // A fresh temporary folder removed at destruction.
 class TempDir {
