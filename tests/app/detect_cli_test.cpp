@@ -211,13 +211,18 @@ TEST(PckCli, MatchesOriginalDetectionsOnReferenceImages) {
 TEST(PckCli, FullTestSplitNearThePublishedAccuracy) {
   MVREID_SHARED_FILE(model, "models/PARSE_model.mat");
   MVREID_SHARED_FILE(parse, "data/parse/labels.mat");
-  const auto r = runCli({"pck", "--model", model.string(), "--parse", parse.parent_path().string(), "--split", "test"});
+  // The sanitizer build runs the first 40 test images: the published mean is not asserted on
+  // that subset, what holds for every subset is.
+  const bool lean = mvreid::test::leanRealDataTests();
+  const auto r = lean ? runCli({"pck", "--model", model.string(), "--parse", parse.parent_path().string(), "--images", "101-140"})
+                      : runCli({"pck", "--model", model.string(), "--parse", parse.parent_path().string(), "--split", "test"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["images"].get<int>(), 205);
+  EXPECT_EQ(j["images"].get<int>(), lean ? 40 : 205);
   const double pck01 = j["pck"]["alpha_0.1"]["mean"].get<double>();
   const double pck02 = j["pck"]["alpha_0.2"]["mean"].get<double>();
-  EXPECT_NEAR(pck01, 0.729, 0.03);
+  std::printf("PCK@0.1 %.3f, PCK@0.2 %.3f over %d images\n", pck01, pck02, j["images"].get<int>());
+  if (!lean) EXPECT_NEAR(pck01, 0.729, 0.03);
   EXPECT_GE(pck02, pck01);
   // Head and shoulders are found far more reliably than wrists, as in the paper.
   const auto& per = j["pck"]["alpha_0.1"]["per_joint"];
