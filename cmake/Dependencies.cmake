@@ -13,6 +13,10 @@ find_package(tomlplusplus 3 REQUIRED)  # aniposelib TOML calibrations
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 find_package(ZLIB REQUIRED)  # checking .mat structure before matio allocates for it
+# JPEG and PNG are decoded directly (not through OpenCV) so that a corrupt or truncated file is
+# an error instead of a warning on stderr, and the declared size is checked before allocation.
+find_package(JPEG REQUIRED)
+find_package(PNG REQUIRED)
 
 if(MVREID_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -25,7 +25,8 @@ endfunction()
 
 set(MVREID_OPENCV opencv_core opencv_imgproc opencv_imgcodecs)
 
-mvreid_core_module(util       LIBS Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads opencv_core opencv_imgproc opencv_imgcodecs)
+mvreid_core_module(util       LIBS Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads opencv_core opencv_imgproc opencv_imgcodecs
+                              JPEG::JPEG PNG::PNG)
 mvreid_core_module(geometry   DEPENDS util LIBS ${MVREID_OPENCV} opencv_calib3d)
 mvreid_core_module(calibration DEPENDS geometry util LIBS ${MVREID_OPENCV} tomlplusplus::tomlplusplus)
 mvreid_core_module(skeleton   DEPENDS util)

@@ -4,8 +4,6 @@
 #include <QMetaObject>
 #include <QPointer>
 
-#include <opencv2/imgproc.hpp>
-
 #include "util/image_file.hpp"
 
 namespace mvreid {
@@ -49,9 +47,7 @@ void ImageCache::schedule(const QString& path) {
     QImage image;
     QString error;
     try {
-      ImageReadOptions options;
-      options.allowGrey = true;  // shown as they are; the detector checks for itself
-      const cv::Mat bgr = readColourImage(path.toStdString(), options);
+      const cv::Mat bgr = readColourImage(path.toStdString());
       image = QImage(bgr.data, bgr.cols, bgr.rows, static_cast<qsizetype>(bgr.step), QImage::Format_BGR888)
                   .convertToFormat(QImage::Format_RGB32);
     } catch (const std::exception& e) {

@@ -7,6 +7,7 @@
 #include "calibration/calibration_io.hpp"
 #include "cli/command.hpp"
 #include "util/error.hpp"
+#include "util/json_file.hpp"
 
 namespace mvreid::cli {
 namespace {
@@ -35,6 +36,7 @@ void runCalib(const CalibOptions& o) {
     throw Error("", "", "--world", "expected first-camera or source, got \"" + o.world + "\"");
   }
   read.cameras = splitIds(o.cameras);
+  if (!o.cameras.empty() && read.cameras.empty()) throw Error("", "", "--cameras", "no camera id given");
   // --unit is the input's; every output is in metres (as Pose2Sim and Caliscope write TOML).
   const double unit = o.unit.empty() ? 0.0 : lengthUnitFromName(o.unit, "--unit");
   read.metresPerUnit = unit;
@@ -44,20 +46,30 @@ void runCalib(const CalibOptions& o) {
   if (to != "json" && to != "opencv" && to != "toml")
     throw Error("", "", "--to", "expected json, opencv or toml but got \"" + to + "\"");
   const Rig rig = readRig(o.input, read);
-  if (to == "opencv") {
-    writeRigOpenCv(rig, o.output);
-  } else if (to == "toml") {
-    writeRigToml(rig, o.output);
-  } else {
-    writeRigJson(rig, o.output);
+  // Never write what the readers would refuse.
+  validateRig(rig, o.output);
+  const std::string text = to == "opencv" ? rigOpenCvText(rig)
+                           : to == "toml" ? rigTomlText(rig, o.output)
+                                          : dumpJson(rigToJson(rig)) + "\n";
+  if (o.output == "-") {
+    std::cout << text;  // the calibration alone, no summary
+    return;
   }
-  std::printf("%s: %zu cameras (%s, %s), world: %s\n", o.input.c_str(), rig.cameras.size(), rig.source.format.c_str(),
-              rig.source.units.c_str(), rig.world == WorldFrame::FirstCamera ? "first camera" : "source");
+  OutputTransaction files;
+  files.stage(o.output, text);
+  char line[160];
+  std::snprintf(line, sizeof line, "%s: %zu cameras (%s, %s), world: %s\n", o.input.c_str(), rig.cameras.size(),
+                rig.source.format.c_str(), rig.source.units.c_str(),
+                rig.world == WorldFrame::FirstCamera ? "first camera" : "source");
+  std::cout << line;
   for (const auto& c : rig.cameras) {
     const Eigen::Vector3d C = c.centre();
     std::string size = c.width > 0 ? std::to_string(c.width) + "x" + std::to_string(c.height) : "size unknown";
-    std::printf("%-12s %-12s centre %9.4f %9.4f %9.4f m\n", c.id.c_str(), size.c_str(), C.x(), C.y(), C.z());
+    std::snprintf(line, sizeof line, "%-12s %-12s centre %9.4f %9.4f %9.4f m\n", c.id.c_str(), size.c_str(), C.x(), C.y(),
+                  C.z());
+    std::cout << line;
   }
+  commitOutputs(files);
 }
 
 void setupCalib(CLI::App& app) {
@@ -73,7 +85,10 @@ void setupCalib(CLI::App& app) {
   cmd->add_option("--to", opts->to, "json|opencv|toml (default: by the output's extension)");
   cmd->add_option("--world", opts->world, "first-camera (the method's §2.1.1) or source")->capture_default_str();
   cmd->add_option("--cameras", opts->cameras, "Comma-separated camera ids to keep, in this order");
-  cmd->add_option("--output", opts->output, "Output file (.json own format, .yaml OpenCV, .toml aniposelib)")->required();
+  cmd->add_option("--output", opts->output,
+                  "Output file (.json own format, .yaml OpenCV, .toml aniposelib; - for standard output)")
+      ->required()
+      ->check(outputFile());
   cmd->callback([opts]() { runCalib(*opts); });
 }
 

@@ -33,7 +33,9 @@ void setupDemo(CLI::App& app) {
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "demo", "Generate the built-in synthetic demo dataset (by default 3 cameras, 4 people, 20 frame-sets, 640x480)");
-  cmd->add_option("--output,-o", options->output, "Dataset folder to write (must be empty, new, or a dataset)")->required();
+  cmd->add_option("--output,-o", options->output, "Dataset folder to write (must be empty, new, or a dataset)")
+      ->required()
+      ->check(CLI::Validator([](std::string& s) { return s.empty() ? std::string("an empty folder name") : std::string(); }, "FOLDER"));
   cmd->add_option("--seed", options->demo.seed, "Random seed (the demo is deterministic for a seed)")
       ->check(wholeNumberAtLeast(0))
       ->capture_default_str();
@@ -53,13 +55,7 @@ void setupDemo(CLI::App& app) {
   cmd->callback([options] {
     DemoOptions demo = options->demo;
     if (!options->size.empty()) parseSize(options->size, demo);
-    Progress progress;
-    if (!options->quiet) {
-      progress.report = [](std::size_t done, std::size_t total, const std::string& label) {
-        std::cerr << "\r" << label << " " << done << "/" << total << std::flush;
-        if (done == total) std::cerr << "\n";
-      };
-    }
+    const Progress progress = interruptibleProgress(options->quiet);
     const auto start = std::chrono::steady_clock::now();
     const Dataset d = writeDemoDataset(options->output, demo, progress);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <opencv2/core.hpp>
 
@@ -20,7 +21,7 @@ namespace {
 struct DetectCliOptions {
   std::string model;
   double threshold = -1.0;
-  double nms = -1.0;  // < 0: no suppression
+  std::optional<double> nms;  // none: no suppression
   bool all = false;
   int top = 10;
   std::string format = "csv";
@@ -47,18 +48,18 @@ void runDetect(const DetectCliOptions& o) {
   opt.targetHeight = o.targetHeight;
   opt.scales = o.scales;
   opt.threads = o.threads;
-  opt.nms = o.nms >= 0;
-  opt.nmsOverlap = o.nms;
+  opt.nms = o.nms.has_value();
+  if (o.nms) opt.nmsOverlap = *o.nms;
   opt.topK = o.all ? 0 : o.top;
-  if (o.all && o.nms >= 0) throw Error("", "", "--all", "cannot be combined with --nms");
+  if (o.all && o.nms) throw Error("", "", "--all", "cannot be combined with --nms");
   if (o.top < 0) throw Error("", "", "--top", "expected 0 (no limit) or more candidates");
   checkDetectOptions(opt);
   const PartsDetector detector(readPartsModel(o.model));
 
   nlohmann::json out = nlohmann::json::array();
   for (const auto& path : o.images) {
-    // Checked reading: a truncated JPEG, a 16-bit or grey image fails with the reason instead of
-    // being decoded into something the detector would silently run on.
+    // Checked reading: a truncated or corrupt image fails with the reason instead of being
+    // decoded into something the detector would silently run on (grey and 16-bit are converted).
     const cv::Mat image = readColourImage(path);
     DetectionTimings t;
     std::vector<PartsDetection> dets;
@@ -71,7 +72,7 @@ void runDetect(const DetectCliOptions& o) {
       dets = detector.detectParts(image, opt, &t);
     }
     if (o.format == "csv") {
-      if (o.images.size() > 1) std::printf("# image: %s\n", path.c_str());
+      if (o.images.size() > 1) std::cout << "# image: " << path << "\n";
       for (const auto& d : dets) {
         std::string line;
         char buf[64];
@@ -81,7 +82,7 @@ void runDetect(const DetectCliOptions& o) {
         }
         std::snprintf(buf, sizeof buf, "%d,%.6f", d.component, d.score);
         line += buf;
-        std::puts(line.c_str());
+        std::cout << line << "\n";
       }
       if (o.timing) {
         std::fprintf(stderr, "%s: pyramid %.1f ms, filters %.1f ms, messages %.1f ms, backtrack %.1f ms, total %.1f ms\n",

@@ -41,6 +41,7 @@ void runEvalPose(const EvalPoseOptions& o) {
     checkFusionResultsMatchDataset(r, dataset, path);
     results.push_back(std::move(r));
   }
+  checkOutputs({o.json, o.csv, o.summaryCsv});
   const FusionEvaluation ev = evaluateFusionResults(truth, results);
   if (ev.evaluation.empty())
     throw Error(o.results.front(), "", "framesets", "no fused person matches an annotated person");
@@ -53,9 +54,11 @@ void runEvalPose(const EvalPoseOptions& o) {
   for (const auto& r : results) json["detectors"].push_back(r.detector);
   json["annotated_people"] = ev.annotatedPeople;
   json["matched_people"] = ev.matchedPeople;
-  if (!o.json.empty()) writeJsonFileAtomic(o.json, json);
-  if (!o.csv.empty()) writeFileAtomic(o.csv, perPictureCsv(report));
-  if (!o.summaryCsv.empty()) writeFileAtomic(o.summaryCsv, summaryCsv(report));
+  // All files or none: a failure on the last leaves no first one behind.
+  OutputTransaction files;
+  if (!o.json.empty()) files.stage(o.json, dumpJson(json) + "\n");
+  if (!o.csv.empty()) files.stage(o.csv, perPictureCsv(report));
+  if (!o.summaryCsv.empty()) files.stage(o.summaryCsv, summaryCsv(report));
   if (!o.quiet) {
     std::cout << "Pose evaluation of " << dataset.name;
     if (dataset.isSynthetic()) std::cout << " (" << dataset.synthetic << ")";
@@ -63,6 +66,7 @@ void runEvalPose(const EvalPoseOptions& o) {
               << " annotated people matched\n"
               << poseEvaluationTable(report);
   }
+  commitOutputs(files);
 }
 
 void setupEvalPose(CLI::App& app) {
@@ -72,9 +76,9 @@ void setupEvalPose(CLI::App& app) {
   cmd->add_option("--results,-r", o->results, "Results of mvreid fuse (one or more, compared side by side)")
       ->required();
   cmd->add_option("--radius", o->radius, "Detection radius in pixels")->capture_default_str();
-  cmd->add_option("--json", o->json, "Write the evaluation as JSON");
-  cmd->add_option("--csv", o->csv, "Write the per-picture error series as CSV");
-  cmd->add_option("--summary-csv", o->summaryCsv, "Write per-joint errors and per-group rates as CSV");
+  cmd->add_option("--json", o->json, "Write the evaluation as JSON")->check(outputFile(false));
+  cmd->add_option("--csv", o->csv, "Write the per-picture error series as CSV")->check(outputFile(false));
+  cmd->add_option("--summary-csv", o->summaryCsv, "Write per-joint errors and per-group rates as CSV")->check(outputFile(false));
   cmd->add_flag("--quiet,-q", o->quiet, "Do not print the table");
   cmd->callback([o] { runEvalPose(*o); });
 }

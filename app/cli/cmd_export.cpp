@@ -8,6 +8,7 @@
 #include "fusion/fusion_result_io.hpp"
 #include "util/error.hpp"
 #include "util/json_file.hpp"
+#include "util/path_name.hpp"
 
 namespace mvreid::cli {
 namespace {
@@ -27,22 +28,36 @@ void runExport(const ExportOptions& o) {
     case ExportFormat::Trc: {
       TrcOptions trc;
       trc.person = o.person;
-      trc.fileName = fs::path(o.output).filename().string();
-      writeFileAtomic(o.output, toTrc(results, trc));
+      trc.fileName = o.output == "-" ? "stdout.trc" : fs::path(o.output).filename().string();
+      emitText(toTrc(results, trc), o.output);
       break;
     }
-    case ExportFormat::Csv: writeFileAtomic(o.output, toAniposeCsv(results)); break;
+    case ExportFormat::Csv: emitText(toAniposeCsv(results), o.output); break;
     case ExportFormat::Json: {
-      // A folder of per-frame files, as EasyMocap reads them.
+      // A folder of per-frame files, as EasyMocap reads them, committed together.
+      if (o.output == "-") throw Error("", "", "--output", "json writes a folder of files: give a folder, not -");
       std::error_code ec;
-      fs::create_directories(o.output, ec);
+      if (fs::exists(fs::symlink_status(o.output, ec)) && !fs::is_directory(o.output, ec))
+        throw Error(o.output, "", "--output", "exists and is not a folder (json writes a folder of files)");
+      const bool created = fs::create_directories(o.output, ec);
       if (!fs::is_directory(o.output, ec)) throw Error(o.output, "", "--output", "cannot create the folder");
-      const auto frames = toEasyMocapKeypoints3d(results);
-      for (const auto& [name, json] : frames) writeJsonFileAtomic(fs::path(o.output) / name, json, -1);
-      files = frames.size();
+      try {
+        const auto frames = toEasyMocapKeypoints3d(results);
+        OutputTransaction staged;
+        for (const auto& [name, json] : frames) {
+          checkPathName(name, o.results, "", "frame-set");
+          staged.stage(fs::path(o.output) / name, dumpJson(json, -1) + "\n");
+        }
+        staged.commit();
+        files = frames.size();
+      } catch (...) {
+        if (created) fs::remove(o.output, ec);  // a failed export leaves no folder it made
+        throw;
+      }
       break;
     }
   }
+  if (o.output == "-") return;  // the export alone on standard output, no summary
   std::size_t people = 0;
   for (const auto& f : results.framesets) people += f.people.size();
   emitJson({{"output", o.output},
@@ -61,7 +76,9 @@ void setupExport(CLI::App& app) {
   cmd->add_option("--results,-r", o->results, "Fusion results (mvreid fuse --output)")->required();
   cmd->add_option("--format", o->format, "trc (OpenSim, Y up, metres) | csv (anipose) | json (EasyMocap, a folder)")
       ->required();
-  cmd->add_option("--output,-o", o->output, "Output file (trc, csv) or folder (json)")->required();
+  cmd->add_option("--output,-o", o->output, "Output file (trc, csv; - for standard output) or folder (json)")
+      ->required()
+      ->check(CLI::Validator([](std::string& s) { return s.empty() ? std::string("an empty file name") : std::string(); }, "PATH"));
   cmd->add_option("--person", o->person, "trc: the person of each frame-set (its index in the frame-set)")
       ->check(wholeNumberAtLeast(0))
       ->capture_default_str();

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "cli/command.hpp"
 #include "dataset/dataset.hpp"
@@ -25,21 +26,6 @@
 
 namespace mvreid::cli {
 namespace {
-
-std::atomic<bool> gInterrupted{false};
-extern "C" void onInterrupt(int) { gInterrupted.store(true); }
-
-// Restores the previous SIGINT handler when the command ends.
-class InterruptGuard {
-public:
-  InterruptGuard() { previous_ = std::signal(SIGINT, onInterrupt); }
-  ~InterruptGuard() { std::signal(SIGINT, previous_); }
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
-
-private:
-  void (*previous_)(int) = SIG_DFL;
-};
 
 void drawProgress(std::size_t done, std::size_t total, const std::string& label) {
   const int width = 30;
@@ -113,7 +99,8 @@ struct FuseOptions {
   double noise = 4.0, swap = 0.1, outlier = 0.05;
   std::uint64_t seed = 1;
   DetectOptions pbd = defaultFusionDetectOptions();
-  double nms = -1.0;  // < 0: no suppression
+  std::optional<double> nms;  // none: no suppression
+  bool framesetsGiven = false;
   // Detector options on the command line, for the check that they fit the detector.
   std::string source;
   double minConfidence = kDefaultMinConfidence;
@@ -162,13 +149,13 @@ void runFuse(const FuseOptions& o) {
   run.source = o.source;
   run.minConfidence = o.minConfidence;
   run.pbd = o.pbd;
-  run.pbd.nms = o.nms >= 0;
-  if (run.pbd.nms) run.pbd.nmsOverlap = o.nms;
+  run.pbd.nms = o.nms.has_value();
+  if (run.pbd.nms) run.pbd.nmsOverlap = *o.nms;
   run.simulated.noisePixels = o.noise;
   run.simulated.swapProbability = o.swap;
   run.simulated.outlierProbability = o.outlier;
   run.simulated.seed = o.seed;
-  if (!o.framesets.empty()) run.framesets = parseIndexList(o.framesets, "--framesets");
+  if (o.framesetsGiven) checkIndexList(o.framesets, "--framesets");
   run.output = o.output;
   try {
     checkFusionRunOptions(run);  // before the dataset is read, so option errors come first
@@ -176,11 +163,14 @@ void runFuse(const FuseOptions& o) {
     throw withTrackingFlag(e);
   }
   const Dataset dataset = loadDataset(o.dataset);
+  if (o.framesetsGiven) {
+    std::vector<int> available;
+    for (const FrameSet& f : dataset.framesets) available.push_back(f.index);
+    run.framesets = parseIndexList(o.framesets, "--framesets", &available, "frame-set");
+  }
 
-  InterruptGuard guard;
-  gInterrupted.store(false);
   Progress progress;
-  progress.cancel = &gInterrupted;
+  progress.cancel = interruptFlag();
   if (!o.quiet) progress.report = drawProgress;
   const auto start = std::chrono::steady_clock::now();
   const FusionRun done = [&] {
@@ -279,10 +269,13 @@ void setupFuse(CLI::App& app) {
       cmd->add_option("--bone-tolerance", o->tracking.boneToleranceMetres,
                       "track: metres off its length at which a bone costs as much as a typical observation's error")
           ->capture_default_str()};
-  cmd->add_option("--framesets", o->framesets, "Frame-set indices, e.g. 0-4,7 (default all)");
-  cmd->add_option("--output,-o", o->output, "Results file (JSON)")->required();
+  CLI::Option* framesets = cmd->add_option("--framesets", o->framesets, "Frame-set indices, e.g. 0-4,7 (default all)");
+  cmd->add_option("--output,-o", o->output, "Results file (JSON), rewritten after every frame-set")
+      ->required()
+      ->check(outputFile(false));
   cmd->add_flag("--quiet,-q", o->quiet, "No progress bar on stderr");
-  cmd->callback([o, pbdOptions, simulatedOptions, importedOptions, trackingOptions] {
+  cmd->callback([o, pbdOptions, simulatedOptions, importedOptions, trackingOptions, framesets] {
+    o->framesetsGiven = framesets->count() > 0;
     auto given = [](const std::vector<CLI::Option*>& options) {
       std::vector<std::string> names;
       for (const CLI::Option* opt : options)

@@ -1,7 +1,10 @@
 // mvreid project / triangulate: the rig's geometry on points given as JSON.
 
+#include <cmath>
+
 #include "calibration/calibration_io.hpp"
 #include "cli/command.hpp"
+#include "geometry/point_files.hpp"
 #include "geometry/projection.hpp"
 #include "geometry/triangulation.hpp"
 #include "util/error.hpp"
@@ -16,25 +19,14 @@ struct GeometryOptions {
 
 void runProject(const GeometryOptions& o) {
   const Rig rig = readRig(o.calibration);
-  const Json j = readJsonFile(o.points);
-  JsonReader r(o.points);
-  const Json& pts = r.require(j, "points");
-  if (!pts.is_array()) r.fail("points", "expected an array of [X, Y, Z]");
-  std::vector<Eigen::Vector3d> points;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    const Json& p = pts[i];
-    if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
-      r.fail("points[" + std::to_string(i) + "]", "expected [X, Y, Z] in metres");
-    points.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
-    if (!points.back().allFinite()) r.fail("points[" + std::to_string(i) + "]", "not finite");
-  }
+  const std::vector<Eigen::Vector3d> points = points3dFromJson(readJsonFile(o.points), o.points);
   Json out;
   out["cameras"] = Json::object();
   for (const auto& cam : rig.cameras) {
     Json list = Json::array();
     for (const auto& X : points) {
       const auto px = projectPoint(cam, X);
-      list.push_back(px ? Json{px->x(), px->y()} : Json(nullptr));
+      list.push_back(px && px->allFinite() ? Json{px->x(), px->y()} : Json(nullptr));
     }
     out["cameras"][cam.id] = list;
   }
@@ -43,43 +35,26 @@ void runProject(const GeometryOptions& o) {
 
 void runTriangulate(const GeometryOptions& o) {
   const Rig rig = readRig(o.calibration);
-  const Json j = readJsonFile(o.points);
-  JsonReader r(o.points);
-  const Json& cams = r.require(j, "cameras");
-  if (!cams.is_object()) r.fail("cameras", "expected an object of camera id -> [[x, y] or null, ...]");
-  Json weights = Json::object();
-  if (!o.weights.empty()) weights = readJsonFile(o.weights).value("cameras", Json::object());
-  std::size_t count = 0;
-  bool first = true;
-  for (const auto& [id, list] : cams.items()) {
-    if (!rig.indexOf(id)) r.fail("cameras." + id, "camera not in the calibration " + o.calibration);
-    if (!list.is_array()) r.fail("cameras." + id, "expected an array");
-    if (!first && list.size() != count) r.fail("cameras." + id, "has " + std::to_string(list.size()) + " points, others " + std::to_string(count));
-    count = list.size();
-    first = false;
-  }
-  Json points = Json::array(), errors = Json::array(), failures = Json::array();
+  PixelTracks tracks = points2dFromJson(readJsonFile(o.points), o.points, rig);
   TriangulationOptions topt;
   topt.weighted = !o.weights.empty();
-  for (std::size_t i = 0; i < count; ++i) {
+  if (topt.weighted) weightsFromJson(readJsonFile(o.weights), o.weights, tracks);
+  Json points = Json::array(), errors = Json::array(), failures = Json::array();
+  for (std::size_t i = 0; i < tracks.points(); ++i) {
     std::vector<Observation> obs;
     std::vector<std::string> obsIds;
-    for (const auto& [id, list] : cams.items()) {
-      const Json& p = list[i];
-      if (p.is_null()) continue;
-      const std::string field = "cameras." + id + "[" + std::to_string(i) + "]";
-      if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) r.fail(field, "expected [x, y] or null");
+    for (std::size_t c = 0; c < tracks.cameras.size(); ++c) {
+      if (!tracks.pixels[c][i]) continue;
       Observation ob;
-      ob.camera = *rig.indexOf(id);
-      ob.pixel = {p[0].get<double>(), p[1].get<double>()};
-      if (topt.weighted) {
-        const Json& w = weights.value(id, Json::array());
-        ob.weight = i < w.size() && w[i].is_number() ? w[i].get<double>() : 1.0;
-      }
+      ob.camera = *rig.indexOf(tracks.cameras[c]);
+      ob.pixel = *tracks.pixels[c][i];
+      if (topt.weighted) ob.weight = tracks.weights[c][i];
       obs.push_back(ob);
-      obsIds.push_back(id);
+      obsIds.push_back(tracks.cameras[c]);
     }
-    const TriangulatedPoint tp = triangulate(rig, obs, topt);
+    TriangulatedPoint tp = triangulate(rig, obs, topt);
+    for (double e : tp.reprojectionErrorPx)
+      if (tp && !std::isfinite(e)) tp = TriangulatedPoint{std::nullopt, "the reprojection error is not finite", {}};
     Json err = Json::object();
     if (tp) {
       points.push_back({tp.point->x(), tp.point->y(), tp.point->z()});
@@ -99,7 +74,7 @@ void setupGeometry(CLI::App& app) {
   auto* project = app.add_subcommand("project", "Project 3D points (metres) into every camera (pixels, distortion applied)");
   project->add_option("--calibration", po->calibration, "Calibration file (any supported format)")->required();
   project->add_option("--points3d", po->points, "JSON {\"points\": [[X,Y,Z], ...]}")->required();
-  project->add_option("--output", po->output, "Output JSON (default stdout)");
+  project->add_option("--output", po->output, "Output JSON (default stdout)")->check(outputFile());
   project->callback([po]() { runProject(*po); });
 
   auto to = std::make_shared<GeometryOptions>();
@@ -107,7 +82,7 @@ void setupGeometry(CLI::App& app) {
   tri->add_option("--calibration", to->calibration, "Calibration file (any supported format)")->required();
   tri->add_option("--points2d", to->points, "JSON {\"cameras\": {\"<id>\": [[x,y] or null, ...]}}")->required();
   tri->add_option("--weights", to->weights, "JSON {\"cameras\": {\"<id>\": [w, ...]}}: confidence-weighted variant");
-  tri->add_option("--output", to->output, "Output JSON (default stdout)");
+  tri->add_option("--output", to->output, "Output JSON (default stdout)")->check(outputFile());
   tri->callback([to]() { runTriangulate(*to); });
 }
 

@@ -19,21 +19,12 @@ struct Common {
 };
 
 void addCommon(CLI::App* cmd, Common& c, bool images) {
-  cmd->add_option("--output,-o", c.output, "Dataset folder to write (must be new, empty or a dataset)")->required();
+  cmd->add_option("--output,-o", c.output, "Dataset folder to write (must be new, empty or a dataset)")
+      ->required()
+      ->check(CLI::Validator([](std::string& s) { return s.empty() ? std::string("an empty folder name") : std::string(); }, "FOLDER"));
   cmd->add_option("--name", c.name, "Dataset name");
   if (images) cmd->add_flag("--copy", c.copy, "Copy the images instead of linking them");
   cmd->add_flag("--quiet,-q", c.quiet, "No progress on stderr");
-}
-
-Progress progressFor(const Common& c) {
-  Progress p;
-  if (!c.quiet) {
-    p.report = [](std::size_t done, std::size_t total, const std::string& label) {
-      std::cerr << "\r" << label << " " << done << "/" << total << std::flush;
-      if (done == total) std::cerr << "\n";
-    };
-  }
-  return p;
 }
 
 void printSummary(const Dataset& d, double seconds) {
@@ -98,9 +89,7 @@ void setupImportDetections(CLI::App* cmd) {
     d.name = o->name;
     d.fps = o->fps;
     const Dataset dataset = loadDataset(o->dataset, {.checkImages = false, .checkImageSizes = false});
-    Common c;
-    c.quiet = o->quiet;
-    const DetectionSource source = importDetections(dataset, d, progressFor(c));
+    const DetectionSource source = importDetections(dataset, d, interruptibleProgress(o->quiet));
     const auto path = detectionSourcePath(dataset, source.name);
     saveDetectionSource(source, path);
     nlohmann::json cameras = nlohmann::json::object();
@@ -163,7 +152,7 @@ void setupImport(CLI::App& app) {
       f.sync.reference = o->reference;
       f.name = o->c.name;
       f.images = o->c.copy ? ImageMode::Copy : ImageMode::Link;
-      timed([&] { return importFolders(f, o->c.output, progressFor(o->c)); });
+      timed([&] { return importFolders(f, o->c.output, interruptibleProgress(o->c.quiet)); });
     });
   }
   {  // panoptic
@@ -185,7 +174,7 @@ void setupImport(CLI::App& app) {
       p.fps = o->fps;
       p.name = o->c.name;
       p.images = o->c.copy ? ImageMode::Copy : ImageMode::Link;
-      timed([&] { return importPanoptic(p, o->c.output, progressFor(o->c)); });
+      timed([&] { return importPanoptic(p, o->c.output, interruptibleProgress(o->c.quiet)); });
     });
   }
   {  // pose2sim
@@ -206,7 +195,7 @@ void setupImport(CLI::App& app) {
       p.every = o->every;
       p.maxFrames = o->maxFrames;
       p.name = o->c.name;
-      timed([&] { return importPose2Sim(p, o->c.output, progressFor(o->c)); });
+      timed([&] { return importPose2Sim(p, o->c.output, interruptibleProgress(o->c.quiet)); });
     });
   }
   {  // rosbag
@@ -234,7 +223,7 @@ void setupImport(CLI::App& app) {
       r.sync.targetRate = o->rate;
       r.sync.reference = o->reference;
       r.name = o->c.name;
-      timed([&] { return importRosbag(r, o->c.output, progressFor(o->c)); });
+      timed([&] { return importRosbag(r, o->c.output, interruptibleProgress(o->c.quiet)); });
     });
   }
   setupImportDetections(cmd);

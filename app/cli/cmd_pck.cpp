@@ -24,7 +24,7 @@ struct PckOptions {
 void runPck(const PckOptions& o) {
   std::vector<int> ids;
   if (!o.images.empty()) {
-    ids = parseIndexList(o.images, "--images");
+    checkIndexList(o.images, "--images");
   } else if (o.split == "test") {
     for (int i = 101; i <= 305; ++i) ids.push_back(i);
   } else if (o.split == "train") {
@@ -36,6 +36,11 @@ void runPck(const PckOptions& o) {
   }
   const std::filesystem::path dir(o.parse);
   const auto labels = readParseLabels(dir / "labels.mat");
+  if (!o.images.empty()) {
+    std::vector<int> numbers;
+    for (int i = 1; i <= static_cast<int>(labels.size()); ++i) numbers.push_back(i);
+    ids = parseIndexList(o.images, "--images", &numbers, "image");
+  }
   const PartsDetector detector(readPartsModel(o.model));
   if (detector.model().partCount() != 26)
     throw Error(o.model, "", "model.components", "PARSE evaluation needs the 26-part full-body model");
@@ -54,9 +59,9 @@ void runPck(const PckOptions& o) {
     char name[32];
     std::snprintf(name, sizeof name, "im%04d.jpg", id);
     const auto path = dir / name;
-    // Grey images are accepted here (converted to colour), as the benchmark sets may hold some;
-    // truncated or undecodable ones fail with the reason.
-    const cv::Mat image = readColourImage(path, ImageReadOptions{.allowGrey = true});
+    // Grey images (the benchmark sets hold some) are converted to colour; truncated or
+    // undecodable ones fail with the reason.
+    const cv::Mat image = readColourImage(path);
     const auto cands = detector.detect(image, opt);
     truth.push_back(labels[id - 1]);
     if (cands.empty()) {
@@ -108,7 +113,7 @@ void setupPck(CLI::App& app) {
   cmd->add_option("--images", o->images, "Image numbers instead of a split, e.g. 101-110,120");
   cmd->add_option("--threshold", o->threshold, "Root score threshold")->capture_default_str();
   cmd->add_option("--threads", o->threads, "Threads")->capture_default_str();
-  cmd->add_option("--output", o->output, "Write the JSON here instead of stdout");
+  cmd->add_option("--output", o->output, "Write the JSON here instead of stdout")->check(outputFile());
   cmd->callback([o] { runPck(*o); });
 }
 

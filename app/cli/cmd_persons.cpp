@@ -9,6 +9,7 @@
 #include "dataset/dataset.hpp"
 #include "dataset/persons.hpp"
 #include "util/error.hpp"
+#include "util/file_io.hpp"
 
 namespace mvreid::cli {
 namespace {
@@ -29,6 +30,9 @@ struct Opened {
 };
 
 Opened openDataset(const PersonsOptions& o) {
+  // The one command that edits its dataset in place: dataset.json and annotations.json are read
+  // and written back, so they are not protected as inputs.
+  protectInputs(false);
   DatasetLoadOptions load;
   load.checkImages = false;
   Opened d{loadDataset(o.dataset, load), {}, {}, false, {}};

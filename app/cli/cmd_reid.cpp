@@ -75,8 +75,18 @@ Json metricsJson(const ReidEvaluation& ev) {
 
 
 void runReid(const ReidCliOptions& o) {
+  // Limits first: nothing is read or allocated for options that cannot run.
+  for (DescriptorKind kind : allDescriptors()) {
+    if (!o.allMethods && parseDescriptor(o.descriptor) != kind) continue;
+    DescriptorOptions check;
+    check.kind = kind;
+    check.histogramBins = o.bins;
+    checkDescriptorOptions(check);
+  }
   const Dataset dataset = loadDataset(o.dataset);
-  const GallerySelection gallery = parseGallerySelection(o.gallery, "--gallery");
+  std::vector<int> framesets;
+  for (const FrameSet& f : dataset.framesets) framesets.push_back(f.index);
+  const GallerySelection gallery = parseGallerySelection(o.gallery, "--gallery", &framesets);
   PersonSamplingOptions sampling = o.sampling;
   const auto placement = parsePatchPlacement(o.patches);
   if (!placement) throw Error("", "", "--patches", "expected body or squares but got \"" + o.patches + "\"");
@@ -124,6 +134,7 @@ void runReid(const ReidCliOptions& o) {
     jointsSource = "ground-truth annotations (" + path.string() + ", visible joints)";
     sampled = "squares at the annotated joints (no 3D skeletons)";
   }
+  checkOutputs({o.output, o.csv});
   const JointTheta theta = parseTheta(o.theta, "--theta");
 
   DescriptorOptions descriptor;
@@ -208,12 +219,18 @@ void runReid(const ReidCliOptions& o) {
             << "\n# joints: " << jointsSource << "\n# patches: " << sampled
             << (backgroundSource.empty() ? "" : "\n# background: " + backgroundSource) << "\n# gallery: " << o.gallery
             << "\n" << table.str();
+  OutputTransaction files;
   if (o.csv.empty()) {
     std::cout << "\n" << csv.str();
   } else {
-    writeFileAtomic(o.csv, csv.str());
+    files.stage(o.csv, csv.str());
   }
-  if (!o.output.empty()) emitJson(all, o.output);
+  if (!o.output.empty() && o.output != "-") {
+    files.stage(o.output, dumpJson(all) + "\n");
+  } else if (o.output == "-") {
+    emitJson(all, "-");
+  }
+  commitOutputs(files);
 }
 
 void setupReid(CLI::App& app) {
@@ -232,8 +249,8 @@ void setupReid(CLI::App& app) {
   cmd->add_option("--theta", o->theta, "Joint weights: 14 values, 7 per joint group, or default (Table 4.1)");
   cmd->add_option("--results", o->results, "Fused results JSON giving the joints per view (default: ground truth)");
   cmd->add_flag("--all-methods", o->allMethods, "Evaluate every descriptor, distance and strategy (Table 4.2)");
-  cmd->add_option("--csv", o->csv, "With --all-methods: write the CMC curves here instead of stdout");
-  cmd->add_option("--output,-o", o->output, "Write the JSON here instead of stdout");
+  cmd->add_option("--csv", o->csv, "With --all-methods: write the CMC curves here instead of stdout")->check(outputFile(false));
+  cmd->add_option("--output,-o", o->output, "Write the JSON here instead of stdout")->check(outputFile());
   cmd->add_option("--threads", o->threads, "Matching threads")->check(CLI::Range(1, 64));
   cmd->add_option("--bins", o->bins, "Histogram bins per dimension (default 8 for RGB/HSV, 16 for rg)")
       ->check(CLI::Range(0, 64));

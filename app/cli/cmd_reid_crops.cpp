@@ -99,7 +99,7 @@ void setupReidCrops(CLI::App& app) {
   cmd->add_option("--person-height", o->personHeight, "Height the crops are scaled to before detection")
       ->check(CLI::Range(40.0, 600.0));
   cmd->add_option("--threads", o->threads, "Threads")->check(CLI::Range(1, 64));
-  cmd->add_option("--output,-o", o->output, "Write the JSON here instead of stdout");
+  cmd->add_option("--output,-o", o->output, "Write the JSON here instead of stdout")->check(outputFile());
   cmd->callback([o] { runCrops(*o); });
 }
 

@@ -1,7 +1,7 @@
 // mvreid validate / export-coco: check a dataset folder (and its annotations) the way every
 // other command loads it, and export the annotations as COCO keypoints.
 
-#include <cstdio>
+#include <iostream>
 
 #include "cli/command.hpp"
 #include "dataset/annotations.hpp"
@@ -33,16 +33,15 @@ void runValidate(const ValidateOptions& o) {
   load.checkImageSizes = !o.skipImages;
   const Dataset d = loadDataset(o.dataset, load);
   const auto a = loadDatasetAnnotations(d, o.annotations);
-  std::printf("%s: %s%s: %zu cameras, %zu frame-sets, %zu persons", o.dataset.c_str(), d.name.c_str(),
-              d.isSynthetic() ? (" (" + d.synthetic + ")").c_str() : "", d.cameras.size(), d.framesets.size(),
-              d.persons.size());
+  std::cout << o.dataset << ": " << d.name << (d.isSynthetic() ? " (" + d.synthetic + ")" : "") << ": "
+            << d.cameras.size() << " cameras, " << d.framesets.size() << " frame-sets, " << d.persons.size() << " persons";
   if (a) {
     std::size_t joints = 0;
     for (const auto& item : a->items)
       for (const auto& j : item.joints) joints += j.labelled();
-    std::printf(", %zu annotated views with %zu joints", a->items.size(), joints);
+    std::cout << ", " << a->items.size() << " annotated views with " << joints << " joints";
   }
-  std::printf("; valid\n");
+  std::cout << "; valid\n";
 }
 
 void runExportCoco(const ValidateOptions& o) {
@@ -73,7 +72,7 @@ void setupValidate(CLI::App& app) {
   coco->add_option("--annotations", c->annotations, "Annotations file (default: annotations.json in the dataset)");
   coco->add_option("--results", c->results,
                    "Fusion results: write the fused people's reprojections as a COCO keypoint results file instead");
-  coco->add_option("--output", c->output, "Output JSON (default stdout)");
+  coco->add_option("--output", c->output, "Output JSON (default stdout)")->check(outputFile());
   coco->callback([c]() { runExportCoco(*c); });
 }
 

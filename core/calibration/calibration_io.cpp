@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <set>
 
@@ -9,6 +10,8 @@
 #include "geometry/rotation.hpp"
 #include "util/error.hpp"
 #include "util/json_file.hpp"
+#include "util/limits.hpp"
+#include "util/path_name.hpp"
 
 namespace mvreid {
 namespace fs = std::filesystem;
@@ -28,6 +31,17 @@ Json matrixJson(const Eigen::Matrix3d& M) {
   Json rows = Json::array();
   for (int r = 0; r < 3; ++r) rows.push_back({M(r, 0), M(r, 1), M(r, 2)});
   return rows;
+}
+
+// An image side read as a number: whole, in 0..kMaxImageSide (converting 1e12 to int would be
+// undefined, and a side beyond the image limit is no camera this program can use).
+int imageSide(double v, const std::string& file, const std::string& item, const std::string& field) {
+  if (!(v >= 0 && v <= kMaxImageSide && v == std::floor(v))) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    throw Error(file, item, field, std::string(text) + " is not a whole number of pixels from 0 to " + std::to_string(kMaxImageSide));
+  }
+  return static_cast<int>(v);
 }
 
 std::string lowerExtension(const fs::path& p) {
@@ -150,12 +164,15 @@ Rig readRig(const fs::path& path, const CalibrationReadOptions& options) {
     case CalibrationFormat::Auto: break;
   }
   if (!options.cameras.empty()) {
-    for (const auto& id : options.cameras)
+    std::set<std::string> chosen;
+    for (const auto& id : options.cameras) {
+      if (!chosen.insert(id).second) throw Error(path.string(), cameraItem(id), "cameras", "chosen twice");
       if (!rig.indexOf(id)) {
         std::string known;
         for (const auto& c : rig.cameras) known += (known.empty() ? "" : ", ") + c.id;
         throw Error(path.string(), cameraItem(id), "", "not in the calibration (it has " + known + ")");
       }
+    }
     rig = selectCameras(rig, options.cameras);
   }
   if (options.world == WorldFrame::FirstCamera && !rig.cameras.empty()) rig = toCameraWorld(rig, 0);
@@ -169,7 +186,12 @@ void validateRig(const Rig& rig, const std::string& file, double maxDistanceMetr
     const std::string item = cameraItem(c.id);
     if (c.id.empty()) throw Error(file, "camera with empty name", "id", "must not be empty");
     if (!ids.insert(c.id).second) throw Error(file, item, "id", "appears twice");
+    // Camera ids name the image folders of datasets.
+    checkPathName(c.id, file, item, "id");
     if (c.width < 0 || c.height < 0) throw Error(file, item, "image size", "must not be negative");
+    if (c.width > kMaxImageSide || c.height > kMaxImageSide)
+      throw Error(file, item, "image size", std::to_string(c.width) + "x" + std::to_string(c.height) + " is beyond " +
+                                                std::to_string(kMaxImageSide) + " pixels a side");
     if (!c.K.allFinite()) throw Error(file, item, "K", "holds a value that is not finite");
     if (!(c.K(0, 0) > 0) || !(c.K(1, 1) > 0))
       throw Error(file, item, "K", "focal lengths must be positive (fx = " + std::to_string(c.K(0, 0)) +
@@ -217,18 +239,21 @@ Rig readRigJson(const fs::path& path) {
     cam.t = Eigen::Vector3d(t[0], t[1], t[2]);
     rig.cameras.push_back(cam);
   }
-  std::string world = j.value("world", "source");
-  const Json source = j.value("source", Json::object());
-  rig.source.format = source.value("format", "json");
-  rig.source.convention = source.value("convention", "world-to-camera R, t");
-  rig.source.units = source.value("units", "metres");
+  const std::string world = r.string(j, "world", "source");
+  if (world != "source" && world != "first-camera") r.fail("world", "expected \"source\" or \"first-camera\"");
+  const Json source = j.contains("source") && !j["source"].is_null() ? j["source"] : Json::object();
+  if (!source.is_object()) r.fail("source", "expected an object");
+  const JsonReader sr = r.withItem("source");
+  rig.source.format = sr.string(source, "format", "json");
+  rig.source.convention = sr.string(source, "convention", "world-to-camera R, t");
+  rig.source.units = sr.string(source, "units", "metres");
   rig.source.file = path.string();
   validateRig(rig, path.string());
   rig.world = world == "first-camera" ? WorldFrame::FirstCamera : WorldFrame::Source;
   return rig;
 }
 
-void writeRigJson(const Rig& rig, const fs::path& path) {
+Json rigToJson(const Rig& rig) {
   Json j;
   j["schema"] = "mvreid.calibration";
   j["version"] = 1;
@@ -245,8 +270,14 @@ void writeRigJson(const Rig& rig, const fs::path& path) {
                             {"R", matrixJson(c.R)},
                             {"t", {c.t.x(), c.t.y(), c.t.z()}}});
   }
+  return j;
+}
+
+void writeRigJson(const Rig& rig, const fs::path& path) {
+  // Never write what the readers would refuse.
+  validateRig(rig, path.string());
   // max_digits10 through nlohmann's default double formatting keeps the round trip exact.
-  writeJsonFileAtomic(path, j);
+  writeJsonFileAtomic(path, rigToJson(rig));
 }
 
 // ---------------------------------------------------------------- CMU Panoptic
@@ -264,8 +295,8 @@ Rig readRigPanoptic(const fs::path& path) {
     cam.id = cr.string(c, "name");
     cr = r.withItem(cameraItem(cam.id));
     const auto res = cr.matrix(c, "resolution", 1, 2);
-    cam.width = static_cast<int>(res[0]);
-    cam.height = static_cast<int>(res[1]);
+    cam.width = imageSide(res[0], path.string(), cameraItem(cam.id), "resolution");
+    cam.height = imageSide(res[1], path.string(), cameraItem(cam.id), "resolution");
     cam.K = toMatrix3(cr.matrix(c, "K", 3, 3));
     cam.distortion = cr.vector(c, "distCoef");
     cam.R = toMatrix3(cr.matrix(c, "R", 3, 3));
@@ -349,8 +380,8 @@ Rig readRigQualisys(const fs::path& path) {
     const std::string item = cameraItem(cam.id);
     auto num = [&](const XmlElement& el, const char* name) { return el.number(name, path.string(), item); };
     if (e.name == "fov_video") {
-      cam.width = static_cast<int>(num(e, "right") - num(e, "left") + 1);
-      cam.height = static_cast<int>(num(e, "bottom") - num(e, "top") + 1);
+      cam.width = imageSide(num(e, "right") - num(e, "left") + 1, path.string(), item, "fov_video");
+      cam.height = imageSide(num(e, "bottom") - num(e, "top") + 1, path.string(), item, "fov_video");
     } else if (e.name == "transform") {
       Eigen::Matrix3d M;
       for (int r = 0; r < 3; ++r)

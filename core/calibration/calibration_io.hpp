@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "geometry/camera.hpp"
 
 namespace mvreid {
@@ -39,10 +41,12 @@ Rig readRig(const std::filesystem::path& path, const CalibrationReadOptions& opt
 // The project's own JSON (schema "mvreid.calibration", version 1).
 Rig readRigJson(const std::filesystem::path& path);
 void writeRigJson(const Rig& rig, const std::filesystem::path& path);
+nlohmann::json rigToJson(const Rig& rig);
 // OpenCV FileStorage YAML: `cameras` sequence of maps with name, image_width, image_height,
 // camera_matrix, distortion_coefficients, R (or rvec), t (metres).
 Rig readRigOpenCv(const std::filesystem::path& path);
 void writeRigOpenCv(const Rig& rig, const std::filesystem::path& path);
+std::string rigOpenCvText(const Rig& rig);
 
 Rig readRigPanoptic(const std::filesystem::path& path);
 Rig readRigCampus(const std::filesystem::path& path);
@@ -56,6 +60,7 @@ Rig readRigOpenPTrack(const std::filesystem::path& path);
 Rig readRigToml(const std::filesystem::path& path, double metresPerUnit = 1.0);
 // Cameras in rig order as [cam_0], [cam_1], ..., then [metadata] (as Pose2Sim writes it).
 void writeRigToml(const Rig& rig, const std::filesystem::path& path, double metresPerUnit = 1.0);
+std::string rigTomlText(const Rig& rig, const std::string& file, double metresPerUnit = 1.0);
 // EasyMocap's intri.yml (names, K_<name>, dist_<name>, optional H_/W_) and extri.yml beside it
 // (R_<name> Rodrigues or Rot_<name>, T_<name>), world-to-camera; `path` is either file or their folder.
 Rig readRigEasyMocap(const std::filesystem::path& path, double metresPerUnit = 1.0);

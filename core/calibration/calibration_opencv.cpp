@@ -9,6 +9,7 @@
 #include "calibration/calibration_io.hpp"
 #include "geometry/rotation.hpp"
 #include "util/error.hpp"
+#include "util/file_io.hpp"
 
 namespace mvreid {
 namespace fs = std::filesystem;
@@ -29,9 +30,11 @@ std::string openCvReason(const cv::Exception& e) {
 }
 
 cv::FileStorage openStorage(const fs::path& path) {
-  if (!fs::exists(path)) throw Error(path.string(), "", "", "cannot open: no such file");
+  // Read through the bounded reader (a FIFO or /dev/zero cannot grow without end), parsed from memory.
+  const std::string text = readFileBytes(path);
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(path.string(), "", "", "is empty");
   try {
-    cv::FileStorage fs(path.string(), cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
+    cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
     if (!fs.isOpened()) throw Error(path.string(), "", "", "cannot open as YAML");
     return fs;
   } catch (const cv::Exception& e) {
@@ -72,6 +75,8 @@ cv::Mat readMatrix(const cv::FileNode& node, const std::string& file, const std:
       node >> m;
     }
   } catch (const cv::Exception& e) {
+    // A failed internal check says nothing a user can act on; the node is what is wrong.
+    if (e.code == cv::Error::StsAssert) throw Error(file, item, field, "not a matrix (rows, cols, dt or data missing or unreadable)");
     throw Error(file, item, field, "not a matrix: " + openCvReason(e));
   }
   if (m.empty()) throw Error(file, item, field, "not a matrix");
@@ -189,35 +194,29 @@ Rig readRigOpenCv(const fs::path& path) {
   return rig;
 }
 
-void writeRigOpenCv(const Rig& rig, const fs::path& path) {
-  // FileStorage writes in place: write next to the target and rename for atomicity.
-  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp.yaml");
-  {
-    cv::FileStorage out(tmp.string(), cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
-    if (!out.isOpened()) throw Error(path.string(), "", "", "cannot write");
-    out << "cameras" << "[";
-    for (const auto& c : rig.cameras) {
-      cv::Mat K(3, 3, CV_64F), R(3, 3, CV_64F), t(3, 1, CV_64F);
-      for (int r = 0; r < 3; ++r) {
-        for (int k = 0; k < 3; ++k) {
-          K.at<double>(r, k) = c.K(r, k);
-          R.at<double>(r, k) = c.R(r, k);
-        }
-        t.at<double>(r) = c.t(r);
+std::string rigOpenCvText(const Rig& rig) {
+  cv::FileStorage out(".yaml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+  out << "cameras" << "[";
+  for (const auto& c : rig.cameras) {
+    cv::Mat K(3, 3, CV_64F), R(3, 3, CV_64F), t(3, 1, CV_64F);
+    for (int r = 0; r < 3; ++r) {
+      for (int k = 0; k < 3; ++k) {
+        K.at<double>(r, k) = c.K(r, k);
+        R.at<double>(r, k) = c.R(r, k);
       }
-      out << "{" << "name" << c.id << "image_width" << c.width << "image_height" << c.height << "camera_matrix" << K;
-      if (!c.distortion.empty()) out << "distortion_coefficients" << cv::Mat(c.distortion, true).reshape(1, 1);
-      out << "R" << R << "t" << t << "}";
+      t.at<double>(r) = c.t(r);
     }
-    out << "]";
-    out.release();
+    out << "{" << "name" << c.id << "image_width" << c.width << "image_height" << c.height << "camera_matrix" << K;
+    if (!c.distortion.empty()) out << "distortion_coefficients" << cv::Mat(c.distortion, true).reshape(1, 1);
+    out << "R" << R << "t" << t << "}";
   }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw Error(path.string(), "", "", "cannot replace: " + ec.message());
-  }
+  out << "]";
+  return out.releaseAndGetString();
+}
+
+void writeRigOpenCv(const Rig& rig, const fs::path& path) {
+  validateRig(rig, path.string());  // never write what the readers would refuse
+  writeFileAtomic(path, rigOpenCvText(rig));
 }
 
 Rig readRigOpenPTrack(const fs::path& path) {

@@ -120,9 +120,8 @@ Rig readRigToml(const fs::path& path, double metresPerUnit) {
   return rig;
 }
 
-void writeRigToml(const Rig& rig, const fs::path& path, double metresPerUnit) {
-  if (!(metresPerUnit > 0) || !std::isfinite(metresPerUnit))
-    throw Error(path.string(), "", "--unit", "expected a positive unit");
+std::string rigTomlText(const Rig& rig, const std::string& file, double metresPerUnit) {
+  if (!(metresPerUnit > 0) || !std::isfinite(metresPerUnit)) throw Error(file, "", "--unit", "expected a positive unit");
   std::ostringstream out;
   // One table at a time, so the cameras keep their order in the file.
   for (std::size_t i = 0; i < rig.cameras.size(); ++i) {
@@ -141,7 +140,11 @@ void writeRigToml(const Rig& rig, const fs::path& path, double metresPerUnit) {
     out << toml::table{{"cam_" + std::to_string(i), cam}} << "\n\n";
   }
   out << toml::table{{"metadata", toml::table{{"adjusted", false}, {"error", 0.0}}}} << "\n";
-  writeFileAtomic(path, out.str());
+  return out.str();
+}
+
+void writeRigToml(const Rig& rig, const fs::path& path, double metresPerUnit) {
+  writeFileAtomic(path, rigTomlText(rig, path.string(), metresPerUnit));
 }
 
 }  // namespace mvreid

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <set>
@@ -183,7 +184,7 @@ Annotations annotationsFromJson(const Json& j, const std::string& file) {
         pr.fail(field, "expected [x, y, visibility] with an integer visibility");
       const double x = v[0].get<double>(), y = v[1].get<double>();
       if (!std::isfinite(x) || !std::isfinite(y)) pr.fail(field, "coordinates not finite");
-      const int vis = v[2].get<int>();
+      const std::int64_t vis = v[2].is_number_unsigned() ? std::min<std::uint64_t>(v[2].get<std::uint64_t>(), 99) : v[2].get<std::int64_t>();
       if (vis < 0 || vis > 2)
         pr.fail(field, "visibility " + std::to_string(vis) + " out of range (0 unlabelled, 1 occluded, 2 visible)");
       p.joints[*joint] = {x, y, static_cast<Visibility>(vis)};

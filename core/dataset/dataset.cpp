@@ -9,8 +9,12 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "calibration/calibration_io.hpp"
+#include "dataset/annotations.hpp"
+#include "dataset/ground_truth.hpp"
 #include "util/error.hpp"
+#include "util/file_io.hpp"
 #include "util/image_file.hpp"
+#include "util/path_name.hpp"
 
 namespace mvreid {
 namespace fs = std::filesystem;
@@ -26,68 +30,15 @@ std::string formatSeconds(double t) {
   return buf;
 }
 
-// JPEG: walk the marker segments up to the first start-of-frame marker.
-std::optional<cv::Size> jpegSize(std::ifstream& in) {
-  auto byte = [&]() -> int { return in.get(); };
-  while (in) {
-    int c = byte();
-    if (c != 0xFF) return std::nullopt;
-    int marker = byte();
-    while (marker == 0xFF) marker = byte();  // fill bytes
-    if (marker < 0) return std::nullopt;
-    if (marker == 0xD8 || marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) continue;  // no length
-    if (marker == 0xD9 || marker == 0xDA) return std::nullopt;  // end or scan before a frame header
-    const int hi = byte(), lo = byte();
-    if (hi < 0 || lo < 0) return std::nullopt;
-    const int length = (hi << 8) | lo;
-    if (length < 2) return std::nullopt;
-    const bool sof = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
-    if (sof) {
-      unsigned char b[5];
-      if (!in.read(reinterpret_cast<char*>(b), 5)) return std::nullopt;
-      const int height = (b[1] << 8) | b[2];
-      const int width = (b[3] << 8) | b[4];
-      if (width <= 0 || height <= 0) return std::nullopt;
-      return cv::Size(width, height);
-    }
-    in.seekg(length - 2, std::ios::cur);
-  }
-  return std::nullopt;
-}
-
-std::optional<cv::Size> pngSize(std::ifstream& in) {
-  unsigned char b[24];
-  in.seekg(0);
-  if (!in.read(reinterpret_cast<char*>(b), 24)) return std::nullopt;
-  if (std::string(reinterpret_cast<char*>(b + 12), 4) != "IHDR") return std::nullopt;
-  auto be32 = [&](int o) {
-    return static_cast<std::uint32_t>(b[o]) << 24 | static_cast<std::uint32_t>(b[o + 1]) << 16 |
-           static_cast<std::uint32_t>(b[o + 2]) << 8 | static_cast<std::uint32_t>(b[o + 3]);
-  };
-  const std::uint32_t w = be32(16), h = be32(20);
-  if (w == 0 || h == 0 || w > 1u << 30 || h > 1u << 30) return std::nullopt;
-  return cv::Size(static_cast<int>(w), static_cast<int>(h));
-}
-
 }  // namespace
 
 std::optional<cv::Size> readImageSize(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  unsigned char magic[8] = {};
-  in.read(reinterpret_cast<char*>(magic), 8);
-  if (in.gcount() >= 2 && magic[0] == 0xFF && magic[1] == 0xD8) {
-    in.clear();
-    in.seekg(0);
-    if (auto s = jpegSize(in)) return s;
-  } else if (in.gcount() == 8 && magic[0] == 0x89 && magic[1] == 'P' && magic[2] == 'N' && magic[3] == 'G') {
-    in.clear();
-    if (auto s = pngSize(in)) return s;
+  try {
+    const ImageHeader h = readImageFileHeader(path);
+    return cv::Size(h.width, h.height);
+  } catch (const Error&) {
+    return std::nullopt;
   }
-  // Other formats (or unusual headers): let OpenCV decode it.
-  const cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
-  if (image.empty()) return std::nullopt;
-  return image.size();
 }
 
 fs::path Dataset::imagePath(const FrameSet& frameset, const std::string& camera) const {
@@ -166,6 +117,7 @@ Dataset datasetFromJson(const Json& j, const std::string& file) {
   d.calibrationFile = r.string(j, "calibration");
   if (d.calibrationFile.empty()) r.fail("calibration", "empty file name");
   if (fs::path(d.calibrationFile).is_absolute()) r.fail("calibration", "must be relative to the dataset folder");
+  checkRelativePath(d.calibrationFile, file, "", "calibration");
   if (j.contains("synthetic")) {
     const Json& s = j["synthetic"];
     if (s.is_boolean()) {
@@ -185,6 +137,7 @@ Dataset datasetFromJson(const Json& j, const std::string& file) {
     if (!c.is_string() || c.get<std::string>().empty()) r.fail("cameras", "expected non-empty strings");
     const std::string id = c.get<std::string>();
     if (!camSet.insert(id).second) r.fail("cameras", "camera \"" + id + "\" listed twice");
+    checkPathName(id, file, cameraItem(id), "cameras");
     d.cameras.push_back(id);
   }
 
@@ -218,6 +171,8 @@ Dataset datasetFromJson(const Json& j, const std::string& file) {
     for (auto it = images.begin(); it != images.end(); ++it) {
       if (!it.value().is_string() || it.value().get<std::string>().empty())
         fr.fail("images." + it.key(), "expected a relative image path");
+      if (!fs::path(it.value().get<std::string>()).is_absolute())
+        checkRelativePath(it.value().get<std::string>(), file, frameSetItem(f.index), "images." + it.key());
       f.images[it.key()] = it.value().get<std::string>();
     }
     d.framesets.push_back(std::move(f));
@@ -269,12 +224,16 @@ void validateDataset(const Dataset& d, const DatasetLoadOptions& options) {
       std::error_code ec;
       if (!fs::is_regular_file(p, ec)) fr.fail("images." + cam, "image not found: " + p.string());
       if (!options.checkImageSizes) continue;
-      const auto size = readImageSize(p);
-      if (!size) fr.fail("images." + cam, "not a readable image: " + p.string());
+      ImageHeader size;
+      try {
+        size = readImageFileHeader(p);
+      } catch (const Error& e) {
+        fr.fail("images." + cam, "not a readable image: " + p.string() + " (" + e.reason() + ")");
+      }
       const Camera& c = d.rig.camera(cam);
-      if (size->width != c.width || size->height != c.height)
-        fr.fail("images." + cam, p.filename().string() + " is " + std::to_string(size->width) + "x" +
-                                     std::to_string(size->height) + " but the calibration of camera \"" + cam +
+      if (size.width != c.width || size.height != c.height)
+        fr.fail("images." + cam, p.filename().string() + " is " + std::to_string(size.width) + "x" +
+                                     std::to_string(size.height) + " but the calibration of camera \"" + cam +
                                      "\" is " + std::to_string(c.width) + "x" + std::to_string(c.height));
     }
   }
@@ -294,6 +253,13 @@ Dataset loadDataset(const fs::path& folder, const DatasetLoadOptions& options) {
   d.rig = rig;
   validateDataset(d, options);
   d.rig = selectCameras(rig, d.cameras);
+  // What a run must not overwrite: the dataset's own files, read now or later.
+  noteInput(file);
+  noteInput(calibration);
+  noteInput(folder / kAnnotationsFileName);
+  noteInput(folder / kGroundTruthFileName);
+  for (const FrameSet& f : d.framesets)
+    for (const auto& [cam, path] : f.images) noteInput(folder / path);
   return d;
 }
 

@@ -2,16 +2,19 @@
 
 #include <algorithm>
 #include <cctype>
+#include <set>
+
+#include <opencv2/imgcodecs.hpp>
 
 #include "calibration/calibration_io.hpp"
+#include "util/file_io.hpp"
 #include "util/error.hpp"
+#include "util/path_name.hpp"
 
 namespace mvreid::detail {
 namespace fs = std::filesystem;
 
 Rig readRigForCameras(const fs::path& calibration, const std::vector<std::string>& ids, const std::string& format) {
-  std::error_code ec;
-  if (!fs::is_regular_file(calibration, ec)) throw Error(calibration.string(), "", "", "calibration file not found");
   CalibrationReadOptions options;
   options.format = calibrationFormatFromName(format);
   const Rig all = readRig(calibration, options);
@@ -25,11 +28,29 @@ Rig readRigForCameras(const fs::path& calibration, const std::vector<std::string
   return selectCameras(all, ids);
 }
 
+void checkCameraIds(const std::vector<std::string>& ids, const std::string& file, const std::string& field) {
+  std::set<std::string> seen;
+  for (const std::string& id : ids) {
+    checkPathName(id, file, "camera \"" + id + "\"", field);
+    if (!seen.insert(id).second) throw Error(file, "camera \"" + id + "\"", field, "appears twice");
+  }
+}
+
+std::vector<fs::directory_entry> listFolder(const fs::path& folder, const std::string& item) {
+  std::vector<fs::directory_entry> out;
+  std::error_code ec;
+  fs::directory_iterator it(folder, ec);
+  for (; !ec && it != fs::directory_iterator(); it.increment(ec)) out.push_back(*it);
+  if (ec) throw Error(folder.string(), item, "", "cannot list the folder: " + ec.message());
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.path() < b.path(); });
+  return out;
+}
+
 void placeImage(const fs::path& source, const fs::path& root, const std::string& relative, ImageMode mode) {
   const fs::path target = root / relative;
   std::error_code ec;
   fs::create_directories(target.parent_path(), ec);
-  if (ec) throw Error(target.parent_path().string(), "", "", "cannot create folder: " + ec.message());
+  if (ec) throw Error(source.string(), "", "", "cannot create its folder in the dataset: " + ec.message());
   if (mode == ImageMode::Link) {
     fs::create_symlink(fs::absolute(source), target, ec);
   } else {
@@ -45,13 +66,58 @@ bool isImageFile(const fs::path& path) {
   return ext == ".jpg" || ext == ".jpeg" || ext == ".png" || ext == ".bmp" || ext == ".tif" || ext == ".tiff";
 }
 
-Dataset finishImport(Dataset dataset, StagedFolder& staged) {
+void writeStagedImage(const cv::Mat& image, const StagedFolder& staged, const std::string& relative,
+                      const std::string& source) {
+  std::vector<unsigned char> jpeg;
+  if (!cv::imencode(".jpg", image, jpeg, {cv::IMWRITE_JPEG_QUALITY, 95}))
+    throw Error(source, "", "", "cannot encode the image as JPEG");
+  const fs::path path = staged.path() / relative;
+  std::error_code ec;
+  fs::create_directories(path.parent_path(), ec);
+  if (ec) throw Error(source, "", "", "cannot create its folder in the dataset: " + ec.message());
+  try {
+    writeFileBytes(path, std::string(jpeg.begin(), jpeg.end()));
+  } catch (const Error& e) {
+    throw Error(source, "", "", "cannot write it into the dataset (" + e.reason() + ")");
+  }
+}
+
+namespace {
+
+// Every mention of the staging folder in `text` as the user knows it: an image as its source,
+// anything else under the output folder's name.
+std::string userText(std::string text, const StagedFolder& staged, const ImageSources& sources) {
+  const std::string staging = staged.path().string();
+  if (text.find(staging) == std::string::npos) return text;
+  for (const auto& [relative, source] : sources) {
+    const std::string inStaging = (staged.path() / relative).string();
+    for (std::size_t at = text.find(inStaging); at != std::string::npos; at = text.find(inStaging, at + source.size()))
+      text.replace(at, inStaging.size(), source);
+  }
+  const std::string target = staged.target().string();
+  for (std::size_t at = text.find(staging); at != std::string::npos; at = text.find(staging, at + target.size()))
+    text.replace(at, staging.size(), target);
+  return text;
+}
+
+}  // namespace
+
+Dataset finishImport(Dataset dataset, StagedFolder& staged, const ImageSources& sources) {
   saveDataset(dataset, staged.path());
   // Validate in place before anything becomes visible: a broken import never lands.
   try {
     loadDataset(staged.path());
   } catch (const Error& e) {
-    throw Error(staged.target().string(), e.item(), e.field(), e.reason());
+    // An image the dataset cannot use is named by where it came from.
+    for (const FrameSet& f : dataset.framesets) {
+      if (e.item() != "frame-set " + std::to_string(f.index)) continue;
+      for (const auto& [camera, relative] : f.images) {
+        const auto source = sources.find(relative);
+        if (e.field() != "images." + camera || source == sources.end()) continue;
+        throw Error(source->second, e.item() + ", camera \"" + camera + "\"", "", userText(e.reason(), staged, sources));
+      }
+    }
+    throw Error(userText(e.file(), staged, sources), e.item(), e.field(), userText(e.reason(), staged, sources));
   }
   staged.commit();
   dataset.folder = staged.target();

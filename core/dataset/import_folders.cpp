@@ -2,14 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "dataset/import_common.hpp"
 #include "dataset/importers.hpp"
 #include "util/error.hpp"
+#include "util/file_io.hpp"
+#include "util/path_name.hpp"
 
 namespace mvreid {
 namespace fs = std::filesystem;
@@ -19,10 +21,13 @@ namespace {
 // The last number in a file name: "cam1_000123.jpg" -> 123, "1699999999.125.png" -> 1699999999.125.
 std::optional<double> lastNumber(const std::string& stem) {
   static const std::regex number(R"((\d+(?:\.\d+)?))");
-  std::optional<double> last;
+  std::optional<std::string> last;
   for (auto it = std::sregex_iterator(stem.begin(), stem.end(), number); it != std::sregex_iterator(); ++it)
-    last = std::stod((*it)[1].str());
-  return last;
+    last = (*it)[1].str();
+  if (!last) return std::nullopt;
+  const double value = std::strtod(last->c_str(), nullptr);  // 400 digits are +inf, not an exception
+  if (!std::isfinite(value)) return std::nullopt;
+  return value;
 }
 
 double modificationTime(const fs::path& p) {
@@ -38,8 +43,7 @@ std::string trim(const std::string& s) {
 
 // camera,file,timestamp rows (a header line is allowed).
 std::map<std::string, std::vector<std::pair<std::string, double>>> readTimestampCsv(const fs::path& csv) {
-  std::ifstream in(csv);
-  if (!in) throw Error(csv.string(), "", "", "cannot open the timestamp CSV");
+  std::istringstream in(readFileBytes(csv));
   std::map<std::string, std::vector<std::pair<std::string, double>>> out;
   std::string line;
   int lineNo = 0;
@@ -52,15 +56,15 @@ std::map<std::string, std::vector<std::pair<std::string, double>>> readTimestamp
     while (std::getline(ss, cell, ',')) cells.push_back(trim(cell));
     const std::string item = "line " + std::to_string(lineNo);
     if (cells.size() != 3) throw Error(csv.string(), item, "", "expected camera,file,timestamp");
-    double t = 0;
-    try {
-      std::size_t used = 0;
-      t = std::stod(cells[2], &used);
-      if (used != cells[2].size()) throw std::invalid_argument(cells[2]);
-    } catch (const std::exception&) {
+    char* end = nullptr;
+    const double t = std::strtod(cells[2].c_str(), &end);
+    if (cells[2].empty() || end != cells[2].c_str() + cells[2].size()) {
       if (lineNo == 1) continue;  // header
       throw Error(csv.string(), item, "timestamp", "not a number: \"" + cells[2] + "\"");
     }
+    if (!std::isfinite(t)) throw Error(csv.string(), item, "timestamp", "not finite: \"" + cells[2] + "\"");
+    // The image must lie inside its camera folder.
+    checkRelativePath(cells[1], csv.string(), item, "file");
     out[cells[0]].push_back({cells[1], t});
   }
   return out;
@@ -82,8 +86,14 @@ Dataset importFolders(const FolderImportOptions& options, const fs::path& output
   for (std::size_t i = 0; i < options.cameraFolders.size(); ++i) {
     fs::path folder = options.cameraFolders[i];
     if (folder.filename().empty()) folder = folder.parent_path();
-    ids.push_back(options.cameraIds.empty() ? folder.filename().string() : options.cameraIds[i]);
+    if (!options.cameraIds.empty()) {
+      ids.push_back(options.cameraIds[i]);
+      continue;
+    }
+    ids.push_back(folder.filename().string());
+    detail::checkCameraIds({ids.back()}, options.cameraFolders[i].string(), "folder name");
   }
+  detail::checkCameraIds(ids, "", options.cameraIds.empty() ? "folders" : "camera-ids");
   std::map<std::string, std::vector<std::pair<std::string, double>>> csv;
   if (options.timestamps == "csv") {
     if (options.timestampsCsv.empty()) throw Error("", "", "csv", "timestamps from a CSV need the CSV file");
@@ -96,23 +106,27 @@ Dataset importFolders(const FolderImportOptions& options, const fs::path& output
   for (std::size_t i = 0; i < options.cameraFolders.size(); ++i) {
     const fs::path& folder = options.cameraFolders[i];
     const std::string item = "camera \"" + ids[i] + "\"";
-    if (!fs::is_directory(folder, ec)) throw Error(folder.string(), item, "", "camera folder not found");
+    if (!fs::is_directory(folder, ec))
+      throw Error(folder.string(), item, "", fs::exists(folder, ec) ? "is not a folder" : "camera folder not found");
     folderOf[ids[i]] = folder;
     CameraStream s;
     s.camera = ids[i];
     if (options.timestamps == "csv") {
       auto it = csv.find(ids[i]);
       if (it == csv.end()) throw Error(options.timestampsCsv.string(), item, "", "no rows for this camera");
+      std::set<std::string> names;
       for (const auto& [file, t] : it->second) {
         if (!fs::is_regular_file(folder / file, ec))
           throw Error(options.timestampsCsv.string(), item, file, "image not found in " + folder.string());
+        if (!names.insert(fs::path(file).filename().string()).second)
+          throw Error(options.timestampsCsv.string(), item, file, "a second image named " + fs::path(file).filename().string() +
+                                                                      " for this camera");
         s.frames.push_back({t, file});
       }
     } else {
       std::vector<fs::path> files;
-      for (const auto& e : fs::directory_iterator(folder))
-        if (e.is_regular_file() && detail::isImageFile(e.path())) files.push_back(e.path());
-      std::sort(files.begin(), files.end());
+      for (const auto& e : detail::listFolder(folder, item))
+        if (e.is_regular_file(ec) && detail::isImageFile(e.path())) files.push_back(e.path());
       for (const fs::path& f : files) {
         double t = 0;
         if (options.timestamps == "mtime") {
@@ -132,9 +146,12 @@ Dataset importFolders(const FolderImportOptions& options, const fs::path& output
   const Rig rig = detail::readRigForCameras(options.calibration, ids);
   SyncResult synced = synchroniseStreams(streams, options.sync);
 
-  StagedFolder staged(output);
+  std::vector<fs::path> inputs = options.cameraFolders;
+  inputs.push_back(options.calibration);
+  if (!options.timestampsCsv.empty()) inputs.push_back(options.timestampsCsv);
+  StagedFolder staged(output, inputs);
   Dataset d;
-  d.name = options.name.empty() ? output.filename().string() : options.name;
+  d.name = options.name.empty() ? staged.target().filename().string() : options.name;
   d.source = "folders";
   d.cameras = ids;
   d.rig = rig;
@@ -146,17 +163,19 @@ Dataset importFolders(const FolderImportOptions& options, const fs::path& output
                        {"dropped (spread)", synced.droppedSpread},
                        {"dropped (rate)", synced.droppedRate}};
   std::size_t done = 0;
+  detail::ImageSources sources;
   for (FrameSet f : synced.framesets) {
     progress.throwIfCancelled();
     for (auto& [cam, name] : f.images) {
       const std::string rel = "images/" + cam + "/" + fs::path(name).filename().string();
       detail::placeImage(folderOf[cam] / name, staged.path(), rel, options.images);
+      sources[rel] = (folderOf[cam] / name).string();
       name = rel;
     }
     d.framesets.push_back(std::move(f));
     progress(++done, synced.framesets.size(), "importing");
   }
-  return detail::finishImport(std::move(d), staged);
+  return detail::finishImport(std::move(d), staged, sources);
 }
 
 }  // namespace mvreid

@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
@@ -8,9 +10,37 @@
 #include "dataset/import_common.hpp"
 #include "dataset/importers.hpp"
 #include "util/error.hpp"
+#include "util/image_file.hpp"
+#include "util/limits.hpp"
 
 namespace mvreid {
 namespace fs = std::filesystem;
+
+namespace {
+
+// The container of a video file by its first bytes: MP4/MOV (an ISO media box such as ftyp),
+// AVI (RIFF....AVI ) or Matroska/WebM (EBML).
+void checkVideoContainer(const fs::path& video) {
+  std::ifstream in(video, std::ios::binary);
+  unsigned char head[12] = {};
+  in.read(reinterpret_cast<char*>(head), sizeof head);
+  const auto got = static_cast<std::size_t>(in.gcount());
+  const auto is = [&](std::size_t at, const char* text) {
+    const std::size_t n = std::strlen(text);
+    return got >= at + n && std::memcmp(head + at, text, n) == 0;
+  };
+  if (got == 0) throw Error(video.string(), "", "", "is empty (0 bytes)");
+  const bool isoMedia = is(4, "ftyp") || is(4, "moov") || is(4, "mdat") || is(4, "free") || is(4, "wide") || is(4, "skip");
+  const bool avi = is(0, "RIFF") && is(8, "AVI ");
+  const bool matroska = got >= 4 && head[0] == 0x1A && head[1] == 0x45 && head[2] == 0xDF && head[3] == 0xA3;
+  if (isoMedia || avi || matroska) return;
+  std::string what = "its first bytes are no MP4, MOV, AVI or Matroska header";
+  if (got >= 8 && head[0] == 0x89 && head[1] == 'P' && head[2] == 'N' && head[3] == 'G') what = "it holds a PNG image";
+  if (got >= 3 && head[0] == 0xFF && head[1] == 0xD8 && head[2] == 0xFF) what = "it holds a JPEG image";
+  throw Error(video.string(), "", "", "is not a video file (" + what + ")");
+}
+
+}  // namespace
 
 Dataset importPose2Sim(const Pose2SimImportOptions& options, const fs::path& output, const Progress& progress) {
   const fs::path& src = options.source;
@@ -21,29 +51,32 @@ Dataset importPose2Sim(const Pose2SimImportOptions& options, const fs::path& out
 
   std::vector<fs::path> videos;
   if (fs::is_directory(src / "videos", ec))
-    for (const auto& e : fs::directory_iterator(src / "videos")) {
+    for (const auto& e : detail::listFolder(src / "videos")) {
       const std::string ext = e.path().extension().string();
-      if (e.is_regular_file() && (ext == ".mp4" || ext == ".avi" || ext == ".mov" || ext == ".mkv" || ext == ".MP4"))
+      if (e.is_regular_file(ec) && (ext == ".mp4" || ext == ".avi" || ext == ".mov" || ext == ".mkv" || ext == ".MP4"))
         videos.push_back(e.path());
     }
-  std::sort(videos.begin(), videos.end());
   if (videos.empty()) throw Error((src / "videos").string(), "", "", "no videos (.mp4, .avi, .mov, .mkv)");
+  // FFmpeg opens a still image as a one-frame video: only video containers are taken.
+  for (const fs::path& v : videos) checkVideoContainer(v);
 
   fs::path calibration;
   if (fs::is_directory(src / "calibration", ec))
-    for (const auto& e : fs::directory_iterator(src / "calibration")) {
+    for (const auto& e : detail::listFolder(src / "calibration")) {
       const std::string name = e.path().filename().string();
-      if (e.is_regular_file() && name.size() > 8 && name.substr(name.size() - 8) == ".qca.txt") calibration = e.path();
+      if (e.is_regular_file(ec) && name.size() > 8 && name.substr(name.size() - 8) == ".qca.txt") calibration = e.path();
     }
   if (calibration.empty()) throw Error((src / "calibration").string(), "", "", "no Qualisys calibration (*.qca.txt)");
 
   std::vector<std::string> cameras;
-  for (const fs::path& v : videos) cameras.push_back(v.stem().string());
+  for (const fs::path& v : videos) {
+    cameras.push_back(v.stem().string());
+    detail::checkCameraIds({cameras.back()}, v.string(), "file name");
+  }
   Rig rig = detail::readRigForCameras(calibration, cameras, "qualisys");
   Json sizeNotes = Json::object();
 
-  StagedFolder staged(output);
-  const std::vector<int> jpeg = {cv::IMWRITE_JPEG_QUALITY, 95};
+  StagedFolder staged(output, {src});
   std::vector<CameraStream> streams;
   double fpsUsed = 0;
   // FFmpeg reports a damaged file on stderr on its own, beside our one message; keep it quiet
@@ -52,6 +85,12 @@ Dataset importPose2Sim(const Pose2SimImportOptions& options, const fs::path& out
   for (std::size_t c = 0; c < videos.size(); ++c) {
     cv::VideoCapture capture(videos[c].string(), cv::CAP_FFMPEG);
     if (!capture.isOpened()) throw Error(videos[c].string(), "", "", "cannot open the video (truncated, or not a video file)");
+    // The decoder allocates frames of the size the file declares: checked before the first one.
+    const double width = capture.get(cv::CAP_PROP_FRAME_WIDTH), height = capture.get(cv::CAP_PROP_FRAME_HEIGHT);
+    if (width > kMaxImageSide || height > kMaxImageSide || width * height > static_cast<double>(kMaxImagePixels))
+      throw Error(videos[c].string(), "", "size",
+                  "declares " + std::to_string(static_cast<long long>(width)) + "x" + std::to_string(static_cast<long long>(height)) +
+                      " pixel frames, more than this program decodes (" + imageLimitText() + ")");
     const double listed = capture.get(cv::CAP_PROP_FRAME_COUNT);
     int decoded = 0;
     double fps = capture.get(cv::CAP_PROP_FPS);
@@ -89,9 +128,7 @@ Dataset importPose2Sim(const Pose2SimImportOptions& options, const fs::path& out
       }
       if (i % options.every != 0) continue;
       const std::string rel = "images/" + cameras[c] + "/" + cv::format("%06d.jpg", i);
-      const fs::path p = staged.path() / rel;
-      fs::create_directories(p.parent_path(), ec);
-      if (!cv::imwrite(p.string(), frame, jpeg)) throw Error(p.string(), "", "", "cannot write the image");
+      detail::writeStagedImage(frame, staged, rel, videos[c].string() + ": frame " + std::to_string(i));
       s.frames.push_back({i / fps, rel});
     }
     if (s.frames.empty()) throw Error(videos[c].string(), "", "", "no frames could be decoded");

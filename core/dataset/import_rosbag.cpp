@@ -8,13 +8,16 @@
 
 #include "dataset/import_common.hpp"
 #include "dataset/importers.hpp"
+#include "dataset/ros_wire.hpp"
 #include "util/error.hpp"
+#include "util/file_io.hpp"
+#include "util/limits.hpp"
 
 #ifdef MVREID_HAVE_ROSBAG
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
-#include "dataset/ros_messages.hpp"
+#include <ros/serialization.h>
 #endif
 
 namespace mvreid {
@@ -47,52 +50,30 @@ bool rosbagImportAvailable() { return true; }
 
 namespace {
 
-using rosmsg::CameraInfoMessage;
-using rosmsg::ImageMessage;
-
-cv::Mat imageFromMessage(const ImageMessage& m, const std::string& where) {
-  const std::string enc(m.encoding.begin(), m.encoding.end());
-  int type = 0, code = -1;
-  if (enc == "bgr8" || enc == "8UC3") {
-    type = CV_8UC3;
-  } else if (enc == "rgb8") {
-    type = CV_8UC3;
-    code = cv::COLOR_RGB2BGR;
-  } else if (enc == "bgra8") {
-    type = CV_8UC4;
-    code = cv::COLOR_BGRA2BGR;
-  } else if (enc == "rgba8") {
-    type = CV_8UC4;
-    code = cv::COLOR_RGBA2BGR;
-  } else if (enc == "mono8" || enc == "8UC1") {
-    type = CV_8UC1;
-    code = cv::COLOR_GRAY2BGR;
-  } else {
-    throw Error(where, "", "encoding", "unsupported image encoding \"" + enc + "\" (bgr8, rgb8, bgra8, rgba8, mono8)");
-  }
-  const std::size_t rowBytes = static_cast<std::size_t>(m.width) * CV_ELEM_SIZE(type);
-  if (m.width == 0 || m.height == 0 || m.step < rowBytes || m.data.size() < static_cast<std::size_t>(m.step) * m.height)
-    throw Error(where, "", "data", "image buffer smaller than width x height x step");
-  const cv::Mat view(static_cast<int>(m.height), static_cast<int>(m.width), type,
-                     const_cast<unsigned char*>(m.data.data()), m.step);
-  cv::Mat out;
-  if (code >= 0) {
-    cv::cvtColor(view, out, code);
-  } else {
-    out = view.clone();
-  }
-  return out;
-}
-
-Camera cameraFromInfo(const std::string& id, const CameraInfoMessage& info) {
+Camera cameraFromInfo(const std::string& id, const roswire::CameraInfo& info, const std::string& where) {
   Camera c;
   c.id = id;
+  if (info.width > static_cast<std::uint32_t>(kMaxImageSide) || info.height > static_cast<std::uint32_t>(kMaxImageSide))
+    throw Error(where, "", "width", std::to_string(info.width) + "x" + std::to_string(info.height) + " is beyond " +
+                                        std::to_string(kMaxImageSide) + " pixels a side");
   c.width = static_cast<int>(info.width);
   c.height = static_cast<int>(info.height);
   for (int r = 0; r < 3; ++r)
     for (int k = 0; k < 3; ++k) c.K(r, k) = info.K[static_cast<std::size_t>(3 * r + k)];
-  c.distortion.assign(info.D.begin(), info.D.end());
+  c.distortion = info.D;
   return c;
+}
+
+// The serialized bytes of one message, its declared size checked before they are copied out.
+std::vector<unsigned char> messageBytes(const rosbag::MessageInstance& m, const std::string& where) {
+  const std::uint32_t size = m.size();
+  if (size > kMaxBagMessageBytes)
+    throw Error(where, "", "size", "declares " + formatByteCount(size) + ", more than the " +
+                                       formatByteCount(static_cast<double>(kMaxBagMessageBytes)) + " this program reads per message");
+  std::vector<unsigned char> bytes(size);
+  ros::serialization::OStream stream(bytes.data(), size);
+  m.write(stream);
+  return bytes;
 }
 
 }  // namespace
@@ -100,7 +81,10 @@ Camera cameraFromInfo(const std::string& id, const CameraInfoMessage& info) {
 Dataset importRosbag(const RosbagImportOptions& options, const fs::path& output, const Progress& progress) {
   const std::string bagName = options.bag.string();
   std::error_code ec;
-  if (!fs::is_regular_file(options.bag, ec)) throw Error(bagName, "", "", "bag file not found");
+  if (!fs::is_regular_file(options.bag, ec))
+    throw Error(bagName, "", "", fs::exists(options.bag, ec) ? "is not a regular file (expected a .bag file)" : "bag file not found");
+  // librosbag trusts the lengths it reads: the file's structure is checked first.
+  roswire::checkBagStructure(bagName);
   rosbag::Bag bag;
   try {
     bag.open(bagName, rosbag::bagmode::Read);
@@ -110,7 +94,7 @@ Dataset importRosbag(const RosbagImportOptions& options, const fs::path& output,
 
   // Topics by type.
   std::vector<std::string> imageTopics, infoTopics;
-  {
+  try {
     rosbag::View all(bag);
     for (const rosbag::ConnectionInfo* c : all.getConnections()) {
       if (c->datatype == "sensor_msgs/Image" && std::find(imageTopics.begin(), imageTopics.end(), c->topic) == imageTopics.end())
@@ -118,6 +102,8 @@ Dataset importRosbag(const RosbagImportOptions& options, const fs::path& output,
       if (c->datatype == "sensor_msgs/CameraInfo" && std::find(infoTopics.begin(), infoTopics.end(), c->topic) == infoTopics.end())
         infoTopics.push_back(c->topic);
     }
+  } catch (const std::exception& e) {
+    throw Error(bagName, "", "", std::string("cannot read the bag: ") + e.what());
   }
   std::sort(imageTopics.begin(), imageTopics.end());
   if (!options.imageTopics.empty()) {
@@ -140,8 +126,11 @@ Dataset importRosbag(const RosbagImportOptions& options, const fs::path& output,
   std::map<std::string, std::string> infoOfCamera;  // camera id -> info topic
   for (const std::string& t : infoTopics) infoOfCamera.emplace(cameraIdFromTopic(t), t);
 
-  StagedFolder staged(output);
-  const std::vector<int> jpeg = {cv::IMWRITE_JPEG_QUALITY, 95};
+  detail::checkCameraIds(ids, bagName, "topics");
+  std::vector<fs::path> inputs = {options.bag};
+  if (!options.calibration.empty()) inputs.push_back(options.calibration);
+  StagedFolder staged(output, inputs);
+  detail::ImageSources sources;
   std::map<std::string, CameraStream> streams;
   std::map<std::string, Camera> infos;
   std::vector<std::string> topics = imageTopics;
@@ -157,26 +146,32 @@ Dataset importRosbag(const RosbagImportOptions& options, const fs::path& output,
       if (m.getDataType() == "sensor_msgs/CameraInfo") {
         const std::string id = cameraIdFromTopic(m.getTopic());
         if (infos.count(id)) continue;
-        if (auto info = m.instantiate<CameraInfoMessage>()) infos.emplace(id, cameraFromInfo(id, *info));
+        const std::string where = bagName + ": topic \"" + m.getTopic() + "\" camera_info";
+        const std::vector<unsigned char> bytes = messageBytes(m, where);
+        infos.emplace(id, cameraFromInfo(id, roswire::decodeCameraInfo(bytes.data(), bytes.size(), where), where));
         continue;
       }
-      auto msg = m.instantiate<ImageMessage>();
-      if (!msg) continue;
+      if (m.getDataType() != "sensor_msgs/Image") continue;
       const std::string& id = cameraOfTopic.at(m.getTopic());
       CameraStream& s = streams[id];
       s.camera = id;
       const std::string where = bagName + ": topic \"" + m.getTopic() + "\" message " + std::to_string(s.frames.size());
-      const cv::Mat image = imageFromMessage(*msg, where);
+      const std::vector<unsigned char> bytes = messageBytes(m, where);
+      const roswire::Image msg = roswire::decodeImage(bytes.data(), bytes.size(), where);
+      const cv::Mat image = roswire::imageToBgr(msg, where);
       const std::string rel = "images/" + id + "/" + cv::format("%06zu.jpg", s.frames.size());
-      fs::create_directories((staged.path() / rel).parent_path(), ec);
-      if (!cv::imwrite((staged.path() / rel).string(), image, jpeg))
-        throw Error((staged.path() / rel).string(), "", "", "cannot write the image");
+      detail::writeStagedImage(image, staged, rel, where);
+      sources[rel] = where;
       // The camera's own stamp; the recording time only if the driver left it empty.
-      const double t = msg->header.stamp.isZero() ? m.getTime().toSec() : msg->header.stamp.toSec();
+      const double t = msg.header.stampIsZero() ? m.getTime().toSec() : msg.header.stamp();
       s.frames.push_back({t, rel});
       if (done % 16 == 0) progress(done, total, "reading");
     }
-  } catch (const rosbag::BagException& e) {
+  } catch (const Error&) {
+    throw;
+  } catch (const Cancelled&) {
+    throw;
+  } catch (const std::exception& e) {
     throw Error(bagName, "", "", std::string("cannot read the bag: ") + e.what());
   }
   bag.close();
@@ -227,7 +222,7 @@ Dataset importRosbag(const RosbagImportOptions& options, const fs::path& output,
   for (const auto& [t, id] : cameraOfTopic) topicsJson[id] = t;
   d.extra["import"] = {{"format", "rosbag"}, {"topics", topicsJson}, {"tolerance", options.sync.tolerance},
                        {"rate", options.sync.targetRate}};
-  return detail::finishImport(std::move(d), staged);
+  return detail::finishImport(std::move(d), staged, sources);
 }
 
 #else

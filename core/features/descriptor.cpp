@@ -6,6 +6,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "features/sift.hpp"
+#include "util/error.hpp"
+#include "util/limits.hpp"
 #include "features/surf.hpp"
 
 namespace mvreid {
@@ -29,6 +31,18 @@ int descriptorLength(const DescriptorOptions& options) {
   if (isHistogram(options.kind)) return histogramLength(histogramOptions(options));
   if (options.kind == DescriptorKind::Surf) return 64;
   return 128;
+}
+
+void checkDescriptorOptions(const DescriptorOptions& options) {
+  if (options.histogramBins < 0) throw Error("", "", "--bins", "expected 0 (the default) or more bins per dimension");
+  if (!isHistogram(options.kind)) return;
+  const HistogramOptions h = histogramOptions(options);
+  const long long bins = histogramBins(h);
+  const long long cells = h.space == ColorSpace::Rg ? bins * bins : bins * bins * bins;
+  if (cells > kMaxHistogramCells)
+    throw Error("", "", "--bins", std::to_string(bins) + " bins per dimension make " + std::to_string(cells) +
+                                      " cells per histogram, more than " + std::to_string(kMaxHistogramCells) +
+                                      " (at most 16 bins for RGB and HSV, 64 for rg)");
 }
 
 DistanceKind defaultDistance(DescriptorKind kind) {

@@ -30,6 +30,9 @@ struct DescriptorOptions {
 
 bool isHistogram(DescriptorKind kind);
 int descriptorLength(const DescriptorOptions& options);
+// Throws Error naming --bins when a histogram would exceed kMaxHistogramCells (one is kept per
+// joint, view and observation), before anything is allocated.
+void checkDescriptorOptions(const DescriptorOptions& options);
 // The natural distance of a descriptor: correlation for histograms, Euclidean otherwise.
 DistanceKind defaultDistance(DescriptorKind kind);
 // Histograms take the four histogram measures, SIFT/SURF only Euclidean.

@@ -165,8 +165,8 @@ Json searchToJson(const FusedPose& pose) {
 
 // Files written before the fast search existed have only the counts: exact, certified.
 void readSearch(const JsonReader& r, const Json& j, FusedPose& pose) {
-  pose.tuplesEvaluated = j.value("tuples_evaluated", std::size_t{0});
-  pose.tuplesTotal = j.value("tuples_total", std::size_t{0});
+  pose.tuplesEvaluated = r.count(j, "tuples_evaluated", 0);
+  pose.tuplesTotal = r.count(j, "tuples_total", 0);
   if (j.contains("strategy")) {
     try {
       pose.search = mreSearchModeFromName(r.string(j, "strategy"), "search.strategy");
@@ -174,7 +174,7 @@ void readSearch(const JsonReader& r, const Json& j, FusedPose& pose) {
       r.fail("search.strategy", e.reason());
     }
   }
-  pose.searchCertified = readBool(r, j, "certified", true);
+  pose.searchCertified = r.boolean(j, "certified", true);
   pose.searchGapPx = r.number(j, "gap_px", 0.0);
 }
 
@@ -261,10 +261,15 @@ FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
   if (r.integer(json, "version") != kFusionResultsVersion)
     r.fail("version", "expected " + std::to_string(kFusionResultsVersion));
   FusionResults out;
-  out.dataset = json.value("dataset", "");
+  out.dataset = r.string(json, "dataset", "");
   out.detector = r.string(json, "detector");
-  out.detectorOptions = json.value("detector_options", Json::object());
-  out.complete = readBool(r, json, "complete", false);
+  if (json.contains("detector_options") && !json["detector_options"].is_null()) {
+    if (!json["detector_options"].is_object()) r.fail("detector_options", "expected an object");
+    out.detectorOptions = json["detector_options"];
+  } else {
+    out.detectorOptions = Json::object();
+  }
+  out.complete = r.boolean(json, "complete", false);
   const Json& fusion = r.require(json, "fusion");
   const JsonReader fr(file, "fusion");
   try {
@@ -272,12 +277,13 @@ FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
   } catch (const Error& e) {
     throw Error(file, "fusion", "method", e.reason());
   }
-  out.options.k = fusion.value("k", out.options.k);
-  out.options.flipAware = fusion.value("flip_aware", false);
-  out.options.robust = fusion.value("robust", false);
-  out.options.robustJoints = fusion.value("robust_joints", false);
-  out.options.robustRatio = fusion.value("robust_ratio", out.options.robustRatio);
-  out.options.robustMinErrorPx = fusion.value("robust_min_error_px", out.options.robustMinErrorPx);
+  out.options.k = fr.integer(fusion, "k", out.options.k);
+  if (out.options.k < 1) fr.fail("k", "expected at least 1 candidate per view");
+  out.options.flipAware = fr.boolean(fusion, "flip_aware", false);
+  out.options.robust = fr.boolean(fusion, "robust", false);
+  out.options.robustJoints = fr.boolean(fusion, "robust_joints", false);
+  out.options.robustRatio = fr.number(fusion, "robust_ratio", out.options.robustRatio);
+  out.options.robustMinErrorPx = fr.number(fusion, "robust_min_error_px", out.options.robustMinErrorPx);
   if (fusion.contains("search")) {
     try {
       out.options.search = mreSearchModeFromName(fr.string(fusion, "search"), "search");
@@ -347,7 +353,11 @@ FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
       for (double& e : p.pose.jointErrorPx)
         if (!std::isfinite(e)) e = 0.0;
       p.associationErrorFraction = pr.number(pj, "association_error", 0.0);
-      if (pj.contains("search") && pj["search"].is_object()) readSearch(pr, pj["search"], p.pose);
+      if (pj.contains("search") && !pj["search"].is_null()) {
+        const JsonReader sr(file, "frame-set " + std::to_string(f.frameset) + " person " + std::to_string(p.person) + " search");
+        if (!pj["search"].is_object()) pr.fail("search", "expected an object");
+        readSearch(sr, pj["search"], p.pose);
+      }
       if (pj.contains("track")) p.track = pr.integer(pj, "track");
       if (pj.contains("interpolated")) p.interpolated = readJointList(pr, pj, "interpolated");
       p.filled = readBool(pr, pj, "filled", false);
@@ -371,10 +381,10 @@ FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
         const JsonReader vr(file, "frame-set " + std::to_string(f.frameset) + " person " + std::to_string(p.person) +
                                       " camera \"" + it.key() + "\"");
         const Json& vj = *it;
-        p.pose.viewUsed[v] = readBool(vr, vj, "used", false);
+        p.pose.viewUsed[v] = vr.boolean(vj, "used", false);
         p.pose.chosen[v].index = vr.integer(vj, "candidate");
-        p.pose.chosen[v].mirrored = readBool(vr, vj, "mirrored", false);
-        p.pose.chosen[v].centroid = readBool(vr, vj, "centroid", false);
+        p.pose.chosen[v].mirrored = vr.boolean(vj, "mirrored", false);
+        p.pose.chosen[v].centroid = vr.boolean(vj, "centroid", false);
         p.pose.observed[v] = readSkeleton2D(vr, vj, "observed");
         p.pose.reprojected[v] = readSkeleton2D(vr, vj, "reprojected");
         if (vj.contains("observed_confidence")) {

@@ -6,6 +6,7 @@
 #include "dataset/detection_source_io.hpp"
 #include "pose/parts_model.hpp"
 #include "util/error.hpp"
+#include "util/limits.hpp"
 
 namespace mvreid {
 
@@ -31,7 +32,9 @@ void checkDetectorSpec(const DetectorSpec& spec) {
       return;
     case FusionDetector::Pbd:
       if (spec.model.empty()) throw Error("", "", "--model", "--detector pbd needs --model MODEL.mat");
-      if (spec.pbd.topK < 1) throw Error("", "", "--candidates", "expected at least 1 candidate per view");
+      if (spec.pbd.topK < 1 || spec.pbd.topK > kMaxDetectionsPerView)
+        throw Error("", "", "--candidates", "expected 1 to " + std::to_string(kMaxDetectionsPerView) +
+                                                " candidates per view but got " + std::to_string(spec.pbd.topK));
       checkDetectOptions(spec.pbd);
       return;
     case FusionDetector::Imported:

@@ -3,6 +3,7 @@
 #include "fusion/fusion_result_io.hpp"
 #include "tracking/people_tracking.hpp"
 #include "util/error.hpp"
+#include "util/limits.hpp"
 
 namespace mvreid {
 namespace {
@@ -33,6 +34,9 @@ DetectorSpec FusionRunOptions::detectorSpec() const {
 
 void checkFusionRunOptions(const FusionRunOptions& options) {
   if (options.fusion.fusion.k < 1) throw Error("", "", "--k", "expected at least 1 candidate per view");
+  if (options.fusion.fusion.k > kMaxFusionCandidates)
+    throw Error("", "", "--k", "expected at most " + std::to_string(kMaxFusionCandidates) + " candidates per view but got " +
+                                   std::to_string(options.fusion.fusion.k));
   checkDetectorSpec(options.detectorSpec());
   checkTrackingOptions(options.tracking);
 }

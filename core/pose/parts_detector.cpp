@@ -5,6 +5,7 @@
 #include <condition_variable>
 #include <mutex>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -17,27 +18,37 @@
 #include "pose/distance_transform.hpp"
 #include "pose/filter_responses.hpp"
 #include "util/error.hpp"
+#include "util/limits.hpp"
 
 namespace mvreid {
 
 void checkDetectOptions(const DetectOptions& d) {
+  const auto number = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return std::string(text);
+  };
   if (d.scales.empty()) throw Error("", "", "--scales", "expected at least one detection scale");
   for (double s : d.scales)
     if (!(s > 0) || !std::isfinite(s))
-      throw Error("", "", "--scales", "expected positive detection scales but got " + (std::ostringstream() << s).str());
+      throw Error("", "", "--scales", "expected positive detection scales but got " + number(s));
   if (!d.downscale && d.scales != std::vector<double>{1.0})
     throw Error("", "", "--scales", "applies to downscaled detection (scales of the target size)");
+  // Plain values, not a structured binding: clang 14 cannot capture those in a lambda.
   const double smallest = *std::min_element(d.scales.begin(), d.scales.end());
+  const double largest = *std::max_element(d.scales.begin(), d.scales.end());
   const auto size = [&](double value, const char* option) {
-    if (d.downscale && (!(value * smallest >= 16) || !std::isfinite(value)))
-      throw Error("", "", option, "expected a detection size of at least 16x16 pixels (at every scale)");
+    // The image is scaled to the target before detection: beyond the image limit it could not be held.
+    if (d.downscale && (!(value * smallest >= 16) || !(value * largest <= kMaxImageSide)))
+      throw Error("", "", option, "expected a detection size from 16 to " + std::to_string(kMaxImageSide) +
+                                      " pixels (at every scale) but got " + number(value));
   };
   size(d.targetWidth, "--target-width");
   size(d.targetHeight, "--target-height");
   if (d.nms && !(d.nmsOverlap > 0 && d.nmsOverlap <= 1))
-    throw Error("", "", "--nms", "expected an overlap in (0, 1] but got " + std::to_string(d.nmsOverlap));
+    throw Error("", "", "--nms", "expected an overlap in (0, 1] but got " + number(d.nmsOverlap));
   if (!std::isfinite(d.threshold)) throw Error("", "", "--threshold", "expected a finite root score threshold");
-  if (d.threads < 1) throw Error("", "", "--threads", "expected at least 1 thread");
+  if (d.threads < 1 || d.threads > 256) throw Error("", "", "--threads", "expected 1 to 256 threads but got " + std::to_string(d.threads));
 }
 
 struct PartsDetector::Packed {

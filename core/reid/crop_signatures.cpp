@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "util/error.hpp"
+#include "util/image_file.hpp"
 
 namespace mvreid {
 
@@ -67,8 +68,8 @@ std::vector<CropItem> listCropSet(const std::filesystem::path& dir) {
 namespace {
 SkeletonSignature cropSignature(const PartsDetector& detector, const CropItem& item, const CropReidOptions& o,
                                 bool& detected) {
-  const cv::Mat crop = cv::imread(item.path.string(), cv::IMREAD_COLOR);
-  if (crop.empty()) throw Error(item.path.string(), "", "", "cannot be decoded as an image");
+  // The one checked image reader: a cut or corrupt crop is an error, not a grey picture.
+  const cv::Mat crop = readColourImage(item.path);
   const CropDetection det = detectCropSkeleton(detector, crop, o.crop);
   detected = det.detected;
   return extractSignature({PersonView{item.camera, det.image, det.skeleton, std::nullopt}}, o.descriptor);

@@ -12,6 +12,7 @@ namespace mvreid {
 
 std::vector<SkeletonSignature> extractSignatures(const std::vector<PersonObservation>& observations,
                                                  const DescriptorOptions& options) {
+  checkDescriptorOptions(options);
   std::vector<SkeletonSignature> out;
   out.reserve(observations.size());
   for (const PersonObservation& o : observations) out.push_back(extractSignature(o.views, options));
@@ -45,14 +46,14 @@ int GallerySelection::framesetCount() const {
 }
 
 
-GallerySelection parseGallerySelection(const std::string& text, const std::string& field) {
+GallerySelection parseGallerySelection(const std::string& text, const std::string& field, const std::vector<int>* available) {
   GallerySelection g;
   if (text == kLeaveOneOutGallery) {
     g.leaveOneOut = true;
     return g;
   }
   if (text.find_first_of("=:") == std::string::npos) {
-    g.all = parseIndexList(text, field);
+    g.all = parseIndexList(text, field, available, "frame-set");
   } else {
     std::stringstream ss(text);
     std::string item;
@@ -62,7 +63,7 @@ GallerySelection parseGallerySelection(const std::string& text, const std::strin
       if (eq == std::string::npos || eq == 0)
         throw Error("", "", field, "expected person=frame-sets (e.g. p1=0,4;p2=3) but got \"" + item + "\"");
       auto& list = g.perPerson[item.substr(0, eq)];
-      const auto parsed = parseIndexList(item.substr(eq + 1), field);
+      const auto parsed = parseIndexList(item.substr(eq + 1), field, available, "frame-set");
       list.insert(list.end(), parsed.begin(), parsed.end());
     }
   }

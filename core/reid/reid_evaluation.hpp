@@ -72,9 +72,11 @@ std::vector<int> observedFramesets(const std::vector<PersonObservation>& observa
 inline constexpr const char* kLeaveOneOutGallery = "leave-one-out";
 
 // Parses "0-2,7" (frame-sets for everybody), "p1=0,4;p2=3" (per person, ';'-separated,
-// ":" accepted for "=") or "leave-one-out";
-// throws Error naming `field`.
-GallerySelection parseGallerySelection(const std::string& text, const std::string& field = "gallery");
+// ":" accepted for "=") or "leave-one-out"; throws Error naming `field`. With `available` (the
+// dataset's frame-set indices) ranges are clamped to them and a frame-set that does not exist is
+// refused.
+GallerySelection parseGallerySelection(const std::string& text, const std::string& field = "gallery",
+                                       const std::vector<int>* available = nullptr);
 
 // The gallery models: per person, the union of its selected observations' signatures (empty
 // signatures skipped); `used` receives the observation indices merged into each model.

@@ -1,26 +1,11 @@
 #include "util/json_file.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
-#include <random>
-#include <sstream>
+#include <cstdint>
 
 #include "util/error.hpp"
 
 namespace mvreid {
-
-std::string readFileBytes(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path.string(), "", "", std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 Json parseJson(const std::string& bytes, const std::string& file) {
   if (bytes.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(file, "", "", "is empty");
@@ -49,47 +34,16 @@ Json parseJson(const std::string& bytes, const std::string& file) {
   }
 }
 
-Json readJsonFile(const std::filesystem::path& path) { return parseJson(readFileBytes(path), path.string()); }
-
-void writeFileAtomic(const std::filesystem::path& path, const std::string& bytes) {
-  namespace fs = std::filesystem;
-  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
-  std::random_device rd;
-  const fs::path tmp = dir / ("." + path.filename().string() + ".tmp" + std::to_string(rd()));
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw Error(path.string(), "", "", std::string("cannot write: ") + std::strerror(errno));
-  std::size_t written = 0;
-  while (written < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int err = errno;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw Error(path.string(), "", "", std::string("cannot write: ") + std::strerror(err));
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    throw Error(path.string(), "", "", std::string("cannot write: ") + std::strerror(err));
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    throw Error(path.string(), "", "", std::string("cannot replace: ") + std::strerror(err));
-  }
-  // The rename itself must reach the disk too.
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+std::string dumpJson(const Json& json, int indent) {
+  // Strings from other files (a camera name in a YAML calibration) need not be valid UTF-8;
+  // they are written with U+FFFD in place of the broken bytes instead of failing the write.
+  return json.dump(indent, ' ', false, Json::error_handler_t::replace);
 }
 
+Json readJsonFile(const std::filesystem::path& path) { return parseJson(readFileBytes(path), path.string()); }
+
 void writeJsonFileAtomic(const std::filesystem::path& path, const Json& json, int indent) {
-  writeFileAtomic(path, json.dump(indent) + "\n");
+  writeFileAtomic(path, dumpJson(json, indent) + "\n");
 }
 
 void JsonReader::fail(const std::string& field, const std::string& message) const {
@@ -103,6 +57,10 @@ const Json& JsonReader::require(const Json& object, const std::string& field) co
   return *it;
 }
 
+static bool absent(const Json& object, const std::string& field) {
+  return !object.is_object() || !object.contains(field) || object[field].is_null();
+}
+
 static bool finiteNumber(const Json& v) { return v.is_number() && std::isfinite(v.get<double>()); }
 
 double JsonReader::number(const Json& object, const std::string& field) const {
@@ -113,14 +71,40 @@ double JsonReader::number(const Json& object, const std::string& field) const {
 }
 
 double JsonReader::number(const Json& object, const std::string& field, double fallback) const {
-  if (!object.is_object() || !object.contains(field)) return fallback;
+  if (absent(object, field)) return fallback;
   return number(object, field);
 }
 
 int JsonReader::integer(const Json& object, const std::string& field) const {
   const Json& v = require(object, field);
   if (!v.is_number_integer()) fail(field, "expected an integer");
+  const bool fits = v.is_number_unsigned() ? v.get<std::uint64_t>() <= 2147483647u
+                                           : v.get<std::int64_t>() >= -2147483647 - 1 && v.get<std::int64_t>() <= 2147483647;
+  if (!fits) fail(field, "integer " + v.dump() + " is out of range");
   return v.get<int>();
+}
+
+int JsonReader::integer(const Json& object, const std::string& field, int fallback) const {
+  return absent(object, field) ? fallback : integer(object, field);
+}
+
+std::string JsonReader::string(const Json& object, const std::string& field, const std::string& fallback) const {
+  return absent(object, field) ? fallback : string(object, field);
+}
+
+bool JsonReader::boolean(const Json& object, const std::string& field, bool fallback) const {
+  if (absent(object, field)) return fallback;
+  const Json& v = object[field];
+  if (!v.is_boolean()) fail(field, "expected true or false");
+  return v.get<bool>();
+}
+
+std::uint64_t JsonReader::count(const Json& object, const std::string& field, std::uint64_t fallback) const {
+  if (absent(object, field)) return fallback;
+  const Json& v = object[field];
+  if (!v.is_number_integer() || (!v.is_number_unsigned() && v.get<std::int64_t>() < 0))
+    fail(field, "expected a whole number >= 0");
+  return v.get<std::uint64_t>();
 }
 
 std::string JsonReader::string(const Json& object, const std::string& field) const {

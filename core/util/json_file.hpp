@@ -1,11 +1,14 @@
 #pragma once
-// JSON files: reading with errors that name the file and the field, and
-// atomic writing (temporary file, fsync, rename) so a kill never leaves a torn file.
+// JSON files: reading with errors that name the file and the field, and atomic writing
+// (file_io.hpp: temporary file, fsync, rename) so a kill never leaves a torn file.
 
 #include <filesystem>
+#include <cstdint>
 #include <string>
 
 #include <nlohmann/json.hpp>
+
+#include "util/file_io.hpp"
 
 namespace mvreid {
 
@@ -16,12 +19,9 @@ Json readJsonFile(const std::filesystem::path& path);
 // Parses JSON text; `file` names the source in errors.
 Json parseJson(const std::string& bytes, const std::string& file);
 
-// Writes bytes to `path` atomically: temporary file in the same folder, fsync, rename, fsync dir.
-void writeFileAtomic(const std::filesystem::path& path, const std::string& bytes);
+// Text of `json` (invalid UTF-8 in strings replaced, never an exception).
+std::string dumpJson(const Json& json, int indent = 2);
 void writeJsonFileAtomic(const std::filesystem::path& path, const Json& json, int indent = 2);
-
-// Reads a whole file as bytes; throws Error naming the file.
-std::string readFileBytes(const std::filesystem::path& path);
 
 // Typed access to JSON fields with errors naming the file, item and field.
 class JsonReader {
@@ -33,6 +33,11 @@ public:
   double number(const Json& object, const std::string& field, double fallback) const;
   int integer(const Json& object, const std::string& field) const;
   std::string string(const Json& object, const std::string& field) const;
+  // Optional fields: the fallback when absent (or null), else checked as the required ones.
+  int integer(const Json& object, const std::string& field, int fallback) const;
+  std::string string(const Json& object, const std::string& field, const std::string& fallback) const;
+  bool boolean(const Json& object, const std::string& field, bool fallback) const;
+  std::uint64_t count(const Json& object, const std::string& field, std::uint64_t fallback) const;  // >= 0
   // A rows x cols matrix written as nested arrays [[...],[...]] or as a flat array of rows*cols.
   std::vector<double> matrix(const Json& object, const std::string& field, int rows, int cols) const;
   std::vector<double> vector(const Json& object, const std::string& field) const;

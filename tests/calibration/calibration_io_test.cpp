@@ -69,14 +69,6 @@ void expectInsideEveryImage(const Rig& rig, const Eigen::Vector3d& X) {
   }
 }
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 // actorsGT.mat of the Campus set: actor3D{actor}{frame} 14x3 metres, actor2D{actor}{frame}{camera} 14x2 px.
 struct CampusTruth {
@@ -308,7 +300,7 @@ TEST(OpenPTrackCalibration, PosesAreInvertedAndCheckedAgainstInversePoses) {
             "    image_width: 640\n"
             "    image_height: 480\n"
             "    camera_matrix: {rows: 3, cols: 3, data: [525.0, 0.0, 319.5, 0.0, 525.0, 239.5, 0.0, 0.0, 1.0]}\n");
-  const std::string msg = errorOf([&] { readRig(tmp / "bad.yaml", CalibrationReadOptions{CalibrationFormat::OpenPTrack, WorldFrame::Source, {}}); });
+  const std::string msg = test::errorText([&] { readRig(tmp / "bad.yaml", CalibrationReadOptions{CalibrationFormat::OpenPTrack, WorldFrame::Source, {}}); });
   EXPECT_NE(msg.find("camera \"kinect_a\": inverse_poses: is not the inverse of poses"), std::string::npos) << msg;
 }
 
@@ -341,7 +333,7 @@ TEST(CalibrationErrors, NameFileCameraAndField) {
   };
   for (const auto& c : cases) {
     writeText(tmp / c.name, c.text);
-    const std::string msg = errorOf([&] { readRig(tmp / c.name, CalibrationReadOptions{CalibrationFormat::Json, WorldFrame::Source, {}}); });
+    const std::string msg = test::errorText([&] { readRig(tmp / c.name, CalibrationReadOptions{CalibrationFormat::Json, WorldFrame::Source, {}}); });
     EXPECT_NE(msg.find((tmp / c.name).string()), std::string::npos) << c.name << ": " << msg;
     EXPECT_NE(msg.find(c.expected), std::string::npos) << c.name << ": " << msg;
   }
@@ -349,7 +341,7 @@ TEST(CalibrationErrors, NameFileCameraAndField) {
   writeText(tmp / "ok.json", own(camera("a", K, I, "[0,0,0]")));
   CalibrationReadOptions opt;
   opt.cameras = {"zz"};
-  const std::string msg = errorOf([&] { readRig(tmp / "ok.json", opt); });
+  const std::string msg = test::errorText([&] { readRig(tmp / "ok.json", opt); });
   EXPECT_NE(msg.find("camera \"zz\": not in the calibration (it has a)"), std::string::npos) << msg;
 }
 
@@ -358,18 +350,18 @@ TEST(CalibrationErrors, QualisysAndPanopticMalformed) {
   writeText(tmp / "trunc.qca.txt",
             "<?xml version='1.0'?>\n<calibration>\n <cameras>\n  <camera serial=\"cam01\">\n"
             "   <transform r11=\"1\" r12=\"0\" r13=\"0\" r21=\"0\" r22=\"1\" r23=\"0\" r31=\"0\" r32=\"0\" r33=\"1\" x=\"0\" y=\"0\" z=\"0\"/>\n");
-  std::string msg = errorOf([&] { readRig(tmp / "trunc.qca.txt"); });
+  std::string msg = test::errorText([&] { readRig(tmp / "trunc.qca.txt"); });
   EXPECT_NE(msg.find("never closed"), std::string::npos) << msg;
   writeText(tmp / "nofocal.qca.txt",
             "<calibration><cameras><camera serial=\"cam01\"><fov_video left=\"0\" right=\"99\" top=\"0\" bottom=\"49\"/>"
             "<transform r11=\"1\" r12=\"0\" r13=\"0\" r21=\"0\" r22=\"1\" r23=\"0\" r31=\"0\" r32=\"0\" r33=\"1\" x=\"0\" y=\"0\" z=\"0\"/>"
             "<intrinsic centerPointU=\"64\" centerPointV=\"64\" focalLengthV=\"6400\"/></camera></cameras></calibration>");
-  msg = errorOf([&] { readRig(tmp / "nofocal.qca.txt"); });
+  msg = test::errorText([&] { readRig(tmp / "nofocal.qca.txt"); });
   EXPECT_NE(msg.find("camera \"cam01\": intrinsic.focalLengthU: missing"), std::string::npos) << msg;
   writeText(tmp / "pan.json", "{\"calibDataSource\": \"x\", \"cameras\": [{\"name\": \"00_01\", \"resolution\": [1920, 1080], "
                               "\"K\": [[1,0,0],[0,1,0],[0,0,1]], \"distCoef\": [0,0,0,0,0], \"R\": [[1,0,0],[0,1,0]], \"t\": [[0],[0],[0]]}]}");
-  msg = errorOf([&] { readRig(tmp / "pan.json"); });
+  msg = test::errorText([&] { readRig(tmp / "pan.json"); });
   EXPECT_NE(msg.find("camera \"00_01\": R: expected a 3x3 matrix"), std::string::npos) << msg;
-  msg = errorOf([&] { readRig(tmp / "does-not-exist.json"); });
-  EXPECT_NE(msg.find("does-not-exist.json: cannot open"), std::string::npos) << msg;
+  msg = test::errorText([&] { readRig(tmp / "does-not-exist.json"); });
+  EXPECT_NE(msg.find("does-not-exist.json: not found"), std::string::npos) << msg;
 }

@@ -24,14 +24,6 @@ int entriesIn(const fs::path& dir) {
   return n;
 }
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 // --- Panoptic ------------------------------------------------------------------------------------
 
@@ -93,7 +85,7 @@ TEST(ImportPanoptic, MissingCameraNothingWritten) {
   PanopticImportOptions o;
   o.source = calib.parent_path();
   o.cameras = {"00_03", "00_09"};  // calibrated, but no images here
-  std::string e = errorOf([&] { importPanoptic(o, tmp / "pan"); });
+  std::string e = test::errorText([&] { importPanoptic(o, tmp / "pan"); });
   EXPECT_NE(e.find("camera \"00_09\""), std::string::npos) << e;
 
   // A camera folder with images but no calibration.
@@ -107,7 +99,7 @@ TEST(ImportPanoptic, MissingCameraNothingWritten) {
   }
   o.source = fake;
   o.cameras.clear();
-  e = errorOf([&] { importPanoptic(o, tmp / "pan"); });
+  e = test::errorText([&] { importPanoptic(o, tmp / "pan"); });
   EXPECT_NE(e.find("camera_parameters.json"), std::string::npos) << e;
   EXPECT_NE(e.find("camera \"99_99\""), std::string::npos) << e;
   EXPECT_NE(e.find("not in the calibration"), std::string::npos) << e;
@@ -148,10 +140,10 @@ TEST(ImportPose2Sim, BadSource) {
   test::TempDir tmp;
   Pose2SimImportOptions o;
   o.source = tmp / "nothing";
-  EXPECT_NE(errorOf([&] { importPose2Sim(o, tmp / "out"); }).find("not found"), std::string::npos);
+  EXPECT_NE(test::errorText([&] { importPose2Sim(o, tmp / "out"); }).find("not found"), std::string::npos);
   fs::create_directories(tmp / "rec" / "videos");
   o.source = tmp / "rec";
-  EXPECT_NE(errorOf([&] { importPose2Sim(o, tmp / "out"); }).find("no videos"), std::string::npos);
+  EXPECT_NE(test::errorText([&] { importPose2Sim(o, tmp / "out"); }).find("no videos"), std::string::npos);
   EXPECT_FALSE(fs::exists(tmp / "out"));
 }
 
@@ -251,14 +243,14 @@ TEST(ImportFolders, BadInputLeavesNothing) {
   o.calibration = fx.calibration;
   o.timeScale = 1.0;  // milliseconds read as seconds: frames 100 s apart, B off by 4-6 s
   o.sync.tolerance = 0.01;
-  std::string e = errorOf([&] { importFolders(o, fx.tmp / "ds"); });
+  std::string e = test::errorText([&] { importFolders(o, fx.tmp / "ds"); });
   EXPECT_NE(e.find("unsynchronisable"), std::string::npos) << e;
   EXPECT_FALSE(fs::exists(fx.tmp / "ds"));
 
   // A time scale that turns the numbers into no time, or runs time backwards.
   for (double scale : {0.0, -1e-3, std::numeric_limits<double>::infinity()}) {
     o.timeScale = scale;
-    e = errorOf([&] { importFolders(o, fx.tmp / "ds"); });
+    e = test::errorText([&] { importFolders(o, fx.tmp / "ds"); });
     EXPECT_NE(e.find("time-scale"), std::string::npos) << scale << ": " << e;
     EXPECT_FALSE(fs::exists(fx.tmp / "ds"));
   }
@@ -266,7 +258,7 @@ TEST(ImportFolders, BadInputLeavesNothing) {
   // A camera the calibration does not know.
   o.timeScale = 1e-3;
   o.cameraIds = {"camA", "camZ"};
-  e = errorOf([&] { importFolders(o, fx.tmp / "ds"); });
+  e = test::errorText([&] { importFolders(o, fx.tmp / "ds"); });
   EXPECT_NE(e.find("camera \"camZ\""), std::string::npos) << e;
   EXPECT_NE(e.find("not in the calibration"), std::string::npos) << e;
   EXPECT_FALSE(fs::exists(fx.tmp / "ds"));
@@ -277,7 +269,7 @@ TEST(ImportFolders, BadInputLeavesNothing) {
   w.cameraFolders = wrong.folders;
   w.calibration = wrong.calibration;
   w.timeScale = 1e-3;
-  e = errorOf([&] { importFolders(w, wrong.tmp / "ds"); });
+  e = test::errorText([&] { importFolders(w, wrong.tmp / "ds"); });
   EXPECT_NE(e.find("40x24"), std::string::npos) << e;
   EXPECT_FALSE(fs::exists(wrong.tmp / "ds"));
   EXPECT_EQ(entriesIn(wrong.tmp.path()), 2);  // rig.json and rec only
@@ -285,7 +277,7 @@ TEST(ImportFolders, BadInputLeavesNothing) {
   // A file name without a number.
   cv::imwrite((fx.folders[0] / "cover.png").string(), cv::Mat(24, 32, CV_8UC3, cv::Scalar::all(0)));
   o.cameraIds.clear();
-  e = errorOf([&] { importFolders(o, fx.tmp / "ds"); });
+  e = test::errorText([&] { importFolders(o, fx.tmp / "ds"); });
   EXPECT_NE(e.find("cover.png"), std::string::npos) << e;
   EXPECT_NE(e.find("no number"), std::string::npos) << e;
 }

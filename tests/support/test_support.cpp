@@ -1,6 +1,7 @@
 #include "support/test_support.hpp"
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -8,6 +9,8 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+
+#include "util/error.hpp"
 
 namespace mvreid::test {
 namespace fs = std::filesystem;
@@ -65,6 +68,15 @@ static std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
+std::string errorText(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
 CommandResult runCli(const std::vector<std::string>& args) {
   TempDir tmp;
   const fs::path outPath = tmp / "stdout", errPath = tmp / "stderr";
@@ -86,7 +98,9 @@ CommandResult runCli(const std::vector<std::string>& args) {
   }
   CommandResult r;
   int status = 0;
-  ::waitpid(pid, &status, 0);
+  struct rusage usage {};
+  ::wait4(pid, &status, 0, &usage);
+  r.peakKilobytes = usage.ru_maxrss;
   if (WIFEXITED(status)) {
     r.exitCode = WEXITSTATUS(status);
   } else if (WIFSIGNALED(status)) {

@@ -2,6 +2,7 @@
 // Shared test helpers: where the real data is, temporary folders, running the CLI.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,7 +39,11 @@ struct CommandResult {
   int exitCode = -1;
   std::string out;
   std::string err;
+  long peakKilobytes = 0;  // the child's peak resident memory
 };
+// The message of the mvreid::Error that `f` throws, or "(no error)".
+std::string errorText(const std::function<void()>& f);
+
 // Runs the mvreid CLI with arguments (no shell), capturing stdout and stderr.
 CommandResult runCli(const std::vector<std::string>& args);
 std::filesystem::path cliPath();

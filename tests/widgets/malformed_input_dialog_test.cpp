@@ -104,6 +104,9 @@ private slots:
   void initTestCase() {
     temp_ = std::make_unique<test::TempDir>();
     demo_ = test::freshSettingsAndDemo(*temp_, 3);
+    // The CLI checks the folder of an output before it reads the input: it must exist, as the
+    // CLI test's does, for both to give the input's message.
+    std::filesystem::create_directories(temp_->path() / "out");
   }
 
   void datasetDialogShowsTheCliMessageAndKeepsTheOpenDataset() {
