@@ -44,6 +44,9 @@ void ImageCache::schedule(const QString& path) {
   pending_.insert(path);
   QPointer<ImageCache> self(this);
   pool_.start([self, path] {
+    // The core's checked reader, as the CLI reads the same file: a hostile size, a cut or corrupt
+    // file gives no image (and the reason) rather than an allocation without end or a grey
+    // picture; grey, 16-bit and alpha images are converted as the detector sees them.
     QImage image;
     QString error;
     try {

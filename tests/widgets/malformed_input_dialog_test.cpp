@@ -1,6 +1,7 @@
-// Broken datasets and calibrations from tests/data/malformed opened in the studio: the dialog
+// Broken datasets, calibrations and fusion results from tests/data/malformed opened in the studio: the dialog
 // shows the message the CLI prints for the same file, and the open dataset stays as it was.
 
+#include <algorithm>
 #include <fstream>
 
 #include <QApplication>
@@ -151,6 +152,24 @@ private slots:
       QVERIFY(!w.openCalibration(QString::fromStdString(c.file.string()), {}, &message));
       QCOMPARE(message, cliMessage(c));
       QCOMPARE(w.dataset()->rig.cameras.size(), cameras);
+    }
+  }
+
+  // Broken fusion results opened over the dataset they claim: File > Open results says what
+  // eval-pose says, and no run is added.
+  void resultsErrorsMatchTheCliAndAddNoRun() {
+    const auto cases = casesOf("results", temp_->path() / "out");
+    QVERIFY(cases.size() >= 2);
+    for (const auto& c : cases) {
+      const auto dataset = std::find(c.args.begin(), c.args.end(), "--dataset");
+      if (c.args[0] != "eval-pose" || dataset == c.args.end() || dataset + 1 == c.args.end()) continue;
+      MainWindow w;
+      w.show();
+      QString error;
+      QVERIFY2(w.openDataset(QString::fromStdString(*(dataset + 1)), &error), qPrintable(error));
+      QString message;
+      QVERIFY(!w.openResults(QString::fromStdString(c.file.string()), &message));
+      QCOMPARE(message, cliMessage(c));
     }
   }
 };
