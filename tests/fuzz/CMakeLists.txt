@@ -35,6 +35,19 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/core/dataset/dataset.cpp)
   mvreid_fuzz_target(fuzz_dataset LIBS mvreid_dataset SEEDS ${malformed}/dataset ${malformed}/annotations)
 endif()
 
+mvreid_fuzz_target(fuzz_index_list LIBS mvreid_util SEEDS ${malformed}/index_lists)
+
+mvreid_fuzz_target(fuzz_fusion_results LIBS mvreid_fusion SEEDS ${malformed}/results
+  ${malformed}/outputs/recording/fused.json)
+
+mvreid_fuzz_target(fuzz_point_files LIBS mvreid_geometry SEEDS ${malformed}/points)
+
+mvreid_fuzz_target(fuzz_image_header LIBS mvreid_util SEEDS ${malformed}/images
+  ${malformed}/dataset/valid/images ${MVREID_SHARED_DIR}/pbd-reference/im0110.png
+  ${MVREID_SHARED_DIR}/data/parse/im0101.jpg)
+
+mvreid_fuzz_target(fuzz_rosbag LIBS mvreid_dataset SEEDS ${malformed}/rosbag)
+
 file(GLOB extra_targets CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cmake)
 foreach(f ${extra_targets})
   include(${f})
