@@ -411,9 +411,7 @@ FusionRunOptions FusionPanel::runOptions() const {
   r.pbd.topK = pbdCandidates_->value();
   r.pbd.scales = scalesFromText(detectScales_->text());
   if (selection_) r.framesets = selection_();
-  if (r.framesets.empty() && dataset_) {
-    for (const auto& fs : dataset_->framesets) r.framesets.push_back(fs.index);
-  }
+  if (r.framesets.empty() && dataset_) r.framesets = frameSetIndices(*dataset_);
   return r;
 }
 

@@ -164,8 +164,7 @@ void runFuse(const FuseOptions& o) {
   }
   const Dataset dataset = loadDataset(o.dataset);
   if (o.framesetsGiven) {
-    std::vector<int> available;
-    for (const FrameSet& f : dataset.framesets) available.push_back(f.index);
+    const std::vector<int> available = frameSetIndices(dataset);
     run.framesets = parseIndexList(o.framesets, "--framesets", &available, "frame-set");
   }
 

@@ -84,8 +84,7 @@ void runReid(const ReidCliOptions& o) {
     checkDescriptorOptions(check);
   }
   const Dataset dataset = loadDataset(o.dataset);
-  std::vector<int> framesets;
-  for (const FrameSet& f : dataset.framesets) framesets.push_back(f.index);
+  const std::vector<int> framesets = frameSetIndices(dataset);
   const GallerySelection gallery = parseGallerySelection(o.gallery, "--gallery", &framesets);
   PersonSamplingOptions sampling = o.sampling;
   const auto placement = parsePatchPlacement(o.patches);

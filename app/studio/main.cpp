@@ -216,9 +216,7 @@ int main(int argc, char** argv) {
     settle(window);
     for (const QString& what : parser.value(runOpt).split(',', Qt::SkipEmptyParts)) {
       if (!window.dataset()) break;
-      std::vector<int> all;
-      for (const auto& fs : window.dataset()->framesets) all.push_back(fs.index);
-      window.browser()->selectFrameSets(all);
+      window.browser()->selectFrameSets(frameSetIndices(*window.dataset()));
       if (what == QLatin1String("fusion")) {
         window.fusionPanel()->start();
         window.fusionPanel()->waitForRun();

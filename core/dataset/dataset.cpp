@@ -282,4 +282,11 @@ cv::Mat loadDatasetImage(const Dataset& d, const FrameSet& frameset, const std::
   }
 }
 
+std::vector<int> frameSetIndices(const Dataset& dataset) {
+  std::vector<int> indices;
+  indices.reserve(dataset.framesets.size());
+  for (const FrameSet& f : dataset.framesets) indices.push_back(f.index);
+  return indices;
+}
+
 }  // namespace mvreid

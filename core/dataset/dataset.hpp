@@ -81,6 +81,9 @@ void saveDataset(const Dataset& dataset, const std::filesystem::path& folder);
 // Image size from the JPEG/PNG header (other formats: full decode). nullopt if unreadable.
 std::optional<cv::Size> readImageSize(const std::filesystem::path& path);
 
+// The frame-set indices in the dataset's order (what an index list may name).
+std::vector<int> frameSetIndices(const Dataset& dataset);
+
 // Decodes one image of a frame-set (BGR). Throws Error naming the file if it cannot be read.
 cv::Mat loadDatasetImage(const Dataset& dataset, const FrameSet& frameset, const std::string& camera);
 

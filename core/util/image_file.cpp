@@ -62,6 +62,7 @@ ImageHeader jpegHeader(const HeaderBytes& b, const std::string& name) {
       const unsigned char* f = b.at(pos + 2, 6);
       ImageHeader h{"JPEG", static_cast<int>(be16(f + 3)), static_cast<int>(be16(f + 1))};
       if (h.height == 0) throw Error(name, "", "size", "JPEG declares a height of 0 (defined later by a DNL marker, which is not supported)");
+      checkImageSize(h.width, h.height, name);
       return h;
     }
     pos += length;
@@ -324,11 +325,7 @@ ImageHeader readImageHeader(const unsigned char* data, std::size_t size, const s
   const auto starts = [&](const char* magic, std::size_t n) { return size >= n && std::memcmp(data, magic, n) == 0; };
   try {
     if (size == 0) throw Error(name, "", "", "is empty (0 bytes)");
-    if (starts("\xFF\xD8\xFF", 3)) {
-      ImageHeader h = jpegHeader(b, name);
-      checkImageSize(h.width, h.height, name);
-      return h;
-    }
+    if (starts("\xFF\xD8\xFF", 3)) return jpegHeader(b, name);
     if (starts("\x89PNG\r\n\x1A\n", 8)) return pngHeader(b, name);
     if (starts("BM", 2) && size >= 14) return bmpHeader(b, name);
     if (starts("II*\0", 4) || starts("MM\0*", 4) || starts("II+\0", 4) || starts("MM\0+", 4)) return tiffHeader(b, name);
