@@ -49,6 +49,8 @@ cv::FileStorage openStorage(const fs::path& path) {
 }
 
 constexpr double kIntMax = 2147483647.0;
+// Calibration matrices are at most 3x3, distortion at most 14 coefficients; a bound well above both.
+constexpr int kMaxMatrixSide = 64;
 
 // Whether a number read as double is a whole number in [lo, hi]: checked before converting to
 // int, where a value out of range would be undefined behaviour (a fuzz finding: 1.8e308).
@@ -72,6 +74,16 @@ cv::Mat readMatrix(const cv::FileNode& node, const std::string& file, const std:
       node >> data;
       m = cv::Mat(data, true).reshape(1, 1);
     } else {
+      // OpenCV allocates rows x cols before it reads the data, so a hostile size is refused first.
+      if (node.isMap()) {
+        if (!node["sizes"].empty()) throw Error(file, item, field, "an n-dimensional matrix is not a calibration matrix");
+        for (const char* side : {"rows", "cols"}) {
+          const cv::FileNode n = node[side];
+          if (!n.isInt() || !isWholeIn(n.real(), 1, kMaxMatrixSide))
+            throw Error(file, item, field,
+                        std::string(side) + " must be a whole number from 1 to " + std::to_string(kMaxMatrixSide));
+        }
+      }
       node >> m;
     }
   } catch (const cv::Exception& e) {
