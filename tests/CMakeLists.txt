@@ -2,9 +2,9 @@
 # Widget tests (Qt Test) live in tests/widgets, one binary per file.
 # Benchmarks: tests/bench/bench_*.cpp, one Google Benchmark binary each.
 
-add_library(mvreid_test_support STATIC support/test_support.cpp)
+add_library(mvreid_test_support STATIC support/test_support.cpp support/pbd_reference.cpp)
 target_include_directories(mvreid_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mvreid_test_support PUBLIC mvreid_util GTest::gtest opencv_core opencv_imgcodecs)
+target_link_libraries(mvreid_test_support PUBLIC mvreid_util mvreid_pose GTest::gtest opencv_core opencv_imgcodecs)
 target_compile_definitions(mvreid_test_support PUBLIC
   MVREID_DEFAULT_SHARED="${MVREID_SHARED_DIR}"
   MVREID_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -24,13 +24,13 @@ foreach(module ${MVREID_TEST_MODULES})
     add_dependencies(test_app mvreid)
   endif()
   gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module}
-                       ENVIRONMENT "MVREID_CLI=$<TARGET_FILE:mvreid>")
+                       ENVIRONMENT "MVREID_CLI=$<TARGET_FILE:mvreid>;${MVREID_TEST_CACHE}")
 endforeach()
 
 if(MVREID_BUILD_GUI)
   # Qt Test's own 300 s limit per function fails the studio's kill test (a hundred start-ups)
   # on a loaded machine; ctest's --timeout stays the bound.
-  set(gui_env "QT_QPA_PLATFORM=xcb;MVREID_CLI=$<TARGET_FILE:mvreid>;QTEST_FUNCTION_TIMEOUT=900000")
+  set(gui_env "QT_QPA_PLATFORM=xcb;MVREID_CLI=$<TARGET_FILE:mvreid>;QTEST_FUNCTION_TIMEOUT=900000;${MVREID_TEST_CACHE}")
   if(MVREID_RENDER_TEST_ENV)
     list(APPEND gui_env "${MVREID_RENDER_TEST_ENV}")
   endif()

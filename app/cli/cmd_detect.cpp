@@ -11,6 +11,7 @@
 
 #include "cli/command.hpp"
 #include "pose/parts_detector.hpp"
+#include "pose/parts_model_cache.hpp"
 #include "skeleton/skeleton.hpp"
 #include "util/error.hpp"
 #include "util/image_file.hpp"
@@ -54,7 +55,7 @@ void runDetect(const DetectCliOptions& o) {
   if (o.all && o.nms) throw Error("", "", "--all", "cannot be combined with --nms");
   if (o.top < 0) throw Error("", "", "--top", "expected 0 (no limit) or more candidates");
   checkDetectOptions(opt);
-  const PartsDetector detector(readPartsModel(o.model));
+  const PartsDetector detector(loadPartsModel(o.model));
 
   nlohmann::json out = nlohmann::json::array();
   for (const auto& path : o.images) {

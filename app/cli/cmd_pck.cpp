@@ -9,6 +9,7 @@
 #include "util/index_list.hpp"
 #include "pose/parse_evaluation.hpp"
 #include "pose/parts_detector.hpp"
+#include "pose/parts_model_cache.hpp"
 #include "util/error.hpp"
 #include "util/image_file.hpp"
 
@@ -41,7 +42,7 @@ void runPck(const PckOptions& o) {
     for (int i = 1; i <= static_cast<int>(labels.size()); ++i) numbers.push_back(i);
     ids = parseIndexList(o.images, "--images", &numbers, "image");
   }
-  const PartsDetector detector(readPartsModel(o.model));
+  const PartsDetector detector(loadPartsModel(o.model));
   if (detector.model().partCount() != 26)
     throw Error(o.model, "", "model.components", "PARSE evaluation needs the 26-part full-body model");
   DetectOptions opt;

@@ -6,6 +6,8 @@
 #include <cstdlib>
 
 #include "cli/command.hpp"
+#include "pose/parts_detector.hpp"
+#include "pose/parts_model_cache.hpp"
 #include "reid/crop_signatures.hpp"
 #include "util/error.hpp"
 
@@ -45,7 +47,7 @@ void runCrops(const CropCliOptions& o) {
   const std::filesystem::path modelPath = o.model.empty() ? defaultModel() : std::filesystem::path(o.model);
   if (!std::filesystem::exists(modelPath))
     throw Error(modelPath.string(), "", "--model", "parts model not found (give the PARSE_model.mat path)");
-  const PartsDetector detector(readPartsModel(modelPath));
+  const PartsDetector detector(loadPartsModel(modelPath));
 
   CropReidOptions ro;
   ro.crop.personHeight = o.personHeight;

@@ -2,19 +2,28 @@
 // image (a PARSE reference image resized), with 1 and 2 threads. Per-stage milliseconds are
 // reported as counters (pyramid, filters, messages, backtrack; wall clock) with the process
 // CPU time (cpu_ms, all threads).
+//
+// Start-up: the model read from the .mat and from the cache (DetectorStartup), and what a user
+// waits for, whole `mvreid detect` processes on one 320x240 image with a cold and a warm cache,
+// beside `mvreid --version` (the program's own start-up) (DetectProcess, wall clock).
 
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <ctime>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
+
+#include <sys/resource.h>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "pose/filter_responses.hpp"
 #include "pose/parts_detector.hpp"
+#include "pose/parts_model_cache.hpp"
 #include "support/test_support.hpp"
 
 namespace {
@@ -90,7 +99,71 @@ void detect(benchmark::State& state, const std::string& name) {
   state.SetLabel(std::to_string(im.cols) + "x" + std::to_string(im.rows) + " " + responseKernelName());
 }
 
+void startup(benchmark::State& state, bool cached) {
+  const auto path = test::sharedFile("models/PARSE_model.mat");
+  if (path.empty()) {
+    state.SkipWithError("shared model not found");
+    return;
+  }
+  test::TempDir cache;
+  loadPartsModel(path, cache.path());  // warm
+  for (auto _ : state) {
+    const PartsDetector d(cached ? loadPartsModel(path, cache.path()) : readPartsModel(path));
+    benchmark::DoNotOptimize(d.model().filters.data());
+  }
+}
+
+double childrenCpuMs() {
+  rusage u{};
+  ::getrusage(RUSAGE_CHILDREN, &u);
+  return 1e3 * static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-3 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// One whole process; `cold` empties the cache first.
+void process(benchmark::State& state, const std::vector<std::string>& args, bool cold) {
+  const auto model = test::sharedFile("models/PARSE_model.mat");
+  const cv::Mat im = image("320x240");
+  if (model.empty() || im.empty()) {
+    state.SkipWithError("shared model or image not found");
+    return;
+  }
+  static test::TempDir dir;
+  const std::string png = (dir / "320x240.png").string();
+  cv::imwrite(png, im);
+  ::setenv("XDG_CACHE_HOME", (dir / "cache").c_str(), 1);
+  std::vector<std::string> command;
+  for (const auto& a : args) command.push_back(a == "MODEL" ? model.string() : a == "IMAGE" ? png : a);
+  test::runCli(command);  // warm: page cache, model cache
+  double childCpu = 0.0;
+  for (auto _ : state) {
+    if (cold) {
+      state.PauseTiming();
+      std::filesystem::remove_all(dir / "cache");
+      state.ResumeTiming();
+    }
+    const double before = childrenCpuMs();
+    const auto r = test::runCli(command);
+    childCpu += childrenCpuMs() - before;
+    if (r.exitCode != 0) state.SkipWithError(r.err.c_str());
+  }
+  // The CPU the process itself used (all its threads): on a shared machine the wall clock also
+  // counts waiting for a core.
+  state.counters["process_cpu_ms"] = childCpu / static_cast<double>(state.iterations());
+}
+
 const bool registered = [] {
+  benchmark::RegisterBenchmark("DetectorStartup/mat", [](benchmark::State& s) { startup(s, false); })
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("DetectorStartup/cache", [](benchmark::State& s) { startup(s, true); })
+      ->Unit(benchmark::kMillisecond);
+  const std::vector<std::string> detect{"detect", "--model", "MODEL", "IMAGE"};
+  benchmark::RegisterBenchmark("DetectProcess/version", [](benchmark::State& s) { process(s, {"--version"}, false); })
+      ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
+  benchmark::RegisterBenchmark("DetectProcess/320x240_cold_cache", [detect](benchmark::State& s) { process(s, detect, true); })
+      ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
+  benchmark::RegisterBenchmark("DetectProcess/320x240", [detect](benchmark::State& s) { process(s, detect, false); })
+      ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
   for (const char* name : {"320x240", "640x480", "im0110", "im0111", "im0117", "im0124", "im0125"}) {
     benchmark::RegisterBenchmark((std::string("PartsDetector/") + name).c_str(),
                                  [name](benchmark::State& s) { detect(s, name); })

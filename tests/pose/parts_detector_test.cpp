@@ -11,72 +11,19 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <sstream>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "support/pbd_reference.hpp"
 #include "support/test_support.hpp"
 
 namespace mvreid {
 namespace {
 
-using Row = std::vector<double>;
-
-// Rows of a CSV, decompressed through gzip when the name ends in .gz.
-std::vector<Row> readCsv(const std::filesystem::path& path) {
-  const bool gz = path.extension() == ".gz";
-  const std::string cmd = (gz ? "gzip -dc '" : "cat '") + path.string() + "'";
-  std::vector<Row> rows;
-  FILE* f = ::popen(cmd.c_str(), "r");
-  if (!f) return rows;
-  std::string line;
-  char buf[8192];
-  while (std::fgets(buf, sizeof buf, f)) {
-    line += buf;
-    if (line.empty() || line.back() != '\n') continue;
-    Row r;
-    std::stringstream ss(line);
-    std::string t;
-    while (std::getline(ss, t, ',')) r.push_back(std::stod(t));
-    if (!r.empty()) rows.push_back(std::move(r));
-    line.clear();
-  }
-  ::pclose(f);
-  return rows;
-}
-
-// A reference row (1-based, mixtures 1-based) against a port detection.
-bool sameDetection(const PartsDetection& d, const Row& r, std::string* why = nullptr) {
-  const int np = static_cast<int>(d.parts.size());
-  if (static_cast<int>(r.size()) != np * 5 + 2) {
-    if (why) *why = "row has " + std::to_string(r.size()) + " columns";
-    return false;
-  }
-  for (int p = 0; p < np; ++p) {
-    const auto& b = d.parts[p];
-    const double* q = r.data() + 5 * p;
-    if (std::abs(b.x1 - (q[0] - 1)) > 0.01 || std::abs(b.y1 - (q[1] - 1)) > 0.01 ||
-        std::abs(b.x2 - (q[2] - 1)) > 0.01 || std::abs(b.y2 - (q[3] - 1)) > 0.01) {
-      if (why) *why = "part " + std::to_string(p + 1) + " box differs";
-      return false;
-    }
-    if (b.mixture != static_cast<int>(q[4]) - 1) {
-      if (why) *why = "part " + std::to_string(p + 1) + " mixture differs";
-      return false;
-    }
-  }
-  if (d.component != static_cast<int>(r[np * 5]) - 1) {
-    if (why) *why = "component differs";
-    return false;
-  }
-  if (std::abs(d.score - r[np * 5 + 1]) > 1e-3) {
-    if (why) *why = "score " + std::to_string(d.score) + " vs " + std::to_string(r[np * 5 + 1]);
-    return false;
-  }
-  return true;
-}
+using test::readReferenceCsv;
+using test::sameAsReference;
 
 // Every reference candidate above -1 and the NMS output of one reference image.
 void checkParity(const std::string& name) {
@@ -91,7 +38,7 @@ void checkParity(const std::string& name) {
   const auto dets = detector.detectAll(rgbImageFromMat(image), -1.0, 2);
 
   // All candidates above -1: the same set.
-  const auto ref = readCsv(allCsv);
+  const auto ref = readReferenceCsv(allCsv);
   ASSERT_FALSE(ref.empty()) << "cannot read " << allCsv;
   EXPECT_LE(std::abs(static_cast<double>(dets.size()) - static_cast<double>(ref.size())), 0.005 * ref.size())
       << "port " << dets.size() << " vs reference " << ref.size();
@@ -103,19 +50,19 @@ void checkParity(const std::string& name) {
   for (const auto& r : ref) {
     const auto key = std::make_pair(std::lround((r[0] - 1) * 10), std::lround((r[1] - 1) * 10));
     bool found = false;
-    for (auto [it, end] = byRoot.equal_range(key); it != end && !found; ++it) found = sameDetection(dets[it->second], r);
+    for (auto [it, end] = byRoot.equal_range(key); it != end && !found; ++it) found = sameAsReference(dets[it->second], r);
     matched += found;
   }
   EXPECT_GE(static_cast<double>(matched), 0.995 * ref.size()) << matched << " of " << ref.size() << " matched";
 
   // NMS output: same detections, best first.
-  const auto refNms = readCsv(nmsCsv);
+  const auto refNms = readReferenceCsv(nmsCsv);
   ASSERT_FALSE(refNms.empty());
   const auto pick = nonMaximumSuppression(dets, 0.1);
   ASSERT_EQ(pick.size(), refNms.size());
   for (std::size_t i = 0; i < pick.size(); ++i) {
     std::string why;
-    EXPECT_TRUE(sameDetection(dets[pick[i]], refNms[i], &why)) << "NMS detection " << i << ": " << why;
+    EXPECT_TRUE(sameAsReference(dets[pick[i]], refNms[i], &why)) << "NMS detection " << i << ": " << why;
   }
 }
 
@@ -288,11 +235,11 @@ TEST(PartsDetector, NmsModeReturnsTheReferenceBest) {
   opt.nms = true;
   opt.topK = 0;
   const auto dets = detector.detectParts(image, opt);
-  const auto ref = readCsv(nmsCsv);
+  const auto ref = readReferenceCsv(nmsCsv);
   ASSERT_EQ(dets.size(), ref.size());
   for (std::size_t i = 0; i < ref.size(); ++i) {
     std::string why;
-    EXPECT_TRUE(sameDetection(dets[i], ref[i], &why)) << why;
+    EXPECT_TRUE(sameAsReference(dets[i], ref[i], &why)) << why;
   }
 }
 

@@ -1,0 +1,88 @@
+// How `mvreid detect` starts: the model from the cache in XDG_CACHE_HOME once it is there, with
+// output equal to the original's reference either way.
+
+#include <cstdlib>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "pose/parts_model_cache.hpp"
+#include "support/test_support.hpp"
+#include "util/json_file.hpp"
+
+namespace mvreid {
+namespace {
+
+namespace fs = std::filesystem;
+using test::runCli;
+
+// Sets an environment variable for the children started in a scope.
+class ScopedEnvironment {
+public:
+  ScopedEnvironment(const char* name, const std::string& value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old;
+    ::setenv(name, value.c_str(), 1);
+  }
+  ~ScopedEnvironment() { old_ ? ::setenv(name_, old_->c_str(), 1) : ::unsetenv(name_); }
+
+private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
+
+// First run: the .mat read, the entry written; second run: the entry read; a corrupt entry:
+// rebuilt. The output is the reference's every time.
+TEST(DetectStartup, OutputIsTheSameWithoutWithAndWithACorruptCache) {
+  MVREID_SHARED_FILE(model, "models/PARSE_model.mat");
+  MVREID_SHARED_FILE(png, "pbd-reference/im0125.png");
+  MVREID_SHARED_FILE(ref, "pbd-reference/im0125.nms.csv");
+  test::TempDir home;
+  ScopedEnvironment xdg("XDG_CACHE_HOME", home.path().string());
+  const std::vector<std::string> args = {"detect", "--model", model.string(), "--nms", "0.1", "--top", "0", png.string()};
+  const fs::path entry = partsModelCacheEntry(home / "mvreid" / "parts-models", readFileBytes(model));
+  std::vector<std::string> outputs;
+  {
+    ScopedEnvironment off("MVREID_NO_CACHE", "1");
+    const auto r = runCli(args);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    outputs.push_back(r.out);
+    EXPECT_FALSE(fs::exists(entry));
+  }
+  for (int run = 0; run < 2; ++run) {
+    const auto r = runCli(args);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    outputs.push_back(r.out);
+    EXPECT_TRUE(fs::is_regular_file(entry));
+  }
+  {
+    std::ofstream(entry, std::ios::binary | std::ios::trunc) << "not a cache entry";
+    const auto r = runCli(args);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    outputs.push_back(r.out);
+    EXPECT_GT(fs::file_size(entry), 1000000u);  // rebuilt
+  }
+  for (const auto& out : outputs) EXPECT_EQ(out, outputs.front());
+  // And that output is the original's (0-based boxes and mixtures, 1e-3 on scores).
+  std::stringstream got(outputs.front());
+  std::ifstream want(ref);
+  std::string g, w;
+  int rows = 0;
+  while (std::getline(want, w)) {
+    ASSERT_TRUE(std::getline(got, g));
+    std::stringstream gs(g), ws(w);
+    std::string a, b;
+    for (int col = 0; std::getline(ws, b, ','); ++col) {
+      ASSERT_TRUE(std::getline(gs, a, ','));
+      const bool score = col == 131, index = col % 5 == 4 || col == 130;
+      const double expected = std::stod(b) - (score ? 0 : 1);
+      EXPECT_NEAR(std::stod(a), expected, score ? 1e-3 : index ? 0 : 0.01) << "row " << rows << " column " << col;
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2);
+}
+
+}  // namespace
+}  // namespace mvreid
