@@ -24,13 +24,13 @@ foreach(module ${MVREID_TEST_MODULES})
     add_dependencies(test_app mvreid)
   endif()
   gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module}
-                       ENVIRONMENT "MVREID_CLI=$<TARGET_FILE:mvreid>;${MVREID_TEST_CACHE}")
+                       ENVIRONMENT "MVREID_CLI=$<TARGET_FILE:mvreid>")
 endforeach()
 
 if(MVREID_BUILD_GUI)
   # Qt Test's own 300 s limit per function fails the studio's kill test (a hundred start-ups)
   # on a loaded machine; ctest's --timeout stays the bound.
-  set(gui_env "QT_QPA_PLATFORM=xcb;MVREID_CLI=$<TARGET_FILE:mvreid>;QTEST_FUNCTION_TIMEOUT=900000;${MVREID_TEST_CACHE}")
+  set(gui_env "QT_QPA_PLATFORM=xcb;MVREID_CLI=$<TARGET_FILE:mvreid>;QTEST_FUNCTION_TIMEOUT=900000")
   if(MVREID_RENDER_TEST_ENV)
     list(APPEND gui_env "${MVREID_RENDER_TEST_ENV}")
   endif()

@@ -61,7 +61,7 @@ TEST(DetectStartup, OutputIsTheSameWithoutWithAndWithACorruptCache) {
     const auto r = runCli(args);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     outputs.push_back(r.out);
-    EXPECT_GT(fs::file_size(entry), 1000000u);  // rebuilt
+    EXPECT_TRUE(decodePartsModelCacheEntry(readFileBytes(entry), readFileBytes(model)));  // rebuilt
   }
   for (const auto& out : outputs) EXPECT_EQ(out, outputs.front());
   // And that output is the original's (0-based boxes and mixtures, 1e-3 on scores).
