@@ -23,8 +23,11 @@ foreach(module ${MVREID_TEST_MODULES})
   if(module STREQUAL "app")
     add_dependencies(test_app mvreid)
   endif()
+  # The programs under test keep their parts-model cache in the build tree, never in the user's:
+  # a separate property, as gtest_discover_tests keeps only the first entry of an ENVIRONMENT list.
   gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module}
-                       ENVIRONMENT "MVREID_CLI=$<TARGET_FILE:mvreid>")
+                       ENVIRONMENT "MVREID_CLI=$<TARGET_FILE:mvreid>"
+                       ENVIRONMENT_MODIFICATION "XDG_CACHE_HOME=set:${CMAKE_BINARY_DIR}/test-cache")
 endforeach()
 
 if(MVREID_BUILD_GUI)

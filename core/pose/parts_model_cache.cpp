@@ -2,12 +2,14 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <system_error>
 #include <type_traits>
 #include <vector>
 
 #include "util/error.hpp"
-#include "util/json_file.hpp"
+#include "util/file_io.hpp"
+#include "util/limits.hpp"
 
 namespace mvreid {
 namespace {
@@ -76,7 +78,7 @@ private:
   std::size_t at_ = 0;
 };
 
-std::string encodePayload(const PartsModel& m) {
+std::string payloadOf(const PartsModel& m) {
   Writer w;
   w.put<std::int32_t>(m.interval);
   w.put<std::int32_t>(m.sbin);
@@ -165,6 +167,22 @@ std::string hex(std::uint64_t x) {
   return s;
 }
 
+// An entry's bytes, or nullopt when it cannot be read or is larger than any model's entry. Not
+// readFileBytes: that notes the file as an input of the run (protectInputs), and an input is
+// never rewritten, so a corrupt entry read by the CLI could not be rebuilt.
+std::optional<std::string> readEntry(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::string bytes;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    bytes.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (bytes.size() > kMaxTextFileBytes) return std::nullopt;
+  }
+  if (in.bad()) return std::nullopt;
+  return bytes;
+}
+
 bool enabledByEnvironment() {
   const char* off = std::getenv("MVREID_NO_CACHE");
   return !off || !*off || std::string(off) == "0";
@@ -206,8 +224,13 @@ fs::path partsModelCacheEntry(const fs::path& cacheFolder, const std::string& mo
   return cacheFolder / (hex(key[0]) + hex(key[1]) + ".bin");
 }
 
+std::string encodePartsModelCachePayload(const PartsModel& model) { return payloadOf(model); }
+
 std::string encodePartsModelCacheEntry(const PartsModel& model, const std::string& modelBytes) {
-  const std::string payload = encodePayload(model);
+  return partsModelCacheEntryOfPayload(payloadOf(model), modelBytes);
+}
+
+std::string partsModelCacheEntryOfPayload(const std::string& payload, const std::string& modelBytes) {
   const ContentHash key = contentHash(modelBytes), check = contentHash(payload);
   Writer w;
   w.bytes.assign(kMagic, sizeof kMagic);
@@ -259,13 +282,10 @@ PartsModel loadPartsModel(const fs::path& path, const fs::path& cacheFolder) {
   }
   const fs::path entry = partsModelCacheEntry(cacheFolder, bytes);
   if (fs::is_regular_file(entry, ec)) {
-    try {
-      if (auto model = decodePartsModelCacheEntry(readFileBytes(entry), bytes)) {
-        model->source = path.string();
-        return *std::move(model);
-      }
-    } catch (const Error&) {
-      // Unreadable entry: rebuilt below.
+    const auto entryBytes = readEntry(entry);
+    if (auto model = entryBytes ? decodePartsModelCacheEntry(*entryBytes, bytes) : std::nullopt) {
+      model->source = path.string();
+      return *std::move(model);
     }
   }
   PartsModel model = readPartsModel(path);

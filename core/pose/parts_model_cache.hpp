@@ -44,6 +44,10 @@ std::filesystem::path partsModelCacheEntry(const std::filesystem::path& cacheFol
 // An entry's bytes for a model read from a file of `modelBytes`, and back: nullopt unless the
 // entry is whole, of this format version and of exactly these model bytes.
 std::string encodePartsModelCacheEntry(const PartsModel& model, const std::string& modelBytes);
+// The two halves of encodePartsModelCacheEntry, so the fuzz target can reach the payload reader
+// behind the header's checks: a model's payload, and an entry around any payload.
+std::string encodePartsModelCachePayload(const PartsModel& model);
+std::string partsModelCacheEntryOfPayload(const std::string& payload, const std::string& modelBytes);
 std::optional<PartsModel> decodePartsModelCacheEntry(const std::string& entry, const std::string& modelBytes);
 
 }  // namespace mvreid

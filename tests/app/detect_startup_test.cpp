@@ -1,6 +1,7 @@
 // How `mvreid detect` starts: the model from the cache in XDG_CACHE_HOME once it is there, with
 // output equal to the original's reference either way.
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <optional>
@@ -82,6 +83,34 @@ TEST(DetectStartup, OutputIsTheSameWithoutWithAndWithACorruptCache) {
     ++rows;
   }
   EXPECT_EQ(rows, 2);
+}
+
+// A cache folder that cannot be made (under a regular file, which stops root too) or written
+// (read-only): detect still succeeds with the output of a run without a cache, and says at most
+// one line on standard error.
+TEST(DetectStartup, ACacheFolderThatCannotBeWrittenStillDetects) {
+  MVREID_SHARED_FILE(model, "models/PARSE_model.mat");
+  MVREID_SHARED_FILE(png, "pbd-reference/im0125.png");
+  const std::vector<std::string> args = {"detect", "--model", model.string(), "--nms", "0.1", "--top", "0", png.string()};
+  std::string uncached;
+  {
+    ScopedEnvironment off("MVREID_NO_CACHE", "1");
+    const auto r = runCli(args);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    uncached = r.out;
+  }
+  test::TempDir dir;
+  std::ofstream(dir / "file") << "not a folder";
+  fs::create_directories(dir / "read-only");
+  fs::permissions(dir / "read-only", fs::perms::owner_read | fs::perms::owner_exec);
+  for (const fs::path& home : {dir / "file", dir / "read-only"}) {
+    ScopedEnvironment xdg("XDG_CACHE_HOME", home.string());
+    const auto r = runCli(args);
+    EXPECT_EQ(r.exitCode, 0) << home << ": " << r.err;
+    EXPECT_EQ(r.out, uncached) << home;
+    EXPECT_LE(std::count(r.err.begin(), r.err.end(), '\n'), 1) << home << ": " << r.err;
+  }
+  fs::permissions(dir / "read-only", fs::perms::owner_all);
 }
 
 }  // namespace

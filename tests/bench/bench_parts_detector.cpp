@@ -157,12 +157,12 @@ const bool registered = [] {
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("DetectorStartup/cache", [](benchmark::State& s) { startup(s, true); })
       ->Unit(benchmark::kMillisecond);
-  const std::vector<std::string> detect{"detect", "--model", "MODEL", "IMAGE"};
+  const std::vector<std::string> detectArgs{"detect", "--model", "MODEL", "IMAGE"};
   benchmark::RegisterBenchmark("DetectProcess/version", [](benchmark::State& s) { process(s, {"--version"}, false); })
       ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
-  benchmark::RegisterBenchmark("DetectProcess/320x240_cold_cache", [detect](benchmark::State& s) { process(s, detect, true); })
+  benchmark::RegisterBenchmark("DetectProcess/320x240_cold_cache", [detectArgs](benchmark::State& s) { process(s, detectArgs, true); })
       ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
-  benchmark::RegisterBenchmark("DetectProcess/320x240", [detect](benchmark::State& s) { process(s, detect, false); })
+  benchmark::RegisterBenchmark("DetectProcess/320x240", [detectArgs](benchmark::State& s) { process(s, detectArgs, false); })
       ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
   for (const char* name : {"320x240", "640x480", "im0110", "im0111", "im0117", "im0124", "im0125"}) {
     benchmark::RegisterBenchmark((std::string("PartsDetector/") + name).c_str(),
