@@ -11,19 +11,19 @@
 #include "pose/parts_model.hpp"
 #include "pose/parts_model_cache.hpp"
 #include "util/error.hpp"
-#include "util/file_io.hpp"
 
 namespace {
 
+// The entries are keyed by a few bytes instead of the model file's (any bytes are a key): each
+// run then hashes only the payload.
 struct RealEntry {
-  std::string modelBytes, payload;
+  std::string modelBytes = "model file", payload;
 };
 
 const RealEntry& realEntry() {
   static const RealEntry entry = [] {
     RealEntry e;
     try {
-      e.modelBytes = mvreid::readFileBytes(MVREID_FUZZ_MODEL);
       e.payload = mvreid::encodePartsModelCachePayload(mvreid::readPartsModel(MVREID_FUZZ_MODEL));
     } catch (const mvreid::Error&) {
       // Without the shared model only the whole-entry half runs (the seed step fails in CI).
