@@ -33,6 +33,9 @@ cv::FileStorage openStorage(const fs::path& path) {
   // Read through the bounded reader (a FIFO or /dev/zero cannot grow without end), parsed from memory.
   const std::string text = readFileBytes(path);
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(path.string(), "", "", "is empty");
+  // OpenCV's parser dereferences null on some text cut by a NUL byte (a fuzz finding); YAML is text.
+  if (const auto nul = text.find('\0'); nul != std::string::npos)
+    throw Error(path.string(), "", "", "holds a NUL byte at offset " + std::to_string(nul) + ": not a YAML text file");
   try {
     cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
     if (!fs.isOpened()) throw Error(path.string(), "", "", "cannot open as YAML");

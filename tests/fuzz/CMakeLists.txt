@@ -26,13 +26,15 @@ endfunction()
 mvreid_fuzz_target(fuzz_calibration LIBS mvreid_calibration SEEDS
   ${malformed}/calibration
   ${MVREID_SHARED_DIR}/data/campus/calibration_campus.json
-  ${MVREID_SHARED_DIR}/data/pose2sim-demo/single-person/calibration/Calib.qca.txt)
+  ${MVREID_SHARED_DIR}/data/pose2sim-demo/single-person/calibration/Calib.qca.txt
+  ${CMAKE_SOURCE_DIR}/tests/data/fuzz-seeds/calibration_two_cameras.toml)
 
 mvreid_fuzz_target(fuzz_parts_model LIBS mvreid_pose SEEDS
   ${MVREID_SHARED_DIR}/models/BUFFY_model.mat ${malformed}/model)
 
 if(EXISTS ${CMAKE_SOURCE_DIR}/core/dataset/dataset.cpp)
-  mvreid_fuzz_target(fuzz_dataset LIBS mvreid_dataset SEEDS ${malformed}/dataset ${malformed}/annotations)
+  mvreid_fuzz_target(fuzz_dataset LIBS mvreid_dataset SEEDS ${malformed}/dataset ${malformed}/annotations
+    ${CMAKE_SOURCE_DIR}/tests/data/fuzz-seeds/detections_openpose_body_25b.json)
 endif()
 
 mvreid_fuzz_target(fuzz_index_list LIBS mvreid_util SEEDS ${malformed}/index_lists)

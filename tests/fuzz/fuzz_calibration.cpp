@@ -12,6 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto json = fuzz::writeInput("calibration.json", data, size);
   const auto yaml = fuzz::writeInput("calibration.yaml", data, size);
   const auto qca = fuzz::writeInput("calibration.qca.txt", data, size);
+  const auto toml = fuzz::writeInput("calibration.toml", data, size);
   auto attempt = [](auto&& read) {
     try {
       const Rig rig = read();
@@ -26,5 +27,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   attempt([&] { return readRigQualisys(qca); });
   attempt([&] { return readRigOpenCv(yaml); });
   attempt([&] { return readRigOpenPTrack(yaml); });
+  attempt([&] { return readRigToml(toml); });
   return 0;
 }

@@ -1,10 +1,11 @@
-// dataset.json and annotations.json parsing on arbitrary bytes: a value or mvreid::Error.
+// dataset.json, annotations.json and stored detections parsing on arbitrary bytes: a value or mvreid::Error.
 
 #include <cstdint>
 #include <string>
 
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
+#include "dataset/detection_source_io.hpp"
 #include "util/error.hpp"
 #include "util/json_file.hpp"
 
@@ -28,6 +29,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     const Annotations a = annotationsFromJson(json, "annotations.json");
     (void)annotationsToJson(a);
+  } catch (const Error&) {
+  }
+  try {
+    const DetectionSource s = detectionSourceFromJson(json, "detections.json");
+    (void)detectionSourceToJson(s);
   } catch (const Error&) {
   }
   return 0;
