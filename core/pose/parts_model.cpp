@@ -330,9 +330,26 @@ PartsModel readPartsModel(const std::filesystem::path& path) {
 
 void validatePartsModel(const PartsModel& model) {
   auto fail = [&](const std::string& field, const std::string& msg) { throw Error(model.source, "", field, msg); };
-  if (model.interval < 1) fail("model.interval", "must be at least 1");
-  if (model.sbin < 2) fail("model.sbin", "must be at least 2");
-  if (model.maxsizeY < 1 || model.maxsizeX < 1) fail("model.maxsize", "must be positive");
+  // Bounds far above the published models (interval 5, sbin 4 or 8, 5x5 filters, anchors within 7
+  // cells, no scale offset): the detector sizes its pyramid, padding and shifts by these numbers,
+  // so a hostile file must be refused here rather than at detection time.
+  auto within = [&](int v, int lo, int hi, const std::string& field) {
+    if (v < lo || v > hi) fail(field, "must be from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + std::to_string(v));
+  };
+  within(model.interval, 1, 50, "model.interval");
+  within(model.sbin, 2, 64, "model.sbin");
+  within(model.maxsizeY, 1, 64, "model.maxsize");
+  within(model.maxsizeX, 1, 64, "model.maxsize");
+  for (std::size_t f = 0; f < model.filters.size(); ++f) {
+    within(model.filters[f].sizy, 1, 64, "model.filters(" + std::to_string(f + 1) + ").w");
+    within(model.filters[f].sizx, 1, 64, "model.filters(" + std::to_string(f + 1) + ").w");
+  }
+  for (std::size_t d = 0; d < model.defs.size(); ++d) {
+    const std::string field = "model.defs(" + std::to_string(d + 1) + ").anchor";
+    within(model.defs[d].anchorX, -256, 256, field);
+    within(model.defs[d].anchorY, -256, 256, field);
+    within(model.defs[d].anchorScale, 0, 8, field);
+  }
   if (model.components.empty()) fail("model.components", "is empty");
   for (std::size_t c = 0; c < model.components.size(); ++c) {
     const auto& comp = model.components[c];

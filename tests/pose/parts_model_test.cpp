@@ -5,6 +5,7 @@
 #include <matio.h>
 
 #include <fstream>
+#include <functional>
 
 #include <gtest/gtest.h>
 
@@ -187,6 +188,29 @@ TEST(PartsModel, ValidationRejectsACycleInTheTree) {
               std::string::npos)
         << e.what();
   }
+}
+
+TEST(PartsModel, ValidationBoundsWhatSizesTheDetector) {
+  // Fields the detector turns into pyramid levels, padding and shifts: out-of-range values are
+  // refused naming the field, and the published models' values are far inside the bounds.
+  const PartsModel good = readPartsModel(test::sourceDir() / "tests/data/malformed/model/valid_tiny.mat");
+  ASSERT_FALSE(good.defs.empty());
+  auto expectRefused = [&](const std::function<void(PartsModel&)>& spoil, const std::string& field) {
+    PartsModel bad = good;
+    spoil(bad);
+    try {
+      validatePartsModel(bad);
+      ADD_FAILURE() << field << " out of range was accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(field + ": must be from"), std::string::npos) << e.what();
+    }
+  };
+  expectRefused([](PartsModel& m) { m.interval = 1000000; }, "model.interval");
+  expectRefused([](PartsModel& m) { m.sbin = 100000; }, "model.sbin");
+  expectRefused([](PartsModel& m) { m.maxsizeX = 1 << 20; }, "model.maxsize");
+  expectRefused([](PartsModel& m) { m.defs[0].anchorX = -100000; }, "model.defs(1).anchor");
+  expectRefused([](PartsModel& m) { m.defs[0].anchorScale = 40; }, "model.defs(1).anchor");  // 1 << 40
+  expectRefused([](PartsModel& m) { m.defs[0].anchorScale = -1; }, "model.defs(1).anchor");
 }
 
 }  // namespace
