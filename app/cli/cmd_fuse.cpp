@@ -93,9 +93,9 @@ Error withTrackingFlag(const Error& e) {
 }
 
 struct FuseOptions {
-  std::string dataset, method = "mre", search = "auto", detector = "simulated", model, framesets, output;
-  int k = 10;
-  bool flip = false, robust = false, robustJoints = false, quiet = false;
+  std::string dataset, method = "mre", search = "auto", detector = "simulated", model, framesets, output, up;
+  int k = 10, minViews = 0;
+  bool flip = false, robust = false, robustJoints = false, floorPass = false, quiet = false;
   double noise = 4.0, swap = 0.1, outlier = 0.05;
   std::uint64_t seed = 1;
   DetectOptions pbd = defaultFusionDetectOptions();
@@ -138,6 +138,10 @@ void runFuse(const FuseOptions& o) {
   run.fusion.fusion.flipAware = o.flip;
   run.fusion.fusion.robust = o.robust;
   run.fusion.fusion.robustJoints = o.robustJoints;
+  run.floorPass = o.floorPass;
+  if (o.minViews < 0) throw Error("", "", "--min-views", "expected 0 (automatic) or a number of views");
+  run.fusion.association.minViews = o.minViews;
+  if (!o.up.empty()) run.up = worldAxisFromName(o.up, "--up");
   run.detector = fusionDetectorFromName(o.detector, "--detector");
   run.model = o.model;
   if (run.detector != FusionDetector::Pbd && !o.pbdOptionsGiven.empty())
@@ -214,6 +218,15 @@ void setupFuse(CLI::App& app) {
   cmd->add_flag("--robust-joints", o->robustJoints,
                 "Per joint seen in 3 or more views, leave out the view that dominates its error (e.g. an ankle "
                 "put on the knee of a person whose legs leave the image)");
+  cmd->add_flag("--floor-pass", o->floorPass,
+                "Fuse twice: find the floor under the people of the first fusion, then fuse every frame-set again "
+                "on it (legs that do not reach it left out, people who do not stand on it refused)");
+  cmd->add_option("--min-views", o->minViews,
+                  "Views a person must be seen in (0: 3 on rigs of 4 or more cameras, else 2)")
+      ->capture_default_str();
+  cmd->add_option("--up", o->up,
+                  "The calibration world's up axis (x, y, z, -x, -y, -z; e.g. -y for CMU Panoptic, z for Pose2Sim): "
+                  "the floor is levelled along it (default: up from the people)");
   cmd->add_option("--detector", o->detector,
                   "pbd | simulated | imported (detections of other tools, see `mvreid import detections`)")
       ->capture_default_str();

@@ -5,6 +5,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "util/error.hpp"
+
 namespace mvreid {
 namespace {
 
@@ -19,6 +21,16 @@ std::vector<Eigen::Vector3d> ankles(const std::vector<Skeleton3D>& people) {
 }
 
 }  // namespace
+
+Eigen::Vector3d worldAxisFromName(std::string_view name, const std::string& field) {
+  const bool negative = !name.empty() && name.front() == '-';
+  const std::string_view axis = negative ? name.substr(1) : name;
+  const int i = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
+  if (i < 0) throw Error("", "", field, "expected x, y, z, -x, -y or -z but got \"" + std::string(name) + "\"");
+  Eigen::Vector3d up = Eigen::Vector3d::Zero();
+  up[i] = negative ? -1.0 : 1.0;
+  return up;
+}
 
 std::optional<Eigen::Vector3d> estimateUpDirection(const std::vector<Skeleton3D>& people) {
   const int neck = static_cast<int>(Joint::Neck), ra = static_cast<int>(Joint::RightAnkle),
@@ -85,7 +97,7 @@ std::optional<FloorPlane> estimateFloorPlane(const std::vector<Skeleton3D>& peop
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
   // Ankles along one line (a single person, or people in a row) leave the plane's tilt about
   // that line open: then the level plane stays.
-  if (!(es.eigenvalues()(1) > 1e-6 * std::max(1e-12, es.eigenvalues()(2)))) {
+  if (options.level || !(es.eigenvalues()(1) > 1e-6 * std::max(1e-12, es.eigenvalues()(2)))) {
     floor.offset = -u.dot(mean);
     return floor;
   }

@@ -9,6 +9,8 @@
 // lifted while walking pull it up a little).
 
 #include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -30,7 +32,15 @@ struct FloorOptions {
   double bandMetres = 0.1;
   // Ankles needed in the band; fewer gives no floor.
   int minSupport = 3;
+  // The `up` given is the world's (the calibration's gravity): the plane stays level along it and
+  // only its height is fitted. Ankles of a few people on a small patch (a treadmill) tilt a
+  // freely fitted plane by tens of degrees.
+  bool level = false;
 };
+
+// "x", "y", "z", "-x", "-y" or "-z" -> that unit axis (a calibration world's up: -y for CMU
+// Panoptic, z for Qualisys). Anything else throws Error naming `field`.
+Eigen::Vector3d worldAxisFromName(std::string_view name, const std::string& field = "up");
 
 // The people's up direction: the mean of the unit vectors from the middle of the ankles to the
 // neck over the skeletons with those joints. nullopt without any such skeleton.

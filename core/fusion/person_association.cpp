@@ -129,6 +129,124 @@ GroupFit fitGroup(const Rig& rig, const std::vector<Node>& nodes, const std::vec
   return fit;
 }
 
+// Head (or neck) to hip centre; fitGroup guarantees the neck and the hip centre.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> torsoAxis(const std::array<std::optional<Eigen::Vector3d>, kAnchors>& X) {
+  return {X[0] ? *X[0] : *X[1], *X[3]};
+}
+
+// Closest distance between the segments [p0, p1] and [q0, q1].
+double segmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
+                       const Eigen::Vector3d& q1) {
+  const Eigen::Vector3d u = p1 - p0, v = q1 - q0, w = p0 - q0;
+  const double a = u.dot(u), b = u.dot(v), c = v.dot(v), d = u.dot(w), e = v.dot(w);
+  const double den = a * c - b * b;
+  double s = den > 1e-12 * a * c ? std::clamp((b * e - c * d) / den, 0.0, 1.0) : 0.0;
+  double t = c > 0 ? std::clamp((b * s + e) / c, 0.0, 1.0) : 0.0;
+  // t clamped: s again for that t.
+  s = a > 0 ? std::clamp((b * t - d) / a, 0.0, 1.0) : 0.0;
+  return (p0 + s * u - (q0 + t * v)).norm();
+}
+
+// Ankles of standing and walking people (metres from the ankle plane), and how far a foot
+// is from the point on the floor below the hip centre.
+constexpr double kMaxAnkleBelowFloor = 0.15, kMaxAnkleAboveFloor = 0.5, kMaxFootFromHip = 0.8;
+constexpr std::array<Joint, 4> kLegJoints = {Joint::RightKnee, Joint::RightAnkle, Joint::LeftKnee, Joint::LeftAnkle};
+
+bool inImage(const Camera& cam, const Eigen::Vector2d& p) {
+  return cam.width <= 0 || cam.height <= 0 || (p.x() >= 0 && p.y() >= 0 && p.x() < cam.width && p.y() < cam.height);
+}
+
+// One view's candidates of a person against the floor: the person's feet are on the floor below
+// the hip centre. Candidates whose ankles (their midpoint: a left/right swap leaves it) are far
+// from there leave; when none is near, or the feet are not in the image, the view keeps its
+// candidates without legs.
+void gateLegsByFloor(const Camera& cam, const FloorPlane& floor, double legTolerance, const PersonTrack& track,
+                     ViewCandidates& candidates, std::vector<int>& members) {
+  if (candidates.empty() || !track.anchors[1] || !track.anchors[3]) return;
+  const Eigen::Vector3d hip = *track.anchors[3];
+  const Eigen::Vector3d feet = hip - floor.height(hip) * floor.normal;
+  const Eigen::Vector3d top = track.anchors[0] ? *track.anchors[0] : *track.anchors[1];
+  bool visible = depthInCamera(cam, feet) > 0 && depthInCamera(cam, top) > 0;
+  const Eigen::Vector2d f = projectPointUnchecked(cam, feet);
+  visible = visible && inImage(cam, f);
+  std::vector<int> near;
+  if (visible) {
+    const double tolerance = legTolerance * (projectPointUnchecked(cam, top) - f).norm();
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      const Skeleton2D& s = candidates[i].skeleton;
+      Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+      int count = 0;
+      for (Joint j : {Joint::RightAnkle, Joint::LeftAnkle})
+        if (s.valid[static_cast<int>(j)]) {
+          sum += s.joints[static_cast<int>(j)];
+          ++count;
+        }
+      if (count > 0 && (sum / count - f).norm() <= tolerance) near.push_back(static_cast<int>(i));
+    }
+  }
+  if (!near.empty()) {
+    ViewCandidates kept;
+    std::vector<int> keptMembers;
+    for (int i : near) {
+      kept.push_back(candidates[i]);
+      keptMembers.push_back(members[i]);
+    }
+    candidates.swap(kept);
+    members.swap(keptMembers);
+    return;
+  }
+  for (auto& c : candidates)
+    for (Joint j : kLegJoints) c.skeleton.valid[static_cast<int>(j)] = false;
+}
+
+// Feet stand on the floor (the plane of the ankles): an ankle that fusion could not triangulate
+// (seen in one used view) or put under the floor or far above it is placed where the rays of the
+// views that observe it meet the floor, near the person (below the hip centre); an ankle no
+// view puts there is left out.
+void placeAnklesOnFloor(const Rig& rig, const FloorPlane& floor, const PersonTrack& track, FusedPose& pose) {
+  if (!track.anchors[3]) return;
+  const Eigen::Vector3d hip = *track.anchors[3];
+  const Eigen::Vector3d below = hip - floor.height(hip) * floor.normal;
+  for (Joint joint : {Joint::RightAnkle, Joint::LeftAnkle}) {
+    const int j = static_cast<int>(joint);
+    if (pose.skeleton.valid[j]) {
+      const double h = floor.height(pose.skeleton.joints[j]);
+      if (h >= -kMaxAnkleBelowFloor && h <= kMaxAnkleAboveFloor) continue;
+    }
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int count = 0;
+    for (std::size_t v = 0; v < pose.viewCount(); ++v) {
+      if (!pose.viewUsed[v] || !pose.observed[v].valid[j]) continue;
+      const Camera& cam = rig.cameras[v];
+      const Eigen::Vector3d c = cam.centre();
+      const Eigen::Vector3d d = cam.R.transpose() * pixelToRay(cam, pose.observed[v].joints[j]);
+      const double along = floor.normal.dot(d);
+      if (std::abs(along) < 1e-9) continue;
+      const double s = -floor.height(c) / along;
+      if (!(s > 0)) continue;
+      const Eigen::Vector3d X = c + s * d;
+      if ((X - below).norm() > kMaxFootFromHip) continue;
+      sum += X;
+      ++count;
+    }
+    pose.skeleton.valid[j] = count > 0;
+    for (std::size_t v = 0; v < pose.viewCount(); ++v) {
+      pose.reprojected[v].valid[j] = false;
+      pose.errorPx[v][j] = std::numeric_limits<double>::quiet_NaN();
+    }
+    if (count == 0) continue;
+    const Eigen::Vector3d X = sum / count;
+    pose.skeleton.joints[j] = X;
+    for (std::size_t v = 0; v < pose.viewCount(); ++v) {
+      const Camera& cam = rig.cameras[v];
+      if (!(depthInCamera(cam, X) > 0)) continue;
+      pose.reprojected[v].joints[j] = projectPointUnchecked(cam, X);
+      pose.reprojected[v].valid[j] = true;
+      if (pose.observed[v].valid[j]) pose.errorPx[v][j] = (pose.reprojected[v].joints[j] - pose.observed[v].joints[j]).norm();
+    }
+  }
+}
+
 }  // namespace
 
 int PersonTrack::viewCount() const {
@@ -181,7 +299,8 @@ int effectiveMinViews(const AssociationOptions& options, std::size_t cameras) {
 
 std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewCandidates>& candidates,
                                          const std::vector<std::vector<PersonHypothesis>>& hypotheses,
-                                         const AssociationOptions& o) {
+                                         const AssociationOptions& o,
+                                         const std::function<bool(const PersonTrack&)>& accept) {
   const std::size_t n = rig.cameras.size();
   if (candidates.size() != n || hypotheses.size() != n)
     throw Error("", "", "candidates", "expected one candidate list and one hypothesis list per camera");
@@ -268,22 +387,25 @@ std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewC
                                             : x.fit.errorFraction < y.fit.errorFraction;
   };
   std::vector<bool> taken(nodes.size(), false);
-  std::vector<Eigen::Vector3d> necks;
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> axes;
   std::vector<PersonTrack> out;
   while (!proposals.empty()) {
     const auto it = std::min_element(proposals.begin(), proposals.end(), better);
     Proposal p = std::move(*it);
     proposals.erase(it);
+    const auto axis = torsoAxis(p.fit.X);
     bool duplicate = false;
-    for (const auto& other : necks) duplicate = duplicate || (other - *p.fit.X[1]).norm() < o.minPersonDistance;
+    for (const auto& other : axes)
+      duplicate = duplicate || segmentDistance(axis.first, axis.second, other.first, other.second) < o.minPersonDistance;
     if (duplicate) continue;
-    necks.push_back(*p.fit.X[1]);
-    for (int g : p.nodes) taken[g] = true;
     PersonTrack t;
     t.hypothesis.assign(n, -1);
     for (int g : p.nodes) t.hypothesis[nodes[g].view] = nodes[g].hypothesis;
     t.errorFraction = p.fit.errorFraction;
     t.anchors = p.fit.X;
+    if (accept && !accept(t)) continue;
+    axes.push_back(axis);
+    for (int g : p.nodes) taken[g] = true;
     out.push_back(std::move(t));
     // The others lose the hypotheses just taken.
     std::vector<Proposal> rest;
@@ -309,6 +431,35 @@ std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewC
   return out;
 }
 
+namespace {
+
+// Fuses one person from its candidates per view (indices into the views' full lists) and, with
+// a floor, checks that it stands on it. nullopt when refused.
+std::optional<FusedPerson> fusePerson(const Rig& rig, const std::vector<ViewCandidates>& candidates,
+                                      const PersonTrack& track, std::vector<std::vector<int>> members,
+                                      const FrameSetFusionOptions& options) {
+  const std::size_t n = rig.cameras.size();
+  FusedPerson p;
+  p.track = track;
+  p.candidates.resize(n);
+  p.members = std::move(members);
+  for (std::size_t v = 0; v < n; ++v)
+    for (int c : p.members[v]) p.candidates[v].push_back(candidates[v][c]);
+  if (options.floor)
+    for (std::size_t v = 0; v < n; ++v) gateLegsByFloor(rig.cameras[v], *options.floor, options.legTolerance, p.track, p.candidates[v], p.members[v]);
+  p.pose = fusePose(rig, p.candidates, options.fusion);
+  // Report choices as indices of the full per-view lists.
+  for (std::size_t v = 0; v < n; ++v)
+    if (p.pose.chosen[v].index >= 0) p.pose.chosen[v].index = p.members[v][p.pose.chosen[v].index];
+  if (options.floor) {
+    placeAnklesOnFloor(rig, *options.floor, p.track, p.pose);
+    if (options.rejectImplausible && !standsPlausibly(*options.floor, p.pose.skeleton, options.stance)) return std::nullopt;
+  }
+  return p;
+}
+
+}  // namespace
+
 std::vector<FusedPerson> fuseFrameSet(const Rig& rig, const std::vector<ViewCandidates>& candidates,
                                       const FrameSetFusionOptions& options) {
   const std::size_t n = rig.cameras.size();
@@ -317,12 +468,21 @@ std::vector<FusedPerson> fuseFrameSet(const Rig& rig, const std::vector<ViewCand
                 "expected candidates for " + std::to_string(n) + " cameras but got " + std::to_string(candidates.size()));
   std::vector<std::vector<PersonHypothesis>> hypotheses(n);
   for (std::size_t v = 0; v < n; ++v) hypotheses[v] = groupCandidates(candidates[v], options.grouping);
-  const auto tracks = associatePeople(rig, candidates, hypotheses, options.association);
-  // Per view and person: candidate indices (hypothesis members first, then regathered ones).
-  std::vector<std::vector<std::vector<int>>> members(tracks.size(), std::vector<std::vector<int>>(n));
-  for (std::size_t p = 0; p < tracks.size(); ++p)
+  auto hypothesisMembers = [&](const PersonTrack& t) {
+    std::vector<std::vector<int>> m(n);
     for (std::size_t v = 0; v < n; ++v)
-      if (tracks[p].hypothesis[v] >= 0) members[p][v] = hypotheses[v][tracks[p].hypothesis[v]].members;
+      if (t.hypothesis[v] >= 0) m[v] = hypotheses[v][t.hypothesis[v]].members;
+    return m;
+  };
+  // With a floor, a proposal that does not stand on it takes nothing, so its hypotheses stay
+  // free for the others.
+  std::function<bool(const PersonTrack&)> stands;
+  if (options.floor && options.rejectImplausible)
+    stands = [&](const PersonTrack& t) { return fusePerson(rig, candidates, t, hypothesisMembers(t), options).has_value(); };
+  const auto tracks = associatePeople(rig, candidates, hypotheses, options.association, stands);
+  // Per view and person: candidate indices (hypothesis members first, then regathered ones).
+  std::vector<std::vector<std::vector<int>>> members;
+  for (const auto& t : tracks) members.push_back(hypothesisMembers(t));
   if (options.regather) {
     const AssociationOptions& o = options.association;
     for (std::size_t v = 0; v < n; ++v) {
@@ -367,19 +527,8 @@ std::vector<FusedPerson> fuseFrameSet(const Rig& rig, const std::vector<ViewCand
                          [&](int x, int y) { return candidates[v][x].score > candidates[v][y].score; });
   }
   std::vector<FusedPerson> people;
-  for (std::size_t t = 0; t < tracks.size(); ++t) {
-    FusedPerson p;
-    p.track = tracks[t];
-    p.candidates.resize(n);
-    p.members = std::move(members[t]);
-    for (std::size_t v = 0; v < n; ++v)
-      for (int c : p.members[v]) p.candidates[v].push_back(candidates[v][c]);
-    p.pose = fusePose(rig, p.candidates, options.fusion);
-    // Report choices as indices of the full per-view lists.
-    for (std::size_t v = 0; v < n; ++v)
-      if (p.pose.chosen[v].index >= 0) p.pose.chosen[v].index = p.members[v][p.pose.chosen[v].index];
-    people.push_back(std::move(p));
-  }
+  for (std::size_t t = 0; t < tracks.size(); ++t)
+    if (auto p = fusePerson(rig, candidates, tracks[t], std::move(members[t]), options)) people.push_back(std::move(*p));
   return people;
 }
 

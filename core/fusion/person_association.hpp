@@ -6,9 +6,11 @@
 // associated person is fused on its own.
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <vector>
 
+#include "fusion/floor_plane.hpp"
 #include "fusion/pose_fusion.hpp"
 
 namespace mvreid {
@@ -40,7 +42,9 @@ struct AssociationOptions {
   double maxErrorHeightFraction = 0.15;
   // Plausible torso (metres): neck to hip centre; the head within 0.6 m of the neck.
   double minTorsoLength = 0.2, maxTorsoLength = 1.0;
-  // Two people's necks are never closer than this (metres); closer groups are one person.
+  // Two people never occupy the same space: a group whose torso axis (head, or neck, to hip
+  // centre) passes closer than this (metres) to the axis of a person already taken is that
+  // person again, e.g. the upper body detected as a whole, smaller person.
   double minPersonDistance = 0.3;
   // Views a person must be seen in. 0 = automatic: 3 when the rig has at least 4 cameras (two
   // views agree by chance too often among several people), else 2.
@@ -64,10 +68,12 @@ struct PersonTrack {
 // a time while the whole group stays consistent. Proposals are taken greedily, most views and
 // then smallest error first; a hypothesis belongs to one person, so the remaining proposals lose
 // the taken hypotheses and are re-checked. Only people seen in >= effectiveMinViews views are
-// returned, most views first.
+// returned, most views first. `accept`, when given, has the last word on each proposal about
+// to be taken: a refused one takes no hypothesis and the next best is tried.
 std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewCandidates>& candidates,
                                          const std::vector<std::vector<PersonHypothesis>>& hypotheses,
-                                         const AssociationOptions& options = {});
+                                         const AssociationOptions& options = {},
+                                         const std::function<bool(const PersonTrack&)>& accept = {});
 
 struct FusedPerson {
   PersonTrack track;
@@ -84,6 +90,21 @@ struct FrameSetFusionOptions {
   // triangulated ones (within the association's tolerances, closest person wins) joins that
   // person's candidates, so fusion can choose among all of them and not only the NMS group.
   bool regather = true;
+  // The floor under the people, when known (a run finds it in a first pass over its
+  // frame-sets). Per view, the candidates whose feet are far from where the floor puts this
+  // person's feet (below the hip centre) are left out, and when none is near, or the feet fall
+  // outside the image, the view's legs are: a leg squeezed into the upper body or put on the
+  // background does not reach fusion. An ankle that fusion leaves out (seen in one view) or
+  // puts under the floor or far above it is placed where the rays of the views that see it meet
+  // the floor, near the person.
+  std::optional<FloorPlane> floor;
+  // ... "far": the candidate's ankle midpoint (which a left/right swap leaves in place) more than
+  // this fraction of the person's height in the view (head to feet) from the feet.
+  double legTolerance = 0.15;
+  // With a floor: a proposed person who does not stand on it once fused (stature or feet outside
+  // `stance`) is refused during association, so its hypotheses stay free for the others.
+  bool rejectImplausible = true;
+  StanceLimits stance;
 };
 
 // Every person of one frame-set. `candidates` has one list per rig camera, as a detector

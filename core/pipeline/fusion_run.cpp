@@ -1,5 +1,6 @@
 #include "pipeline/fusion_run.hpp"
 
+#include "fusion/floor_plane.hpp"
 #include "fusion/fusion_result_io.hpp"
 #include "tracking/people_tracking.hpp"
 #include "util/error.hpp"
@@ -98,10 +99,14 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, c
   FrameSetFusionOptions fusion = options.fusion;
   fusion.fusion.cancel = progress.cancel;  // large MRE searches take seconds per person
   if (options.detector == FusionDetector::Imported) fusion.grouping = separateDetectionsGrouping();
+  const bool floorPass = options.floorPass && !fusion.floor;
+  FloorOptions floorOptions;
+  floorOptions.level = options.up.has_value();
+  std::vector<FrameSetDetections> kept;  // for the floor pass's second fusion
   for (std::size_t i = 0; i < selected.size(); ++i) {
     const FrameSet& fs = *selected[i];
     progress(i, selected.size(), "frame-set " + std::to_string(fs.index));
-    const FrameSetDetections detections = detectFrameSet(dataset, fs, detector, progress);
+    FrameSetDetections detections = detectFrameSet(dataset, fs, detector, progress);
     if (progress.cancelled()) {
       run.cancelled = true;
       return run;
@@ -113,12 +118,32 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, c
       return run;
     }
     if (save) saveFusionResults(results, options.output);
-    if (onFrameSet) onFrameSet(results.framesets.back());
+    if (floorPass)
+      kept.push_back(std::move(detections));
+    else if (onFrameSet)
+      onFrameSet(results.framesets.back());
+  }
+  if (floorPass) {
+    fusion.floor = estimateFloorPlane(results.skeletons(), options.up, floorOptions);
+    for (std::size_t i = 0; i < selected.size(); ++i) {
+      if (progress.cancelled()) {
+        run.cancelled = true;
+        return run;
+      }
+      try {
+        results.framesets[i] = fuseDetectedFrameSet(dataset, *selected[i], kept[i], fusion);
+      } catch (const Cancelled&) {
+        run.cancelled = true;
+        return run;
+      }
+      if (save) saveFusionResults(results, options.output);
+      if (onFrameSet) onFrameSet(results.framesets[i]);
+    }
   }
   progress(selected.size(), selected.size(), "done");
   trackPeople(results, dataset.rig, options.tracking);
   results.complete = true;
-  results.floor = estimateFloorPlane(results.skeletons());
+  results.floor = estimateFloorPlane(results.skeletons(), options.up, floorOptions);
   if (save) saveFusionResults(results, options.output);
   return run;
 }

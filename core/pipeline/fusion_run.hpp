@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -28,6 +29,15 @@ namespace mvreid {
 struct FusionRunOptions : DetectorSpec {
   FrameSetFusionOptions fusion;        // method, k, flip-aware, robust; grouping, association
   TrackingOptions tracking;            // people followed over the frame-sets, once all are fused
+  // Unless fusion.floor is given: the selected frame-sets are fused once without a floor, the
+  // floor under their people is estimated (estimateFloorPlane, up from the people), and they are
+  // fused again on it (legs checked against it, people who do not stand on it refused; see
+  // FrameSetFusionOptions::floor). For real recordings, where legs land on the background.
+  bool floorPass = false;
+  // The world's up direction (unit), when the calibration's world is known to have one, e.g.
+  // -y for CMU Panoptic, +z for Qualisys/Pose2Sim: the floor (of the results and of the floor
+  // pass) is levelled along it. Unset: up is taken from the people (estimateUpDirection).
+  std::optional<Eigen::Vector3d> up;
   std::vector<int> framesets;          // frame-set indices; empty = every frame-set
   std::filesystem::path output;        // results file; empty = nothing written
 
@@ -55,13 +65,15 @@ GroupingOptions separateDetectionsGrouping();
 FrameSetFusionRecord fuseDetectedFrameSet(const Dataset& dataset, const FrameSet& frameset,
                                           const FrameSetDetections& detections, const FrameSetFusionOptions& fusion);
 
-// Reports (frame-sets done, selected, "frame-set N") before each frame-set and (selected,
-// selected, "done") at the end; checks progress.cancel before every view. Bad options or input
+// Reports (frame-sets done, selected, "frame-set N") before each frame-set is detected and
+// (selected, selected, "done") at the end; checks progress.cancel before every view and, in the
+// floor pass, before every frame-set (cancelled there, the file keeps the first fusion of the
+// frame-sets not yet redone). Bad options or input
 // (checkFusionRunOptions, unknown frame-sets, a missing model) throw Error before anything is
 // written. With tracking the finished run's people are tracked (trackPeople) before the last
 // save; a cancelled run's file has no tracks. The simulated detector takes the ground truth from
 // `truth`, or from the dataset's annotations file when it is null. `onFrameSet` sees each
-// finished frame-set (after it is saved).
+// finished frame-set (after it is saved; with the floor pass, once, in its second fusion).
 FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, const Progress& progress = {},
                       const Annotations* truth = nullptr,
                       const std::function<void(const FrameSetFusionRecord&)>& onFrameSet = {});

@@ -333,6 +333,12 @@ TEST_F(FuseCli, RejectsDetectorOptionsThatCannotApply) {
   r = runCli({"fuse", "--dataset", demo(), "--scales", "1,2", "--output", out});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("--detector pbd only"), std::string::npos) << r.err;
+  r = runCli({"fuse", "--dataset", demo(), "--up", "+z", "--output", out});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("--up"), std::string::npos) << r.err;
+  r = runCli({"fuse", "--dataset", demo(), "--min-views", "-1", "--output", out});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("--min-views"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
 
   // The simulated detector's noise and probabilities, and seeds, must make sense too.

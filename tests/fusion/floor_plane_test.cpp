@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "fusion/floor_plane.hpp"
+#include "util/error.hpp"
 #include "synthetic_rig.hpp"
 
 namespace mvreid {
@@ -100,6 +101,44 @@ TEST(FloorPlane, AnklesOnOneLineKeepTheLevelPlane) {
   ASSERT_TRUE(floor);
   EXPECT_LT((floor->normal - Eigen::Vector3d::UnitZ()).norm(), 1e-12);
   EXPECT_NEAR(floor->offset, -0.1, 1e-12);
+}
+
+TEST(FloorPlane, WithTheWorldsUpTheFloorStaysLevelAndOnlyItsHeightIsFitted) {
+  // One person on a treadmill (a 0.6 x 0.4 m patch), ankles a few centimetres up and down: fitted
+  // freely the plane tilts; levelled along the world's up it is the ankles' mean height.
+  std::vector<Skeleton3D> people;
+  const double heights[] = {0.10, 0.06, 0.12, 0.05, 0.09, 0.13};
+  double sum = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    Skeleton3D s;
+    s.joints.fill(Eigen::Vector3d::Zero());
+    s.joints[static_cast<int>(Joint::Neck)] = Eigen::Vector3d(0.3, 0.2, 1.5);
+    s.valid[static_cast<int>(Joint::Neck)] = true;
+    for (int k = 0; k < 2; ++k) {
+      const int j = static_cast<int>(k ? Joint::LeftAnkle : Joint::RightAnkle);
+      s.joints[j] = Eigen::Vector3d(0.3 * i, 0.4 * k, heights[2 * i + k]);
+      s.valid[j] = true;
+      sum += heights[2 * i + k];
+    }
+    people.push_back(s);
+  }
+  const auto free = estimateFloorPlane(people, Eigen::Vector3d::UnitZ());
+  ASSERT_TRUE(free);
+  EXPECT_GT(std::acos(free->normal.z()) * 180 / M_PI, 3.0);
+  FloorOptions level;
+  level.level = true;
+  const auto floor = estimateFloorPlane(people, Eigen::Vector3d::UnitZ(), level);
+  ASSERT_TRUE(floor);
+  EXPECT_EQ(floor->normal, Eigen::Vector3d::UnitZ());
+  EXPECT_NEAR(floor->offset, -sum / 6, 1e-12);
+  EXPECT_EQ(floor->support, 6);
+}
+
+TEST(FloorPlane, WorldAxesByName) {
+  EXPECT_EQ(worldAxisFromName("z"), Eigen::Vector3d::UnitZ());
+  EXPECT_EQ(worldAxisFromName("-y"), -Eigen::Vector3d::UnitY());
+  EXPECT_EQ(worldAxisFromName("x"), Eigen::Vector3d::UnitX());
+  for (const char* bad : {"", "-", "up", "+z", "zz", "-w"}) EXPECT_THROW(worldAxisFromName(bad, "--up"), Error) << bad;
 }
 
 TEST(FloorPlane, StandingAdultsArePlausibleFloatingOrShortPeopleAreNot) {

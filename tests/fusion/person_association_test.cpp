@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "fusion/floor_plane.hpp"
 #include "fusion/synthetic_rig.hpp"
 
 namespace mvreid {
@@ -84,6 +85,68 @@ TEST(PersonAssociation, APersonSeenInOneViewIsNotFused) {
   std::vector<ViewCandidates> cands(3);
   cands[1] = noisyCandidates(projectSkeleton(rig.cameras[1], standingPerson()), 3, 2, 0, 0, rng);
   EXPECT_TRUE(fuseFrameSet(rig, cands).empty());
+}
+
+// The floor under the people (the plane of the ankles, 8 cm up here): in two of four views every
+// candidate has its legs on the background; with the floor those legs are left out and the
+// ankles come from the views that see them.
+TEST(PersonAssociation, WithAFloorLegsOnTheBackgroundAreLeftOut) {
+  const Rig rig = circleRig(4, 5.0);
+  const Skeleton3D truth = standingPerson({0.3, 0.2, 0});
+  std::mt19937 rng(3);
+  std::vector<ViewCandidates> cands(4);
+  for (int v = 0; v < 4; ++v) {
+    cands[v] = noisyCandidates(projectSkeleton(rig.cameras[v], truth), 5, 2.0, 0, 0, rng);
+    if (v < 2)
+      for (auto& c : cands[v])
+        for (Joint j : {Joint::RightKnee, Joint::RightAnkle, Joint::LeftKnee, Joint::LeftAnkle})
+          c.skeleton.joints[static_cast<int>(j)] += Eigen::Vector2d(160, 70);
+  }
+  const auto ankleError = [&](const FusedPose& pose) {
+    double worst = 0;
+    for (Joint j : {Joint::RightAnkle, Joint::LeftAnkle}) {
+      const int i = static_cast<int>(j);
+      worst = std::max(worst, pose.skeleton.valid[i] ? (pose.skeleton.joints[i] - truth.joints[i]).norm() : INFINITY);
+    }
+    return worst;
+  };
+  FrameSetFusionOptions o;
+  o.fusion.flipAware = true;
+  const auto without = fuseFrameSet(rig, cands, o);
+  ASSERT_EQ(without.size(), 1u);
+  EXPECT_GT(ankleError(without[0].pose), 0.15);
+  FloorPlane floor;
+  floor.offset = -0.08;
+  o.floor = floor;
+  const auto with = fuseFrameSet(rig, cands, o);
+  ASSERT_EQ(with.size(), 1u);
+  EXPECT_LT(ankleError(with[0].pose), 0.05);
+  EXPECT_LT(meanJointDistance(with[0].pose.skeleton, truth), 0.05);
+}
+
+// A person whose feet are 80 cm above the floor (detections on a poster, or put together from
+// parts of others) does not stand on it: refused with the floor, fused without it.
+TEST(PersonAssociation, WithAFloorAPersonWhoDoesNotStandOnItIsRefused) {
+  const Rig rig = circleRig(4, 5.0);
+  const std::vector<Skeleton3D> truth = {standingPerson({1.0, 0.3, 0}), standingPerson({-1.0, -0.5, 0.8})};
+  std::mt19937 rng(5);
+  std::vector<ViewCandidates> cands(4);
+  for (int v = 0; v < 4; ++v)
+    for (std::size_t p = 0; p < truth.size(); ++p)
+      for (auto& c : noisyCandidates(projectSkeleton(rig.cameras[v], truth[p]), 5, 2.0, 0, 0, rng)) {
+        c.score -= 0.01 * p;
+        cands[v].push_back(c);
+      }
+  FrameSetFusionOptions o;
+  EXPECT_EQ(fuseFrameSet(rig, cands, o).size(), 2u);
+  FloorPlane floor;
+  floor.offset = -0.08;
+  o.floor = floor;
+  const auto people = fuseFrameSet(rig, cands, o);
+  ASSERT_EQ(people.size(), 1u);
+  EXPECT_LT(meanJointDistance(people[0].pose.skeleton, truth[0]), 0.05);
+  o.rejectImplausible = false;
+  EXPECT_EQ(fuseFrameSet(rig, cands, o).size(), 2u);
 }
 
 }  // namespace

@@ -117,6 +117,28 @@ TEST_F(FusionRunTest, MreOnTheDemoBeatsTheSingleCameraAndLandsOnThe3dTruth) {
   EXPECT_GE(compared, static_cast<int>(saved.framesets.size()));
 }
 
+// The demo's people all stand on its floor (room frame, z up, floor z = 0): fused again on the
+// floor found under them, every one of them stays, and the floor is level along the world's up.
+TEST_F(FusionRunTest, TheFloorPassKeepsPeopleWhoStandOnTheFloor) {
+  const Dataset dataset = loadDataset(folder());
+  const FusionRun once = fuseDataset(dataset, mre());
+  FusionRunOptions o = mre();
+  o.floorPass = true;
+  o.up = Eigen::Vector3d::UnitZ();
+  std::vector<int> seen;
+  const FusionRun twice = fuseDataset(dataset, o, {}, nullptr, [&](const FrameSetFusionRecord& r) { seen.push_back(r.frameset); });
+  ASSERT_TRUE(twice.results.complete);
+  ASSERT_EQ(twice.results.framesets.size(), once.results.framesets.size());
+  EXPECT_EQ(seen.size(), dataset.framesets.size());  // each frame-set once, from the second fusion
+  for (std::size_t i = 0; i < once.results.framesets.size(); ++i)
+    EXPECT_EQ(twice.results.framesets[i].people.size(), once.results.framesets[i].people.size()) << i;
+  ASSERT_TRUE(twice.results.floor);
+  EXPECT_EQ(twice.results.floor->normal, Eigen::Vector3d::UnitZ());
+  // The ankle plane: the demo's ankles are a few centimetres above z = 0.
+  EXPECT_GT(-twice.results.floor->offset, 0.0);
+  EXPECT_LT(-twice.results.floor->offset, 0.15);
+}
+
 TEST_F(FusionRunTest, AnnotationsInMemoryGiveTheSameRunAsTheFile) {
   const Dataset dataset = loadDataset(folder());
   const Annotations truth = loadAnnotations(folder() / kAnnotationsFileName);
