@@ -41,6 +41,17 @@ IT = {
         "L'esatta è minima per dimostrazione; la veloce regge molte telecamere e dice per ogni persona se la sua risposta è dimostrata",
     "NMS overlap": "Sovrapposizione NMS",
     "Detection scales": "Scale di rilevamento",
+    "Fuse on the floor": "Fondi sul pavimento",
+    "Fuse twice: find the floor under the people of the first fusion, then fuse again on it (legs that do not reach it left out, people who do not stand on it refused)":
+        "Fondi due volte: trova il pavimento sotto le persone della prima fusione, poi fondi di nuovo su di esso (gambe che non lo raggiungono escluse, persone che non vi stanno in piedi rifiutate)",
+    "From the people": "Dalle persone",
+    "The calibration world's up axis (-y for CMU Panoptic, z for Pose2Sim): the floor stays level along it":
+        "L'asse verticale del mondo della calibrazione (-y per CMU Panoptic, z per Pose2Sim): il pavimento resta orizzontale rispetto a esso",
+    "Automatic": "Automatico",
+    "Views a person must be seen in (automatic: 3 on rigs of 4 or more cameras, else 2)":
+        "Viste in cui una persona deve essere vista (automatico: 3 con 4 o più telecamere, altrimenti 2)",
+    "World up": "Alto del mondo",
+    "Minimum views": "Viste minime",
     "Multiples of the detection size to detect at, separated by commas (e.g. 1,1.5,2): people too small for the model at the detection size are found at a larger one":
         "Multipli della dimensione di rilevamento a cui rilevare, separati da virgole (es. 1,1.5,2): le persone troppo piccole per il modello alla dimensione di rilevamento sono trovate a una maggiore",
     "Detector candidates per view": "Candidati del rilevatore per vista",

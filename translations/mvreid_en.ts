@@ -1008,6 +1008,38 @@
         <source>Detection scales</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Fuse on the floor</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Fuse twice: find the floor under the people of the first fusion, then fuse again on it (legs that do not reach it left out, people who do not stand on it refused)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>From the people</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The calibration world's up axis (-y for CMU Panoptic, z for Pose2Sim): the floor stays level along it</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Automatic</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Views a person must be seen in (automatic: 3 on rigs of 4 or more cameras, else 2)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>World up</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Minimum views</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>mvreid::FusionRuns</name>

@@ -1008,6 +1008,38 @@
         <source>Detection scales</source>
         <translation>Scale di rilevamento</translation>
     </message>
+    <message>
+        <source>Fuse on the floor</source>
+        <translation>Fondi sul pavimento</translation>
+    </message>
+    <message>
+        <source>Fuse twice: find the floor under the people of the first fusion, then fuse again on it (legs that do not reach it left out, people who do not stand on it refused)</source>
+        <translation>Fondi due volte: trova il pavimento sotto le persone della prima fusione, poi fondi di nuovo su di esso (gambe che non lo raggiungono escluse, persone che non vi stanno in piedi rifiutate)</translation>
+    </message>
+    <message>
+        <source>From the people</source>
+        <translation>Dalle persone</translation>
+    </message>
+    <message>
+        <source>The calibration world's up axis (-y for CMU Panoptic, z for Pose2Sim): the floor stays level along it</source>
+        <translation>L'asse verticale del mondo della calibrazione (-y per CMU Panoptic, z per Pose2Sim): il pavimento resta orizzontale rispetto a esso</translation>
+    </message>
+    <message>
+        <source>Automatic</source>
+        <translation>Automatico</translation>
+    </message>
+    <message>
+        <source>Views a person must be seen in (automatic: 3 on rigs of 4 or more cameras, else 2)</source>
+        <translation>Viste in cui una persona deve essere vista (automatico: 3 con 4 o più telecamere, altrimenti 2)</translation>
+    </message>
+    <message>
+        <source>World up</source>
+        <translation>Alto del mondo</translation>
+    </message>
+    <message>
+        <source>Minimum views</source>
+        <translation>Viste minime</translation>
+    </message>
 </context>
 <context>
     <name>mvreid::FusionRuns</name>

@@ -147,6 +147,21 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   robustJoints_ = new QCheckBox(tr("Robust joints"), settings);
   robustJoints_->setToolTip(tr("Per joint seen in 3 or more views, leave out the view that dominates its error"));
   robustJoints_->setObjectName(QStringLiteral("robustJoints"));
+  floorPass_ = new QCheckBox(tr("Fuse on the floor"), settings);
+  floorPass_->setObjectName(QStringLiteral("floorPass"));
+  floorPass_->setToolTip(tr("Fuse twice: find the floor under the people of the first fusion, then fuse again on it "
+                            "(legs that do not reach it left out, people who do not stand on it refused)"));
+  worldUp_ = new QComboBox(settings);
+  worldUp_->setObjectName(QStringLiteral("worldUp"));
+  worldUp_->addItem(tr("From the people"), QString());
+  for (const char* axis : {"x", "y", "z", "-x", "-y", "-z"}) worldUp_->addItem(QString::fromLatin1(axis), QString::fromLatin1(axis));
+  worldUp_->setToolTip(tr("The calibration world's up axis (-y for CMU Panoptic, z for Pose2Sim): the floor stays level along it"));
+  minViews_ = new QSpinBox(settings);
+  minViews_->setObjectName(QStringLiteral("minViews"));
+  minViews_->setRange(0, 64);
+  minViews_->setValue(defaults.fusion.association.minViews);
+  minViews_->setSpecialValueText(tr("Automatic"));
+  minViews_->setToolTip(tr("Views a person must be seen in (automatic: 3 on rigs of 4 or more cameras, else 2)"));
   // The MRE search, as `mvreid fuse --search` takes it.
   search_ = new QComboBox(settings);
   search_->setObjectName(QStringLiteral("mreSearch"));
@@ -237,8 +252,10 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   auto* ol = new QVBoxLayout(options);
   ol->setContentsMargins(0, 0, 0, 0);
   ol->setSpacing(2);
-  for (QCheckBox* box : {flip_, robust_, robustJoints_}) ol->addWidget(box);
+  for (QCheckBox* box : {flip_, robust_, robustJoints_, floorPass_}) ol->addWidget(box);
   form->addRow(tr("Options"), options);
+  form->addRow(tr("World up"), worldUp_);
+  form->addRow(tr("Minimum views"), minViews_);
   form->addRow(tr("MRE search"), search_);
   form->addRow(tr("Detector"), detector_);
   form->addRow(tr("Model"), row(model_, browse));
@@ -315,6 +332,9 @@ void FusionPanel::loadSettings() {
   flip_->setChecked(s.value("flip", false).toBool());
   robust_->setChecked(s.value("robust", false).toBool());
   robustJoints_->setChecked(s.value("robust_joints", false).toBool());
+  floorPass_->setChecked(s.value("floor_pass", false).toBool());
+  worldUp_->setCurrentIndex(std::max(0, worldUp_->findData(s.value("up", QString()).toString())));
+  minViews_->setValue(s.value("min_views", minViews_->value()).toInt());
   search_->setCurrentIndex(std::max(0, search_->findData(s.value("search", QStringLiteral("auto")).toString())));
   // An imported source is only listed once its dataset is open (setDataset).
   preferredDetector_ = s.value("detector", QStringLiteral("simulated")).toString();
@@ -339,6 +359,9 @@ void FusionPanel::saveSettings() const {
   s.setValue("flip", flip_->isChecked());
   s.setValue("robust", robust_->isChecked());
   s.setValue("robust_joints", robustJoints_->isChecked());
+  s.setValue("floor_pass", floorPass_->isChecked());
+  s.setValue("up", worldUp_->currentData());
+  s.setValue("min_views", minViews_->value());
   s.setValue("search", search_->currentData());
   s.setValue("detector", preferredDetector_);
   s.setValue("model", model_->text());
@@ -399,6 +422,9 @@ FusionRunOptions FusionPanel::runOptions() const {
   fusion.flipAware = flip_->isChecked();
   fusion.robust = robust_->isChecked();
   fusion.robustJoints = robustJoints_->isChecked();
+  r.floorPass = floorPass_->isChecked();
+  if (const QString up = worldUp_->currentData().toString(); !up.isEmpty()) r.up = worldAxisFromName(up.toStdString());
+  r.fusion.association.minViews = minViews_->value();
   fusion.search = mreSearchModeFromName(search_->currentData().toString().toStdString());
   const int d = detector_->currentIndex();
   r.detector = d == 0 ? FusionDetector::Simulated : d == 1 ? FusionDetector::Pbd : FusionDetector::Imported;

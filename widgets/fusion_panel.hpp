@@ -112,6 +112,9 @@ private:
   QCheckBox* flip_;
   QCheckBox* robust_;
   QCheckBox* robustJoints_;
+  QCheckBox* floorPass_;
+  QComboBox* worldUp_;
+  QSpinBox* minViews_;
   QComboBox* search_;
   QComboBox* detector_;
   QLineEdit* model_;

@@ -139,7 +139,6 @@ void runFuse(const FuseOptions& o) {
   run.fusion.fusion.robust = o.robust;
   run.fusion.fusion.robustJoints = o.robustJoints;
   run.floorPass = o.floorPass;
-  if (o.minViews < 0) throw Error("", "", "--min-views", "expected 0 (automatic) or a number of views");
   run.fusion.association.minViews = o.minViews;
   if (!o.up.empty()) run.up = worldAxisFromName(o.up, "--up");
   run.detector = fusionDetectorFromName(o.detector, "--detector");

@@ -147,14 +147,42 @@ double segmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, con
   return (p0 + s * u - (q0 + t * v)).norm();
 }
 
+bool inImage(const Camera& cam, const Eigen::Vector2d& p) {
+  return cam.width <= 0 || cam.height <= 0 || (p.x() >= 0 && p.y() >= 0 && p.x() < cam.width && p.y() < cam.height);
+}
+
+// Two torso axes (head, or neck, to hip centre) that lie on each other in every view where both
+// are in the image, in at least `minOverlapViews` views: one person fused twice from different
+// views (two views agree by chance on parts of the same person, and depth along their rays is
+// loose). Two people one behind the other overlap in the views along their line, not in views
+// from around them.
+bool overlapsInEveryView(const Rig& rig, const std::pair<Eigen::Vector3d, Eigen::Vector3d>& a,
+                         const std::pair<Eigen::Vector3d, Eigen::Vector3d>& b, const AssociationOptions& o) {
+  if (o.minOverlapViews <= 0) return false;
+  int views = 0;
+  for (const Camera& cam : rig.cameras) {
+    const std::array<Eigen::Vector3d, 4> X = {a.first, a.second, b.first, b.second};
+    std::array<Eigen::Vector3d, 4> x;
+    bool inside = true;
+    for (int i = 0; i < 4 && inside; ++i) {
+      inside = depthInCamera(cam, X[i]) > 0;
+      if (!inside) break;
+      const Eigen::Vector2d p = projectPointUnchecked(cam, X[i]);
+      inside = inImage(cam, p);
+      x[i] = Eigen::Vector3d(p.x(), p.y(), 0.0);
+    }
+    if (!inside) continue;
+    const double length = std::max((x[1] - x[0]).norm(), (x[3] - x[2]).norm());
+    if (!(segmentDistance(x[0], x[1], x[2], x[3]) < o.maxOverlapTorsoFraction * length)) return false;
+    ++views;
+  }
+  return views >= o.minOverlapViews;
+}
+
 // Ankles of standing and walking people (metres from the ankle plane), and how far a foot
 // is from the point on the floor below the hip centre.
 constexpr double kMaxAnkleBelowFloor = 0.15, kMaxAnkleAboveFloor = 0.5, kMaxFootFromHip = 0.8;
 constexpr std::array<Joint, 4> kLegJoints = {Joint::RightKnee, Joint::RightAnkle, Joint::LeftKnee, Joint::LeftAnkle};
-
-bool inImage(const Camera& cam, const Eigen::Vector2d& p) {
-  return cam.width <= 0 || cam.height <= 0 || (p.x() >= 0 && p.y() >= 0 && p.x() < cam.width && p.y() < cam.height);
-}
 
 // One view's candidates of a person against the floor: the person's feet are on the floor below
 // the hip centre. Candidates whose ankles (their midpoint: a left/right swap leaves it) are far
@@ -382,6 +410,35 @@ std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewC
       if (!known) proposals.push_back(std::move(p));
     }
 
+  // A person seen in few views of a larger rig: every other view where its torso is in the image
+  // has a candidate on it (its torso axis within maxOverlapTorsoFraction of the torso's length
+  // there). Two views agree by chance, e.g. on parts of one person, and such a "person" floats
+  // beside the real one, where the other views see nobody.
+  const int confirmBelow = o.confirmBelowViews > 0 ? o.confirmBelowViews : n >= 4 ? 3 : 0;
+  auto confirmedByOtherViews = [&](const Proposal& p) {
+    const auto axis = torsoAxis(p.fit.X);
+    std::vector<bool> used(n, false);
+    for (int g : p.nodes) used[nodes[g].view] = true;
+    for (std::size_t v = 0; v < n; ++v) {
+      if (used[v]) continue;
+      const Camera& cam = rig.cameras[v];
+      if (!(depthInCamera(cam, axis.first) > 0 && depthInCamera(cam, axis.second) > 0)) continue;
+      const Eigen::Vector2d top = projectPointUnchecked(cam, axis.first), hip = projectPointUnchecked(cam, axis.second);
+      if (!inImage(cam, top) || !inImage(cam, hip)) continue;
+      const Eigen::Vector3d t3(top.x(), top.y(), 0.0), h3(hip.x(), hip.y(), 0.0);
+      const double tolerance = 0.25 * (top - hip).norm();
+      bool seen = false;
+      for (std::size_t c = 0; c < candidates[v].size() && !seen; ++c) {
+        const Anchors a = anchorsOf(candidates[v][c].skeleton);
+        const auto& ct = a[0] ? a[0] : a[1];
+        if (!ct || !a[3]) continue;
+        seen = segmentDistance(t3, h3, Eigen::Vector3d(ct->x(), ct->y(), 0.0), Eigen::Vector3d(a[3]->x(), a[3]->y(), 0.0)) <
+               tolerance;
+      }
+      if (!seen) return false;
+    }
+    return true;
+  };
   auto better = [](const Proposal& x, const Proposal& y) {
     return x.nodes.size() != y.nodes.size() ? x.nodes.size() > y.nodes.size()
                                             : x.fit.errorFraction < y.fit.errorFraction;
@@ -396,8 +453,10 @@ std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewC
     const auto axis = torsoAxis(p.fit.X);
     bool duplicate = false;
     for (const auto& other : axes)
-      duplicate = duplicate || segmentDistance(axis.first, axis.second, other.first, other.second) < o.minPersonDistance;
+      duplicate = duplicate || segmentDistance(axis.first, axis.second, other.first, other.second) < o.minPersonDistance ||
+                  overlapsInEveryView(rig, axis, other, o);
     if (duplicate) continue;
+    if (static_cast<int>(p.nodes.size()) < confirmBelow && !confirmedByOtherViews(p)) continue;
     PersonTrack t;
     t.hypothesis.assign(n, -1);
     for (int g : p.nodes) t.hypothesis[nodes[g].view] = nodes[g].hypothesis;

@@ -46,6 +46,18 @@ struct AssociationOptions {
   // centre) passes closer than this (metres) to the axis of a person already taken is that
   // person again, e.g. the upper body detected as a whole, smaller person.
   double minPersonDistance = 0.3;
+  // ... nor the same place in the images: a group whose torso axis lies within this fraction of
+  // the torso's length in the image of a taken person's axis, in every view where both are in
+  // the image and in at least `minOverlapViews` of them, is that person again (fused from
+  // other views; on a rig around the people two of them overlap in a few views only).
+  // minOverlapViews 0: off.
+  double maxOverlapTorsoFraction = 0.6;
+  int minOverlapViews = 3;
+  // A group seen in fewer views than this must be confirmed by every other view where its torso
+  // is in the image: a candidate there on its torso (within maxOverlapTorsoFraction). 0 =
+  // automatic: 3 on rigs of 4 or more cameras (where fewer views are allowed only by a lower
+  // minViews), none on smaller rigs.
+  int confirmBelowViews = 0;
   // Views a person must be seen in. 0 = automatic: 3 when the rig has at least 4 cameras (two
   // views agree by chance too often among several people), else 2.
   int minViews = 0;

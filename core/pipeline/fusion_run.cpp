@@ -1,5 +1,7 @@
 #include "pipeline/fusion_run.hpp"
 
+#include <cmath>
+
 #include "fusion/floor_plane.hpp"
 #include "fusion/fusion_result_io.hpp"
 #include "tracking/people_tracking.hpp"
@@ -38,6 +40,13 @@ void checkFusionRunOptions(const FusionRunOptions& options) {
   if (options.fusion.fusion.k > kMaxFusionCandidates)
     throw Error("", "", "--k", "expected at most " + std::to_string(kMaxFusionCandidates) + " candidates per view but got " +
                                    std::to_string(options.fusion.fusion.k));
+  const int minViews = options.fusion.association.minViews;
+  if (minViews < 0 || minViews == 1)
+    throw Error("", "", "--min-views", "expected 0 (automatic) or at least 2 views but got " + std::to_string(minViews));
+  if (options.up && !(std::abs(options.up->norm() - 1.0) < 1e-6))
+    throw Error("", "", "--up", "expected a unit direction (the world's up axis)");
+  if (!(options.fusion.legTolerance > 0.0) || !std::isfinite(options.fusion.legTolerance))
+    throw Error("", "", "leg tolerance", "expected a positive fraction of the person's height");
   checkDetectorSpec(options.detectorSpec());
   checkTrackingOptions(options.tracking);
 }
@@ -75,6 +84,10 @@ std::size_t FusionRun::people() const {
 FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, const Progress& progress,
                       const Annotations* truth, const std::function<void(const FrameSetFusionRecord&)>& onFrameSet) {
   checkFusionRunOptions(options);
+  if (options.fusion.association.minViews > static_cast<int>(dataset.cameras.size()))
+    throw Error(dataset.folder.string(), "", "--min-views",
+                "expected at most " + std::to_string(dataset.cameras.size()) + " views (the dataset's cameras) but got " +
+                    std::to_string(options.fusion.association.minViews));
   FusionRun run;
   const std::vector<const FrameSet*> selected = selectFrameSets(dataset, options.framesets);
   run.selected = selected.size();

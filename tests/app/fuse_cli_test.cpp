@@ -336,9 +336,11 @@ TEST_F(FuseCli, RejectsDetectorOptionsThatCannotApply) {
   r = runCli({"fuse", "--dataset", demo(), "--up", "+z", "--output", out});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("--up"), std::string::npos) << r.err;
-  r = runCli({"fuse", "--dataset", demo(), "--min-views", "-1", "--output", out});
-  EXPECT_EQ(r.exitCode, 1);
-  EXPECT_NE(r.err.find("--min-views"), std::string::npos) << r.err;
+  for (const char* views : {"-1", "1", "4"}) {  // a person is triangulated from 2 views; the demo has 3 cameras
+    r = runCli({"fuse", "--dataset", demo(), "--min-views", views, "--output", out});
+    EXPECT_EQ(r.exitCode, 1) << views;
+    EXPECT_NE(r.err.find("--min-views"), std::string::npos) << r.err;
+  }
   EXPECT_FALSE(fs::exists(out));
 
   // The simulated detector's noise and probabilities, and seeds, must make sense too.

@@ -143,9 +143,11 @@ TEST(PanopticRealData, PeoplePerFrameSetStandOnALevelFloor) {
   std::vector<std::size_t> detected(d.framesets.size());
   std::iota(detected.begin(), detected.end(), std::size_t{0});
   if (test::leanRealDataTests()) detected = {0, 2};
+  std::vector<std::vector<ViewCandidates>> detections;  // per detected frame-set, for the floor pass
   for (std::size_t f : detected) {
     std::vector<ViewCandidates> candidates;
     for (const auto& cam : d.cameras) candidates.push_back(detector.detect(loadDatasetImage(d, d.framesets[f], cam), detect));
+    detections.push_back(candidates);
     const auto people = fuseFrameSet(d.rig, candidates, fusion);
     perFrameSet.push_back(static_cast<int>(people.size()));
     for (const auto& p : people) found.push_back({f, p});
@@ -222,6 +224,44 @@ TEST(PanopticRealData, PeoplePerFrameSetStandOnALevelFloor) {
     EXPECT_LE(perFrameSet[f], 3) << "frame-set " << detected[f];
     EXPECT_GE(perFrameSet[f], 2) << "frame-set " << detected[f];
   }
+
+  // The floor pass (fuse --floor-pass --up -y) on the same detections: the floor under these
+  // people, level along gravity, and every frame-set fused again on it. People who do not stand
+  // on it are refused: everyone left is 1.4-2.1 m tall with both ankles on the floor and lies on
+  // the people (foreground) of at least two views; more of them meet the bar than in
+  // the first pass.
+  FloorOptions levelOptions;
+  levelOptions.level = true;
+  const auto level = estimateFloorPlane(skeletons, gravityUp, levelOptions);
+  ASSERT_TRUE(level);
+  FrameSetFusionOptions onFloor = fusion;
+  onFloor.floor = level;
+  std::printf("floor pass, people per frame-set:");
+  int total = 0, goodOnFloor = 0;
+  for (std::size_t f = 0; f < detections.size(); ++f) {
+    const auto people = fuseFrameSet(d.rig, detections[f], onFloor);
+    std::printf(" %zu", people.size());
+    total += static_cast<int>(people.size());
+    EXPECT_LE(people.size(), 3u) << "frame-set " << detected[f];
+    for (const auto& p : people) {
+      const auto& s = p.pose.skeleton;
+      const double stature = statureAbove(*level, s);
+      int hits = 0;
+      for (std::size_t v = 0; v < d.cameras.size(); ++v)
+        hits += viewHit(foregroundHits(p.pose.reprojected[v], masks[v].masks[detected[f]]));
+      std::printf(" (%.2f m, on the person in %d views)", stature, hits);
+      EXPECT_GE(stature, 1.4) << "frame-set " << detected[f];
+      EXPECT_LE(stature, 2.1) << "frame-set " << detected[f];
+      for (Joint j : {Joint::RightAnkle, Joint::LeftAnkle})
+        EXPECT_LE(std::abs(level->height(s.joints[static_cast<int>(j)])), 0.25) << "frame-set " << detected[f];
+      EXPECT_GE(hits, 2) << "frame-set " << detected[f];
+      goodOnFloor += hits >= 4;
+    }
+  }
+  std::printf("; %d of %d meet the issue's bar (first pass: %d)\n", goodOnFloor, total, good);
+  EXPECT_GE(goodOnFloor, good);
+  // Nearly two people per frame-set or more (three are in the studio).
+  EXPECT_GE(total, static_cast<int>(detections.size()) * 2 - 1);
 }
 
 }  // namespace

@@ -149,5 +149,46 @@ TEST(PersonAssociation, WithAFloorAPersonWhoDoesNotStandOnItIsRefused) {
   EXPECT_EQ(fuseFrameSet(rig, cands, o).size(), 2u);
 }
 
+// Two views agreeing on a "person" whom the two other views, which see that place, do not
+// detect: with two views allowed, it is refused on a rig of four cameras unless every view that
+// sees it confirms it; the person all four views see stays.
+TEST(PersonAssociation, APersonOfTwoViewsThatTheOtherViewsDoNotSeeIsRefused) {
+  const Rig rig = circleRig(4, 5.0);
+  const std::vector<Skeleton3D> truth = {standingPerson({0.8, 0.4, 0}), standingPerson({-0.9, -0.6, 0})};
+  std::mt19937 rng(11);
+  std::vector<ViewCandidates> cands(4);
+  for (int v = 0; v < 4; ++v)
+    for (std::size_t p = 0; p < truth.size(); ++p) {
+      if (p == 1 && v >= 2) continue;
+      for (auto& c : noisyCandidates(projectSkeleton(rig.cameras[v], truth[p]), 5, 2.0, 0, 0, rng)) {
+        c.score -= 0.01 * p;
+        cands[v].push_back(c);
+      }
+    }
+  for (int v = 2; v < 4; ++v) {  // the second person is in those views' images
+    const Skeleton2D s = projectSkeleton(rig.cameras[v], truth[1]);
+    for (int j = 0; j < kJointCount; ++j) {
+      EXPECT_GT(s.joints[j].x(), 0);
+      EXPECT_LT(s.joints[j].x(), rig.cameras[v].width);
+    }
+  }
+  FrameSetFusionOptions o;
+  o.association.minViews = 2;
+  o.association.confirmBelowViews = 2;  // nobody is seen in fewer than 2 views: no confirmation
+  EXPECT_EQ(fuseFrameSet(rig, cands, o).size(), 2u);
+  o.association.confirmBelowViews = 0;  // automatic: 3 on this rig
+  const auto people = fuseFrameSet(rig, cands, o);
+  ASSERT_EQ(people.size(), 1u);
+  EXPECT_LT(meanJointDistance(people[0].pose.skeleton, truth[0]), 0.05);
+  // Seen in the two other views as well, it is confirmed.
+  for (int v = 2; v < 4; ++v)
+    for (auto& c : noisyCandidates(projectSkeleton(rig.cameras[v], truth[1]), 1, 2.0, 0, 0, rng)) {
+      c.score -= 5.0;  // weak: below every candidate of the first person
+      cands[v].push_back(c);
+    }
+  o.association.minViews = 0;
+  EXPECT_EQ(fuseFrameSet(rig, cands, o).size(), 2u);
+}
+
 }  // namespace
 }  // namespace mvreid

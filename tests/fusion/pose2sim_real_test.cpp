@@ -11,6 +11,7 @@
 
 #include "dataset/dataset.hpp"
 #include "dataset/importers.hpp"
+#include "fusion/floor_plane.hpp"
 #include "fusion/person_association.hpp"
 #include "pose/parts_detector.hpp"
 #include "pose/parts_model.hpp"
@@ -51,15 +52,19 @@ TEST(Pose2SimRealData, OnePersonPerFrameSetWithStableBones) {
 
   std::map<std::pair<int, int>, std::vector<double>> bones;
   int withPerson = 0;  // (parent, child) -> length per frame-set
+  std::vector<std::vector<ViewCandidates>> detected;  // per frame-set, for the floor pass below
+  std::vector<Skeleton3D> firstPass;
   for (const auto& fs : framesets) {
     std::vector<ViewCandidates> candidates;
     for (const auto& cam : d.cameras) candidates.push_back(detector.detect(loadDatasetImage(d, fs, cam), detect));
+    detected.push_back(candidates);
     const auto people = fuseFrameSet(d.rig, candidates, fusion);
     std::printf("frame-set %d: %zu people", fs.index, people.size());
     for (const auto& p : people) std::printf(" (views used %d, mean error %.1f px)", p.pose.usedViewCount(), p.pose.meanErrorPx());
     std::printf("\n");
     // One person on the treadmill; the bystander is in two of the four views only.
     EXPECT_LE(people.size(), 1u) << "frame-set " << fs.index;
+    for (const auto& p : people) firstPass.push_back(p.pose.skeleton);
     if (people.empty()) continue;
     ++withPerson;
     const auto& s = people[0].pose.skeleton;
@@ -94,6 +99,50 @@ TEST(Pose2SimRealData, OnePersonPerFrameSetWithStableBones) {
     }
   }
   std::printf("%d of %zu bones with CV under 10%%\n", stable, bones.size());
+
+  // The floor pass (fuse --floor-pass --up z --min-views 2) on the same detections: the floor
+  // under the first pass's people, level along the Qualisys world's up (+z), then every
+  // frame-set fused again on it from two views or more. Two views agree by chance on parts of
+  // the one person; such a second "person" floats beside it, where the other views see nobody,
+  // and is refused. The truth: one person on the treadmill, in the image of all four views, and
+  // a bystander in two views only, both standing on the one floor.
+  FloorOptions level;
+  level.level = true;
+  const auto floor = estimateFloorPlane(firstPass, Eigen::Vector3d::UnitZ(), level);
+  ASSERT_TRUE(floor);
+  EXPECT_EQ(floor->normal, Eigen::Vector3d::UnitZ());
+  FrameSetFusionOptions onFloor = fusion;
+  onFloor.floor = floor;
+  onFloor.association.minViews = 2;
+  int withPersonOnFloor = 0;
+  for (std::size_t f = 0; f < framesets.size(); ++f) {
+    const auto people = fuseFrameSet(d.rig, detected[f], onFloor);
+    std::printf("floor pass, frame-set %d: %zu people", framesets[f].index, people.size());
+    for (const auto& p : people) {
+      const auto& s = p.pose.skeleton;
+      int inImage = 0;
+      for (std::size_t v = 0; v < d.cameras.size(); ++v) {
+        const auto& r = p.pose.reprojected[v];
+        const int neck = static_cast<int>(Joint::Neck);
+        inImage += r.valid[neck] && r.joints[neck].x() >= 0 && r.joints[neck].y() >= 0 &&
+                   r.joints[neck].x() < d.rig.cameras[v].width && r.joints[neck].y() < d.rig.cameras[v].height;
+      }
+      const double head = floor->height(s.joints[static_cast<int>(Joint::Head)]);
+      std::printf(" (views used %d, stature %.2f m, head %.2f m, neck in %d images)", p.pose.usedViewCount(),
+                  statureAbove(*floor, s), head, inImage);
+      // Everyone fused stands on the floor with the head at a person's height.
+      EXPECT_TRUE(standsPlausibly(*floor, s)) << "frame-set " << framesets[f].index;
+      EXPECT_GE(head, 1.2) << "frame-set " << framesets[f].index;
+      EXPECT_LE(head, 2.1) << "frame-set " << framesets[f].index;
+      EXPECT_GE(inImage, 2) << "frame-set " << framesets[f].index;
+    }
+    std::printf("\n");
+    EXPECT_LE(people.size(), 1u) << "frame-set " << framesets[f].index;
+    withPersonOnFloor += !people.empty();
+  }
+  // Issue 17 asks for a person in at least 9 of 10 frame-sets.
+  std::printf("floor pass: a person in %d of %zu frame-sets\n", withPersonOnFloor, framesets.size());
+  EXPECT_GE(withPersonOnFloor, static_cast<int>(framesets.size()) - 1);
 }
 
 }  // namespace
