@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <Eigen/Eigenvalues>
 
@@ -30,6 +31,18 @@ Eigen::Vector3d worldAxisFromName(std::string_view name, const std::string& fiel
   Eigen::Vector3d up = Eigen::Vector3d::Zero();
   up[i] = negative ? -1.0 : 1.0;
   return up;
+}
+
+std::string worldAxisName(const Eigen::Vector3d& axis) {
+  for (int i = 0; i < 3; ++i)
+    for (const double sign : {1.0, -1.0}) {
+      Eigen::Vector3d unit = Eigen::Vector3d::Zero();
+      unit[i] = sign;
+      if (axis == unit) return std::string(sign < 0 ? "-" : "") + "xyz"[i];
+    }
+  char text[96];
+  std::snprintf(text, sizeof text, "(%g, %g, %g)", axis.x(), axis.y(), axis.z());
+  return text;
 }
 
 std::optional<Eigen::Vector3d> estimateUpDirection(const std::vector<Skeleton3D>& people) {

@@ -41,6 +41,8 @@ struct FloorOptions {
 // "x", "y", "z", "-x", "-y" or "-z" -> that unit axis (a calibration world's up: -y for CMU
 // Panoptic, z for Qualisys). Anything else throws Error naming `field`.
 Eigen::Vector3d worldAxisFromName(std::string_view name, const std::string& field = "up");
+// The inverse: "x" ... "-z" for a unit axis, else the components, e.g. "(0.6, 0.8, 0)".
+std::string worldAxisName(const Eigen::Vector3d& axis);
 
 // The people's up direction: the mean of the unit vectors from the middle of the ankles to the
 // neck over the skeletons with those joints. nullopt without any such skeleton.

@@ -55,6 +55,11 @@ struct FusionResults {
   std::string detector;                 // "simulated" for the simulated detector
   Json detectorOptions = Json::object();
   FusionOptions options;
+  // How the run fused beyond `options` (FusionRunOptions): twice, the second time on the floor;
+  // the world's up axis it was given; the views a person needed (0: the rig's default).
+  bool floorPass = false;
+  std::optional<Eigen::Vector3d> up;
+  int minViews = 0;
   std::vector<std::string> cameras;     // view order of every per-view array
   bool complete = false;                // false while (or if interrupted while) running
   std::vector<FrameSetFusionRecord> framesets;

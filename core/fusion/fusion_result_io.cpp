@@ -240,6 +240,9 @@ Json fusionResultsToJson(const FusionResults& results) {
               {"cameras", results.cameras},
               {"complete", results.complete},
               {"framesets", std::move(framesets)}};
+  if (results.floorPass) out["fusion"]["floor_pass"] = true;
+  if (results.up) out["fusion"]["up"] = {results.up->x(), results.up->y(), results.up->z()};
+  if (results.minViews > 0) out["fusion"]["min_views"] = results.minViews;
   if (!results.tracking.is_null()) {
     Json tracking = results.tracking;
     Json tracks = Json::array();
@@ -283,6 +286,17 @@ FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
   out.options.robust = fr.boolean(fusion, "robust", false);
   out.options.robustJoints = fr.boolean(fusion, "robust_joints", false);
   out.options.robustRatio = fr.number(fusion, "robust_ratio", out.options.robustRatio);
+  out.floorPass = fr.boolean(fusion, "floor_pass", false);
+  out.minViews = fr.integer(fusion, "min_views", 0);
+  if (out.minViews < 0) fr.fail("min_views", "expected 0 or more views");
+  if (fusion.contains("up") && !fusion["up"].is_null()) {
+    const Json& uj = fusion["up"];
+    if (!uj.is_array() || uj.size() != 3 || !std::all_of(uj.begin(), uj.end(), [](const Json& v) { return v.is_number(); }))
+      fr.fail("up", "expected [x, y, z]");
+    const Eigen::Vector3d up(uj[0].get<double>(), uj[1].get<double>(), uj[2].get<double>());
+    if (!up.allFinite() || std::abs(up.norm() - 1.0) > 1e-6) fr.fail("up", "expected a unit vector");
+    out.up = up;
+  }
   out.options.robustMinErrorPx = fr.number(fusion, "robust_min_error_px", out.options.robustMinErrorPx);
   if (fusion.contains("search")) {
     try {

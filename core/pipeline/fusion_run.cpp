@@ -104,6 +104,9 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, c
   results.dataset = dataset.name.empty() ? dataset.folder.filename().string() : dataset.name;
   if (dataset.isSynthetic()) results.dataset += " (" + dataset.synthetic + ")";
   results.options = options.fusion.fusion;
+  results.floorPass = options.floorPass;
+  results.up = options.up;
+  results.minViews = options.fusion.association.minViews;
   results.cameras = dataset.cameras;
   results.complete = false;
   const bool save = !options.output.empty();

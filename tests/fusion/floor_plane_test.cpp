@@ -139,6 +139,8 @@ TEST(FloorPlane, WorldAxesByName) {
   EXPECT_EQ(worldAxisFromName("-y"), -Eigen::Vector3d::UnitY());
   EXPECT_EQ(worldAxisFromName("x"), Eigen::Vector3d::UnitX());
   for (const char* bad : {"", "-", "up", "+z", "zz", "-w"}) EXPECT_THROW(worldAxisFromName(bad, "--up"), Error) << bad;
+  for (const char* name : {"x", "y", "z", "-x", "-y", "-z"}) EXPECT_EQ(worldAxisName(worldAxisFromName(name)), name);
+  EXPECT_EQ(worldAxisName(Eigen::Vector3d(0.6, 0.8, 0.0)), "(0.6, 0.8, 0)");
 }
 
 TEST(FloorPlane, StandingAdultsArePlausibleFloatingOrShortPeopleAreNot) {

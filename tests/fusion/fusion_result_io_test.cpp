@@ -123,6 +123,43 @@ TEST(FusionResultIo, KeepsTheSearchOutcome) {
   }
 }
 
+// A run fused on the floor says so, with the up axis and minimum views it was given; files
+// written before these existed read as a run without them, and a broken up axis is refused.
+TEST(FusionResultIo, KeepsTheFloorPassUpAndMinimumViews) {
+  FusionResults res = sampleResults();
+  res.floorPass = true;
+  res.up = -Eigen::Vector3d::UnitY();
+  res.minViews = 2;
+  test::TempDir dir;
+  saveFusionResults(res, dir / "fused.json");
+  const FusionResults back = loadFusionResults(dir / "fused.json");
+  EXPECT_TRUE(back.floorPass);
+  ASSERT_TRUE(back.up);
+  EXPECT_EQ(*back.up, -Eigen::Vector3d::UnitY());
+  EXPECT_EQ(back.minViews, 2);
+
+  Json old = readJsonFile(dir / "fused.json");
+  old["fusion"].erase("floor_pass");
+  old["fusion"].erase("up");
+  old["fusion"].erase("min_views");
+  writeJsonFileAtomic(dir / "old.json", old);
+  const FusionResults earlier = loadFusionResults(dir / "old.json");
+  EXPECT_FALSE(earlier.floorPass);
+  EXPECT_FALSE(earlier.up);
+  EXPECT_EQ(earlier.minViews, 0);
+
+  for (const Json& bad : {Json{0.0, 2.0, 0.0}, Json{0.0, 1.0}, Json("-y")}) {
+    old["fusion"]["up"] = bad;
+    writeJsonFileAtomic(dir / "bad.json", old);
+    try {
+      loadFusionResults(dir / "bad.json");
+      ADD_FAILURE() << "accepted up " << bad.dump();
+    } catch (const Error& e) {
+      EXPECT_EQ(e.field(), "up") << e.what();
+    }
+  }
+}
+
 // Results name their cameras, frame-sets and the times these were taken: read against another
 // dataset they fail, naming what does not fit.
 TEST(FusionResultIo, ResultsOfAnotherRecordingAreRefused) {

@@ -63,6 +63,14 @@ TEST(FusionRunFiles, DescriptionNamesMethodDetectorAndOptions) {
   s.options.method = FusionMethod::BestDetections;
   s.detectorOptions = {{"noise_pixels", 4.0}, {"seed", 1}};
   EXPECT_EQ(describeFusionRun(s), "best, simulated noise 4 px seed 1");
+  // Fused on the floor, with the world's up and a minimum of views: what sets the run apart.
+  r.detectorOptions.erase("scales");
+  r.detectorOptions["nms"] = 0.1;
+  r.floorPass = true;
+  r.up = -Eigen::Vector3d::UnitY();
+  r.minViews = 2;
+  EXPECT_EQ(describeFusionRun(r),
+            "mre+flip+robust-joints+floor k=10 up -y min views 2, pbd PARSE_model.mat 426x240 nms 0.1 10 candidates");
 }
 
 }  // namespace

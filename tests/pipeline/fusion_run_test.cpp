@@ -128,6 +128,9 @@ TEST_F(FusionRunTest, TheFloorPassKeepsPeopleWhoStandOnTheFloor) {
   std::vector<int> seen;
   const FusionRun twice = fuseDataset(dataset, o, {}, nullptr, [&](const FrameSetFusionRecord& r) { seen.push_back(r.frameset); });
   ASSERT_TRUE(twice.results.complete);
+  EXPECT_FALSE(once.results.floorPass);
+  EXPECT_TRUE(twice.results.floorPass);
+  EXPECT_EQ(twice.results.up, o.up);
   ASSERT_EQ(twice.results.framesets.size(), once.results.framesets.size());
   EXPECT_EQ(seen.size(), dataset.framesets.size());  // each frame-set once, from the second fusion
   for (std::size_t i = 0; i < once.results.framesets.size(); ++i)
