@@ -2,14 +2,12 @@
 
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <system_error>
 #include <type_traits>
 #include <vector>
 
 #include "util/error.hpp"
 #include "util/file_io.hpp"
-#include "util/limits.hpp"
 
 namespace mvreid {
 namespace {
@@ -168,19 +166,14 @@ std::string hex(std::uint64_t x) {
 }
 
 // An entry's bytes, or nullopt when it cannot be read or is larger than any model's entry. Not
-// readFileBytes: that notes the file as an input of the run (protectInputs), and an input is
-// never rewritten, so a corrupt entry read by the CLI could not be rebuilt.
+// noted as an input of the run (protectInputs): an input is never rewritten, so a corrupt entry
+// read by the CLI could not be rebuilt.
 std::optional<std::string> readEntry(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::string bytes;
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    bytes.append(buffer, static_cast<std::size_t>(in.gcount()));
-    if (bytes.size() > kMaxTextFileBytes) return std::nullopt;
+  try {
+    return readFileBytesNotAnInput(path);
+  } catch (const Error&) {
+    return std::nullopt;
   }
-  if (in.bad()) return std::nullopt;
-  return bytes;
 }
 
 bool enabledByEnvironment() {

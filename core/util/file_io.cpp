@@ -136,7 +136,7 @@ void checkNotAnInput(const fs::path& output, bool folder) {
                   "holds " + input + ", an input of this run: replacing the folder would destroy it (choose another output folder)");
 }
 
-std::string readFileBytes(const fs::path& path, std::size_t limit) {
+std::string readFileBytesNotAnInput(const fs::path& path, std::size_t limit) {
   const std::string name = path.string();
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) {
@@ -169,6 +169,11 @@ std::string readFileBytes(const fs::path& path, std::size_t limit) {
     if (bytes.size() + static_cast<std::size_t>(n) > limit) throw Error(name, "", "", tooLarge);
     bytes.append(buffer, static_cast<std::size_t>(n));
   }
+  return bytes;
+}
+
+std::string readFileBytes(const fs::path& path, std::size_t limit) {
+  std::string bytes = readFileBytesNotAnInput(path, limit);
   noteInput(path);
   return bytes;
 }

@@ -14,6 +14,9 @@ namespace mvreid {
 // Reads a whole file (or a FIFO, such as the shell's <(...)) of at most `limit` bytes. A missing
 // or unreadable file, a folder, or more bytes than the limit is an Error naming the file.
 std::string readFileBytes(const std::filesystem::path& path, std::size_t limit = kMaxTextFileBytes);
+// The same, without noting the file as an input of the run (protectInputs): for a file the run
+// may rewrite after reading it, such as a cache entry it finds corrupt.
+std::string readFileBytesNotAnInput(const std::filesystem::path& path, std::size_t limit = kMaxTextFileBytes);
 
 // The file an output path would replace: the path itself when nothing is there yet, the file a
 // symbolic link points to (the link stays). An Error naming the path for an empty path, a
