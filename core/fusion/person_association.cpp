@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numeric>
 
 #include "geometry/projection.hpp"
@@ -275,6 +276,38 @@ void placeAnklesOnFloor(const Rig& rig, const FloorPlane& floor, const PersonTra
   }
 }
 
+// The person (index into `people`) whose triangulated stable points agree best with the
+// candidate's in this view, within the association's tolerances (at least 3 of the 4 points);
+// -1 when none does.
+int closestAgreeingPerson(const Camera& cam, const Skeleton2D& s, const std::vector<PersonTrack>& people,
+                          const AssociationOptions& o) {
+  const Anchors a = anchorsOf(s);
+  const Box box = jointBox(s);
+  if (box.empty) return -1;
+  double best = 1.0;
+  int owner = -1;
+  for (std::size_t p = 0; p < people.size(); ++p) {
+    double px = 0.0;
+    int count = 0;
+    bool behind = false;
+    for (int i = 0; i < kAnchors; ++i) {
+      if (!a[i] || !people[p].anchors[i]) continue;
+      if (!(depthInCamera(cam, *people[p].anchors[i]) > 0)) behind = true;
+      px += (projectPointUnchecked(cam, *people[p].anchors[i]) - *a[i]).norm();
+      ++count;
+    }
+    if (behind || count < 3) continue;
+    px /= count;
+    const double score =
+        std::max(px / (o.maxErrorFraction * diagonal(cam)), px / (o.maxErrorHeightFraction * (box.y2 - box.y1)));
+    if (score <= best) {
+      best = score;
+      owner = static_cast<int>(p);
+    }
+  }
+  return owner;
+}
+
 }  // namespace
 
 int PersonTrack::viewCount() const {
@@ -443,30 +476,37 @@ std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewC
     return x.nodes.size() != y.nodes.size() ? x.nodes.size() > y.nodes.size()
                                             : x.fit.errorFraction < y.fit.errorFraction;
   };
-  std::vector<bool> taken(nodes.size(), false);
-  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> axes;
-  std::vector<PersonTrack> out;
-  while (!proposals.empty()) {
-    const auto it = std::min_element(proposals.begin(), proposals.end(), better);
-    Proposal p = std::move(*it);
-    proposals.erase(it);
-    const auto axis = torsoAxis(p.fit.X);
-    bool duplicate = false;
-    for (const auto& other : axes)
-      duplicate = duplicate || segmentDistance(axis.first, axis.second, other.first, other.second) < o.minPersonDistance ||
-                  overlapsInEveryView(rig, axis, other, o);
-    if (duplicate) continue;
-    if (static_cast<int>(p.nodes.size()) < confirmBelow && !confirmedByOtherViews(p)) continue;
+  // The proposal's person, as `accept` sees it; its verdict kept, since fusing a proposal to
+  // check it on the floor costs a search.
+  std::map<std::vector<int>, bool> verdicts;
+  auto trackOf = [&](const Proposal& p) {
     PersonTrack t;
     t.hypothesis.assign(n, -1);
     for (int g : p.nodes) t.hypothesis[nodes[g].view] = nodes[g].hypothesis;
     t.errorFraction = p.fit.errorFraction;
     t.anchors = p.fit.X;
-    if (accept && !accept(t)) continue;
-    axes.push_back(axis);
-    for (int g : p.nodes) taken[g] = true;
-    out.push_back(std::move(t));
-    // The others lose the hypotheses just taken.
+    return t;
+  };
+  auto accepted = [&](const Proposal& p) {
+    if (!accept) return true;
+    const auto it = verdicts.find(p.nodes);
+    if (it != verdicts.end()) return it->second;
+    return verdicts[p.nodes] = accept(trackOf(p));
+  };
+  using Axis = std::pair<Eigen::Vector3d, Eigen::Vector3d>;
+  // Whether p may be taken next: not a person taken already, confirmed when seen in few views,
+  // and accepted.
+  auto admissible = [&](const Proposal& p, const std::vector<Axis>& axes) {
+    const auto axis = torsoAxis(p.fit.X);
+    for (const auto& other : axes)
+      if (segmentDistance(axis.first, axis.second, other.first, other.second) < o.minPersonDistance ||
+          overlapsInEveryView(rig, axis, other, o))
+        return false;
+    if (static_cast<int>(p.nodes.size()) < confirmBelow && !confirmedByOtherViews(p)) return false;
+    return accepted(p);
+  };
+  // The others lose the hypotheses just taken.
+  auto without = [&](std::vector<Proposal> proposals, const std::vector<bool>& taken) {
     std::vector<Proposal> rest;
     for (auto& q : proposals) {
       std::vector<int> kept;
@@ -482,8 +522,61 @@ std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewC
       for (const auto& r : rest) known = known || r.nodes == q.nodes;
       if (!known) rest.push_back(std::move(q));
     }
-    proposals.swap(rest);
-  }
+    return rest;
+  };
+  // Greedy: the best admissible proposal, then the best of what is left, until none is left.
+  // With look-ahead, of the admissible proposals with as many views as the best one, the one
+  // after which the plain greedy finds the most people is taken (the best of them on ties): the
+  // best may take hypotheses that two others need, e.g. a partly hidden person's few good views
+  // joined to a wrong view of her neighbour.
+  std::function<std::vector<Proposal>(std::vector<Proposal>, std::vector<bool>, std::vector<Axis>, bool)> greedy =
+      [&](std::vector<Proposal> proposals, std::vector<bool> taken, std::vector<Axis> axes, bool lookAhead) {
+        std::vector<Proposal> chosen;
+        for (;;) {
+          std::stable_sort(proposals.begin(), proposals.end(), better);
+          std::size_t pick = proposals.size();
+          std::size_t most = 0;
+          std::vector<bool> refused(proposals.size(), false);  // never admissible again: dropped
+          for (std::size_t i = 0; i < proposals.size(); ++i) {
+            if (pick < proposals.size() && proposals[i].nodes.size() < proposals[pick].nodes.size()) break;
+            if (!admissible(proposals[i], axes)) {
+              refused[i] = true;
+              continue;
+            }
+            if (!lookAhead) {
+              pick = i;
+              break;
+            }
+            std::vector<bool> t = taken;
+            for (int g : proposals[i].nodes) t[g] = true;
+            std::vector<Proposal> rest;
+            for (std::size_t j = 0; j < proposals.size(); ++j)
+              if (j != i) rest.push_back(proposals[j]);
+            std::vector<Axis> x = axes;
+            x.push_back(torsoAxis(proposals[i].fit.X));
+            const std::size_t people = 1 + greedy(without(std::move(rest), t), t, x, false).size();
+            if (pick == proposals.size() || people > most) {
+              pick = i;
+              most = people;
+            }
+          }
+          if (pick == proposals.size()) break;
+          Proposal p = std::move(proposals[pick]);
+          refused[pick] = true;
+          std::vector<Proposal> left;
+          for (std::size_t i = 0; i < proposals.size(); ++i)
+            if (!refused[i]) left.push_back(std::move(proposals[i]));
+          proposals = std::move(left);
+          axes.push_back(torsoAxis(p.fit.X));
+          for (int g : p.nodes) taken[g] = true;
+          chosen.push_back(std::move(p));
+          proposals = without(std::move(proposals), taken);
+        }
+        return chosen;
+      };
+  const std::vector<Proposal> chosen = greedy(proposals, std::vector<bool>(nodes.size(), false), {}, o.lookAhead);
+  std::vector<PersonTrack> out;
+  for (const Proposal& p : chosen) out.push_back(trackOf(p));
   std::stable_sort(out.begin(), out.end(), [](const PersonTrack& a, const PersonTrack& b) {
     return a.viewCount() != b.viewCount() ? a.viewCount() > b.viewCount() : a.errorFraction < b.errorFraction;
   });
@@ -538,44 +631,20 @@ std::vector<FusedPerson> fuseFrameSet(const Rig& rig, const std::vector<ViewCand
   std::function<bool(const PersonTrack&)> stands;
   if (options.floor && options.rejectImplausible)
     stands = [&](const PersonTrack& t) { return fusePerson(rig, candidates, t, hypothesisMembers(t), options).has_value(); };
-  const auto tracks = associatePeople(rig, candidates, hypotheses, options.association, stands);
+  AssociationOptions association = options.association;
+  association.lookAhead = association.lookAhead && options.floor && options.rejectImplausible;
+  const auto tracks = associatePeople(rig, candidates, hypotheses, association, stands);
   // Per view and person: candidate indices (hypothesis members first, then regathered ones).
   std::vector<std::vector<std::vector<int>>> members;
   for (const auto& t : tracks) members.push_back(hypothesisMembers(t));
   if (options.regather) {
-    const AssociationOptions& o = options.association;
     for (std::size_t v = 0; v < n; ++v) {
-      const Camera& cam = rig.cameras[v];
       std::vector<bool> member(candidates[v].size(), false);
       for (const auto& m : members)
         for (int c : m[v]) member[c] = true;
       for (std::size_t c = 0; c < candidates[v].size(); ++c) {
         if (member[c]) continue;
-        const auto& s = candidates[v][c].skeleton;
-        const Anchors a = anchorsOf(s);
-        const Box box = jointBox(s);
-        if (box.empty) continue;
-        double best = 1.0;
-        int owner = -1;
-        for (std::size_t p = 0; p < tracks.size(); ++p) {
-          double px = 0.0;
-          int count = 0;
-          bool behind = false;
-          for (int i = 0; i < kAnchors; ++i) {
-            if (!a[i] || !tracks[p].anchors[i]) continue;
-            if (!(depthInCamera(cam, *tracks[p].anchors[i]) > 0)) behind = true;
-            px += (projectPointUnchecked(cam, *tracks[p].anchors[i]) - *a[i]).norm();
-            ++count;
-          }
-          if (behind || count < 3) continue;
-          px /= count;
-          const double score = std::max(px / (o.maxErrorFraction * diagonal(cam)),
-                                        px / (o.maxErrorHeightFraction * (box.y2 - box.y1)));
-          if (score <= best) {
-            best = score;
-            owner = static_cast<int>(p);
-          }
-        }
+        const int owner = closestAgreeingPerson(rig.cameras[v], candidates[v][c].skeleton, tracks, options.association);
         if (owner >= 0) members[owner][v].push_back(static_cast<int>(c));
       }
     }

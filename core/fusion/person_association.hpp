@@ -61,6 +61,11 @@ struct AssociationOptions {
   // Views a person must be seen in. 0 = automatic: 3 when the rig has at least 4 cameras (two
   // views agree by chance too often among several people), else 2.
   int minViews = 0;
+  // Association is greedy: most views, then smallest error first. With look-ahead, of the
+  // proposals with as many views as the best one, the one after which the greedy rest finds the
+  // most people is taken (the best on ties). fuseFrameSet looks ahead only with a floor that
+  // refuses implausible people: without one, look-ahead also finds people made of leftovers.
+  bool lookAhead = true;
 };
 
 // The minimum number of views of `options` for a rig of `cameras` cameras.

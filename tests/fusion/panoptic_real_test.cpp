@@ -22,11 +22,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "dataset/dataset.hpp"
+#include "dataset/annotations.hpp"
 #include "dataset/importers.hpp"
 #include "fusion/floor_plane.hpp"
 #include "fusion/person_association.hpp"
 #include "pose/parts_detector.hpp"
 #include "pose/parts_model.hpp"
+#include "reid/identity_labels.hpp"
 #include "support/test_support.hpp"
 
 namespace mvreid {
@@ -262,6 +264,44 @@ TEST(PanopticRealData, PeoplePerFrameSetStandOnALevelFloor) {
   EXPECT_GE(goodOnFloor, good);
   // Nearly two people per frame-set or more (three are in the studio).
   EXPECT_GE(total, static_cast<int>(detections.size()) * 2 - 1);
+
+  // Frame-set 0 detected at 1.5 times the size as well (fuse --scales 1,1.5 --floor-pass): the
+  // person behind the man in grey has candidates in three views, and the best proposal for a
+  // neighbour takes one of them. Looking ahead (the proposal that
+  // leaves the most people), all three are found: each is a different person of the identity
+  // labels (head and neck marked by hand, triangulated on their own), on the floor, 1.4-2.1 m
+  // tall. Greedy alone finds two.
+  const Annotations labels = loadAnnotations(test::sourceDir() / "tests/data/panoptic-identities" / kAnnotationsFileName);
+  std::vector<LocatedPerson> located;
+  for (auto& l : locateAnnotatedPeople(labels, d.rig))
+    if (l.frameset == d.framesets[0].index) located.push_back(l);
+  ASSERT_EQ(located.size(), 3u);
+  DetectOptions larger = detect;
+  larger.scales = {1.5};
+  std::vector<ViewCandidates> multiScale = detections[0];  // scale 1, from above
+  for (std::size_t v = 0; v < d.cameras.size(); ++v) {
+    for (auto& c : detector.detect(loadDatasetImage(d, d.framesets[0], d.cameras[v]), larger)) multiScale[v].push_back(c);
+    // Merged best first, as the detector merges its sizes.
+    std::stable_sort(multiScale[v].begin(), multiScale[v].end(),
+                     [](const PoseCandidate& a, const PoseCandidate& b) { return a.score > b.score; });
+  }
+  FrameSetFusionOptions greedyOnFloor = onFloor;
+  greedyOnFloor.association.lookAhead = false;
+  EXPECT_EQ(fuseFrameSet(d.rig, multiScale, greedyOnFloor).size(), 2u);
+  const auto three = fuseFrameSet(d.rig, multiScale, onFloor);
+  std::vector<Skeleton3D> threeSkeletons;
+  for (const auto& p : three) threeSkeletons.push_back(p.pose.skeleton);
+  const auto names = matchLabels(threeSkeletons, located);
+  std::printf("frame-set 0 at sizes 1 and 1.5 on the floor:");
+  for (std::size_t i = 0; i < three.size(); ++i)
+    std::printf(" %s (%.2f m)", names[i].empty() ? "?" : names[i].c_str(), statureAbove(*level, threeSkeletons[i]));
+  std::printf("\n");
+  ASSERT_EQ(three.size(), 3u);
+  for (std::size_t i = 0; i < three.size(); ++i) {
+    EXPECT_FALSE(names[i].empty()) << "person " << i << " is none of the labelled people";
+    EXPECT_GE(statureAbove(*level, threeSkeletons[i]), 1.4);
+    EXPECT_LE(statureAbove(*level, threeSkeletons[i]), 2.1);
+  }
 }
 
 }  // namespace
