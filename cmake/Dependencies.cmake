@@ -18,6 +18,15 @@ find_package(ZLIB REQUIRED)  # checking .mat structure before matio allocates fo
 find_package(JPEG REQUIRED)
 find_package(PNG REQUIRED)
 
+# MPI is optional: with it `mpirun -np N mvreid fuse|detect` shares the work among the ranks
+# (app/cli/mpi_work_sharing); without it mvreid is one process, as under mpirun it would be N.
+find_package(MPI COMPONENTS C QUIET)
+option(MVREID_MPI "Share fuse and detect among the ranks of an MPI job (Debian: libopenmpi-dev, openmpi-bin)"
+       ${MPI_C_FOUND})
+if(MVREID_MPI AND NOT MPI_C_FOUND)
+  message(FATAL_ERROR "MVREID_MPI is on but no MPI was found (Debian: libopenmpi-dev openmpi-bin)")
+endif()
+
 if(MVREID_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

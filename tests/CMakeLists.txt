@@ -30,6 +30,11 @@ foreach(module ${MVREID_TEST_MODULES})
                        ENVIRONMENT_MODIFICATION "XDG_CACHE_HOME=set:${CMAKE_BINARY_DIR}/test-cache")
 endforeach()
 
+# The MPI tests of the CLI (tests/app/mpi_cli_test.cpp) exist only in a build with MPI.
+if(MVREID_MPI)
+  set_source_files_properties(app/mpi_cli_test.cpp PROPERTIES COMPILE_DEFINITIONS MVREID_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
+
 if(MVREID_BUILD_GUI)
   # Qt Test's own 300 s limit per function fails the studio's kill test (a hundred start-ups)
   # on a loaded machine; ctest's --timeout stays the bound.

@@ -1,6 +1,8 @@
 // mvreid detect: run the parts-based pose detector on images.
 
 #include <chrono>
+#include <cstdint>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -10,11 +12,13 @@
 #include <opencv2/core.hpp>
 
 #include "cli/command.hpp"
+#include "cli/mpi_work_sharing.hpp"
 #include "pose/parts_detector.hpp"
 #include "pose/parts_model_cache.hpp"
 #include "skeleton/skeleton.hpp"
 #include "util/error.hpp"
 #include "util/image_file.hpp"
+#include "util/json_file.hpp"
 
 namespace mvreid::cli {
 namespace {
@@ -57,8 +61,11 @@ void runDetect(const DetectCliOptions& o) {
   checkDetectOptions(opt);
   const PartsDetector detector(loadPartsModel(o.model));
 
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& path : o.images) {
+  // One image's output as bytes, so that the images can be shared among the ranks of an MPI
+  // job and written in order by rank 0: csv, the rows' length (8 bytes), the rows and the
+  // timing line; json, the image's JSON.
+  const auto detectImage = [&](std::size_t i) -> std::string {
+    const std::string& path = o.images[i];
     // Checked reading: a truncated or corrupt image fails with the reason instead of being
     // decoded into something the detector would silently run on (grey and 16-bit are converted).
     const cv::Mat image = readColourImage(path);
@@ -73,7 +80,8 @@ void runDetect(const DetectCliOptions& o) {
       dets = detector.detectParts(image, opt, &t);
     }
     if (o.format == "csv") {
-      if (o.images.size() > 1) std::cout << "# image: " << path << "\n";
+      std::string rows;
+      if (o.images.size() > 1) rows += "# image: " + path + "\n";
       for (const auto& d : dets) {
         std::string line;
         char buf[64];
@@ -83,12 +91,17 @@ void runDetect(const DetectCliOptions& o) {
         }
         std::snprintf(buf, sizeof buf, "%d,%.6f", d.component, d.score);
         line += buf;
-        std::cout << line << "\n";
+        rows += line + "\n";
       }
+      std::string timing;
       if (o.timing) {
-        std::fprintf(stderr, "%s: pyramid %.1f ms, filters %.1f ms, messages %.1f ms, backtrack %.1f ms, total %.1f ms\n",
-                     path.c_str(), t.pyramid, t.filters, t.messages, t.backtrack, t.total);
+        char buf[256];
+        std::snprintf(buf, sizeof buf, ": pyramid %.1f ms, filters %.1f ms, messages %.1f ms, backtrack %.1f ms, total %.1f ms\n",
+                      t.pyramid, t.filters, t.messages, t.backtrack, t.total);
+        timing = path + buf;
       }
+      const std::uint64_t length = rows.size();
+      return std::string(reinterpret_cast<const char*>(&length), sizeof length) + rows + timing;
     } else {
       nlohmann::json img = {{"image", path}, {"width", image.cols}, {"height", image.rows}};
       nlohmann::json cands = nlohmann::json::array();
@@ -109,9 +122,33 @@ void runDetect(const DetectCliOptions& o) {
       }
       img["candidates"] = cands;
       if (o.timing) img["timing_ms"] = timingJson(t);
-      out.push_back(img);
+      return dumpJson(img, -1);
     }
-  }
+  };
+
+  // Written in image order as soon as every image before has arrived.
+  nlohmann::json out = nlohmann::json::array();
+  std::vector<std::optional<std::string>> arrived(o.images.size());
+  std::size_t inOrder = 0;
+  const auto imageArrived = [&](std::size_t i, std::string&& bytes) {
+    arrived[i] = std::move(bytes);
+    for (; inOrder < arrived.size() && arrived[inOrder]; ++inOrder) {
+      const std::string r = std::move(*arrived[inOrder]);
+      arrived[inOrder] = std::string();
+      if (o.format == "json") {
+        out.push_back(nlohmann::json::parse(r));
+        continue;
+      }
+      std::uint64_t length = 0;
+      std::memcpy(&length, r.data(), sizeof length);
+      std::cout << r.substr(sizeof length, length);
+      std::cerr << r.substr(sizeof length + length) << std::flush;
+    }
+  };
+  WorkSharing& sharing = workSharing();
+  const auto imageName = [&](std::size_t i) { return "image " + o.images[i]; };
+  if (!sharing.share(o.images.size(), detectImage, imageArrived, imageName, interruptFlag())) throw Cancelled();
+  if (sharing.rank() != 0) return;
   if (o.format == "json") emitJson(out, "");
 }
 

@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "cli/command.hpp"
+#include "cli/mpi_work_sharing.hpp"
 #include "dataset/dataset.hpp"
 #include "fusion/fusion_summary.hpp"
 #include "fusion/fusion_result_io.hpp"
@@ -171,17 +172,19 @@ void runFuse(const FuseOptions& o) {
     run.framesets = parseIndexList(o.framesets, "--framesets", &available, "frame-set");
   }
 
+  WorkSharing& sharing = workSharing();
   Progress progress;
   progress.cancel = interruptFlag();
-  if (!o.quiet) progress.report = drawProgress;
+  if (!o.quiet && sharing.rank() == 0) progress.report = drawProgress;
   const auto start = std::chrono::steady_clock::now();
   const FusionRun done = [&] {
     try {
-      return fuseDataset(dataset, run, progress);
+      return fuseDataset(dataset, run, sharing, progress);
     } catch (const Error& e) {
       throw withTrackingFlag(e);
     }
   }();
+  if (sharing.rank() != 0) return;  // rank 0 gathers, writes and reports
   if (done.cancelled) {
     if (!o.quiet) std::cerr << "\n";
     std::cerr << "mvreid: interrupted after " << done.results.framesets.size() << " of " << done.selected
@@ -189,7 +192,7 @@ void runFuse(const FuseOptions& o) {
     throw Cancelled();
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  emitJson({{"output", o.output},
+  nlohmann::json summary = {{"output", o.output},
             {"detector", done.results.detector},
             {"method", o.method},
             {"framesets", done.results.framesets.size()},
@@ -197,8 +200,9 @@ void runFuse(const FuseOptions& o) {
             {"search", searchSummary(done.results)},
             {"floor", floorSummaryToJson(summarizeFusionResults(done.results))},
             {"tracking", trackingSummary(done.results)},
-            {"seconds", seconds}},
-           "-");
+            {"seconds", seconds}};
+  if (sharing.ranks() > 1) summary["ranks"] = sharing.ranks();
+  emitJson(summary, "-");
 }
 
 void setupFuse(CLI::App& app) {

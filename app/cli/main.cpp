@@ -18,6 +18,7 @@
 #include <opencv2/core/utility.hpp>
 
 #include "cli/command.hpp"
+#include "cli/mpi_work_sharing.hpp"
 #include "util/error.hpp"
 #include "util/json_file.hpp"
 
@@ -50,6 +51,7 @@ void releaseOutput() {
   std::cout.flush();
   const std::string text = heldOutput().str();
   heldOutput().str("");
+  if (workSharing().rank() != 0) return;  // the job's output is rank 0's
   std::size_t written = 0;
   if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
     throw Error("", "", "standard output", std::string("cannot write: ") + std::strerror(errno));
@@ -76,7 +78,8 @@ std::string oneLine(std::string text) {
 
 int fail(const std::string& message, int code = 1) {
   heldOutput().str("");  // a failed run prints nothing on stdout
-  std::cerr << "mvreid: " << oneLine(message) << "\n";
+  const int rank = workSharing().rank();
+  std::cerr << "mvreid: " << (rank ? "rank " + std::to_string(rank) + ": " : std::string()) << oneLine(message) << "\n";
   return code;
 }
 
@@ -191,7 +194,9 @@ CLI::Validator wholeNumberIn(long long minimum, long long maximum) {
 
 }  // namespace mvreid::cli
 
-int main(int argc, char** argv) {
+namespace {
+
+int runCommandLine(int argc, char** argv) {
   using namespace mvreid;
   CLI::App app{"mvreid: people re-identification in calibrated multi-camera networks"};
   app.set_version_flag("--version", std::string("mvreid ") + MVREID_VERSION);
@@ -218,6 +223,8 @@ int main(int argc, char** argv) {
     cli::releaseOutput();
     return code;
   } catch (const CLI::ParseError& e) {
+    // Every rank of a job parses the same command line: rank 0 says what is wrong with it.
+    if (cli::workSharing().rank() != 0) return e.get_exit_code() > 0 && e.get_exit_code() < 128 ? e.get_exit_code() : 2;
     return cli::fail(e.what(), e.get_exit_code() > 0 && e.get_exit_code() < 128 ? e.get_exit_code() : 2);
   } catch (const Cancelled&) {
     const int signal = cli::gSignal ? static_cast<int>(cli::gSignal) : SIGINT;
@@ -238,4 +245,11 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     return cli::fail(e.what());
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  mvreid::cli::startWorkSharing(argc, argv);
+  return mvreid::cli::endWorkSharing(runCommandLine(argc, argv));
 }

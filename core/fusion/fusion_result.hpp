@@ -60,6 +60,8 @@ struct FusionResults {
   bool floorPass = false;
   std::optional<Eigen::Vector3d> up;
   int minViews = 0;
+  // The processes that shared the run (the ranks of an MPI job; 1 for a process of its own).
+  int ranks = 1;
   std::vector<std::string> cameras;     // view order of every per-view array
   bool complete = false;                // false while (or if interrupted while) running
   std::vector<FrameSetFusionRecord> framesets;

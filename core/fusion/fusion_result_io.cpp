@@ -243,6 +243,7 @@ Json fusionResultsToJson(const FusionResults& results) {
   if (results.floorPass) out["fusion"]["floor_pass"] = true;
   if (results.up) out["fusion"]["up"] = {results.up->x(), results.up->y(), results.up->z()};
   if (results.minViews > 0) out["fusion"]["min_views"] = results.minViews;
+  if (results.ranks > 1) out["ranks"] = results.ranks;
   if (!results.tracking.is_null()) {
     Json tracking = results.tracking;
     Json tracks = Json::array();
@@ -273,6 +274,8 @@ FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
     out.detectorOptions = Json::object();
   }
   out.complete = r.boolean(json, "complete", false);
+  out.ranks = r.integer(json, "ranks", 1);
+  if (out.ranks < 1) r.fail("ranks", "expected 1 or more processes");
   const Json& fusion = r.require(json, "fusion");
   const JsonReader fr(file, "fusion");
   try {

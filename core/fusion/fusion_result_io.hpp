@@ -16,6 +16,7 @@
 //  "excluded": ["left_ankle", ...] observations robust joints left out of triangulation}},
 //  with tracking: "track": id, "interpolated": [joints filled from the track], "filled": true for
 //  a person filled into a gap}]}],
+//  "ranks": N when N processes (the ranks of an MPI job) shared the run,
 //  and once complete "floor": {"normal": [x, y, z], "offset_m": d, "ankles": n} (see floor_plane)
 //  and, with tracking, "tracking": {options..., "tracks": [{"track", "first_frameset",
 //  "last_frameset", "framesets", "filled", "bone_length_m": {"right_shoulder-right_elbow": m, ...},

@@ -1,6 +1,8 @@
 #include "pipeline/fusion_run.hpp"
 
 #include <cmath>
+#include <cstring>
+#include <map>
 
 #include "fusion/floor_plane.hpp"
 #include "fusion/fusion_result_io.hpp"
@@ -81,24 +83,25 @@ std::size_t FusionRun::people() const {
   return n;
 }
 
-FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, const Progress& progress,
-                      const Annotations* truth, const std::function<void(const FrameSetFusionRecord&)>& onFrameSet) {
+namespace {
+
+// The checks of a run on its dataset, before anything is detected; the selected frame-sets.
+std::vector<const FrameSet*> checkedFrameSets(const Dataset& dataset, const FusionRunOptions& options) {
   checkFusionRunOptions(options);
   if (options.fusion.association.minViews > static_cast<int>(dataset.cameras.size()))
     throw Error(dataset.folder.string(), "", "--min-views",
                 "expected at most " + std::to_string(dataset.cameras.size()) + " views (the dataset's cameras) but got " +
                     std::to_string(options.fusion.association.minViews));
-  FusionRun run;
-  const std::vector<const FrameSet*> selected = selectFrameSets(dataset, options.framesets);
-  run.selected = selected.size();
-  {
-    std::vector<double> times;
-    for (const FrameSet* f : selected) times.push_back(f->timestamp);
-    checkTrackingRate(options.tracking, 1.0 / medianFramePeriod(std::move(times)));  // before a long run, not after
-  }
+  std::vector<const FrameSet*> selected = selectFrameSets(dataset, options.framesets);
+  std::vector<double> times;
+  for (const FrameSet* f : selected) times.push_back(f->timestamp);
+  checkTrackingRate(options.tracking, 1.0 / medianFramePeriod(std::move(times)));  // before a long run, not after
+  return selected;
+}
 
-  const FrameSetDetector detector(dataset, options.detectorSpec(), truth);
-  FusionResults& results = run.results;
+// The results of a run before its first frame-set.
+FusionResults emptyResults(const Dataset& dataset, const FusionRunOptions& options, const FrameSetDetector& detector) {
+  FusionResults results;
   results.detector = detector.name();
   results.detectorOptions = detector.options();
   results.dataset = dataset.name.empty() ? dataset.folder.filename().string() : dataset.name;
@@ -109,12 +112,65 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, c
   results.minViews = options.fusion.association.minViews;
   results.cameras = dataset.cameras;
   results.complete = false;
-  const bool save = !options.output.empty();
-  if (save) saveFusionResults(results, options.output);  // a valid (empty) file from the start
+  return results;
+}
 
+// The fusion options of the frame-sets of a run (cancel, the grouping of imported detections).
+FrameSetFusionOptions frameSetFusionOptions(const FusionRunOptions& options, const Progress& progress) {
   FrameSetFusionOptions fusion = options.fusion;
   fusion.fusion.cancel = progress.cancel;  // large MRE searches take seconds per person
   if (options.detector == FusionDetector::Imported) fusion.grouping = separateDetectionsGrouping();
+  return fusion;
+}
+
+// A frame-set's record between ranks: in the results file's own format (doubles written so
+// that they read back the same), inside a results document of the run.
+std::string recordBytes(const FusionResults& header, FrameSetFusionRecord record) {
+  FusionResults one = header;
+  one.framesets.push_back(std::move(record));
+  return dumpJson(fusionResultsToJson(one), -1);
+}
+
+FrameSetFusionRecord recordFromBytes(const std::string& bytes) {
+  FusionResults one = fusionResultsFromJson(Json::parse(bytes), "a frame-set from another rank");
+  if (one.framesets.size() != 1) throw Error("", "a frame-set from another rank", "framesets", "expected one");
+  return std::move(one.framesets.front());
+}
+
+std::string floorBytes(const std::optional<FloorPlane>& floor) {
+  if (!floor) return {};
+  const double values[5] = {floor->normal.x(), floor->normal.y(), floor->normal.z(), floor->offset,
+                            static_cast<double>(floor->support)};
+  return std::string(reinterpret_cast<const char*>(values), sizeof values);
+}
+
+std::optional<FloorPlane> floorFromBytes(const std::string& bytes) {
+  if (bytes.empty()) return std::nullopt;
+  double values[5];
+  if (bytes.size() != sizeof values) throw Error("", "the floor from rank 0", "", "expected 5 numbers");
+  std::memcpy(values, bytes.data(), sizeof values);
+  FloorPlane floor;
+  floor.normal = Eigen::Vector3d(values[0], values[1], values[2]);
+  floor.offset = values[3];
+  floor.support = static_cast<int>(values[4]);
+  return floor;
+}
+
+}  // namespace
+
+FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, const Progress& progress,
+                      const Annotations* truth, const std::function<void(const FrameSetFusionRecord&)>& onFrameSet) {
+  FusionRun run;
+  const std::vector<const FrameSet*> selected = checkedFrameSets(dataset, options);
+  run.selected = selected.size();
+
+  const FrameSetDetector detector(dataset, options.detectorSpec(), truth);
+  FusionResults& results = run.results;
+  results = emptyResults(dataset, options, detector);
+  const bool save = !options.output.empty();
+  if (save) saveFusionResults(results, options.output);  // a valid (empty) file from the start
+
+  FrameSetFusionOptions fusion = frameSetFusionOptions(options, progress);
   const bool floorPass = options.floorPass && !fusion.floor;
   FloorOptions floorOptions;
   floorOptions.level = options.up.has_value();
@@ -157,6 +213,85 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, c
     }
   }
   progress(selected.size(), selected.size(), "done");
+  trackPeople(results, dataset.rig, options.tracking);
+  results.complete = true;
+  results.floor = estimateFloorPlane(results.skeletons(), options.up, floorOptions);
+  if (save) saveFusionResults(results, options.output);
+  return run;
+}
+
+FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, WorkSharing& sharing,
+                      const Progress& progress, const Annotations* truth) {
+  if (sharing.ranks() <= 1) return fuseDataset(dataset, options, progress, truth);
+  FusionRun run;
+  const std::vector<const FrameSet*> selected = checkedFrameSets(dataset, options);
+  const std::size_t n = selected.size();
+  run.selected = n;
+  const FrameSetDetector detector(dataset, options.detectorSpec(), truth);
+  FusionResults& results = run.results;
+  results = emptyResults(dataset, options, detector);
+  results.ranks = sharing.ranks();
+  const FusionResults header = results;
+  const bool root = sharing.rank() == 0;
+  const bool save = root && !options.output.empty();
+  if (save) saveFusionResults(results, options.output);
+
+  Progress cancelOnly;  // the work's: progress is drawn by rank 0 as results arrive
+  cancelOnly.cancel = progress.cancel;
+  FrameSetFusionOptions fusion = frameSetFusionOptions(options, progress);
+  const bool floorPass = options.floorPass && !fusion.floor;
+  FloorOptions floorOptions;
+  floorOptions.level = options.up.has_value();
+  const auto name = [&](std::size_t i) { return "frame-set " + std::to_string(selected[i]->index); };
+
+  // First (or only) fusion: frame-sets handed out as ranks ask; rank 0 keeps them in order and
+  // rewrites the file whenever the frame-sets finished from the first on grow, so the file
+  // always holds what a single process would have written by then.
+  std::map<std::size_t, FrameSetDetections> kept;  // this rank's frame-sets, for the floor pass
+  std::vector<std::optional<FrameSetFusionRecord>> arrived(n);
+  std::size_t inOrder = 0, count = 0;
+  const auto firstFusion = [&](std::size_t i) {
+    FrameSetDetections detections = detectFrameSet(dataset, *selected[i], detector, cancelOnly);
+    cancelOnly.throwIfCancelled();
+    std::string bytes = recordBytes(header, fuseDetectedFrameSet(dataset, *selected[i], detections, fusion));
+    if (floorPass) kept[i] = std::move(detections);
+    return bytes;
+  };
+  const auto firstArrived = [&](std::size_t i, std::string&& bytes) {
+    arrived[i] = recordFromBytes(bytes);
+    if (++count < n) progress(count, n, name(i));
+    const std::size_t before = inOrder;
+    for (; inOrder < n && arrived[inOrder]; ++inOrder) results.framesets.push_back(std::move(*arrived[inOrder]));
+    if (save && inOrder > before) saveFusionResults(results, options.output);
+  };
+  if (root) progress(0, n, n ? name(0) : std::string());
+  const std::optional<std::vector<int>> owners = sharing.share(n, firstFusion, firstArrived, name, progress.cancel);
+  if (!owners) {
+    run.cancelled = true;
+    return run;
+  }
+  if (floorPass) {
+    // The floor from every frame-set's people where they are gathered; each frame-set fused
+    // again by the rank that holds its detections.
+    std::string floor;
+    if (root) floor = floorBytes(estimateFloorPlane(results.skeletons(), options.up, floorOptions));
+    fusion.floor = floorFromBytes(sharing.broadcast(floor));
+    const auto secondFusion = [&](std::size_t i) {
+      const auto it = kept.find(i);
+      if (it == kept.end()) throw Error("", name(i), "", "its detections are not on this rank");
+      return recordBytes(header, fuseDetectedFrameSet(dataset, *selected[i], it->second, fusion));
+    };
+    const auto secondArrived = [&](std::size_t i, std::string&& bytes) {
+      results.framesets[i] = recordFromBytes(bytes);
+      if (save) saveFusionResults(results, options.output);
+    };
+    if (!sharing.share(n, secondFusion, secondArrived, name, progress.cancel, *owners)) {
+      run.cancelled = true;
+      return run;
+    }
+  }
+  if (!root) return run;
+  progress(n, n, "done");
   trackPeople(results, dataset.rig, options.tracking);
   results.complete = true;
   results.floor = estimateFloorPlane(results.skeletons(), options.up, floorOptions);

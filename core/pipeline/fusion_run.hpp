@@ -19,6 +19,7 @@
 #include "fusion/fusion_result.hpp"
 #include "fusion/person_association.hpp"
 #include "pipeline/frameset_detection.hpp"
+#include "pipeline/work_sharing.hpp"
 #include "tracking/tracking_options.hpp"
 #include "util/progress.hpp"
 
@@ -77,5 +78,14 @@ FrameSetFusionRecord fuseDetectedFrameSet(const Dataset& dataset, const FrameSet
 FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, const Progress& progress = {},
                       const Annotations* truth = nullptr,
                       const std::function<void(const FrameSetFusionRecord&)>& onFrameSet = {});
+
+// The same run shared among the ranks of `sharing` (with one rank, the run above): each
+// frame-set detected and fused by the rank it is handed to, the floor pass's second fusion by
+// the rank that holds its detections; the floor, tracking and the results file on rank 0, which
+// gathers the frame-sets in order and writes the file a single process writes (plus "ranks").
+// The other ranks return a run without results. A rank's failure is an Error on rank 0 naming
+// the rank and the frame-set.
+FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, WorkSharing& sharing,
+                      const Progress& progress, const Annotations* truth = nullptr);
 
 }  // namespace mvreid

@@ -77,10 +77,12 @@ std::string errorText(const std::function<void()>& f) {
   return "(no error)";
 }
 
-CommandResult runCli(const std::vector<std::string>& args) {
+CommandResult runCli(const std::vector<std::string>& args) { return runProgram(cliPath(), args); }
+
+CommandResult runProgram(const std::filesystem::path& program, const std::vector<std::string>& args) {
   TempDir tmp;
   const fs::path outPath = tmp / "stdout", errPath = tmp / "stderr";
-  const std::string exe = cliPath().string();
+  const std::string exe = program.string();
   pid_t pid = ::fork();
   if (pid == 0) {
     int out = ::open(outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);

@@ -46,6 +46,8 @@ std::string errorText(const std::function<void()>& f);
 
 // Runs the mvreid CLI with arguments (no shell), capturing stdout and stderr.
 CommandResult runCli(const std::vector<std::string>& args);
+// Runs another program (an absolute path) the same way, e.g. mpirun.
+CommandResult runProgram(const std::filesystem::path& program, const std::vector<std::string>& args);
 std::filesystem::path cliPath();
 std::filesystem::path sourceDir();
 
