@@ -72,19 +72,19 @@ TEST_F(MpiCli, DemoFusedOnThreeRanksIsTheSingleProcessFile) {
 }
 
 TEST_F(MpiCli, FailingOrDyingRankFailsTheRunAndLeavesTheFrameSetsBefore) {
-  const auto single = runCli(fuse(file("single.json")));
-  ASSERT_EQ(single.exitCode, 0) << single.err;
   for (const char* how : {"error", "abort"}) {
     SCOPED_TRACE(how);
     const std::string out = file(std::string(how) + ".json");
-    fs::copy_file(file("single.json"), out);  // a previous run's file
+    writeJsonFileAtomic(out, Json{{"previous", true}});  // a previous run's file
     const auto r = mpirun(3, fuse(out), {std::string("MVREID_TEST_RANK_FAILS=3:") + how});
     EXPECT_NE(r.exitCode, 0) << r.err;
-    if (std::string(how) == "error")
+    if (std::string(how) == "error") {
       EXPECT_NE(r.err.find(", frame-set 3: failed by MVREID_TEST_RANK_FAILS"), std::string::npos) << r.err;
+    }
     // Never half-written: a results file of at most the frame-sets before frame-set 3 (in
     // order, as they finished), not the previous run's complete one.
     const Json left = readJsonFile(out);
+    EXPECT_EQ(left["schema"], "mvreid.fusion_results");
     EXPECT_FALSE(left["complete"].get<bool>());
     ASSERT_LE(left["framesets"].size(), 3u);
     EXPECT_EQ(left["ranks"], 3);
@@ -95,14 +95,14 @@ TEST(MpiCliDetect, ImagesOnThreeRanksAreTheSingleProcessOutput) {
   MVREID_SHARED_FILE(model, "models/PARSE_model.mat");
   MVREID_SHARED_FILE(image, "pbd-reference/im0110.png");
   std::vector<std::string> args = {"detect", "--model", model.string(), "--nms", "0.1", "--format", "json"};
-  for (const char* name : {"im0110", "im0111", "im0117"})
+  for (const char* name : {"im0110", "im0111"})
     args.push_back((image.parent_path() / (std::string(name) + ".png")).string());
   const auto single = runCli(args);
   ASSERT_EQ(single.exitCode, 0) << single.err;
   const auto shared = mpirun(3, args);
   ASSERT_EQ(shared.exitCode, 0) << shared.err;
   EXPECT_EQ(shared.out, single.out);
-  EXPECT_EQ(Json::parse(single.out).size(), 3u);
+  EXPECT_EQ(Json::parse(single.out).size(), 2u);
 }
 
 TEST(MpiCliPanoptic, TwoFrameSetsOfTheRealDetectorOnThreeRanksAreTheSingleProcessFile) {

@@ -8,15 +8,26 @@
 // and gap_pct (the fast answer's distance to its proven lower bound, in % of its error). The
 // agreement rows (BM_MreFastAgreement) run both searches on many instances per cell where the
 // exact search can run and count those where the fast search finds the exact search's tuple.
+//
+// FuseThroughput: end-to-end `mvreid fuse` (simulated detector, MRE k = 10, --search auto) on the
+// 8-camera demo (`mvreid demo --cameras 8 --people 6`, 8 frame-sets) as whole processes, on one
+// process and on 2 and 3 ranks of `mpirun --oversubscribe` (rank 0 only hands out frame-sets, so
+// 3 ranks are 2 workers). Counter framesets_per_s, on the wall clock.
 
 #include <algorithm>
 #include <cmath>
+#include <chrono>
 #include <random>
+#include <string>
 
 #include <benchmark/benchmark.h>
 
+#include <sys/resource.h>
+
 #include "../fusion/synthetic_rig.hpp"
 #include "fusion/mre_search.hpp"
+#include "support/test_support.hpp"
+#include "util/json_file.hpp"
 
 namespace {
 
@@ -128,4 +139,66 @@ BENCHMARK(BM_MrePruned2Threads)->Name("BM_MrePruned2ThreadsTarget")->Apply(targe
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_MreFast2Threads)->Apply(fastArgs)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_MreFastAgreement)->Apply(agreementArgs)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+namespace {
+
+constexpr int kThroughputFrameSets = 8;
+
+double childrenCpuSeconds() {
+  rusage u{};
+  ::getrusage(RUSAGE_CHILDREN, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+const std::string& rig8() {
+  static test::TempDir dir;
+  static const std::string demo = [] {
+    const std::string path = (dir / "rig8").string();
+    test::runCli({"demo", "--output", path, "--cameras", "8", "--people", "6", "--framesets",
+                  std::to_string(kThroughputFrameSets), "--quiet"});
+    return path;
+  }();
+  return demo;
+}
+
+void fuseThroughput(benchmark::State& state) {
+  const int ranks = static_cast<int>(state.range(0));
+  static test::TempDir out;
+  std::vector<std::string> fuse = {"fuse", "--dataset", rig8(), "--quiet", "--output", (out / "fused.json").string()};
+  double cpu = 0.0;
+  for (auto _ : state) {
+    const double before = childrenCpuSeconds();
+    test::CommandResult r;
+    if (ranks == 1) {
+      r = test::runCli(fuse);
+    } else {
+      std::vector<std::string> args = {"mpirun", "--oversubscribe", "--allow-run-as-root", "-np", std::to_string(ranks),
+                                       test::cliPath().string()};
+      args.insert(args.end(), fuse.begin(), fuse.end());
+      r = test::runProgram("/usr/bin/env", args);
+    }
+    cpu += childrenCpuSeconds() - before;
+    if (r.exitCode != 0) {
+      state.SkipWithError(r.err.c_str());
+      return;
+    }
+    const Json summary = Json::parse(r.out);
+    if (summary.value("ranks", 1) != ranks) {
+      state.SkipWithError("mvreid was not shared among the ranks (built without MVREID_MPI?)");
+      return;
+    }
+  }
+  state.counters["framesets_per_s"] =
+      benchmark::Counter(static_cast<double>(kThroughputFrameSets) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+  // The CPU of every rank (mpirun waits for them): on a shared machine the wall clock also counts
+  // waiting for a core.
+  state.counters["process_cpu_s"] = cpu / static_cast<double>(state.iterations());
+}
+
+}  // namespace
+
+BENCHMARK(fuseThroughput)->Name("FuseThroughput/rig8")->ArgName("ranks")->Arg(1)->Arg(2)->Arg(3)
+    ->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
 BENCHMARK_MAIN();
