@@ -4,6 +4,7 @@
 
 #ifdef MVREID_MPIEXEC
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -23,6 +24,13 @@ using test::runCli;
 // (CI) Open MPI needs --allow-run-as-root, which changes nothing for other users.
 test::CommandResult mpirun(int ranks, const std::vector<std::string>& args, const std::vector<std::string>& env = {}) {
   std::vector<std::string> a = {"--oversubscribe", "--allow-run-as-root", "-np", std::to_string(ranks)};
+  // Under ASan, LeakSanitizer would report Open MPI's own allocations, made in plugins whose
+  // stacks its fast unwinder cannot follow (the slow one doubles the time); the fuse and detect
+  // code is leak-checked in this file's single-process runs.
+  if (const char* asan = std::getenv("ASAN_OPTIONS")) {
+    a.push_back("-x");
+    a.push_back(std::string("ASAN_OPTIONS=") + asan + ":detect_leaks=0");
+  }
   for (const std::string& e : env) {
     a.push_back("-x");
     a.push_back(e);
