@@ -113,7 +113,7 @@ TEST(MpiCliDetect, ImagesOnThreeRanksAreTheSingleProcessOutput) {
   EXPECT_EQ(Json::parse(single.out).size(), 2u);
 }
 
-TEST(MpiCliPanoptic, TwoFrameSetsOfTheRealDetectorOnThreeRanksAreTheSingleProcessFile) {
+TEST(MpiCliPanoptic, FrameSetsOfTheRealDetectorOnThreeRanksAreTheSingleProcessFile) {
   MVREID_SHARED_FILE(calib, "data/panoptic-demo/camera_parameters.json");
   MVREID_SHARED_FILE(model, "models/PARSE_model.mat");
   test::TempDir tmp;
@@ -121,10 +121,12 @@ TEST(MpiCliPanoptic, TwoFrameSetsOfTheRealDetectorOnThreeRanksAreTheSingleProces
   auto r = runCli({"import", "panoptic", calib.parent_path().string(), "--cameras", "00_03,00_06,00_12,00_13,00_23",
                    "--output", pan});
   ASSERT_EQ(r.exitCode, 0) << r.err;
+  // Two frame-sets, one per worker; one under the sanitizers, where the detector is 20-30 times slower.
+  const std::string framesets = test::leanRealDataTests() ? "0" : "0-1";
   const auto fuse = [&](const std::string& output) {
     return std::vector<std::string>{"fuse", "--dataset", pan, "--method", "mre", "--detector", "pbd", "--model",
                                     model.string(), "--target-width", "426", "--target-height", "240", "--nms", "0.1",
-                                    "--candidates", "10", "--flip", "--robust-joints", "--framesets", "0-1",
+                                    "--candidates", "10", "--flip", "--robust-joints", "--framesets", framesets,
                                     "--quiet", "--output", output};
   };
   r = runCli(fuse((tmp / "single.json").string()));
@@ -136,7 +138,7 @@ TEST(MpiCliPanoptic, TwoFrameSetsOfTheRealDetectorOnThreeRanksAreTheSingleProces
   mpi.erase("ranks");
   const Json single = readJsonFile(tmp / "single.json");
   EXPECT_EQ(mpi, single);
-  EXPECT_EQ(single["framesets"].size(), 2u);
+  EXPECT_EQ(single["framesets"].size(), test::leanRealDataTests() ? 1u : 2u);
 }
 
 }  // namespace
