@@ -25,6 +25,8 @@ set(MVREID_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
 include(GNUInstallDirs)
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)
+include(cmake/PrecompiledHeaders.cmake)
+include(cmake/FastLinker.cmake)
 
 if(MVREID_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

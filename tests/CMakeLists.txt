@@ -4,6 +4,7 @@
 
 add_library(mvreid_test_support STATIC support/test_support.cpp support/pbd_reference.cpp)
 target_include_directories(mvreid_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+mvreid_use_pch(mvreid_test_support tests)
 target_link_libraries(mvreid_test_support PUBLIC mvreid_util mvreid_pose GTest::gtest opencv_core opencv_imgcodecs)
 target_compile_definitions(mvreid_test_support PUBLIC
   MVREID_DEFAULT_SHARED="${MVREID_SHARED_DIR}"
@@ -19,6 +20,7 @@ foreach(module ${MVREID_TEST_MODULES})
   endif()
   add_executable(test_${module} ${test_sources})
   mvreid_warnings(test_${module})
+  mvreid_use_pch(test_${module} tests)
   target_link_libraries(test_${module} PRIVATE mvreid_core mvreid_test_support GTest::gtest_main GTest::gmock)
   if(module STREQUAL "app")
     add_dependencies(test_app mvreid)
@@ -47,6 +49,7 @@ if(MVREID_BUILD_GUI)
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     set_target_properties(${name} PROPERTIES AUTOMOC ON)
+    mvreid_use_pch(${name} widgets)
     target_link_libraries(${name} PRIVATE mvreid_widgets mvreid_test_support Qt6::Test)
     # The studio binary itself, for tests that run it in a child process.
     target_compile_definitions(${name} PRIVATE MVREID_STUDIO_PATH="$<TARGET_FILE:mvreid-studio>")
@@ -64,6 +67,7 @@ if(MVREID_BUILD_BENCHMARKS)
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE mvreid_core mvreid_test_support benchmark::benchmark)
+    mvreid_use_pch(${name} tests)
   endforeach()
 endif()
 

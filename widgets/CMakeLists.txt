@@ -4,6 +4,7 @@ set(CMAKE_AUTORCC ON)
 file(GLOB widget_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
 add_library(mvreid_widgets STATIC ${widget_sources})
 mvreid_warnings(mvreid_widgets)
+mvreid_use_pch(mvreid_widgets widgets)
 target_include_directories(mvreid_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(mvreid_widgets PUBLIC mvreid_core
   Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts Qt6::Svg Qt6::Concurrent

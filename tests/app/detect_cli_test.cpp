@@ -222,7 +222,9 @@ TEST(PckCli, FullTestSplitNearThePublishedAccuracy) {
   const double pck01 = j["pck"]["alpha_0.1"]["mean"].get<double>();
   const double pck02 = j["pck"]["alpha_0.2"]["mean"].get<double>();
   std::printf("PCK@0.1 %.3f, PCK@0.2 %.3f over %d images\n", pck01, pck02, j["images"].get<int>());
-  if (!lean) EXPECT_NEAR(pck01, 0.729, 0.03);
+  if (!lean) {
+    EXPECT_NEAR(pck01, 0.729, 0.03);
+  }
   EXPECT_GE(pck02, pck01);
   // Head and shoulders are found far more reliably than wrists, as in the paper.
   const auto& per = j["pck"]["alpha_0.1"]["per_joint"];

@@ -112,7 +112,9 @@ TEST(Surf, InvariantToBrightnessOffsetAndContrastScale) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_LT(l2(a[i], b[i]), 0.2) << i;
     for (std::size_t k = 0; k < a.size(); ++k)
-      if (k != i) EXPECT_LT(l2(a[i], b[i]), 0.5 * l2(a[i], b[k])) << i << " vs " << k;
+      if (k != i) {
+        EXPECT_LT(l2(a[i], b[i]), 0.5 * l2(a[i], b[k])) << i << " vs " << k;
+      }
   }
 }
 
@@ -127,8 +129,12 @@ TEST(Surf, UnitLengthAndFlatPatch) {
   double n = 0;
   for (int i = 0; i < 64; ++i) {
     n += r[0][i] * r[0][i];
-    if (i % 4 == 1 || i % 4 == 3) EXPECT_NEAR(r[0][i], 0.f, 1e-6);  // no vertical change
-    if (i % 4 == 0) EXPECT_NEAR(r[0][i], r[0][i + 2], 1e-6);      // dx > 0 everywhere
+    if (i % 4 == 1 || i % 4 == 3) {
+      EXPECT_NEAR(r[0][i], 0.f, 1e-6);  // no vertical change
+    }
+    if (i % 4 == 0) {
+      EXPECT_NEAR(r[0][i], r[0][i + 2], 1e-6);  // dx > 0 everywhere
+    }
   }
   EXPECT_NEAR(n, 1.0, 1e-6);
 }
