@@ -43,7 +43,11 @@ function(mvreid_use_pch target kind)
       mvreid_pch_owner(tests Eigen3::Eigen nlohmann_json::nlohmann_json opencv_core opencv_imgproc
                        GTest::gtest GTest::gmock)
     elseif(kind STREQUAL "widgets")
-      set(mvreid_pch_widgets_extra <QtCore> <QtGui> <QtWidgets>)
+      # Class headers, not the module headers: <QtGui> includes OpenGL's headers, which VTK's
+      # GLEW must precede.
+      set(mvreid_pch_widgets_extra <QObject> <QString> <QWidget> <QCoreApplication> <QFileInfo> <QImage>
+          <QPainter> <QTimer> <QLabel> <QPushButton> <QToolButton> <QCheckBox> <QComboBox> <QLineEdit>
+          <QHBoxLayout> <QVBoxLayout> <QHeaderView> <QTableWidget> <QMessageBox> <QFileDialog>)
       mvreid_pch_owner(widgets Eigen3::Eigen nlohmann_json::nlohmann_json opencv_core opencv_imgproc
                        Qt6::Core Qt6::Gui Qt6::Widgets)
     else()
@@ -51,4 +55,10 @@ function(mvreid_use_pch target kind)
     endif()
   endif()
   target_precompile_headers(${target} REUSE_FROM mvreid_pch_${kind})
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "EXECUTABLE")
+    # The header is precompiled as library code (-fPIC); clang refuses it in sources compiled
+    # as executable code (-fPIE), so the programs' own sources are compiled as library code too.
+    target_compile_options(${target} PRIVATE -fPIC)
+  endif()
 endfunction()

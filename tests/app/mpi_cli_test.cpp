@@ -121,13 +121,20 @@ TEST(MpiCliPanoptic, FrameSetsOfTheRealDetectorOnThreeRanksAreTheSingleProcessFi
   auto r = runCli({"import", "panoptic", calib.parent_path().string(), "--cameras", "00_03,00_06,00_12,00_13,00_23",
                    "--output", pan});
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  // Two frame-sets, one per worker; one under the sanitizers, where the detector is 20-30 times slower.
-  const std::string framesets = test::leanRealDataTests() ? "0" : "0-1";
+  // Two frame-sets, one per worker, with the README's HD options. Under the sanitizers, where the
+  // detector is 20-30 times slower, one frame-set at half the size without the flipped pass: an
+  // eighth of the detector's work, the same path through the ranks.
+  const bool lean = test::leanRealDataTests();
   const auto fuse = [&](const std::string& output) {
-    return std::vector<std::string>{"fuse", "--dataset", pan, "--method", "mre", "--detector", "pbd", "--model",
-                                    model.string(), "--target-width", "426", "--target-height", "240", "--nms", "0.1",
-                                    "--candidates", "10", "--flip", "--robust-joints", "--framesets", framesets,
-                                    "--quiet", "--output", output};
+    std::vector<std::string> a = {"fuse", "--dataset", pan, "--method", "mre", "--detector", "pbd", "--model",
+                                  model.string(), "--nms", "0.1", "--candidates", "10", "--robust-joints", "--quiet",
+                                  "--output", output};
+    for (const std::string& o : lean ? std::vector<std::string>{"--target-width", "213", "--target-height", "120",
+                                                                "--framesets", "0"}
+                                     : std::vector<std::string>{"--target-width", "426", "--target-height", "240",
+                                                                "--flip", "--framesets", "0-1"})
+      a.push_back(o);
+    return a;
   };
   r = runCli(fuse((tmp / "single.json").string()));
   ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -138,7 +145,7 @@ TEST(MpiCliPanoptic, FrameSetsOfTheRealDetectorOnThreeRanksAreTheSingleProcessFi
   mpi.erase("ranks");
   const Json single = readJsonFile(tmp / "single.json");
   EXPECT_EQ(mpi, single);
-  EXPECT_EQ(single["framesets"].size(), test::leanRealDataTests() ? 1u : 2u);
+  EXPECT_EQ(single["framesets"].size(), lean ? 1u : 2u);
 }
 
 }  // namespace
