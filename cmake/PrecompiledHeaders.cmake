@@ -22,12 +22,13 @@ set(mvreid_pch_core_headers
   <Eigen/Core> <Eigen/Geometry> <nlohmann/json.hpp> <opencv2/core.hpp> <opencv2/imgproc.hpp>)
 
 # The target that owns the precompiled header of one kind: an object library whose only
-# source is empty, linked to exactly what the header needs.
+# source is empty, linked to exactly what the header needs (core's libraries and the kind's own).
 function(mvreid_pch_owner kind)
+  cmake_parse_arguments(P "" "" "HEADERS;LIBS" ${ARGN})
   set(owner mvreid_pch_${kind})
   add_library(${owner} OBJECT ${CMAKE_SOURCE_DIR}/cmake/pch_owner.cpp)
-  target_link_libraries(${owner} PRIVATE ${ARGN})
-  target_precompile_headers(${owner} PRIVATE ${mvreid_pch_core_headers} ${mvreid_pch_${kind}_extra})
+  target_link_libraries(${owner} PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json opencv_core opencv_imgproc ${P_LIBS})
+  target_precompile_headers(${owner} PRIVATE ${mvreid_pch_core_headers} ${P_HEADERS})
 endfunction()
 
 # mvreid_use_pch(target core|tests|widgets)
@@ -37,19 +38,17 @@ function(mvreid_use_pch target kind)
   endif()
   if(NOT TARGET mvreid_pch_${kind})
     if(kind STREQUAL "core")
-      mvreid_pch_owner(core Eigen3::Eigen nlohmann_json::nlohmann_json opencv_core opencv_imgproc)
+      mvreid_pch_owner(core)
     elseif(kind STREQUAL "tests")
-      set(mvreid_pch_tests_extra <gtest/gtest.h> <gmock/gmock.h>)
-      mvreid_pch_owner(tests Eigen3::Eigen nlohmann_json::nlohmann_json opencv_core opencv_imgproc
-                       GTest::gtest GTest::gmock)
+      mvreid_pch_owner(tests HEADERS <gtest/gtest.h> <gmock/gmock.h> LIBS GTest::gtest GTest::gmock)
     elseif(kind STREQUAL "widgets")
       # Class headers, not the module headers: <QtGui> includes OpenGL's headers, which VTK's
       # GLEW must precede.
-      set(mvreid_pch_widgets_extra <QObject> <QString> <QWidget> <QCoreApplication> <QFileInfo> <QImage>
-          <QPainter> <QTimer> <QLabel> <QPushButton> <QToolButton> <QCheckBox> <QComboBox> <QLineEdit>
-          <QHBoxLayout> <QVBoxLayout> <QHeaderView> <QTableWidget> <QMessageBox> <QFileDialog>)
-      mvreid_pch_owner(widgets Eigen3::Eigen nlohmann_json::nlohmann_json opencv_core opencv_imgproc
-                       Qt6::Core Qt6::Gui Qt6::Widgets)
+      mvreid_pch_owner(widgets
+        HEADERS <QObject> <QString> <QWidget> <QCoreApplication> <QFileInfo> <QImage> <QPainter> <QTimer>
+                <QLabel> <QPushButton> <QToolButton> <QCheckBox> <QComboBox> <QLineEdit> <QHBoxLayout>
+                <QVBoxLayout> <QHeaderView> <QTableWidget> <QMessageBox> <QFileDialog>
+        LIBS Qt6::Core Qt6::Gui Qt6::Widgets)
     else()
       message(FATAL_ERROR "mvreid_use_pch: unknown kind ${kind}")
     endif()

@@ -123,6 +123,22 @@ FrameSetFusionOptions frameSetFusionOptions(const FusionRunOptions& options, con
   return fusion;
 }
 
+// How the floor of a run is fitted to its people: level along the world's up when it is known.
+FloorOptions runFloorOptions(const FusionRunOptions& options) {
+  FloorOptions floor;
+  floor.level = options.up.has_value();
+  return floor;
+}
+
+// The end of a run whose frame-sets are all fused: tracking, then the floor under every person,
+// and the complete file.
+void completeRun(FusionResults& results, const Dataset& dataset, const FusionRunOptions& options, bool save) {
+  trackPeople(results, dataset.rig, options.tracking);
+  results.complete = true;
+  results.floor = estimateFloorPlane(results.skeletons(), options.up, runFloorOptions(options));
+  if (save) saveFusionResults(results, options.output);
+}
+
 // A frame-set's record between ranks: in the results file's own format (doubles written so
 // that they read back the same), inside a results document of the run.
 std::string recordBytes(const FusionResults& header, FrameSetFusionRecord record) {
@@ -172,8 +188,6 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, c
 
   FrameSetFusionOptions fusion = frameSetFusionOptions(options, progress);
   const bool floorPass = options.floorPass && !fusion.floor;
-  FloorOptions floorOptions;
-  floorOptions.level = options.up.has_value();
   std::vector<FrameSetDetections> kept;  // for the floor pass's second fusion
   for (std::size_t i = 0; i < selected.size(); ++i) {
     const FrameSet& fs = *selected[i];
@@ -196,7 +210,7 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, c
       onFrameSet(results.framesets.back());
   }
   if (floorPass) {
-    fusion.floor = estimateFloorPlane(results.skeletons(), options.up, floorOptions);
+    fusion.floor = estimateFloorPlane(results.skeletons(), options.up, runFloorOptions(options));
     for (std::size_t i = 0; i < selected.size(); ++i) {
       if (progress.cancelled()) {
         run.cancelled = true;
@@ -213,10 +227,7 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, c
     }
   }
   progress(selected.size(), selected.size(), "done");
-  trackPeople(results, dataset.rig, options.tracking);
-  results.complete = true;
-  results.floor = estimateFloorPlane(results.skeletons(), options.up, floorOptions);
-  if (save) saveFusionResults(results, options.output);
+  completeRun(results, dataset, options, save);
   return run;
 }
 
@@ -240,8 +251,6 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, W
   cancelOnly.cancel = progress.cancel;
   FrameSetFusionOptions fusion = frameSetFusionOptions(options, progress);
   const bool floorPass = options.floorPass && !fusion.floor;
-  FloorOptions floorOptions;
-  floorOptions.level = options.up.has_value();
   const auto name = [&](std::size_t i) { return "frame-set " + std::to_string(selected[i]->index); };
 
   // First (or only) fusion: frame-sets handed out as ranks ask; rank 0 keeps them in order and
@@ -274,7 +283,7 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, W
     // The floor from every frame-set's people where they are gathered; each frame-set fused
     // again by the rank that holds its detections.
     std::string floor;
-    if (root) floor = floorBytes(estimateFloorPlane(results.skeletons(), options.up, floorOptions));
+    if (root) floor = floorBytes(estimateFloorPlane(results.skeletons(), options.up, runFloorOptions(options)));
     fusion.floor = floorFromBytes(sharing.broadcast(floor));
     const auto secondFusion = [&](std::size_t i) {
       const auto it = kept.find(i);
@@ -292,10 +301,7 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, W
   }
   if (!root) return run;
   progress(n, n, "done");
-  trackPeople(results, dataset.rig, options.tracking);
-  results.complete = true;
-  results.floor = estimateFloorPlane(results.skeletons(), options.up, floorOptions);
-  if (save) saveFusionResults(results, options.output);
+  completeRun(results, dataset, options, save);
   return run;
 }
 
