@@ -343,6 +343,9 @@ void CameraView::paintEvent(QPaintEvent*) {
   }
   p.setRenderHint(QPainter::Antialiasing, true);
 
+  // Skeletons only inside the image: a person reprojected beside this camera's image is not in
+  // it, and drawn in the letterbox it would look like part of the picture.
+  p.setClipRect(target.intersected(QRectF(rect())));
   for (const auto& o : overlays_) {
     if (!visible_[static_cast<int>(o.kind)]) continue;
     drawSkeleton(p, o.skeleton, o.color, o.dashed, o.jointColors, o.kind == OverlayKind::Candidates ? 2.0 : 3.5, o.jointFar);
@@ -353,6 +356,7 @@ void CameraView::paintEvent(QPaintEvent*) {
     drawSkeleton(p, o.skeleton, QColor(255, 255, 255), false, std::nullopt, 4.5);
     drawSkeleton(p, o.skeleton, o.color, false, o.jointColors, 3.0, o.jointFar);
   }
+  p.setClipping(false);
 
   if (annotation_) drawAnnotation(p);
   drawProposals(p);

@@ -381,6 +381,40 @@ private slots:
     w.session()->undo();
     QVERIFY(sameAnnotations(w.session()->annotations(), before));
   }
+
+  // A skeleton reprojected beside a camera's image is not drawn in the letterbox around it;
+  // the same skeleton moved into the image is.
+  void skeletonsOutsideTheImageAreNotDrawnInTheLetterbox() {
+    CameraView view(0, "c0");
+    view.resize(400, 200);  // a 100x100 image fits at scale 2 with 100 px of letterbox each side
+    QImage image(100, 100, QImage::Format_RGB32);
+    image.fill(QColor(128, 128, 128));
+    view.setImage(image);
+    view.fit();
+    auto drawnPixels = [&view](double dx, int x0, int x1) {
+      Skeleton2D s;
+      for (int j = 0; j < kJointCount; ++j) {
+        s.joints[static_cast<std::size_t>(j)] = Eigen::Vector2d(dx + 3.0 * (j % 4), 15.0 + 5.0 * j);
+        s.valid[static_cast<std::size_t>(j)] = true;
+      }
+      OverlaySkeleton o;
+      o.kind = OverlayKind::Fused;
+      o.skeleton = s;
+      o.color = QColor(255, 0, 0);
+      view.setOverlays({o});
+      view.setOverlayVisible(OverlayKind::Fused, true);
+      const QImage shot = view.grab().toImage().convertToFormat(QImage::Format_RGB32);
+      int red = 0;
+      for (int y = 20; y < 180; ++y)
+        for (int x = x0; x < x1; ++x)
+          if (qRed(shot.pixel(x, y)) > 150 && qGreen(shot.pixel(x, y)) < 100) ++red;
+      return red;
+    };
+    // Image x -40..-31 is widget x 21..40, in the left letterbox (widget x 0..99).
+    QCOMPARE(drawnPixels(-40.0, 2, 98), 0);
+    // Image x 40..49 is widget x 181..200, inside the image (widget x 100..299).
+    QVERIFY(drawnPixels(40.0, 102, 298) > 50);
+  }
 };
 
 QTEST_MAIN(OverlayIdentityTest)
