@@ -56,6 +56,8 @@ std::string fusionSeriesName(const FusionResults& results) {
   std::string name(fusionMethodName(results.options.method));
   if (results.options.flipAware && results.options.method != FusionMethod::ClusterCentroids) name += "+flip";
   if (results.options.robust) name += "+robust";
+  // A floor-pass run is a different series from the same method without it.
+  if (results.floorPass) name += "+floor";
   return name;
 }
 

@@ -21,7 +21,8 @@ struct FusionEvaluationOptions {
   double maxMatchErrorPx = 80.0;
 };
 
-// Name of a results file's series: the method, "+flip" / "+robust" for the options.
+// Name of a results file's series: the method, "+flip" / "+robust" for the options, "+floor"
+// for a run fused again on its floor.
 std::string fusionSeriesName(const FusionResults& results);
 // The series names of results files compared side by side: fusionSeriesName, made unique by
 // " (2)", " (3)" ... where runs share it (e.g. MRE on two detectors), so no series merges.

@@ -69,7 +69,6 @@ std::vector<std::filesystem::path> listFusionRunFiles(const std::filesystem::pat
 std::string describeFusionRun(const FusionResults& results) {
   std::string text = fusionSeriesName(results);
   if (results.options.robustJoints) text += "+robust-joints";
-  if (results.floorPass) text += "+floor";
   if (results.options.method != FusionMethod::BestDetections) text += " k=" + std::to_string(results.options.k);
   if (results.up) text += " up " + worldAxisName(*results.up);
   if (results.minViews > 0) text += " min views " + std::to_string(results.minViews);

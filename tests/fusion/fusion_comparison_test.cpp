@@ -147,6 +147,12 @@ TEST(FusionComparison, WithoutAnnotationsNoPoseErrorsAndSameMethodsStaySeparate)
   EXPECT_NEAR(*c.framesets[0].pairDistanceMetres, 0.0, 1e-12);
   EXPECT_FALSE(c.framesets[0].poseErrorPx[0]);
   EXPECT_EQ(fusionComparisonCsv(c).find("pose_error"), std::string::npos);
+  // The same method fused again on its floor is its own series, named so.
+  FusionResults onFloor = second;
+  onFloor.floorPass = true;
+  const FusionComparison floors = compareFusionResults(first, onFloor, nullptr);
+  EXPECT_EQ(floors.names[0], "mre");
+  EXPECT_EQ(floors.names[1], "mre+floor");
 }
 
 TEST(FusionComparison, MeanJointDistanceUsesCommonJointsOnly) {

@@ -70,7 +70,7 @@ TEST(FusionRunFiles, DescriptionNamesMethodDetectorAndOptions) {
   r.up = -Eigen::Vector3d::UnitY();
   r.minViews = 2;
   EXPECT_EQ(describeFusionRun(r),
-            "mre+flip+robust-joints+floor k=10 up -y min views 2, pbd PARSE_model.mat 426x240 nms 0.1 10 candidates");
+            "mre+flip+floor+robust-joints k=10 up -y min views 2, pbd PARSE_model.mat 426x240 nms 0.1 10 candidates");
 }
 
 }  // namespace
