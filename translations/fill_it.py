@@ -330,6 +330,8 @@ IT = {
     "skipped %n run file(s): %1": ("saltato %n file di esecuzione: %1", "saltati %n file di esecuzione: %1"),
     "Opened dataset %1; %2": "Aperto il dataset %1; %2",
     "fused joint: ● within %1 px of the annotation, ✕ beyond": "giunto fuso: ● entro %1 px dall'annotazione, ✕ oltre",
+    "T%1": "T%1",
+    "T%1 (filled)": "T%1 (colmata)",
     "The skeletons whose joints the descriptors are taken at: the annotated ones or a fusion run's": "Gli scheletri ai cui giunti si calcolano i descrittori: quelli annotati o quelli di una fusione",
     "Theta = the chosen run's detection rate per joint group against the annotations (Table 4.1)": "Theta = il tasso di rilevamento per gruppo di giunti dell'esecuzione scelta rispetto alle annotazioni (Tabella 4.1)",
     "No annotated person matches that run's people: no detection rates.": "Nessuna persona annotata corrisponde alle persone di quell'esecuzione: nessun tasso di rilevamento.",

@@ -1466,6 +1466,14 @@
         <source>Accepted %n proposed joint(s)</source>
         <translation><numerusform>Accepted %n proposed joint</numerusform><numerusform>Accepted %n proposed joints</numerusform></translation>
     </message>
+    <message>
+        <source>T%1 (filled)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>T%1</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>mvreid::MatchingPanel</name>

@@ -1466,6 +1466,14 @@
         <source>Accepted %n proposed joint(s)</source>
         <translation><numerusform>Accettata %n articolazione proposta</numerusform><numerusform>Accettate %n articolazioni proposte</numerusform></translation>
     </message>
+    <message>
+        <source>T%1 (filled)</source>
+        <translation>T%1 (colmata)</translation>
+    </message>
+    <message>
+        <source>T%1</source>
+        <translation>T%1</translation>
+    </message>
 </context>
 <context>
     <name>mvreid::MatchingPanel</name>

@@ -244,6 +244,30 @@ void CameraView::drawSkeleton(QPainter& p, const Skeleton2D& s, const QColor& co
   p.setBrush(Qt::NoBrush);
 }
 
+void CameraView::drawLabel(QPainter& p, const OverlaySkeleton& o) const {
+  std::optional<QPointF> top;
+  for (int j = 0; j < kJointCount; ++j) {
+    if (!o.skeleton.valid[static_cast<std::size_t>(j)]) continue;
+    const auto& q = o.skeleton.joints[static_cast<std::size_t>(j)];
+    const QPointF at = imageToWidget({q.x(), q.y()});
+    if (!top || at.y() < top->y()) top = at;
+  }
+  if (!top) return;
+  QFont bold = font();
+  bold.setBold(true);
+  p.setFont(bold);
+  const QFontMetricsF m(bold);
+  const QRectF box(top->x() - m.horizontalAdvance(o.label) / 2.0 - 4.0, top->y() - m.height() - 12.0,
+                   m.horizontalAdvance(o.label) + 8.0, m.height() + 2.0);
+  p.setPen(Qt::NoPen);
+  p.setBrush(QColor(0, 0, 0, 160));
+  p.drawRoundedRect(box, 3, 3);
+  p.setPen(o.color);
+  p.drawText(box, Qt::AlignCenter, o.label);
+  p.setBrush(Qt::NoBrush);
+  p.setFont(font());
+}
+
 void CameraView::drawAnnotation(QPainter& p) const {
   const Skeleton2D sk = annotation_->skeleton();
   drawSkeleton(p, sk, annotationColor_, false, std::nullopt, 0.0);
@@ -356,6 +380,8 @@ void CameraView::paintEvent(QPaintEvent*) {
     drawSkeleton(p, o.skeleton, QColor(255, 255, 255), false, std::nullopt, 4.5);
     drawSkeleton(p, o.skeleton, o.color, false, o.jointColors, 3.0, o.jointFar);
   }
+  for (const auto& o : overlays_)
+    if (!o.label.isEmpty() && visible_[static_cast<int>(o.kind)]) drawLabel(p, o);
   p.setClipping(false);
 
   if (annotation_) drawAnnotation(p);

@@ -34,6 +34,8 @@ struct OverlaySkeleton {
   // colour stays readable).
   std::optional<PerJoint<bool>> jointFar;
   int source = -1;  // Fused: the fused person's index in its frame-set record
+  // Drawn above the skeleton's highest joint, e.g. a fused person's track ("T2").
+  QString label;
 };
 
 // The joint's initials as drawn beside it ("H", "RW", ...), translated.
@@ -109,6 +111,7 @@ private:
   void drawSkeleton(QPainter& p, const Skeleton2D& s, const QColor& color, bool dashed,
                     const std::optional<PerJoint<QColor>>& jointColors, double radius,
                     const std::optional<PerJoint<bool>>& jointFar = std::nullopt) const;
+  void drawLabel(QPainter& p, const OverlaySkeleton& o) const;
   void drawAnnotation(QPainter& p) const;
   void drawProposals(QPainter& p) const;
   void drawPlaceholder(QPainter& p, const QRectF& target) const;

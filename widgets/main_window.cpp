@@ -832,15 +832,16 @@ void MainWindow::refreshOverlays() {
     const std::string& person = session_->tool().person();
     for (const PersonAnnotation* a : annotationsInView(ann, frameset_, cam)) {
       if (a->person == person) continue;
-      overlays.push_back({OverlayKind::GroundTruth, a->skeleton(), toQColor(scene::identityColor(personIndex(a->person))), false, std::nullopt, std::nullopt, -1});
+      overlays.push_back({OverlayKind::GroundTruth, a->skeleton(), toQColor(scene::identityColor(personIndex(a->person))), false, std::nullopt, std::nullopt, -1, {}});
     }
     bool marked = false;
     if (const FrameSetFusionRecord* record = fusedRecord()) {
       for (const auto& person : record->people) {
         if (c >= person.pose.reprojected.size()) continue;
         const std::string& src = c < person.sourcePerson.size() ? person.sourcePerson[c] : std::string();
-        const QColor color = toQColor(scene::identityColor(src.empty() ? static_cast<int>(dataset_->persons.size()) + person.person
-                                                                        : personIndex(src)));
+        // Unmarked people keep one colour along their track, past the recording's persons.
+        const int unmarked = static_cast<int>(dataset_->persons.size()) + (person.track ? *person.track : person.person);
+        const QColor color = toQColor(scene::identityColor(src.empty() ? unmarked : personIndex(src)));
         // Per joint: a disc within the detection radius of the annotation, a cross beyond.
         std::optional<PerJoint<bool>> far;
         if (const PersonAnnotation* truth = src.empty() ? nullptr : findAnnotation(ann, frameset_, cam, src)) {
@@ -854,9 +855,12 @@ void MainWindow::refreshOverlays() {
           far = f;
           marked = true;
         }
-        overlays.push_back({OverlayKind::Fused, person.pose.reprojected[c], color, false, std::nullopt, far, person.person});
+        overlays.push_back({OverlayKind::Fused, person.pose.reprojected[c], color, false, std::nullopt, far, person.person,
+                            !person.track ? QString()
+                            : person.filled ? tr("T%1 (filled)").arg(*person.track)
+                                            : tr("T%1").arg(*person.track)});
         if (c < person.bestDetection.size() && person.bestDetection[c]) {
-          overlays.push_back({OverlayKind::Detection, *person.bestDetection[c], color.lighter(140), true, std::nullopt, std::nullopt, -1});
+          overlays.push_back({OverlayKind::Detection, *person.bestDetection[c], color.lighter(140), true, std::nullopt, std::nullopt, -1, {}});
         }
       }
     }
@@ -866,7 +870,7 @@ void MainWindow::refreshOverlays() {
         // Faint: every candidate of the detector, under the other overlays.
         QColor color = i < set.owner.size() ? toQColor(scene::identityColor(personIndex(set.owner[i]))) : QColor(210, 230, 255);
         color.setAlpha(110);
-        overlays.insert(overlays.begin(), {OverlayKind::Candidates, set.candidates[i].skeleton, color, false, std::nullopt, std::nullopt, -1});
+        overlays.insert(overlays.begin(), {OverlayKind::Candidates, set.candidates[i].skeleton, color, false, std::nullopt, std::nullopt, -1, {}});
       }
     }
     views_[c]->setOverlays(std::move(overlays));

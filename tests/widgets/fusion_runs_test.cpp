@@ -168,6 +168,34 @@ private slots:
     QVERIFY2(found >= 0.9 * checked, qPrintable(QString("%1 of %2 reprojected joints drawn").arg(found).arg(checked)));
   }
 
+  // A tracked run of `mvreid fuse --track`: every fused person is labelled with the file's track
+  // id in every view, in every frame-set.
+  void trackedPeopleAreLabelledWithTheirTrack() {
+    const auto dir = copyOfDemo("tracked");
+    const auto file = cliFuse(dir, temp_->path() / "tracked.json", {"--method", "mre", "--flip", "--track"});
+    QVERIFY(!file.empty());
+    MainWindow w;
+    QString error;
+    QVERIFY2(test::showWithDataset(w, dir, &error), qPrintable(error));
+    QVERIFY2(w.openResults(QString::fromStdString(file.string()), &error), qPrintable(error));
+    const FusionResults results = loadFusionResults(file);
+    QVERIFY(!results.tracks.empty());
+    int labelled = 0;
+    for (const FrameSetFusionRecord& record : results.framesets) {
+      w.setCurrentFrameSet(record.frameset);
+      for (std::size_t v = 0; v < w.cameraViewCount(); ++v)
+        for (const OverlaySkeleton& o : w.cameraView(v)->overlays()) {
+          if (o.kind != OverlayKind::Fused) continue;
+          QVERIFY(o.source >= 0 && o.source < static_cast<int>(record.people.size()));
+          const FusedPersonRecord& person = record.people[static_cast<std::size_t>(o.source)];
+          QVERIFY(person.track);
+          QCOMPARE(o.label, QString("T%1").arg(*person.track));
+          ++labelled;
+        }
+    }
+    QVERIFY(labelled >= static_cast<int>(results.framesets.size() * w.cameraViewCount()));
+  }
+
   void studioRunIsSavedAndReopenedWithTheSameTable() {
     const auto dir = copyOfDemo("saved");
     QStringList table;
