@@ -13,6 +13,7 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
+#include <QSettings>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -31,6 +32,10 @@
 #include "widgets/ranking_browser.hpp"
 
 namespace mvreid {
+
+namespace {
+constexpr const char* kSettingsGroup = "matching";
+}  // namespace
 
 QImage personCrop(const cv::Mat& image, const Skeleton2D& skeleton, int height, const cv::Mat& described) {
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
@@ -125,9 +130,11 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   }
   descriptors_->setMaximumHeight(120);
   distance_ = new QComboBox(this);
+  distance_->setObjectName(QStringLiteral("distance"));
   distance_->addItem(tr("Descriptor default"), -1);
   for (DistanceKind d : allDistances()) distance_->addItem(QString::fromUtf8(distanceName(d).data()), static_cast<int>(d));
   strategy_ = new QComboBox(this);
+  strategy_->setObjectName(QStringLiteral("strategy"));
   strategy_->addItem(tr("Skeleton parts matching (SPM)"), static_cast<int>(MatchingStrategy::Spm));
   strategy_->addItem(tr("Full skeleton matching (FSM)"), static_cast<int>(MatchingStrategy::Fsm));
   strategy_->addItem(tr("FSM, same camera"), static_cast<int>(MatchingStrategy::FsmSameCamera));
@@ -293,9 +300,52 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
     showOutput();
     emit finished();
   });
+  loadSettings();
 }
 
-MatchingPanel::~MatchingPanel() { watcher_.waitForFinished(); }
+MatchingPanel::~MatchingPanel() {
+  saveSettings();
+  watcher_.waitForFinished();
+}
+
+// What the user chose to match with, kept between sessions; the gallery names a recording's
+// frame-sets and persons, so only leave-one-out (which fits any recording) is kept of it.
+void MatchingPanel::loadSettings() {
+  QSettings s;
+  s.beginGroup(kSettingsGroup);
+  if (s.contains("descriptors")) {
+    const QStringList names = s.value("descriptors").toStringList();
+    for (int i = 0; i < descriptors_->count(); ++i)
+      descriptors_->item(i)->setCheckState(names.contains(descriptors_->item(i)->text()) ? Qt::Checked : Qt::Unchecked);
+  }
+  distance_->setCurrentIndex(std::max(0, distance_->findData(s.value("distance", -1).toInt())));
+  strategy_->setCurrentIndex(std::max(0, strategy_->findData(s.value("strategy", strategy_->currentData()).toInt())));
+  fromThePerson_->setChecked(s.value("from_the_person", fromThePerson_->isChecked()).toBool());
+  leaveOneOut_->setChecked(s.value("leave_one_out", false).toBool());
+  const QStringList theta = s.value("theta").toStringList();
+  if (theta.size() == kJointGroupCount)
+    for (int g = 0; g < kJointGroupCount; ++g) {
+      bool ok = false;
+      const double value = theta[g].toDouble(&ok);
+      if (ok && value >= 0.0) theta_->item(g, 0)->setText(QString::number(value, 'f', 2));
+    }
+}
+
+void MatchingPanel::saveSettings() const {
+  QSettings s;
+  s.beginGroup(kSettingsGroup);
+  QStringList names;
+  for (int i = 0; i < descriptors_->count(); ++i)
+    if (descriptors_->item(i)->checkState() == Qt::Checked) names << descriptors_->item(i)->text();
+  s.setValue("descriptors", names);
+  s.setValue("distance", distance_->currentData());
+  s.setValue("strategy", strategy_->currentData());
+  s.setValue("from_the_person", fromThePerson_->isChecked());
+  s.setValue("leave_one_out", leaveOneOut_->isChecked());
+  QStringList theta;
+  for (int g = 0; g < kJointGroupCount; ++g) theta << theta_->item(g, 0)->text();
+  s.setValue("theta", theta);
+}
 
 void MatchingPanel::setDataset(const Dataset* dataset, const Annotations* annotations) {
   watcher_.waitForFinished();

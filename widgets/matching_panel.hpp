@@ -113,6 +113,8 @@ signals:
   void frameSetActivated(int index);
 
 private:
+  void loadSettings();
+  void saveSettings() const;
   void showOutput();
   void showRankings(int method);
   void galleryFromPicker();

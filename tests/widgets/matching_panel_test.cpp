@@ -7,6 +7,7 @@
 #include <set>
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -226,6 +227,32 @@ private slots:
       }
     QVERIFY(views > 0);
     QCOMPARE(darker, views);
+  }
+
+  // Last: it changes the settings the other cases start from (and clears them after).
+  void matchingSettingsPersist() {
+    {
+      MainWindow w;
+      MatchingPanel* p = w.matchingPanel();
+      p->setDescriptors({DescriptorKind::Sift});
+      auto* distance = p->findChild<QComboBox*>("distance");
+      auto* strategy = p->findChild<QComboBox*>("strategy");
+      QVERIFY(distance && strategy);
+      distance->setCurrentIndex(distance->findData(static_cast<int>(DistanceKind::Bhattacharyya)));
+      strategy->setCurrentIndex(strategy->findData(static_cast<int>(MatchingStrategy::Fsm)));
+      p->leaveOneOutButton()->setChecked(true);
+      p->findChild<QCheckBox*>("fromThePerson")->setChecked(false);
+    }
+    MainWindow again;
+    const MatchingRunRequest r = again.matchingPanel()->request();
+    QCOMPARE(r.descriptors, std::vector<DescriptorKind>{DescriptorKind::Sift});
+    QVERIFY(r.distance && *r.distance == DistanceKind::Bhattacharyya);
+    QCOMPARE(r.strategy, MatchingStrategy::Fsm);
+    QCOMPARE(r.gallery, std::string(kLeaveOneOutGallery));
+    QVERIFY(!r.fromThePerson);
+    QSettings().clear();
+    MainWindow fresh;
+    QCOMPARE(fresh.matchingPanel()->request().strategy, MatchingStrategy::Spm);
   }
 };
 
