@@ -24,16 +24,18 @@ function(mvreid_core_module name)
   target_link_libraries(mvreid_${name} PUBLIC ${M_LIBS})
 endfunction()
 
-set(MVREID_OPENCV opencv_core opencv_imgproc opencv_imgcodecs)
+# OpenCV's imgcodecs and videoio are reached only through the plugin below: they pull in some two
+# hundred shared libraries whose loading was most of the program's start-up.
+set(MVREID_OPENCV opencv_core opencv_imgproc)
 
-mvreid_core_module(util       LIBS Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads opencv_core opencv_imgproc opencv_imgcodecs
-                              JPEG::JPEG PNG::PNG)
+mvreid_core_module(util       LIBS Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads opencv_core opencv_imgproc
+                              JPEG::JPEG PNG::PNG ${CMAKE_DL_LIBS})
 mvreid_core_module(geometry   DEPENDS util LIBS ${MVREID_OPENCV} opencv_calib3d)
 mvreid_core_module(calibration DEPENDS geometry util LIBS ${MVREID_OPENCV} tomlplusplus::tomlplusplus)
 mvreid_core_module(skeleton   DEPENDS util)
 mvreid_core_module(pose       DEPENDS skeleton util LIBS ${MVREID_OPENCV} PkgConfig::MATIO ZLIB::ZLIB)
 mvreid_core_module(eval       DEPENDS skeleton geometry util)
-mvreid_core_module(dataset    DEPENDS calibration geometry skeleton util LIBS ${MVREID_OPENCV} opencv_videoio)
+mvreid_core_module(dataset    DEPENDS calibration geometry skeleton util LIBS ${MVREID_OPENCV})
 mvreid_core_module(fusion     DEPENDS geometry skeleton pose dataset eval util)
 mvreid_core_module(features   DEPENDS skeleton util LIBS ${MVREID_OPENCV} opencv_features2d)
 mvreid_core_module(reid       DEPENDS features skeleton eval dataset pose fusion util)
@@ -41,6 +43,19 @@ mvreid_core_module(tracking   DEPENDS fusion geometry skeleton util)
 mvreid_core_module(pipeline   DEPENDS pose fusion tracking reid dataset eval util)
 mvreid_core_module(synthetic  DEPENDS dataset geometry skeleton util LIBS ${MVREID_OPENCV})
 mvreid_core_module(annotation DEPENDS dataset geometry skeleton util)
+
+# libmvreid_opencv_io.so: image formats other than JPEG/PNG and video, loaded by
+# util/opencv_io_plugin.cpp on first use (C interface: util/opencv_io_abi.h). It is looked for
+# beside the executable, in <prefix>/<libdir>/mvreid and in the build tree.
+add_library(mvreid_opencv_io MODULE opencv_io/mvreid_opencv_io.cpp)
+mvreid_warnings(mvreid_opencv_io)
+target_include_directories(mvreid_opencv_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mvreid_opencv_io PRIVATE opencv_core opencv_imgcodecs opencv_videoio)
+set_target_properties(mvreid_opencv_io PROPERTIES CXX_VISIBILITY_PRESET hidden)
+install(TARGETS mvreid_opencv_io LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/mvreid)
+target_compile_definitions(mvreid_util PRIVATE MVREID_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
+                           MVREID_OPENCV_IO_BUILD_DIR="$<TARGET_FILE_DIR:mvreid_opencv_io>")
+add_dependencies(mvreid_util mvreid_opencv_io)
 
 # PUBLIC for a compiled module, INTERFACE while a module has no sources yet.
 function(mvreid_scope target out)

@@ -5,7 +5,7 @@
 add_library(mvreid_test_support STATIC support/test_support.cpp support/pbd_reference.cpp)
 target_include_directories(mvreid_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 mvreid_use_pch(mvreid_test_support tests)
-target_link_libraries(mvreid_test_support PUBLIC mvreid_util mvreid_pose GTest::gtest opencv_core opencv_imgcodecs)
+target_link_libraries(mvreid_test_support PUBLIC mvreid_util mvreid_pose GTest::gtest opencv_core opencv_imgcodecs opencv_videoio)
 target_compile_definitions(mvreid_test_support PUBLIC
   MVREID_DEFAULT_SHARED="${MVREID_SHARED_DIR}"
   MVREID_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

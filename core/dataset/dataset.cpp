@@ -6,7 +6,6 @@
 #include <fstream>
 #include <set>
 
-#include <opencv2/imgcodecs.hpp>
 
 #include "calibration/calibration_io.hpp"
 #include "dataset/annotations.hpp"

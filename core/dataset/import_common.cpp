@@ -4,11 +4,11 @@
 #include <cctype>
 #include <set>
 
-#include <opencv2/imgcodecs.hpp>
 
 #include "calibration/calibration_io.hpp"
 #include "util/file_io.hpp"
 #include "util/error.hpp"
+#include "util/image_file.hpp"
 #include "util/path_name.hpp"
 
 namespace mvreid::detail {
@@ -68,15 +68,13 @@ bool isImageFile(const fs::path& path) {
 
 void writeStagedImage(const cv::Mat& image, const StagedFolder& staged, const std::string& relative,
                       const std::string& source) {
-  std::vector<unsigned char> jpeg;
-  if (!cv::imencode(".jpg", image, jpeg, {cv::IMWRITE_JPEG_QUALITY, 95}))
-    throw Error(source, "", "", "cannot encode the image as JPEG");
+  const std::string jpeg = encodeJpeg(image, 95, source);
   const fs::path path = staged.path() / relative;
   std::error_code ec;
   fs::create_directories(path.parent_path(), ec);
   if (ec) throw Error(source, "", "", "cannot create its folder in the dataset: " + ec.message());
   try {
-    writeFileBytes(path, std::string(jpeg.begin(), jpeg.end()));
+    writeFileBytes(path, jpeg);
   } catch (const Error& e) {
     throw Error(source, "", "", "cannot write it into the dataset (" + e.reason() + ")");
   }

@@ -4,14 +4,12 @@
 #include <cstring>
 #include <fstream>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
-
 #include "dataset/import_common.hpp"
 #include "dataset/importers.hpp"
 #include "util/error.hpp"
 #include "util/image_file.hpp"
 #include "util/limits.hpp"
+#include "util/opencv_io_plugin.hpp"
 
 namespace mvreid {
 namespace fs = std::filesystem;
@@ -83,17 +81,17 @@ Dataset importPose2Sim(const Pose2SimImportOptions& options, const fs::path& out
   // unless the user asked for its log.
   ::setenv("OPENCV_FFMPEG_LOGLEVEL", "0", 0);
   for (std::size_t c = 0; c < videos.size(); ++c) {
-    cv::VideoCapture capture(videos[c].string(), cv::CAP_FFMPEG);
+    OpenCvVideo capture(videos[c]);
     if (!capture.isOpened()) throw Error(videos[c].string(), "", "", "cannot open the video (truncated, or not a video file)");
     // The decoder allocates frames of the size the file declares: checked before the first one.
-    const double width = capture.get(cv::CAP_PROP_FRAME_WIDTH), height = capture.get(cv::CAP_PROP_FRAME_HEIGHT);
+    const double width = capture.width(), height = capture.height();
     if (width > kMaxImageSide || height > kMaxImageSide || width * height > static_cast<double>(kMaxImagePixels))
       throw Error(videos[c].string(), "", "size",
                   "declares " + std::to_string(static_cast<long long>(width)) + "x" + std::to_string(static_cast<long long>(height)) +
                       " pixel frames, more than this program decodes (" + imageLimitText() + ")");
-    const double listed = capture.get(cv::CAP_PROP_FRAME_COUNT);
+    const double listed = capture.frameCount();
     int decoded = 0;
-    double fps = capture.get(cv::CAP_PROP_FPS);
+    double fps = capture.fps();
     if (!(fps > 0) || !std::isfinite(fps)) throw Error(videos[c].string(), "", "fps", "the video reports no frame rate");
     fpsUsed = fps;
     CameraStream s;

@@ -5,7 +5,6 @@
 #include <mutex>
 #include <thread>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "util/error.hpp"

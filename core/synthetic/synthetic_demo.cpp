@@ -3,7 +3,6 @@
 #include <cmath>
 #include <functional>
 
-#include <opencv2/imgcodecs.hpp>
 
 #include "dataset/staged_folder.hpp"
 #include "synthetic/body_painter.hpp"
@@ -17,6 +16,8 @@
 #include "synthetic/walking_body.hpp"
 #include "synthetic/walking_paths.hpp"
 #include "util/error.hpp"
+#include "util/file_io.hpp"
+#include "util/image_file.hpp"
 
 namespace mvreid {
 namespace fs = std::filesystem;
@@ -136,12 +137,11 @@ Dataset writeDemoDataset(const fs::path& folder, const DemoOptions& options, con
   checkDemoOptions(options);
   StagedFolder staged(folder);  // refuses a folder it must not replace before any work
   const fs::path root = staged.path();
-  const std::vector<int> jpeg = {cv::IMWRITE_JPEG_QUALITY, 93};
   DemoScene scene = synthesiseDemo(options, progress, [&](const Dataset& d, std::vector<cv::Mat>&& views) {
     for (std::size_t c = 0; c < views.size(); ++c) {
       const fs::path p = root / d.framesets.back().images.at(d.cameras[c]);
       fs::create_directories(p.parent_path());
-      if (!cv::imwrite(p.string(), views[c], jpeg)) throw Error(p.string(), "", "", "cannot write the image");
+      writeFileBytes(p, encodeJpeg(views[c], 93, p.string()));
     }
   });
   saveDataset(scene.dataset, root);

@@ -6,17 +6,18 @@
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include <jpeglib.h>
 #include <png.h>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "util/error.hpp"
 #include "util/file_io.hpp"
 #include "util/limits.hpp"
+#include "util/opencv_io_plugin.hpp"
 
 namespace mvreid {
 
@@ -304,7 +305,68 @@ std::string decodePng(const unsigned char* data, std::size_t size, cv::Mat& out,
   return "";
 }
 
+// ------------------------------------------------------------------ JPEG writing
+
+struct JpegWriteErrors {
+  jpeg_error_mgr pub;
+  std::jmp_buf jump;
+  char message[JMSG_LENGTH_MAX];
+};
+
+void jpegWriteErrorExit(j_common_ptr cinfo) {
+  auto* e = reinterpret_cast<JpegWriteErrors*>(cinfo->err);
+  (*cinfo->err->format_message)(cinfo, e->message);
+  std::longjmp(e->jump, 1);
+}
+
+// Returns "" or libjpeg's reason; `out` and `outSize` (libjpeg's buffer) belong to the caller.
+std::string compressJpeg(const cv::Mat& image, int quality, unsigned char*& out, unsigned long& outSize,
+                         JpegWriteErrors& errors) {
+  jpeg_compress_struct cinfo;
+  std::memset(&errors, 0, sizeof errors);
+  cinfo.err = jpeg_std_error(&errors.pub);
+  errors.pub.error_exit = jpegWriteErrorExit;
+  errors.pub.output_message = jpegOutputMessage;
+  if (setjmp(errors.jump)) {
+    jpeg_destroy_compress(&cinfo);
+    return errors.message;
+  }
+  jpeg_create_compress(&cinfo);
+  jpeg_mem_dest(&cinfo, &out, &outSize);
+  cinfo.image_width = static_cast<JDIMENSION>(image.cols);
+  cinfo.image_height = static_cast<JDIMENSION>(image.rows);
+  const bool colour = image.channels() == 3;
+  cinfo.input_components = colour ? 3 : 1;
+  cinfo.in_color_space = colour ? JCS_EXT_BGR : JCS_GRAYSCALE;
+  jpeg_set_defaults(&cinfo);
+  jpeg_set_quality(&cinfo, quality, TRUE);  // baseline tables, as OpenCV asks
+  jpeg_start_compress(&cinfo, TRUE);
+  while (cinfo.next_scanline < cinfo.image_height) {
+    JSAMPROW row = const_cast<JSAMPROW>(image.ptr(static_cast<int>(cinfo.next_scanline)));
+    jpeg_write_scanlines(&cinfo, &row, 1);
+  }
+  jpeg_finish_compress(&cinfo);
+  jpeg_destroy_compress(&cinfo);
+  return "";
+}
+
 }  // namespace
+
+std::string encodeJpeg(const cv::Mat& image, int quality, const std::string& name) {
+  if (image.empty() || image.depth() != CV_8U || (image.channels() != 3 && image.channels() != 1))
+    throw Error(name, "", "", "cannot be written as JPEG (an 8-bit colour or grey image is needed)");
+  if (quality < 1 || quality > 100)
+    throw Error(name, "", "quality", "expected a JPEG quality of 1 to 100, got " + std::to_string(quality));
+  unsigned char* out = nullptr;
+  unsigned long outSize = 0;
+  JpegWriteErrors errors;
+  const std::string problem = compressJpeg(image, quality, out, outSize, errors);
+  std::string bytes;
+  if (problem.empty() && out) bytes.assign(reinterpret_cast<const char*>(out), outSize);
+  std::free(out);
+  if (!problem.empty()) throw Error(name, "", "", "cannot be encoded as JPEG (" + problem + ")");
+  return bytes;
+}
 
 std::string imageLimitText() {
   return "at most " + std::to_string(kMaxImageSide) + " pixels a side and " + std::to_string(kMaxImagePixels / 1000000) +
@@ -400,12 +462,7 @@ cv::Mat decodeColourImage(const unsigned char* data, std::size_t size, const std
     return image;
   }
   // Other formats (and CMYK JPEGs, whose data was checked above) through OpenCV.
-  try {
-    const cv::Mat bytes(1, static_cast<int>(size), CV_8U, const_cast<unsigned char*>(data));
-    image = cv::imdecode(bytes, cv::IMREAD_COLOR | cv::IMREAD_IGNORE_ORIENTATION);
-  } catch (const cv::Exception&) {
-    image.release();
-  }
+  image = decodeImageWithOpenCv(data, size, name, header.format);
   if (image.empty()) throw Error(name, "", "", "cannot be decoded as a " + header.format + " image");
   if (image.cols != header.width || image.rows != header.height)
     throw Error(name, "", "size", "decodes to " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +

@@ -5,7 +5,7 @@
 // truncated or corrupt file is an error (OpenCV alone decodes a cut JPEG as grey with a warning
 // on stderr), with OpenCV's conversions: grey is replicated, alpha dropped, 16-bit samples keep
 // their high byte (cv::imread(IMREAD_COLOR) gives the same pixels). Other formats go through
-// OpenCV after their header check.
+// OpenCV's codecs (util/opencv_io_plugin.hpp) after their header check. JPEG is written here too.
 
 #include <cstddef>
 #include <filesystem>
@@ -51,5 +51,10 @@ cv::Mat decodeColourImage(const unsigned char* data, std::size_t size, const std
                           const ImageReadOptions& options = {});
 cv::Mat decodeColourImage(const std::vector<unsigned char>& bytes, const std::string& name,
                           const ImageReadOptions& options = {});
+
+// JPEG bytes of an 8-bit BGR or grey image at `quality` (1..100): baseline, the libjpeg defaults
+// (4:2:0), as cv::imencode(".jpg", image, {IMWRITE_JPEG_QUALITY, quality}) writes them with the
+// same libjpeg. `name` is used in errors.
+std::string encodeJpeg(const cv::Mat& image, int quality, const std::string& name);
 
 }  // namespace mvreid

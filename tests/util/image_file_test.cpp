@@ -140,3 +140,24 @@ TEST(ImageFile, HeadersOfEveryFormatGiveTheSize) {
     expectSameAsOpenCv(p);
   }
 }
+
+TEST(ImageFile, JpegIsWrittenAsOpenCvWritesIt) {
+  // The importers and the demo wrote their JPEGs with cv::imencode; the same libjpeg with the
+  // same settings gives the same bytes, so datasets and the demo's figures do not change.
+  cv::Mat big(120, 161, CV_8UC3);
+  cv::RNG rng(11);
+  rng.fill(big, cv::RNG::UNIFORM, 0, 256);
+  cv::GaussianBlur(big, big, cv::Size(5, 5), 1.5);  // some structure for the quantiser to keep
+  const cv::Mat roi = big(cv::Rect(3, 5, 97, 61));    // rows not contiguous
+  cv::Mat grey;
+  cv::cvtColor(big, grey, cv::COLOR_BGR2GRAY);
+  for (const cv::Mat& image : {big, roi, grey})
+    for (int quality : {93, 95, 50}) {
+      std::vector<unsigned char> theirs;
+      ASSERT_TRUE(cv::imencode(".jpg", image, theirs, {cv::IMWRITE_JPEG_QUALITY, quality}));
+      const std::string mine = encodeJpeg(image, quality, "x.jpg");
+      EXPECT_EQ(mine, std::string(theirs.begin(), theirs.end())) << image.size() << " quality " << quality;
+    }
+  EXPECT_NE(test::errorText([] { encodeJpeg(cv::Mat(4, 4, CV_16UC3), 95, "x.jpg"); }).find("x.jpg: cannot be written as JPEG"),
+            std::string::npos);
+}
