@@ -9,6 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include "pose/parts_model_cache.hpp"
 #include "support/test_support.hpp"
 #include "util/json_file.hpp"
@@ -111,6 +114,41 @@ TEST(DetectStartup, ACacheFolderThatCannotBeWrittenStillDetects) {
     EXPECT_LE(std::count(r.err.begin(), r.err.end(), '\n'), 1) << home << ": " << r.err;
   }
   fs::permissions(dir / "read-only", fs::perms::owner_all);
+}
+
+// JPEG and PNG are read without OpenCV's codecs; other formats through the plugin
+// libmvreid_opencv_io.so, found in the build tree here. The same pixels as BMP, TIFF and PNG
+// give the same detections; without the plugin PNG still reads and BMP fails naming the file
+// and the plugin.
+TEST(DetectStartup, OtherFormatsReadThroughTheCodecsPluginAndItsAbsenceIsNamed) {
+  MVREID_SHARED_FILE(model, "models/PARSE_model.mat");
+  MVREID_SHARED_FILE(reference, "pbd-reference/im0125.png");
+  test::TempDir dir;
+  cv::Mat small;  // small, to keep the four detections cheap
+  cv::resize(cv::imread(reference.string(), cv::IMREAD_COLOR), small, cv::Size(112, 84), 0, 0, cv::INTER_AREA);
+  for (const char* name : {"a.png", "a.bmp", "a.tiff"}) ASSERT_TRUE(cv::imwrite((dir / name).string(), small)) << name;
+  const auto detect = [&](const char* name) {
+    return runCli({"detect", "--model", model.string(), "--top", "3", (dir / name).string()});
+  };
+  const auto png = detect("a.png");
+  ASSERT_EQ(png.exitCode, 0) << png.err;
+  ASSERT_EQ(std::count(png.out.begin(), png.out.end(), '\n'), 3) << png.out;
+  for (const char* name : {"a.bmp", "a.tiff"}) {
+    const auto r = detect(name);
+    EXPECT_EQ(r.exitCode, 0) << name << ": " << r.err;
+    EXPECT_EQ(r.out, png.out) << name;
+  }
+  const std::string missing = (dir / "none" / "libmvreid_opencv_io.so").string();
+  ScopedEnvironment none("MVREID_OPENCV_IO_PLUGIN", missing);
+  const auto pngAlone = detect("a.png");
+  EXPECT_EQ(pngAlone.exitCode, 0) << pngAlone.err;
+  EXPECT_EQ(pngAlone.out, png.out);
+  const auto bmp = detect("a.bmp");
+  EXPECT_NE(bmp.exitCode, 0);
+  EXPECT_NE(bmp.err.find((dir / "a.bmp").string() + ": a BMP image needs OpenCV's codecs plugin libmvreid_opencv_io.so, "
+                                                    "which was not found (looked for " + missing + ")"),
+            std::string::npos)
+      << bmp.err;
 }
 
 }  // namespace
