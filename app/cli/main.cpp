@@ -19,6 +19,7 @@
 
 #include "cli/command.hpp"
 #include "cli/mpi_work_sharing.hpp"
+#include "cli/process_heap.hpp"
 #include "util/error.hpp"
 #include "util/json_file.hpp"
 
@@ -250,6 +251,7 @@ int runCommandLine(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  mvreid::cli::prepareProcessHeap();
   mvreid::cli::startWorkSharing(argc, argv);
   return mvreid::cli::endWorkSharing(runCommandLine(argc, argv));
 }
