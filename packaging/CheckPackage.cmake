@@ -1,6 +1,6 @@
 # Builds the Debian package, unpacks it with dpkg -x into a temporary root and runs the
-# installed programs from there: `mvreid --version`, a demo dataset written by the installed
-# CLI, and the studio's screenshot mode on it.
+# installed programs from there: `mvreid --version`, OpenCV's codecs plugin, a demo dataset
+# written by the installed CLI, and the studio's screenshot mode on it.
 set(work "${BINARY_DIR}/check-package")
 file(REMOVE_RECURSE "${work}")
 file(MAKE_DIRECTORY "${work}")
@@ -36,6 +36,20 @@ endif()
 execute_process(COMMAND "${root}/usr/bin/mvreid" --version OUTPUT_VARIABLE version RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0 OR NOT version MATCHES "${VERSION}")
   message(FATAL_ERROR "installed mvreid --version failed (${rc}): '${version}'")
+endif()
+
+# OpenCV's codecs plugin, which the installed mvreid looks for in ../lib/<arch>/mvreid, with
+# every library it needs resolved (dpkg-shlibdeps saw it too).
+file(GLOB plugin "${root}/usr/lib/*/mvreid/libmvreid_opencv_io.so")
+if(NOT plugin)
+  message(FATAL_ERROR "package lacks /usr/lib/<arch>/mvreid/libmvreid_opencv_io.so")
+endif()
+execute_process(COMMAND ldd "${plugin}" OUTPUT_VARIABLE libs RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0 OR libs MATCHES "not found" OR NOT libs MATCHES "libopencv_imgcodecs")
+  message(FATAL_ERROR "installed ${plugin} does not resolve its libraries:\n${libs}")
+endif()
+if(NOT depends MATCHES "libopencv-imgcodecs" OR NOT depends MATCHES "libopencv-videoio")
+  message(FATAL_ERROR "package does not depend on OpenCV's codecs and video (the plugin's): '${depends}'")
 endif()
 
 if(GUI)
