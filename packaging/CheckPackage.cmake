@@ -38,11 +38,11 @@ if(NOT rc EQUAL 0 OR NOT version MATCHES "${VERSION}")
   message(FATAL_ERROR "installed mvreid --version failed (${rc}): '${version}'")
 endif()
 
-# OpenCV's codecs plugin, which the installed mvreid looks for in ../lib/<arch>/mvreid, with
+# OpenCV's codecs plugin, which the installed mvreid looks for in ../<libdir>/mvreid, with
 # every library it needs resolved (dpkg-shlibdeps saw it too).
-file(GLOB plugin "${root}/usr/lib/*/mvreid/libmvreid_opencv_io.so")
+file(GLOB plugin "${root}/usr/lib/mvreid/libmvreid_opencv_io.so" "${root}/usr/lib/*/mvreid/libmvreid_opencv_io.so")
 if(NOT plugin)
-  message(FATAL_ERROR "package lacks /usr/lib/<arch>/mvreid/libmvreid_opencv_io.so")
+  message(FATAL_ERROR "package lacks /usr/<libdir>/mvreid/libmvreid_opencv_io.so")
 endif()
 execute_process(COMMAND ldd "${plugin}" OUTPUT_VARIABLE libs RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0 OR libs MATCHES "not found" OR NOT libs MATCHES "libopencv_imgcodecs")

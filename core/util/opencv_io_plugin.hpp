@@ -3,9 +3,9 @@
 // the plugin libmvreid_opencv_io.so (util/opencv_io_abi.h), loaded on first use so that a
 // program that reads only JPEG and PNG never loads the two hundred libraries behind them.
 // The plugin is looked for in the file named by MVREID_OPENCV_IO_PLUGIN if that is set, else
-// beside the executable, in the installed library folder (../lib/<arch>/mvreid from the
-// executable's folder) and in the build tree. A plugin that cannot be loaded is an Error naming
-// the file being read and the plugin.
+// beside the executable, in the installed library folder (../<libdir>/mvreid from the
+// executable's folder, /usr/lib/mvreid for the package) and in the build tree. A plugin that
+// cannot be loaded is an Error naming the file being read and the plugin.
 
 #include <cstddef>
 #include <filesystem>
