@@ -366,6 +366,10 @@ std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewC
   if (candidates.size() != n || hypotheses.size() != n)
     throw Error("", "", "candidates", "expected one candidate list and one hypothesis list per camera");
   const int minViews = std::max(2, effectiveMinViews(o, n));
+  const int confirmBelow = o.confirmBelowViews > 0 ? o.confirmBelowViews : n >= 4 ? 3 : 0;
+  // People of two views are looked for after the others, where fewer are needed.
+  const bool hiddenPairs = o.hiddenPairs && minViews > 2 && confirmBelow > 2;
+  const int smallest = hiddenPairs ? 2 : minViews;
   std::vector<Node> nodes;
   for (std::size_t v = 0; v < n; ++v)
     for (std::size_t h = 0; h < hypotheses[v].size(); ++h) {
@@ -437,7 +441,7 @@ std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewC
       GroupFit fit = consistent(pair);
       if (!fit.ok) continue;
       Proposal p = grow(pair, std::move(fit));
-      if (static_cast<int>(p.nodes.size()) < minViews) continue;
+      if (static_cast<int>(p.nodes.size()) < smallest) continue;
       bool known = false;
       for (const auto& q : proposals) known = known || q.nodes == p.nodes;
       if (!known) proposals.push_back(std::move(p));
@@ -447,11 +451,18 @@ std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewC
   // has a candidate on it (its torso axis within maxOverlapTorsoFraction of the torso's length
   // there). Two views agree by chance, e.g. on parts of one person, and such a "person" floats
   // beside the real one, where the other views see nobody.
-  const int confirmBelow = o.confirmBelowViews > 0 ? o.confirmBelowViews : n >= 4 ? 3 : 0;
-  auto confirmedByOtherViews = [&](const Proposal& p) {
+  // Per view and candidate: the node of the hypothesis it belongs to.
+  std::vector<std::vector<int>> candidateNode(n);
+  for (std::size_t v = 0; v < n; ++v) candidateNode[v].assign(candidates[v].size(), -1);
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    for (int c : hypotheses[nodes[i].view][nodes[i].hypothesis].members) candidateNode[nodes[i].view][c] = static_cast<int>(i);
+  using Axis = std::pair<Eigen::Vector3d, Eigen::Vector3d>;
+  auto confirmedByOtherViews = [&](const Proposal& p, const std::vector<Axis>& axes, const std::vector<bool>& taken,
+                                   bool strict) {
     const auto axis = torsoAxis(p.fit.X);
     std::vector<bool> used(n, false);
     for (int g : p.nodes) used[nodes[g].view] = true;
+    int evidence = 0;  // views whose image it is in
     for (std::size_t v = 0; v < n; ++v) {
       if (used[v]) continue;
       const Camera& cam = rig.cameras[v];
@@ -460,17 +471,33 @@ std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewC
       if (!inImage(cam, top) || !inImage(cam, hip)) continue;
       const Eigen::Vector3d t3(top.x(), top.y(), 0.0), h3(hip.x(), hip.y(), 0.0);
       const double tolerance = 0.25 * (top - hip).norm();
-      bool seen = false;
-      for (std::size_t c = 0; c < candidates[v].size() && !seen; ++c) {
+      bool seen = false, seenFree = false;
+      for (std::size_t c = 0; c < candidates[v].size(); ++c) {
         const Anchors a = anchorsOf(candidates[v][c].skeleton);
         const auto& ct = a[0] ? a[0] : a[1];
         if (!ct || !a[3]) continue;
-        seen = segmentDistance(t3, h3, Eigen::Vector3d(ct->x(), ct->y(), 0.0), Eigen::Vector3d(a[3]->x(), a[3]->y(), 0.0)) <
-               tolerance;
+        if (segmentDistance(t3, h3, Eigen::Vector3d(ct->x(), ct->y(), 0.0), Eigen::Vector3d(a[3]->x(), a[3]->y(), 0.0)) < tolerance) {
+          seen = true;
+          const int node = candidateNode[v][c];
+          if (node < 0 || !taken[node]) seenFree = true;
+        }
       }
-      if (!seen) return false;
+      // Hidden: a nearer person's torso axis lies over its own (as overlapsInEveryView has it).
+      bool hidden = false;
+      const double depth = depthInCamera(cam, axis.second);
+      for (const Axis& other : axes) {
+        if (!(depthInCamera(cam, other.first) > 0 && depthInCamera(cam, other.second) > 0)) continue;
+        if (!(depthInCamera(cam, other.second) < depth)) continue;
+        const Eigen::Vector2d ot = projectPointUnchecked(cam, other.first), oh = projectPointUnchecked(cam, other.second);
+        const double length = (ot - oh).norm();
+        if (segmentDistance(t3, h3, Eigen::Vector3d(ot.x(), ot.y(), 0.0), Eigen::Vector3d(oh.x(), oh.y(), 0.0)) <
+            o.maxOverlapTorsoFraction * length)
+          hidden = true;
+      }
+      if (!(strict ? seenFree || hidden : seen)) return false;
+      ++evidence;
     }
-    return true;
+    return !strict || evidence > 0;
   };
   auto better = [](const Proposal& x, const Proposal& y) {
     return x.nodes.size() != y.nodes.size() ? x.nodes.size() > y.nodes.size()
@@ -493,26 +520,27 @@ std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewC
     if (it != verdicts.end()) return it->second;
     return verdicts[p.nodes] = accept(trackOf(p));
   };
-  using Axis = std::pair<Eigen::Vector3d, Eigen::Vector3d>;
   // Whether p may be taken next: not a person taken already, confirmed when seen in few views,
   // and accepted.
-  auto admissible = [&](const Proposal& p, const std::vector<Axis>& axes) {
+  auto admissible = [&](const Proposal& p, const std::vector<Axis>& axes, const std::vector<bool>& taken) {
     const auto axis = torsoAxis(p.fit.X);
     for (const auto& other : axes)
       if (segmentDistance(axis.first, axis.second, other.first, other.second) < o.minPersonDistance ||
           overlapsInEveryView(rig, axis, other, o))
         return false;
-    if (static_cast<int>(p.nodes.size()) < confirmBelow && !confirmedByOtherViews(p)) return false;
+    if (static_cast<int>(p.nodes.size()) < confirmBelow &&
+        !confirmedByOtherViews(p, axes, taken, static_cast<int>(p.nodes.size()) < minViews))
+      return false;
     return accepted(p);
   };
   // The others lose the hypotheses just taken.
-  auto without = [&](std::vector<Proposal> proposals, const std::vector<bool>& taken) {
+  auto without = [&](std::vector<Proposal> proposals, const std::vector<bool>& taken, int fewest) {
     std::vector<Proposal> rest;
     for (auto& q : proposals) {
       std::vector<int> kept;
       for (int g : q.nodes)
         if (!taken[g]) kept.push_back(g);
-      if (static_cast<int>(kept.size()) < minViews) continue;
+      if (static_cast<int>(kept.size()) < fewest) continue;
       if (kept.size() != q.nodes.size()) {
         q.fit = consistent(kept);
         if (!q.fit.ok) continue;
@@ -529,8 +557,8 @@ std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewC
   // after which the plain greedy finds the most people is taken (the best of them on ties): the
   // best may take hypotheses that two others need, e.g. a partly hidden person's few good views
   // joined to a wrong view of her neighbour.
-  std::function<std::vector<Proposal>(std::vector<Proposal>, std::vector<bool>, std::vector<Axis>, bool)> greedy =
-      [&](std::vector<Proposal> proposals, std::vector<bool> taken, std::vector<Axis> axes, bool lookAhead) {
+  std::function<std::vector<Proposal>(std::vector<Proposal>, std::vector<bool>, std::vector<Axis>, bool, int)> greedy =
+      [&](std::vector<Proposal> proposals, std::vector<bool> taken, std::vector<Axis> axes, bool lookAhead, int fewest) {
         std::vector<Proposal> chosen;
         for (;;) {
           std::stable_sort(proposals.begin(), proposals.end(), better);
@@ -539,7 +567,7 @@ std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewC
           std::vector<bool> refused(proposals.size(), false);  // never admissible again: dropped
           for (std::size_t i = 0; i < proposals.size(); ++i) {
             if (pick < proposals.size() && proposals[i].nodes.size() < proposals[pick].nodes.size()) break;
-            if (!admissible(proposals[i], axes)) {
+            if (!admissible(proposals[i], axes, taken)) {
               refused[i] = true;
               continue;
             }
@@ -554,7 +582,7 @@ std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewC
               if (j != i) rest.push_back(proposals[j]);
             std::vector<Axis> x = axes;
             x.push_back(torsoAxis(proposals[i].fit.X));
-            const std::size_t people = 1 + greedy(without(std::move(rest), t), t, x, false).size();
+            const std::size_t people = 1 + greedy(without(std::move(rest), t, fewest), t, x, false, fewest).size();
             if (pick == proposals.size() || people > most) {
               pick = i;
               most = people;
@@ -570,11 +598,25 @@ std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewC
           axes.push_back(torsoAxis(p.fit.X));
           for (int g : p.nodes) taken[g] = true;
           chosen.push_back(std::move(p));
-          proposals = without(std::move(proposals), taken);
+          proposals = without(std::move(proposals), taken, fewest);
         }
         return chosen;
       };
-  const std::vector<Proposal> chosen = greedy(proposals, std::vector<bool>(nodes.size(), false), {}, o.lookAhead);
+  std::vector<Proposal> enough;
+  for (const Proposal& p : proposals)
+    if (static_cast<int>(p.nodes.size()) >= minViews) enough.push_back(p);
+  std::vector<Proposal> chosen = greedy(std::move(enough), std::vector<bool>(nodes.size(), false), {}, o.lookAhead, minViews);
+  if (hiddenPairs) {
+    // Then people of two views among the hypotheses left, each one explained by every other
+    // view that could see it: a free candidate on it there, or a nearer person over it.
+    std::vector<bool> taken(nodes.size(), false);
+    std::vector<Axis> axes;
+    for (const Proposal& p : chosen) {
+      for (int g : p.nodes) taken[g] = true;
+      axes.push_back(torsoAxis(p.fit.X));
+    }
+    for (Proposal& p : greedy(without(proposals, taken, 2), taken, axes, false, 2)) chosen.push_back(std::move(p));
+  }
   std::vector<PersonTrack> out;
   for (const Proposal& p : chosen) out.push_back(trackOf(p));
   std::stable_sort(out.begin(), out.end(), [](const PersonTrack& a, const PersonTrack& b) {
@@ -586,7 +628,10 @@ std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewC
 namespace {
 
 // Fuses one person from its candidates per view (indices into the views' full lists) and, with
-// a floor, checks that it stands on it. nullopt when refused.
+// a floor, checks that it stands on it. nullopt when refused. A person of fewer views than the
+// association asks for (hiddenPairs) must stand on legs of its own: two views agree by chance on
+// an upper body too, whose legs the floor's gate leaves out and whose ankles it would put on the
+// floor.
 std::optional<FusedPerson> fusePerson(const Rig& rig, const std::vector<ViewCandidates>& candidates,
                                       const PersonTrack& track, std::vector<std::vector<int>> members,
                                       const FrameSetFusionOptions& options) {
@@ -604,6 +649,9 @@ std::optional<FusedPerson> fusePerson(const Rig& rig, const std::vector<ViewCand
   for (std::size_t v = 0; v < n; ++v)
     if (p.pose.chosen[v].index >= 0) p.pose.chosen[v].index = p.members[v][p.pose.chosen[v].index];
   if (options.floor) {
+    if (options.rejectImplausible && track.viewCount() < effectiveMinViews(options.association, n) &&
+        std::none_of(kLegJoints.begin(), kLegJoints.end(), [&](Joint j) { return p.pose.skeleton.valid[static_cast<int>(j)]; }))
+      return std::nullopt;
     placeAnklesOnFloor(rig, *options.floor, p.track, p.pose);
     if (options.rejectImplausible && !standsPlausibly(*options.floor, p.pose.skeleton, options.stance)) return std::nullopt;
   }
@@ -633,6 +681,8 @@ std::vector<FusedPerson> fuseFrameSet(const Rig& rig, const std::vector<ViewCand
     stands = [&](const PersonTrack& t) { return fusePerson(rig, candidates, t, hypothesisMembers(t), options).has_value(); };
   AssociationOptions association = options.association;
   association.lookAhead = association.lookAhead && options.floor && options.rejectImplausible;
+  // Two views are enough only where the floor can refuse what they agree on by chance.
+  association.hiddenPairs = association.hiddenPairs && options.floor && options.rejectImplausible;
   const auto tracks = associatePeople(rig, candidates, hypotheses, association, stands);
   // Per view and person: candidate indices (hypothesis members first, then regathered ones).
   std::vector<std::vector<std::vector<int>>> members;

@@ -58,6 +58,13 @@ struct AssociationOptions {
   // automatic: 3 on rigs of 4 or more cameras (where fewer views are allowed only by a lower
   // minViews), none on smaller rigs.
   int confirmBelowViews = 0;
+  // Where minViews is above 2 on a rig of 4 or more cameras: after the people of minViews views,
+  // people of 2 views among the hypotheses left (a person partly behind others), each explained
+  // by every other view whose image its torso is in, and by at least one: a candidate on its
+  // torso there that no person taken holds, or a nearer person taken whose torso axis lies over
+  // its own (it is hidden behind them). fuseFrameSet allows them only with a floor that refuses
+  // implausible people, and asks them to stand on legs of their own.
+  bool hiddenPairs = true;
   // Views a person must be seen in. 0 = automatic: 3 when the rig has at least 4 cameras (two
   // views agree by chance too often among several people), else 2.
   int minViews = 0;
@@ -85,8 +92,9 @@ struct PersonTrack {
 // a time while the whole group stays consistent. Proposals are taken greedily, most views and
 // then smallest error first; a hypothesis belongs to one person, so the remaining proposals lose
 // the taken hypotheses and are re-checked. Only people seen in >= effectiveMinViews views are
-// returned, most views first. `accept`, when given, has the last word on each proposal about
-// to be taken: a refused one takes no hypothesis and the next best is tried.
+// returned (with hiddenPairs also people of two views, taken after them), most views first.
+// `accept`, when given, has the last word on each proposal about to be taken: a refused one
+// takes no hypothesis and the next best is tried.
 std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewCandidates>& candidates,
                                          const std::vector<std::vector<PersonHypothesis>>& hypotheses,
                                          const AssociationOptions& options = {},

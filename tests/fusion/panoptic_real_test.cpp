@@ -302,6 +302,45 @@ TEST(PanopticRealData, PeoplePerFrameSetStandOnALevelFloor) {
     EXPECT_GE(statureAbove(*level, threeSkeletons[i]), 1.4);
     EXPECT_LE(statureAbove(*level, threeSkeletons[i]), 2.1);
   }
+
+  // Frame-set 3 at sizes 1, 1.5 and 2 on the floor (fuse --scales 1,1.5,2 --floor-pass): the
+  // woman partly behind the two others (p08) has candidates on her in two views only. With
+  // people of two views (hiddenPairs: the other views see her behind a nearer person or have a
+  // free candidate on her) she is found too, the third, two-view person; each of the three is a
+  // different labelled person.
+  // Not in the sanitizer build, which does not detect frame-set 3.
+  const auto third = std::find(detected.begin(), detected.end(), std::size_t{3});
+  if (third == detected.end()) return;
+  std::vector<LocatedPerson> located3;
+  for (auto& l : locateAnnotatedPeople(labels, d.rig))
+    if (l.frameset == d.framesets[3].index) located3.push_back(l);
+  ASSERT_EQ(located3.size(), 3u);
+  const auto t3 = std::chrono::steady_clock::now();
+  DetectOptions sizes = detect;
+  sizes.scales = {1.5, 2.0};
+  std::vector<ViewCandidates> frameSet3 = detections[third - detected.begin()];
+  for (std::size_t v = 0; v < d.cameras.size(); ++v) {
+    for (auto& c : detector.detect(loadDatasetImage(d, d.framesets[3], d.cameras[v]), sizes)) frameSet3[v].push_back(c);
+    std::stable_sort(frameSet3[v].begin(), frameSet3[v].end(),
+                     [](const PoseCandidate& a, const PoseCandidate& b) { return a.score > b.score; });
+  }
+  FrameSetFusionOptions noPairs = onFloor;
+  noPairs.association.hiddenPairs = false;
+  EXPECT_EQ(fuseFrameSet(d.rig, frameSet3, noPairs).size(), 2u);
+  const auto withPairs = fuseFrameSet(d.rig, frameSet3, onFloor);
+  std::vector<Skeleton3D> skeletons3;
+  for (const auto& p : withPairs) skeletons3.push_back(p.pose.skeleton);
+  const auto names3 = matchLabels(skeletons3, located3);
+  std::printf("frame-set 3 at sizes 1, 1.5 and 2 on the floor:");
+  for (std::size_t i = 0; i < withPairs.size(); ++i)
+    std::printf(" %s (%.2f m, %d views)", names3[i].empty() ? "?" : names3[i].c_str(), statureAbove(*level, skeletons3[i]),
+                withPairs[i].track.viewCount());
+  std::printf(" (%.1f s)\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t3).count());
+  ASSERT_EQ(withPairs.size(), 3u);
+  for (std::size_t i = 0; i < withPairs.size(); ++i)
+    EXPECT_FALSE(names3[i].empty()) << "person " << i << " is none of the labelled people";
+  EXPECT_EQ(withPairs[2].track.viewCount(), 2);
+  EXPECT_EQ(names3[2], "p08");
 }
 
 }  // namespace

@@ -190,5 +190,61 @@ TEST(PersonAssociation, APersonOfTwoViewsThatTheOtherViewsDoNotSeeIsRefused) {
   EXPECT_EQ(fuseFrameSet(rig, cands, o).size(), 2u);
 }
 
+// A person seen in two views of four, hidden behind a nearer person in each of the two others
+// (partly hidden people in a crowd): with a floor she is found as well (hiddenPairs), where two
+// views alone are not enough; the same two views with nobody in front of her in the others,
+// which see her place empty, give no one.
+TEST(PersonAssociation, APersonOfTwoViewsHiddenInTheOthersIsFoundOnTheFloor) {
+  // Cameras 5 m from her, the two that miss her at 180 and 270 degrees, the two that see her
+  // in between, clear of the people in front.
+  const Eigen::Vector3d her(0, 0, 0);
+  Rig rig;
+  for (double degrees : {45.0, 135.0, 180.0, 270.0}) {
+    const double a = degrees * M_PI / 180.0;
+    rig.cameras.push_back(test::lookAtCamera("cam" + std::to_string(rig.cameras.size() + 1),
+                                             Eigen::Vector3d(5.0 * std::cos(a), 5.0 * std::sin(a), 2.0),
+                                             Eigen::Vector3d(0, 0, 0.9), 400.0));
+  }
+  auto fuse = [&](const Eigen::Vector3d& front2, const Eigen::Vector3d& front3, bool hiddenPairs) {
+    const std::vector<Skeleton3D> people = {standingPerson(front2), standingPerson(front3), standingPerson(her)};
+    std::mt19937 rng(17);
+    std::vector<ViewCandidates> cands(4);
+    for (int v = 0; v < 4; ++v)
+      for (std::size_t p = 0; p < people.size(); ++p) {
+        if (p == 2 && v >= 2) continue;  // she is not detected in the last two views
+        const Skeleton2D exact = projectSkeleton(rig.cameras[v], people[p]);
+        for (int j = 0; j < kJointCount; ++j) {  // everyone is in every image
+          EXPECT_GT(exact.joints[j].x(), 0);
+          EXPECT_LT(exact.joints[j].x(), rig.cameras[v].width);
+          EXPECT_GT(exact.joints[j].y(), 0);
+          EXPECT_LT(exact.joints[j].y(), rig.cameras[v].height);
+        }
+        for (auto& c : noisyCandidates(exact, 5, 2.0, 0, 0, rng)) {
+          c.score -= 0.01 * static_cast<double>(p);
+          cands[v].push_back(c);
+        }
+      }
+    FrameSetFusionOptions o;
+    o.association.hiddenPairs = hiddenPairs;
+    FloorPlane floor;
+    floor.offset = -0.08;  // standingPerson's ankles
+    o.floor = floor;
+    return fuseFrameSet(rig, cands, o);
+  };
+  // Halfway to cameras 3 and 4: near enough that their views of her and of the one in front do
+  // not agree.
+  const Eigen::Vector3d front2 = her + 2.5 * (rig.cameras[2].centre() - her).cwiseProduct(Eigen::Vector3d(1, 1, 0)).normalized();
+  const Eigen::Vector3d front3 = her + 2.5 * (rig.cameras[3].centre() - her).cwiseProduct(Eigen::Vector3d(1, 1, 0)).normalized();
+  EXPECT_EQ(fuse(front2, front3, false).size(), 2u);
+  const auto found = fuse(front2, front3, true);
+  ASSERT_EQ(found.size(), 3u);
+  EXPECT_EQ(found[2].track.viewCount(), 2);
+  EXPECT_LT(meanJointDistance(found[2].pose.skeleton, standingPerson(her)), 0.05);
+  // The two in front moved aside (as far from her, 60 degrees off those lines): cameras 3 and 4
+  // see her place empty.
+  const Eigen::AngleAxisd turn(M_PI / 3, Eigen::Vector3d::UnitZ());
+  EXPECT_EQ(fuse(turn * front2, turn * front3, true).size(), 2u);
+}
+
 }  // namespace
 }  // namespace mvreid
