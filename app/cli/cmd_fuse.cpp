@@ -96,7 +96,7 @@ Error withTrackingFlag(const Error& e) {
 struct FuseOptions {
   std::string dataset, method = "mre", search = "auto", detector = "simulated", model, framesets, output, up;
   int k = 10, minViews = 0;
-  bool flip = false, robust = false, robustJoints = false, floorPass = false, quiet = false;
+  bool flip = false, robust = false, robustJoints = false, floorPass = false, noHiddenPairs = false, quiet = false;
   double noise = 4.0, swap = 0.1, outlier = 0.05;
   std::uint64_t seed = 1;
   DetectOptions pbd = defaultFusionDetectOptions();
@@ -141,6 +141,7 @@ void runFuse(const FuseOptions& o) {
   run.fusion.fusion.robustJoints = o.robustJoints;
   run.floorPass = o.floorPass;
   run.fusion.association.minViews = o.minViews;
+  run.fusion.association.hiddenPairs = !o.noHiddenPairs;
   if (!o.up.empty()) run.up = worldAxisFromName(o.up, "--up");
   run.detector = fusionDetectorFromName(o.detector, "--detector");
   run.model = o.model;
@@ -227,6 +228,10 @@ void setupFuse(CLI::App& app) {
   cmd->add_option("--min-views", o->minViews,
                   "Views a person must be seen in (0: 3 on rigs of 4 or more cameras, else 2)")
       ->capture_default_str();
+  cmd->add_flag("--no-hidden-pairs", o->noHiddenPairs,
+                "With a floor and 3 or more views asked for: no people of 2 views (by default taken after the "
+                "others when every other view that could see them has a free candidate on them or a nearer person "
+                "over them)");
   cmd->add_option("--up", o->up,
                   "The calibration world's up axis (x, y, z, -x, -y, -z; e.g. -y for CMU Panoptic, z for Pose2Sim): "
                   "the floor is levelled along it (default: up from the people)");
