@@ -450,7 +450,10 @@ std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewC
   // A person seen in few views of a larger rig: every other view where its torso is in the image
   // has a candidate on it (its torso axis within maxOverlapTorsoFraction of the torso's length
   // there). Two views agree by chance, e.g. on parts of one person, and such a "person" floats
-  // beside the real one, where the other views see nobody.
+  // beside the real one, where the other views see nobody. `strict` (people of two views among
+  // people of three or more, hiddenPairs): the candidate must be one that no person taken holds,
+  // or else a nearer person taken lies over it there (it is behind them), and at least one other
+  // view must say so.
   // Per view and candidate: the node of the hypothesis it belongs to.
   std::vector<std::vector<int>> candidateNode(n);
   for (std::size_t v = 0; v < n; ++v) candidateNode[v].assign(candidates[v].size(), -1);
@@ -462,7 +465,7 @@ std::vector<PersonTrack> associatePeople(const Rig& rig, const std::vector<ViewC
     const auto axis = torsoAxis(p.fit.X);
     std::vector<bool> used(n, false);
     for (int g : p.nodes) used[nodes[g].view] = true;
-    int evidence = 0;  // views whose image it is in
+    int evidence = 0;  // other views whose image it is in
     for (std::size_t v = 0; v < n; ++v) {
       if (used[v]) continue;
       const Camera& cam = rig.cameras[v];
