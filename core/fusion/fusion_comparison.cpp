@@ -27,8 +27,10 @@ struct Pairing {
   std::optional<double> meanDistance;
 };
 
-// Greedy pairing by ascending 3D distance, as eval-pose pairs fused and annotated people.
-Pairing pairPeople(const FrameSetFusionRecord& a, const FrameSetFusionRecord& b, double maxDistance) {
+// Greedy pairing by ascending distance (`distance` of two skeletons), as eval-pose pairs fused
+// and annotated people; pairs farther than maxDistance (or at it, unless `inclusive`) are not made.
+Pairing pairPeople(const FrameSetFusionRecord& a, const FrameSetFusionRecord& b, double maxDistance,
+                   std::optional<double> (*distance)(const Skeleton3D&, const Skeleton3D&), bool inclusive) {
   struct Pair {
     double distance;
     std::size_t i, j;
@@ -36,7 +38,8 @@ Pairing pairPeople(const FrameSetFusionRecord& a, const FrameSetFusionRecord& b,
   std::vector<Pair> pairs;
   for (std::size_t i = 0; i < a.people.size(); ++i)
     for (std::size_t j = 0; j < b.people.size(); ++j)
-      if (const auto d = meanJointDistance(a.people[i].pose.skeleton, b.people[j].pose.skeleton); d && *d < maxDistance)
+      if (const auto d = distance(a.people[i].pose.skeleton, b.people[j].pose.skeleton);
+          d && (*d < maxDistance || (inclusive && *d == maxDistance)))
         pairs.push_back({*d, i, j});
   std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.distance < y.distance; });
   std::vector<bool> usedA(a.people.size(), false), usedB(b.people.size(), false);
@@ -79,6 +82,63 @@ std::optional<double> meanJointDistance(const Skeleton3D& a, const Skeleton3D& b
     ++n;
   }
   return n ? std::optional<double>(sum / n) : std::nullopt;
+}
+
+std::optional<double> medianJointDistance(const Skeleton3D& a, const Skeleton3D& b) {
+  std::vector<double> d;
+  for (int j = 0; j < kJointCount; ++j)
+    if (a.valid[j] && b.valid[j]) d.push_back((a.joints[j] - b.joints[j]).norm());
+  if (d.empty()) return std::nullopt;
+  std::sort(d.begin(), d.end());
+  const std::size_t h = d.size() / 2;
+  return d.size() % 2 ? d[h] : 0.5 * (d[h - 1] + d[h]);
+}
+
+int ReferenceComparison::right() const {
+  return static_cast<int>(std::count_if(framesets.begin(), framesets.end(), [](const auto& f) { return f.right(); }));
+}
+
+const FrameSetReferenceComparison* ReferenceComparison::find(int frameset) const {
+  for (const auto& f : framesets)
+    if (f.frameset == frameset) return &f;
+  return nullptr;
+}
+
+ReferenceComparison compareWithReference(const FusionResults& run, const FusionResults& reference,
+                                         const ReferenceComparisonOptions& options) {
+  ReferenceComparison out;
+  std::vector<const FrameSetFusionRecord*> order;
+  for (const auto& f : reference.framesets) order.push_back(&f);
+  std::stable_sort(order.begin(), order.end(), [](const auto* x, const auto* y) { return x->frameset < y->frameset; });
+  for (const FrameSetFusionRecord* ref : order) {
+    FrameSetReferenceComparison c;
+    c.frameset = ref->frameset;
+    c.referencePeople = static_cast<int>(ref->people.size());
+    const FrameSetFusionRecord* mine = run.find(ref->frameset);
+    const FrameSetFusionRecord none{ref->frameset, std::nullopt, {}};
+    if (!mine) mine = &none;
+    c.people = static_cast<int>(mine->people.size());
+    for (const auto& r : ref->people) {
+      std::optional<double> nearest;
+      for (const auto& p : mine->people)
+        if (const auto d = medianJointDistance(p.pose.skeleton, r.pose.skeleton); d && (!nearest || *d < *nearest)) nearest = d;
+      c.nearestMetres.push_back(nearest);
+    }
+    c.matched = pairPeople(*mine, *ref, options.maxDistanceMetres, medianJointDistance, true).paired;
+    out.framesets.push_back(std::move(c));
+  }
+  return out;
+}
+
+std::string referenceComparisonCsv(const ReferenceComparison& comparison) {
+  std::string csv = "frameset,people,reference_people,matched,others,right,nearest_m\n";
+  for (const auto& f : comparison.framesets) {
+    csv += std::to_string(f.frameset) + "," + std::to_string(f.people) + "," + std::to_string(f.referencePeople) + "," +
+           std::to_string(f.matched) + "," + std::to_string(f.others()) + "," + (f.right() ? "1" : "0") + ",";
+    for (std::size_t i = 0; i < f.nearestMetres.size(); ++i) csv += (i ? ";" : "") + csvNumber(f.nearestMetres[i]);
+    csv += "\n";
+  }
+  return csv;
 }
 
 const std::vector<double>* perPictureSeries(const PoseEvaluationReport& report, const std::string& name) {
@@ -133,7 +193,7 @@ FusionComparison compareFusionResults(const FusionResults& first, const FusionRe
     const FrameSetFusionRecord* a = first.find(index);
     const FrameSetFusionRecord* b = second.find(index);
     if (a && b) {
-      const Pairing p = pairPeople(*a, *b, options.maxPairDistanceMetres);
+      const Pairing p = pairPeople(*a, *b, options.maxPairDistanceMetres, meanJointDistance, false);
       c.paired = p.paired;
       c.pairDistanceMetres = p.meanDistance;
     }

@@ -97,6 +97,31 @@ TEST_F(FuseCli, FusesEveryFrameSetAndEvaluates) {
   std::string header;
   std::getline(in, header);
   EXPECT_EQ(header.rfind("frameset,camera,person,", 0), 0u);
+
+  // Against a reference run instead of the annotations: a run is its own reference exactly (every
+  // person at distance 0, nobody else), the best detections' fusion is not in every frame-set.
+  const std::string refJson = (dir() / "ref.json").string(), refCsv = (dir() / "ref.csv").string();
+  r = runCli({"eval-pose", "--dataset", demo(), "--reference", out, "--results", out, best, "--json", refJson, "-q"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const Json ref = readJsonFile(refJson);
+  ASSERT_EQ(ref["runs"].size(), 2u);
+  const Json& self = ref["runs"][0];
+  EXPECT_EQ(self["right"], 3);
+  EXPECT_EQ(self["others"], 0);
+  for (const auto& f : self["framesets"]) {
+    EXPECT_EQ(f["matched"], f["reference_people"]);
+    for (const auto& d : f["nearest_m"]) EXPECT_EQ(d.get<double>(), 0.0);
+  }
+  EXPECT_EQ(ref["runs"][1]["detector"], "simulated");
+  r = runCli({"eval-pose", "--dataset", demo(), "--reference", out, "--results", best, "--csv", refCsv});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("other people"), std::string::npos) << r.out;
+  std::ifstream refIn(refCsv);
+  std::getline(refIn, header);
+  EXPECT_EQ(header, "frameset,people,reference_people,matched,others,right,nearest_m");
+  r = runCli({"eval-pose", "--dataset", demo(), "--reference", out, "--results", out, best, "--csv", refCsv});
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("--csv"), std::string::npos) << r.err;
 }
 
 TEST_F(FuseCli, BadInputFailsWithAClearMessageAndWritesNothing) {

@@ -164,6 +164,63 @@ TEST(FusionComparison, MeanJointDistanceUsesCommonJointsOnly) {
   (void)kNaN;
 }
 
+TEST(FusionComparison, MedianJointDistanceIgnoresAFewWrongJoints) {
+  Skeleton3D a = test::standingPerson(), b = test::standingPerson();
+  // Every joint 0.1 m off along x, three of them (a wrong arm) 1 m more: the median stays 0.1.
+  for (auto& X : b.joints) X += Eigen::Vector3d(0.1, 0, 0);
+  for (int j : {3, 4, 6}) b.joints[j] += Eigen::Vector3d(1.0, 0, 0);
+  EXPECT_NEAR(*medianJointDistance(a, b), 0.1, 1e-12);
+  // An even count: the mean of the middle two (7 joints at 0.1 m, 7 at 1.1 m).
+  for (int j : {7, 8, 9, 10}) b.joints[j] += Eigen::Vector3d(1.0, 0, 0);
+  EXPECT_NEAR(*medianJointDistance(a, b), 0.6, 1e-12);
+  b.valid.fill(false);
+  EXPECT_FALSE(medianJointDistance(a, b));
+}
+
+TEST(FusionComparison, AgainstAReferenceEachReferencePersonOnceAndNobodyElse) {
+  const Rig rig = test::circleRig(3);
+  const Skeleton3D person = test::standingPerson();
+  const Eigen::Vector3d o = Eigen::Vector3d::Zero(), far(3, 0, 0);
+  auto at = [&](const Eigen::Vector3d& offset) { return record(rig, person, offset, {0, 0}, {0, 0}, 1.0); };
+  // Reference: one person in frame-sets 0-3, two in 4 (the second 3 m away).
+  std::vector<FrameSetFusionRecord> ref;
+  for (int f = 0; f < 4; ++f) ref.push_back({f, 0.0, {at(o)}});
+  ref.push_back({4, 0.0, {at(o), at(far)}});
+  // The run: 0 right (0.1 m off), 1 too far (0.2 m), 2 right plus somebody 3 m away, 3 missing
+  // from the run, 4 one of the two (a person in the middle of neither matches).
+  std::vector<FrameSetFusionRecord> mine = {{0, 0.0, {at({0.1, 0, 0})}},
+                                            {1, 0.0, {at({0, 0.2, 0})}},
+                                            {2, 0.0, {at(far), at({0, 0, 0.05})}},
+                                            {4, 0.0, {at({1.5, 0, 0}), at(far + Eigen::Vector3d(0, 0.14, 0))}}};
+  const ReferenceComparison c =
+      compareWithReference(run(rig, FusionMethod::MinimumReprojectionError, mine), run(rig, FusionMethod::MinimumReprojectionError, ref));
+  ASSERT_EQ(c.framesets.size(), 5u);
+  const auto& f0 = c.framesets[0];
+  EXPECT_EQ(f0.matched, 1);
+  EXPECT_NEAR(*f0.nearestMetres[0], 0.1, 1e-12);
+  EXPECT_TRUE(f0.right());
+  EXPECT_FALSE(c.framesets[1].right());
+  EXPECT_EQ(c.framesets[1].matched, 0);
+  EXPECT_NEAR(*c.framesets[1].nearestMetres[0], 0.2, 1e-12);
+  EXPECT_EQ(c.framesets[2].matched, 1);
+  EXPECT_EQ(c.framesets[2].others(), 1);
+  EXPECT_NEAR(*c.framesets[2].nearestMetres[0], 0.05, 1e-12);
+  EXPECT_FALSE(c.framesets[2].right());
+  EXPECT_EQ(c.framesets[3].people, 0);
+  EXPECT_FALSE(c.framesets[3].nearestMetres[0]);
+  EXPECT_FALSE(c.framesets[3].right());
+  // 0.14 m is within the default 0.15 m.
+  EXPECT_EQ(c.framesets[4].matched, 1);
+  EXPECT_NEAR(*c.framesets[4].nearestMetres[1], 0.14, 1e-12);
+  EXPECT_NEAR(*c.framesets[4].nearestMetres[0], 1.5, 1e-12);
+  EXPECT_FALSE(c.framesets[4].right());
+  EXPECT_EQ(c.right(), 1);
+  const std::string csv = referenceComparisonCsv(c);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "frameset,people,reference_people,matched,others,right,nearest_m");
+  EXPECT_NE(csv.find("\n0,1,1,1,0,1,0.1000\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n4,2,2,1,1,0,1.5000;0.1400\n"), std::string::npos) << csv;
+}
+
 TEST(FusionComparison, FrameSetMeansSkipMissingPictures) {
   PoseEvaluationReport r;
   r.pictures = {{0, "c1", "p"}, {0, "c2", "p"}, {1, "c1", "p"}, {2, "c1", "p"}};
