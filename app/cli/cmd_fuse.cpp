@@ -87,7 +87,8 @@ Error withTrackingFlag(const Error& e) {
       {"gate_m", "--gate"},      {"max_speed_mps", "--max-speed"}, {"max_gap", "--max-gap"},
       {"filter", "--filter"},    {"cutoff_hz", "--cutoff"},        {"min_cutoff_hz", "--cutoff"},
       {"order", "--order"},      {"beta", "--beta"},               {"derivative_cutoff_hz", "--derivative-cutoff"},
-      {"bone_prior", "--bone-prior"}, {"bone_tolerance_m", "--bone-tolerance"}};
+      {"bone_prior", "--bone-prior"}, {"bone_tolerance_m", "--bone-tolerance"},
+      {"consistent_facing", "--consistent-facing"}, {"facing_window_s", "--facing-window"}};
   const auto it = flags.find(e.field());
   if (!e.file().empty() || it == flags.end()) return e;
   return Error(e.file(), e.item(), it->second, e.reason());
@@ -129,6 +130,8 @@ void runFuse(const FuseOptions& o) {
       throw Error("", "", flag, "applies with --filter one-euro only");
   if (given("--bone-tolerance") && !run.tracking.bonePrior)
     throw Error("", "", "--bone-tolerance", "applies with --bone-prior only");
+  if (given("--facing-window") && !run.tracking.consistentFacing)
+    throw Error("", "", "--facing-window", "applies with --consistent-facing only");
   // One cut-off flag: Butterworth's cut-off, or One-Euro's cut-off of a still joint.
   if (run.tracking.filter == TemporalFilter::OneEuro && given("--cutoff")) run.tracking.oneEuro.minCutoffHz = o.tracking.cutoffHz;
   run.fusion.fusion.method = fusionMethodFromName(o.method, "--method");
@@ -288,6 +291,12 @@ void setupFuse(CLI::App& app) {
                     "track: fuse again with each track's median bone lengths as a soft prior"),
       cmd->add_option("--bone-tolerance", o->tracking.boneToleranceMetres,
                       "track: metres off its length at which a bone costs as much as a typical observation's error")
+          ->capture_default_str(),
+      cmd->add_flag("--consistent-facing", o->tracking.consistentFacing,
+                    "track: exchange left and right where that keeps the person facing the way they face "
+                    "in the frame-sets around (flip-aware fusion cannot tell)"),
+      cmd->add_option("--facing-window", o->tracking.facingWindowSeconds,
+                      "track: seconds around a frame-set whose facings it must agree with")
           ->capture_default_str()};
   CLI::Option* framesets = cmd->add_option("--framesets", o->framesets, "Frame-set indices, e.g. 0-4,7 (default all)");
   cmd->add_option("--output,-o", o->output, "Results file (JSON), rewritten after every frame-set")

@@ -125,4 +125,21 @@ void reprojectPose(const Rig& rig, FusedPose& pose) {
   }
 }
 
+FusedPose mirroredFusedPose(const FusedPose& pose) {
+  FusedPose out = pose;
+  auto swap = [](auto& perJoint, const auto& from) {
+    for (int j = 0; j < kJointCount; ++j) perJoint[j] = from[mirroredJoint(j)];
+  };
+  swap(out.skeleton.joints, pose.skeleton.joints);
+  swap(out.skeleton.valid, pose.skeleton.valid);
+  swap(out.jointErrorPx, pose.jointErrorPx);
+  for (std::size_t v = 0; v < pose.observed.size(); ++v) out.observed[v] = pose.observed[v].mirrored();
+  for (std::size_t v = 0; v < pose.reprojected.size(); ++v) out.reprojected[v] = pose.reprojected[v].mirrored();
+  for (std::size_t v = 0; v < pose.errorPx.size(); ++v) swap(out.errorPx[v], pose.errorPx[v]);
+  for (std::size_t v = 0; v < pose.excluded.size(); ++v) swap(out.excluded[v], pose.excluded[v]);
+  for (auto& c : out.chosen)
+    if (c.index >= 0) c.mirrored = !c.mirrored;
+  return out;
+}
+
 }  // namespace mvreid

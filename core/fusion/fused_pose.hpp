@@ -76,4 +76,10 @@ FusedPose triangulateSkeletons(const Rig& rig, const std::vector<Skeleton2D>& ob
 // changed after triangulation (tracking's filters and priors).
 void reprojectPose(const Rig& rig, FusedPose& pose);
 
+// The same fusion with left and right exchanged: the 3D skeleton's joints, every view's
+// observations, reprojections, errors and exclusions, and each chosen candidate's `mirrored`.
+// Its reprojection error is the same (with a flip-aware search, the whole tuple mirrored is a
+// tie): which of the two is the person's right side the views alone cannot say.
+FusedPose mirroredFusedPose(const FusedPose& pose);
+
 }  // namespace mvreid

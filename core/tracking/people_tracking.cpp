@@ -6,9 +6,11 @@
 #include <map>
 #include <optional>
 
+#include "fusion/floor_plane.hpp"
 #include "tracking/bone_length_prior.hpp"
 #include "tracking/bone_lengths.hpp"
 #include "tracking/butterworth_filter.hpp"
+#include "tracking/facing_continuity.hpp"
 #include "tracking/gap_filling.hpp"
 #include "tracking/one_euro_filter.hpp"
 #include "tracking/person_tracker.hpp"
@@ -148,6 +150,26 @@ void trackPeople(FusionResults& results, const Rig& rig, const TrackingOptions& 
       tracks[ids[i]].push_back({static_cast<int>(s), order[s], static_cast<int>(i)});
     }
   }
+
+  // Facing kept per track, before any bone length or trajectory is taken from the track.
+  std::optional<Eigen::Vector3d> up = results.up;
+  if (options.consistentFacing && !up) up = estimateUpDirection(results.skeletons());
+  if (options.consistentFacing && up)
+    for (auto& [id, slots] : tracks) {
+      std::vector<std::optional<Eigen::Vector3d>> facing;
+      std::vector<double> times;
+      for (const TrackSlot& s : slots) {
+        const FrameSetFusionRecord& f = results.framesets[s.frameset];
+        facing.push_back(facingDirection(f.people[s.person].pose.skeleton, *up));
+        times.push_back(timeOf(f, s.step));
+      }
+      const std::vector<bool> flips = facingFlips(facing, times, options.facingWindowSeconds);
+      for (std::size_t i = 0; i < slots.size(); ++i)
+        if (flips[i]) {
+          FusedPose& pose = results.framesets[slots[i].frameset].people[slots[i].person].pose;
+          pose = mirroredFusedPose(pose);
+        }
+    }
 
   results.tracks.clear();
   for (auto& [id, slots] : tracks) {

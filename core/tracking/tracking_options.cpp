@@ -37,6 +37,10 @@ void checkTrackingOptions(const TrackingOptions& o) {
   if (!o.enabled && o.filter != TemporalFilter::None)
     throw Error("", "", "filter", "filters the tracks of people: it needs tracking");
   if (!o.enabled && o.bonePrior) throw Error("", "", "bone_prior", "uses each track's bone lengths: it needs tracking");
+  if (!(o.facingWindowSeconds > 0.0) || !std::isfinite(o.facingWindowSeconds))
+    throw Error("", "", "facing_window_s", "expected a positive, finite time in seconds");
+  if (!o.enabled && o.consistentFacing)
+    throw Error("", "", "consistent_facing", "keeps each track's facing: it needs tracking");
 }
 
 void checkTrackingRate(const TrackingOptions& o, double rateHz) {
@@ -58,7 +62,8 @@ Json trackingOptionsToJson(const TrackingOptions& o) {
             {"max_speed_mps", o.maxSpeed},
             {"max_gap", o.maxGap},
             {"filter", temporalFilterName(o.filter)},
-            {"bone_prior", o.bonePrior}};
+            {"bone_prior", o.bonePrior},
+            {"consistent_facing", o.consistentFacing}};
   if (o.filter == TemporalFilter::Butterworth) {
     j["cutoff_hz"] = o.cutoffHz;
     j["order"] = o.order;
@@ -69,6 +74,7 @@ Json trackingOptionsToJson(const TrackingOptions& o) {
     j["derivative_cutoff_hz"] = o.oneEuro.derivativeCutoffHz;
   }
   if (o.bonePrior) j["bone_tolerance_m"] = o.boneToleranceMetres;
+  if (o.consistentFacing) j["facing_window_s"] = o.facingWindowSeconds;
   return j;
 }
 

@@ -43,12 +43,19 @@ struct TrackingOptions {
   bool bonePrior = false;
   double boneToleranceMetres = 0.01;
 
+  // Per track, left and right of each frame-set exchanged where that keeps the facings of
+  // frame-sets within facingWindowSeconds of each other in agreement (facing_continuity.hpp): a
+  // flip-aware fusion's left/right is a tie the views cannot break. Before the bone prior and
+  // the filters.
+  bool consistentFacing = false;
+  double facingWindowSeconds = 1.0;
+
   bool operator==(const TrackingOptions&) const = default;
 };
 
 // Throws Error naming the field ("gate_m", "max_speed_mps", "max_gap", "cutoff_hz", "order",
-// "min_cutoff_hz", "beta", "derivative_cutoff_hz", "bone_tolerance_m", or "filter"/"bone_prior"
-// when they are asked for without tracking). The cut-off's upper bound is checkTrackingRate's.
+// "min_cutoff_hz", "beta", "derivative_cutoff_hz", "bone_tolerance_m", "facing_window_s", or
+// "filter"/"bone_prior"/"consistent_facing" when they are asked for without tracking). The cut-off's upper bound is checkTrackingRate's.
 void checkTrackingOptions(const TrackingOptions& options);
 
 // Throws Error naming "cutoff_hz" when a Butterworth filter's cut-off is not below half the

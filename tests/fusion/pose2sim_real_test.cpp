@@ -21,6 +21,7 @@
 #include "pose/parts_detector.hpp"
 #include "pipeline/fusion_run.hpp"
 #include "pose/parts_model.hpp"
+#include "tracking/people_tracking.hpp"
 #include "support/test_support.hpp"
 
 namespace mvreid {
@@ -177,12 +178,37 @@ TEST(Pose2SimRealData, OnePersonPerFrameSetWithStableBones) {
                 f.nearestMetres[0] ? std::to_string(*f.nearestMetres[0]).substr(0, 5).c_str() : "-",
                 f.right() ? "" : "  <- not the treadmill person's pose");
   std::printf("floor pass: the treadmill person right in %d of %zu frame-sets\n", compared.right(), framesets.size());
-  // Issue 17 asks for 9 of 10. What holds today (README "People found on the real recordings"
-  // says why the rest is wrong): the start of the recording, frame-sets 0-2, right.
-  for (int f : {0, 1, 2}) {
-    if (const auto* c = compared.find(f)) EXPECT_TRUE(c->right()) << "frame-set " << f;
+  // Issue 17 asks for 9 of 10. What holds (README "People found on the real recordings" says
+  // why the rest is wrong): the start of the recording right.
+  for (int f : test::leanRealDataTests() ? std::vector<int>{0, 1} : std::vector<int>{0, 1, 2}) {
+    const auto* c = compared.find(f);
+    ASSERT_TRUE(c);
+    EXPECT_TRUE(c->right()) << "frame-set " << f;
   }
   EXPECT_GE(compared.right(), test::leanRealDataTests() ? 2 : 3);
+
+  // Followed over time with the facing kept (fuse --track --consistent-facing): in frame-sets 8
+  // and 9 the person came out with left and right exchanged (0.26 m off; the views fit both
+  // ways equally), which reverses the facing of the frame-sets before. Frame-sets more than the
+  // 1 s window apart are not compared, so the lean run's ends stay as they are.
+  onFloorRun.cameras = d.cameras;
+  onFloorRun.up = Eigen::Vector3d::UnitZ();
+  TrackingOptions tracking;
+  tracking.enabled = true;
+  tracking.consistentFacing = true;
+  trackPeople(onFloorRun, d.rig, tracking);
+  const ReferenceComparison tracked = compareWithReference(onFloorRun, referenceRun.results);
+  for (const auto& f : tracked.framesets)
+    std::printf("tracked, consistent facing, frame-set %d: %d people, nearest %s m%s\n", f.frameset, f.people,
+                f.nearestMetres[0] ? std::to_string(*f.nearestMetres[0]).substr(0, 5).c_str() : "-", f.right() ? "" : "  <-");
+  std::printf("tracked, consistent facing: right in %d of %zu frame-sets\n", tracked.right(), framesets.size());
+  if (!test::leanRealDataTests())
+    for (int f : {8, 9}) {
+      const auto* c = tracked.find(f);
+      ASSERT_TRUE(c);
+      EXPECT_TRUE(c->right()) << "frame-set " << f;
+    }
+  EXPECT_GE(tracked.right(), test::leanRealDataTests() ? 2 : 5);
 }
 
 }  // namespace

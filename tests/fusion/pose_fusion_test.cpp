@@ -159,6 +159,43 @@ TEST(PoseFusion, FlipAwareRecoversASwappedCandidate) {
   EXPECT_TRUE(best.chosen[1].mirrored);
 }
 
+TEST(PoseFusion, TheMirroredFusionIsTheFusionOfTheMirroredViews) {
+  const Rig rig = circleRig(3);
+  const Skeleton3D truth = standingPerson();
+  std::mt19937 rng(5);
+  std::vector<ViewCandidates> cands(3), mirrored(3);
+  for (int v = 0; v < 3; ++v) {
+    PoseCandidate c;
+    c.skeleton = jitter(projectSkeleton(rig.cameras[v], truth), 2.0, rng);
+    cands[v].push_back(c);
+    c.skeleton = c.skeleton.mirrored();
+    mirrored[v].push_back(c);
+  }
+  const FusedPose fused = fuseMinimumReprojectionError(rig, cands, 0, false);
+  const FusedPose expected = fuseMinimumReprojectionError(rig, mirrored, 0, false);
+  const FusedPose m = mirroredFusedPose(fused);
+  // Every view mirrored fits exactly as well: the same error, the same points with the sides
+  // exchanged (the truth's right wrist is the mirrored fusion's left one).
+  EXPECT_NEAR(m.totalErrorPx, fused.totalErrorPx, 1e-9);
+  EXPECT_GT(fused.totalErrorPx, 1.0);
+  for (int j = 0; j < kJointCount; ++j) {
+    EXPECT_LT((m.skeleton.joints[j] - expected.skeleton.joints[j]).norm(), 1e-9) << jointName(j);
+    EXPECT_NEAR(m.jointErrorPx[j], expected.jointErrorPx[j], 1e-9) << jointName(j);
+    for (int v = 0; v < 3; ++v) {
+      EXPECT_LT((m.observed[v].joints[j] - expected.observed[v].joints[j]).norm(), 1e-12);
+      EXPECT_LT((m.reprojected[v].joints[j] - expected.reprojected[v].joints[j]).norm(), 1e-9);
+      EXPECT_NEAR(m.errorPx[v][j], expected.errorPx[v][j], 1e-9);
+    }
+  }
+  const int rightWrist = static_cast<int>(Joint::RightWrist), leftWrist = static_cast<int>(Joint::LeftWrist);
+  EXPECT_LT((m.skeleton.joints[leftWrist] - truth.joints[rightWrist]).norm(), 0.05);
+  for (int v = 0; v < 3; ++v) EXPECT_TRUE(m.chosen[v].mirrored);
+  // Twice is the fusion itself.
+  const FusedPose back = mirroredFusedPose(m);
+  for (int j = 0; j < kJointCount; ++j) EXPECT_EQ(back.skeleton.joints[j], fused.skeleton.joints[j]);
+  for (int v = 0; v < 3; ++v) EXPECT_FALSE(back.chosen[v].mirrored);
+}
+
 TEST(PoseFusion, RobustDropsADominatingView) {
   const Rig rig = circleRig(4);
   const Skeleton3D truth = standingPerson();

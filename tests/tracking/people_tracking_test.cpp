@@ -330,6 +330,31 @@ TEST(PeopleTracking, TrackedResultsGoThroughTheFileAndTrackingAgainReplacesFilli
   EXPECT_FALSE(plain.framesets[0].people[0].track);
 }
 
+TEST(PeopleTracking, ConsistentFacingUndoesFlippedSidesAndOnlyThose) {
+  // A walker going straight along +x faces +x throughout; fusion exchanged left and right in
+  // frame-sets 4 and 5 (a flip-aware tie).
+  Scene s = makeScene({{{-1.5, 0, 0}, {1.0, 0, 0}}}, 12, 0.5);
+  for (int f : {4, 5}) s.results.framesets[f].people[0].pose = mirroredFusedPose(s.results.framesets[f].people[0].pose);
+  const Walker walker{{-1.5, 0, 0}, {1.0, 0, 0}};
+  FusionResults plain = s.results;
+  trackPeople(plain, s.rig, tracking());
+  ASSERT_EQ(plain.tracks.size(), 1u);  // a mirrored person is still the person
+  EXPECT_GT(meanJointError(plain.framesets[4].people[0].pose.skeleton, walker.at(0.4)), 0.1);
+  TrackingOptions o = tracking();
+  o.consistentFacing = true;
+  trackPeople(s.results, s.rig, o);
+  ASSERT_EQ(s.results.tracks.size(), 1u);
+  for (const auto& f : s.results.framesets) {
+    ASSERT_EQ(f.people.size(), 1u);
+    EXPECT_LT(meanJointError(f.people[0].pose.skeleton, walker.at(f.frameset / kRate)), 0.02) << "frame-set " << f.frameset;
+    // Mirrored back with its views: the skeleton still lies on what the views saw.
+    EXPECT_LT(f.people[0].pose.meanErrorPx(), 2.0) << "frame-set " << f.frameset;
+  }
+  EXPECT_EQ(s.results.tracking["consistent_facing"], true);
+  EXPECT_EQ(s.results.tracking["facing_window_s"], 1.0);
+  EXPECT_EQ(plain.tracking["consistent_facing"], false);
+}
+
 TEST(TrackingOptions, BadValuesNameTheirField) {
   const auto field = [](const TrackingOptions& o) {
     try {
@@ -355,6 +380,12 @@ TEST(TrackingOptions, BadValuesNameTheirField) {
   o = TrackingOptions{};
   o.filter = TemporalFilter::Butterworth;
   EXPECT_EQ(field(o), "filter");  // filtering needs tracking
+  o = TrackingOptions{};
+  o.consistentFacing = true;
+  EXPECT_EQ(field(o), "consistent_facing");
+  o = tracking();
+  o.facingWindowSeconds = 0.0;
+  EXPECT_EQ(field(o), "facing_window_s");
   // A cut-off at half the frame-set rate or above cannot be filtered at that rate.
   o = tracking();
   o.filter = TemporalFilter::Butterworth;

@@ -1,0 +1,54 @@
+#include "tracking/facing_continuity.hpp"
+
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+#include "util/error.hpp"
+
+namespace mvreid {
+
+std::optional<Eigen::Vector3d> facingDirection(const Skeleton3D& s, const Eigen::Vector3d& up) {
+  Eigen::Vector3d right = Eigen::Vector3d::Zero();
+  int pairs = 0;
+  for (const auto& [r, l] : {std::pair{Joint::RightHip, Joint::LeftHip}, std::pair{Joint::RightShoulder, Joint::LeftShoulder}}) {
+    const int a = static_cast<int>(r), b = static_cast<int>(l);
+    if (!s.valid[a] || !s.valid[b]) return std::nullopt;
+    right += s.joints[a] - s.joints[b];
+    ++pairs;
+  }
+  const Eigen::Vector3d u = up.normalized();
+  const Eigen::Vector3d f = u.cross(right);
+  // A side (nearly) along up has no horizontal facing.
+  if (!(f.norm() > 1e-3 * right.norm()) || pairs == 0) return std::nullopt;
+  return f.normalized();
+}
+
+std::vector<bool> facingFlips(const std::vector<std::optional<Eigen::Vector3d>>& facing, const std::vector<double>& times,
+                              double windowSeconds) {
+  if (facing.size() != times.size()) throw Error("", "", "times", "expected one time per facing");
+  const std::size_t n = facing.size();
+  std::vector<int> sign(n, 1);
+  // Each flip raises the sum over neighbour pairs of sign_i sign_j cos_ij by twice a positive
+  // amount; the sum is bounded, so this ends. The bound on passes is a guard only.
+  for (std::size_t pass = 0; pass < 2 * n + 2; ++pass) {
+    bool changed = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!facing[i]) continue;
+      double agreement = 0.0;
+      for (std::size_t j = 0; j < n; ++j)
+        if (j != i && facing[j] && std::abs(times[j] - times[i]) <= windowSeconds)
+          agreement += sign[j] * facing[i]->dot(*facing[j]);
+      if (sign[i] * agreement < 0) {
+        sign[i] = -sign[i];
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+  std::vector<bool> flips(n);
+  for (std::size_t i = 0; i < n; ++i) flips[i] = sign[i] < 0;
+  return flips;
+}
+
+}  // namespace mvreid

@@ -1,0 +1,31 @@
+#pragma once
+// Which way a person faces, kept over a track. A flip-aware fusion cannot tell a person from the
+// same person with left and right exchanged (the whole tuple mirrored reprojects exactly the
+// same), and a parts detector labels a person seen from behind as if seen from the front, so
+// from one frame-set to the next the fused labelling may flip: the person's facing reverses,
+// which nobody does in a fraction of a second. Per track, the labelling of each frame-set is
+// chosen so that facings near in time agree.
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "skeleton/skeleton.hpp"
+
+namespace mvreid {
+
+// The horizontal direction (unit, perpendicular to `up`) a skeleton faces: up x its right
+// side (right hip - left hip plus right shoulder - left shoulder). nullopt without a hip or a
+// shoulder pair, or when the side lies along `up`.
+std::optional<Eigen::Vector3d> facingDirection(const Skeleton3D& skeleton, const Eigen::Vector3d& up);
+
+// Per frame of one track (times in seconds) whether to exchange left and right so that the
+// facings of frames at most `windowSeconds` apart agree. From the labelling as fused, a frame is
+// flipped while the sum of the cosines between its facing and its neighbours' is negative, until
+// no frame changes (each flip raises the total agreement, so it ends); frames without a facing
+// are never flipped and count for nobody. The labelling most frames agree with stays.
+std::vector<bool> facingFlips(const std::vector<std::optional<Eigen::Vector3d>>& facing,
+                              const std::vector<double>& times, double windowSeconds);
+
+}  // namespace mvreid
