@@ -21,10 +21,12 @@ namespace mvreid {
 std::optional<Eigen::Vector3d> facingDirection(const Skeleton3D& skeleton, const Eigen::Vector3d& up);
 
 // Per frame of one track (times in seconds) whether to exchange left and right so that the
-// facings of frames at most `windowSeconds` apart agree. From the labelling as fused, a frame is
-// flipped while the sum of the cosines between its facing and its neighbours' is negative, until
-// no frame changes (each flip raises the total agreement, so it ends); frames without a facing
-// are never flipped and count for nobody. The labelling most frames agree with stays.
+// facings of frames at most `windowSeconds` apart agree. Only clear verdicts count: two facings
+// within 60 degrees agree, more than 120 degrees apart disagree (a fast turn between sparse
+// frames says nothing). From the labelling as fused, a frame is flipped while it disagrees with
+// its neighbours more than it agrees, until no frame changes (each flip raises the total
+// agreement, so it ends); frames without a facing are never flipped and count for nobody. The
+// labelling most frames agree with stays.
 std::vector<bool> facingFlips(const std::vector<std::optional<Eigen::Vector3d>>& facing,
                               const std::vector<double>& times, double windowSeconds);
 

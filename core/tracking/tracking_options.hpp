@@ -46,7 +46,8 @@ struct TrackingOptions {
   // Per track, left and right of each frame-set exchanged where that keeps the facings of
   // frame-sets within facingWindowSeconds of each other in agreement (facing_continuity.hpp): a
   // flip-aware fusion's left/right is a tie the views cannot break. Before the bone prior and
-  // the filters.
+  // the filters. Off by default: people who turn more than 120 degrees within the window (the
+  // synthetic demo's walk in circles, 0.5 s apart) are flipped wrongly.
   bool consistentFacing = false;
   double facingWindowSeconds = 1.0;
 

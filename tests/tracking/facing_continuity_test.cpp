@@ -68,6 +68,14 @@ TEST(FacingFlips, FlippedFrameSetsOfASteadyTurnAreFoundAndATurnRoundIsKept) {
   facing.clear();
   for (int i = 0; i < 20; ++i) facing.push_back(heading(M_PI * i / 19.0));
   EXPECT_EQ(facingFlips(facing, times, 0.5), std::vector<bool>(20, false));
+  // Sparse frame-sets of a fast turn, 100 degrees apart: neither agreement nor disagreement.
+  facing.clear();
+  times.clear();
+  for (int i = 0; i < 6; ++i) {
+    facing.push_back(heading(i * 100.0 * M_PI / 180.0));
+    times.push_back(0.5 * i);
+  }
+  EXPECT_EQ(facingFlips(facing, times, 0.5), std::vector<bool>(6, false));
   // The labelling most frame-sets have stays: 3 of 5 face +x, the other 2 are flipped.
   facing = {heading(0), -heading(0), heading(0), -heading(0), heading(0)};
   EXPECT_EQ(facingFlips(facing, {0, 0.1, 0.2, 0.3, 0.4}, 1.0), std::vector<bool>({false, true, false, true, false}));
