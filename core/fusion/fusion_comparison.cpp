@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <set>
 
+#include "util/median.hpp"
+
 namespace mvreid {
 namespace {
 
@@ -89,9 +91,7 @@ std::optional<double> medianJointDistance(const Skeleton3D& a, const Skeleton3D&
   for (int j = 0; j < kJointCount; ++j)
     if (a.valid[j] && b.valid[j]) d.push_back((a.joints[j] - b.joints[j]).norm());
   if (d.empty()) return std::nullopt;
-  std::sort(d.begin(), d.end());
-  const std::size_t h = d.size() / 2;
-  return d.size() % 2 ? d[h] : 0.5 * (d[h - 1] + d[h]);
+  return median(std::move(d));
 }
 
 int ReferenceComparison::right() const {

@@ -15,17 +15,10 @@
 #include "tracking/one_euro_filter.hpp"
 #include "tracking/person_tracker.hpp"
 #include "util/error.hpp"
+#include "util/median.hpp"
 
 namespace mvreid {
 namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const auto mid = v.begin() + v.size() / 2;
-  std::nth_element(v.begin(), mid, v.end());
-  if (v.size() % 2 == 1) return *mid;
-  return 0.5 * (*mid + *std::max_element(v.begin(), mid));
-}
 
 // The frame-sets of the run in time order (by index where a timestamp is missing).
 std::vector<std::size_t> timeline(const FusionResults& results) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "util/median.hpp"
+
 namespace mvreid {
 namespace {
 
@@ -107,10 +109,7 @@ double skeletonDistance(const Skeleton3D& a, const Skeleton3D& b) {
   for (int j = 0; j < kJointCount; ++j)
     if (a.valid[j] && b.valid[j]) d.push_back((a.joints[j] - b.joints[j]).norm());
   if (d.size() < 3) return std::numeric_limits<double>::infinity();
-  const auto mid = d.begin() + d.size() / 2;
-  std::nth_element(d.begin(), mid, d.end());
-  if (d.size() % 2 == 1) return *mid;
-  return 0.5 * (*mid + *std::max_element(d.begin(), mid));
+  return median(std::move(d));
 }
 
 Eigen::Vector3d PersonTracker::Track::velocity() const {
