@@ -272,19 +272,28 @@ TEST(PanopticRealData, PeoplePerFrameSetStandOnALevelFloor) {
   // labels (head and neck marked by hand, triangulated on their own), on the floor, 1.4-2.1 m
   // tall. Greedy alone finds two.
   const Annotations labels = loadAnnotations(test::sourceDir() / "tests/data/panoptic-identities" / kAnnotationsFileName);
-  std::vector<LocatedPerson> located;
-  for (auto& l : locateAnnotatedPeople(labels, d.rig))
-    if (l.frameset == d.framesets[0].index) located.push_back(l);
+  const std::vector<LocatedPerson> everyLabel = locateAnnotatedPeople(labels, d.rig);
+  auto labelledIn = [&](const FrameSet& fs) {
+    std::vector<LocatedPerson> out;
+    for (const auto& l : everyLabel)
+      if (l.frameset == fs.index) out.push_back(l);
+    return out;
+  };
+  // A frame-set's candidates at size 1 (from above) with those at further sizes, merged best
+  // first, as the detector merges its sizes.
+  auto withSizes = [&](std::vector<ViewCandidates> candidates, const FrameSet& fs, std::vector<double> scales) {
+    DetectOptions sized = detect;
+    sized.scales = std::move(scales);
+    for (std::size_t v = 0; v < d.cameras.size(); ++v) {
+      for (auto& c : detector.detect(loadDatasetImage(d, fs, d.cameras[v]), sized)) candidates[v].push_back(c);
+      std::stable_sort(candidates[v].begin(), candidates[v].end(),
+                       [](const PoseCandidate& a, const PoseCandidate& b) { return a.score > b.score; });
+    }
+    return candidates;
+  };
+  const std::vector<LocatedPerson> located = labelledIn(d.framesets[0]);
   ASSERT_EQ(located.size(), 3u);
-  DetectOptions larger = detect;
-  larger.scales = {1.5};
-  std::vector<ViewCandidates> multiScale = detections[0];  // scale 1, from above
-  for (std::size_t v = 0; v < d.cameras.size(); ++v) {
-    for (auto& c : detector.detect(loadDatasetImage(d, d.framesets[0], d.cameras[v]), larger)) multiScale[v].push_back(c);
-    // Merged best first, as the detector merges its sizes.
-    std::stable_sort(multiScale[v].begin(), multiScale[v].end(),
-                     [](const PoseCandidate& a, const PoseCandidate& b) { return a.score > b.score; });
-  }
+  const std::vector<ViewCandidates> multiScale = withSizes(detections[0], d.framesets[0], {1.5});
   FrameSetFusionOptions greedyOnFloor = onFloor;
   greedyOnFloor.association.lookAhead = false;
   EXPECT_EQ(fuseFrameSet(d.rig, multiScale, greedyOnFloor).size(), 2u);
@@ -311,19 +320,10 @@ TEST(PanopticRealData, PeoplePerFrameSetStandOnALevelFloor) {
   // Not in the sanitizer build, which does not detect frame-set 3.
   const auto third = std::find(detected.begin(), detected.end(), std::size_t{3});
   if (third == detected.end()) return;
-  std::vector<LocatedPerson> located3;
-  for (auto& l : locateAnnotatedPeople(labels, d.rig))
-    if (l.frameset == d.framesets[3].index) located3.push_back(l);
+  const std::vector<LocatedPerson> located3 = labelledIn(d.framesets[3]);
   ASSERT_EQ(located3.size(), 3u);
   const auto t3 = std::chrono::steady_clock::now();
-  DetectOptions sizes = detect;
-  sizes.scales = {1.5, 2.0};
-  std::vector<ViewCandidates> frameSet3 = detections[third - detected.begin()];
-  for (std::size_t v = 0; v < d.cameras.size(); ++v) {
-    for (auto& c : detector.detect(loadDatasetImage(d, d.framesets[3], d.cameras[v]), sizes)) frameSet3[v].push_back(c);
-    std::stable_sort(frameSet3[v].begin(), frameSet3[v].end(),
-                     [](const PoseCandidate& a, const PoseCandidate& b) { return a.score > b.score; });
-  }
+  const std::vector<ViewCandidates> frameSet3 = withSizes(detections[third - detected.begin()], d.framesets[3], {1.5, 2.0});
   FrameSetFusionOptions noPairs = onFloor;
   noPairs.association.hiddenPairs = false;
   EXPECT_EQ(fuseFrameSet(d.rig, frameSet3, noPairs).size(), 2u);
