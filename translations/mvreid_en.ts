@@ -1040,6 +1040,62 @@
         <source>Minimum views</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>On the floor, with 3 views required on a rig of 4 or more cameras: also a person seen in 2 views whom every other view explains (someone nearer stands in front)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Follow people over frame-sets</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Link each frame-set's people into tracks, fill short gaps and label every person with its track</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>None</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Butterworth (zero lag)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>One-euro (causal)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Smooth each track's joints over time (Butterworth needs a frame-set rate above twice its 6 Hz cut-off)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Bone-length prior</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Fuse each frame-set again with the track's median bone lengths as a soft prior</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Consistent facing</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Exchange left and right where that keeps a track facing the same way within 1 s (wrong for people who turn quickly)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Smoothing</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Tracking</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Two-view people behind others</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>mvreid::FusionRuns</name>

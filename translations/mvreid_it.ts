@@ -1040,6 +1040,62 @@
         <source>Minimum views</source>
         <translation>Viste minime</translation>
     </message>
+    <message>
+        <source>On the floor, with 3 views required on a rig of 4 or more cameras: also a person seen in 2 views whom every other view explains (someone nearer stands in front)</source>
+        <translation>Sul pavimento, con 3 viste richieste su 4 o più telecamere: anche una persona vista in 2 viste che ogni altra vista spiega (qualcuno più vicino le sta davanti)</translation>
+    </message>
+    <message>
+        <source>Follow people over frame-sets</source>
+        <translation>Segui le persone nei frame-set</translation>
+    </message>
+    <message>
+        <source>Link each frame-set's people into tracks, fill short gaps and label every person with its track</source>
+        <translation>Collega le persone di ogni frame-set in tracce, riempie le brevi lacune ed etichetta ogni persona con la sua traccia</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>Nessuno</translation>
+    </message>
+    <message>
+        <source>Butterworth (zero lag)</source>
+        <translation>Butterworth (senza ritardo)</translation>
+    </message>
+    <message>
+        <source>One-euro (causal)</source>
+        <translation>One-euro (causale)</translation>
+    </message>
+    <message>
+        <source>Smooth each track's joints over time (Butterworth needs a frame-set rate above twice its 6 Hz cut-off)</source>
+        <translation>Leviga nel tempo le articolazioni di ogni traccia (Butterworth richiede una frequenza dei frame-set oltre il doppio del suo taglio a 6 Hz)</translation>
+    </message>
+    <message>
+        <source>Bone-length prior</source>
+        <translation>Vincolo sulle lunghezze delle ossa</translation>
+    </message>
+    <message>
+        <source>Fuse each frame-set again with the track's median bone lengths as a soft prior</source>
+        <translation>Fonde di nuovo ogni frame-set con le lunghezze mediane delle ossa della traccia come vincolo morbido</translation>
+    </message>
+    <message>
+        <source>Consistent facing</source>
+        <translation>Orientamento coerente</translation>
+    </message>
+    <message>
+        <source>Exchange left and right where that keeps a track facing the same way within 1 s (wrong for people who turn quickly)</source>
+        <translation>Scambia sinistra e destra dove questo mantiene una traccia rivolta nella stessa direzione entro 1 s (sbagliato per chi si gira in fretta)</translation>
+    </message>
+    <message>
+        <source>Smoothing</source>
+        <translation>Levigatura</translation>
+    </message>
+    <message>
+        <source>Tracking</source>
+        <translation>Tracciamento</translation>
+    </message>
+    <message>
+        <source>Two-view people behind others</source>
+        <translation>Persone di due viste dietro altre</translation>
+    </message>
 </context>
 <context>
     <name>mvreid::FusionRuns</name>

@@ -31,6 +31,7 @@
 #include "fusion/fusion_evaluation.hpp"
 #include "pipeline/fusion_run.hpp"
 #include "pipeline/fusion_run_files.hpp"
+#include "tracking/tracking_options.hpp"
 #include "widgets/adaptive_splitter.hpp"
 #include "widgets/chart_view.hpp"
 #include "widgets/fusion_runs.hpp"
@@ -141,6 +142,7 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   k_->setRange(1, 50);
   k_->setValue(defaults.fusion.fusion.k);
   flip_ = new QCheckBox(tr("Flip-aware"), settings);
+  flip_->setObjectName(QStringLiteral("flipAware"));
   flip_->setToolTip(tr("Also try every candidate with left and right exchanged"));
   robust_ = new QCheckBox(tr("Robust views"), settings);
   robust_->setToolTip(tr("Drop a view whose error dominates (3 or more views)"));
@@ -162,6 +164,35 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   minViews_->setValue(defaults.fusion.association.minViews);
   minViews_->setSpecialValueText(tr("Automatic"));
   minViews_->setToolTip(tr("Views a person must be seen in (automatic: 3 on rigs of 4 or more cameras, else 2)"));
+  hiddenPairs_ = new QCheckBox(tr("Two-view people behind others"), settings);
+  hiddenPairs_->setObjectName(QStringLiteral("hiddenPairs"));
+  hiddenPairs_->setChecked(defaults.fusion.association.hiddenPairs);
+  hiddenPairs_->setToolTip(tr("On the floor, with 3 views required on a rig of 4 or more cameras: also a person seen "
+                              "in 2 views whom every other view explains (someone nearer stands in front)"));
+  // Tracking, as `mvreid fuse --track` takes it.
+  track_ = new QCheckBox(tr("Follow people over frame-sets"), settings);
+  track_->setObjectName(QStringLiteral("track"));
+  track_->setToolTip(tr("Link each frame-set's people into tracks, fill short gaps and label every person with "
+                        "its track"));
+  smoothing_ = new QComboBox(settings);
+  smoothing_->setObjectName(QStringLiteral("trackSmoothing"));
+  smoothing_->addItem(tr("None"), QStringLiteral("none"));
+  smoothing_->addItem(tr("Butterworth (zero lag)"), QStringLiteral("butterworth"));
+  smoothing_->addItem(tr("One-euro (causal)"), QStringLiteral("one-euro"));
+  smoothing_->setToolTip(tr("Smooth each track's joints over time (Butterworth needs a frame-set rate above twice "
+                            "its 6 Hz cut-off)"));
+  bonePrior_ = new QCheckBox(tr("Bone-length prior"), settings);
+  bonePrior_->setObjectName(QStringLiteral("bonePrior"));
+  bonePrior_->setToolTip(tr("Fuse each frame-set again with the track's median bone lengths as a soft prior"));
+  consistentFacing_ = new QCheckBox(tr("Consistent facing"), settings);
+  consistentFacing_->setObjectName(QStringLiteral("consistentFacing"));
+  consistentFacing_->setToolTip(tr("Exchange left and right where that keeps a track facing the same way within "
+                                   "1 s (wrong for people who turn quickly)"));
+  const auto trackingEnabled = [this](bool on) {
+    for (QWidget* w : std::initializer_list<QWidget*>{smoothing_, bonePrior_, consistentFacing_}) w->setEnabled(on);
+  };
+  connect(track_, &QCheckBox::toggled, this, trackingEnabled);
+  trackingEnabled(false);
   // The MRE search, as `mvreid fuse --search` takes it.
   search_ = new QComboBox(settings);
   search_->setObjectName(QStringLiteral("mreSearch"));
@@ -256,6 +287,16 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Options"), options);
   form->addRow(tr("World up"), worldUp_);
   form->addRow(tr("Minimum views"), minViews_);
+  form->addRow(QString(), hiddenPairs_);
+  auto* tracking = new QWidget(settings);
+  auto* tl = new QVBoxLayout(tracking);
+  tl->setContentsMargins(0, 0, 0, 0);
+  tl->setSpacing(2);
+  tl->addWidget(track_);
+  tl->addWidget(row(new QLabel(tr("Smoothing"), settings), smoothing_));
+  tl->addWidget(bonePrior_);
+  tl->addWidget(consistentFacing_);
+  form->addRow(tr("Tracking"), tracking);
   form->addRow(tr("MRE search"), search_);
   form->addRow(tr("Detector"), detector_);
   form->addRow(tr("Model"), row(model_, browse));
@@ -335,6 +376,11 @@ void FusionPanel::loadSettings() {
   floorPass_->setChecked(s.value("floor_pass", false).toBool());
   worldUp_->setCurrentIndex(std::max(0, worldUp_->findData(s.value("up", QString()).toString())));
   minViews_->setValue(s.value("min_views", minViews_->value()).toInt());
+  hiddenPairs_->setChecked(s.value("hidden_pairs", true).toBool());
+  track_->setChecked(s.value("track", false).toBool());
+  smoothing_->setCurrentIndex(std::max(0, smoothing_->findData(s.value("track_filter", QStringLiteral("none")).toString())));
+  bonePrior_->setChecked(s.value("bone_prior", false).toBool());
+  consistentFacing_->setChecked(s.value("consistent_facing", false).toBool());
   search_->setCurrentIndex(std::max(0, search_->findData(s.value("search", QStringLiteral("auto")).toString())));
   // An imported source is only listed once its dataset is open (setDataset).
   preferredDetector_ = s.value("detector", QStringLiteral("simulated")).toString();
@@ -362,6 +408,11 @@ void FusionPanel::saveSettings() const {
   s.setValue("floor_pass", floorPass_->isChecked());
   s.setValue("up", worldUp_->currentData());
   s.setValue("min_views", minViews_->value());
+  s.setValue("hidden_pairs", hiddenPairs_->isChecked());
+  s.setValue("track", track_->isChecked());
+  s.setValue("track_filter", smoothing_->currentData());
+  s.setValue("bone_prior", bonePrior_->isChecked());
+  s.setValue("consistent_facing", consistentFacing_->isChecked());
   s.setValue("search", search_->currentData());
   s.setValue("detector", preferredDetector_);
   s.setValue("model", model_->text());
@@ -425,6 +476,13 @@ FusionRunOptions FusionPanel::runOptions() const {
   r.floorPass = floorPass_->isChecked();
   if (const QString up = worldUp_->currentData().toString(); !up.isEmpty()) r.up = worldAxisFromName(up.toStdString());
   r.fusion.association.minViews = minViews_->value();
+  r.fusion.association.hiddenPairs = hiddenPairs_->isChecked();
+  r.tracking.enabled = track_->isChecked();
+  if (r.tracking.enabled) {
+    r.tracking.filter = temporalFilterFromName(smoothing_->currentData().toString().toStdString());
+    r.tracking.bonePrior = bonePrior_->isChecked();
+    r.tracking.consistentFacing = consistentFacing_->isChecked();
+  }
   fusion.search = mreSearchModeFromName(search_->currentData().toString().toStdString());
   const int d = detector_->currentIndex();
   r.detector = d == 0 ? FusionDetector::Simulated : d == 1 ? FusionDetector::Pbd : FusionDetector::Imported;

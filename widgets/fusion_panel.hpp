@@ -115,6 +115,11 @@ private:
   QCheckBox* floorPass_;
   QComboBox* worldUp_;
   QSpinBox* minViews_;
+  QCheckBox* hiddenPairs_;
+  QCheckBox* track_;
+  QComboBox* smoothing_;
+  QCheckBox* bonePrior_;
+  QCheckBox* consistentFacing_;
   QComboBox* search_;
   QComboBox* detector_;
   QLineEdit* model_;

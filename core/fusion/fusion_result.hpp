@@ -56,10 +56,12 @@ struct FusionResults {
   Json detectorOptions = Json::object();
   FusionOptions options;
   // How the run fused beyond `options` (FusionRunOptions): twice, the second time on the floor;
-  // the world's up axis it was given; the views a person needed (0: the rig's default).
+  // the world's up axis it was given; the views a person needed (0: the rig's default); whether
+  // people of two views hidden behind others could be taken (AssociationOptions::hiddenPairs).
   bool floorPass = false;
   std::optional<Eigen::Vector3d> up;
   int minViews = 0;
+  bool hiddenPairs = true;
   // The processes that shared the run (the ranks of an MPI job; 1 for a process of its own).
   int ranks = 1;
   std::vector<std::string> cameras;     // view order of every per-view array

@@ -243,6 +243,7 @@ Json fusionResultsToJson(const FusionResults& results) {
   if (results.floorPass) out["fusion"]["floor_pass"] = true;
   if (results.up) out["fusion"]["up"] = {results.up->x(), results.up->y(), results.up->z()};
   if (results.minViews > 0) out["fusion"]["min_views"] = results.minViews;
+  if (!results.hiddenPairs) out["fusion"]["hidden_pairs"] = false;
   if (results.ranks > 1) out["ranks"] = results.ranks;
   if (!results.tracking.is_null()) {
     Json tracking = results.tracking;
@@ -292,6 +293,7 @@ FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
   out.floorPass = fr.boolean(fusion, "floor_pass", false);
   out.minViews = fr.integer(fusion, "min_views", 0);
   if (out.minViews < 0) fr.fail("min_views", "expected 0 or more views");
+  out.hiddenPairs = fr.boolean(fusion, "hidden_pairs", true);
   if (fusion.contains("up") && !fusion["up"].is_null()) {
     const Json& uj = fusion["up"];
     if (!uj.is_array() || uj.size() != 3 || !std::all_of(uj.begin(), uj.end(), [](const Json& v) { return v.is_number(); }))

@@ -110,6 +110,7 @@ FusionResults emptyResults(const Dataset& dataset, const FusionRunOptions& optio
   results.floorPass = options.floorPass;
   results.up = options.up;
   results.minViews = options.fusion.association.minViews;
+  results.hiddenPairs = options.fusion.association.hiddenPairs;
   results.cameras = dataset.cameras;
   results.complete = false;
   return results;

@@ -72,6 +72,14 @@ std::string describeFusionRun(const FusionResults& results) {
   if (results.options.method != FusionMethod::BestDetections) text += " k=" + std::to_string(results.options.k);
   if (results.up) text += " up " + worldAxisName(*results.up);
   if (results.minViews > 0) text += " min views " + std::to_string(results.minViews);
+  if (!results.hiddenPairs) text += " no hidden pairs";
+  if (results.tracking.is_object()) {
+    text += " tracked";
+    const Json& t = results.tracking;
+    if (t.contains("filter") && t["filter"].is_string() && t["filter"] != "none") text += " " + t["filter"].get<std::string>();
+    if (t.contains("bone_prior") && t["bone_prior"] == true) text += " bone prior";
+    if (t.contains("consistent_facing") && t["consistent_facing"] == true) text += " consistent facing";
+  }
   text += ", " + results.detector;
   const Json& d = results.detectorOptions;
   if (!d.is_object()) return text;

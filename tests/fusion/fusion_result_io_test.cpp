@@ -130,6 +130,7 @@ TEST(FusionResultIo, KeepsTheFloorPassUpAndMinimumViews) {
   res.floorPass = true;
   res.up = -Eigen::Vector3d::UnitY();
   res.minViews = 2;
+  res.hiddenPairs = false;
   test::TempDir dir;
   saveFusionResults(res, dir / "fused.json");
   const FusionResults back = loadFusionResults(dir / "fused.json");
@@ -137,16 +138,28 @@ TEST(FusionResultIo, KeepsTheFloorPassUpAndMinimumViews) {
   ASSERT_TRUE(back.up);
   EXPECT_EQ(*back.up, -Eigen::Vector3d::UnitY());
   EXPECT_EQ(back.minViews, 2);
+  EXPECT_FALSE(back.hiddenPairs);
 
   Json old = readJsonFile(dir / "fused.json");
   old["fusion"].erase("floor_pass");
   old["fusion"].erase("up");
   old["fusion"].erase("min_views");
+  old["fusion"].erase("hidden_pairs");
   writeJsonFileAtomic(dir / "old.json", old);
   const FusionResults earlier = loadFusionResults(dir / "old.json");
   EXPECT_FALSE(earlier.floorPass);
   EXPECT_FALSE(earlier.up);
   EXPECT_EQ(earlier.minViews, 0);
+  EXPECT_TRUE(earlier.hiddenPairs);
+  old["fusion"]["hidden_pairs"] = "no";
+  writeJsonFileAtomic(dir / "bad.json", old);
+  try {
+    loadFusionResults(dir / "bad.json");
+    ADD_FAILURE() << "accepted hidden_pairs \"no\"";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field(), "hidden_pairs") << e.what();
+  }
+  old["fusion"].erase("hidden_pairs");
 
   for (const Json& bad : {Json{0.0, 2.0, 0.0}, Json{0.0, 1.0}, Json("-y")}) {
     old["fusion"]["up"] = bad;

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "fusion/fusion_result_io.hpp"
+#include "tracking/tracking_options.hpp"
 #include "support/test_support.hpp"
 
 namespace mvreid {
@@ -71,6 +72,21 @@ TEST(FusionRunFiles, DescriptionNamesMethodDetectorAndOptions) {
   r.minViews = 2;
   EXPECT_EQ(describeFusionRun(r),
             "mre+flip+floor+robust-joints k=10 up -y min views 2, pbd PARSE_model.mat 426x240 nms 0.1 10 candidates");
+  // Tracked, smoothed, without people of two views: said before the detector.
+  r.minViews = 0;
+  r.hiddenPairs = false;
+  TrackingOptions t;
+  t.enabled = true;
+  t.filter = TemporalFilter::Butterworth;
+  t.bonePrior = true;
+  r.tracking = trackingOptionsToJson(t);
+  EXPECT_EQ(describeFusionRun(r), "mre+flip+floor+robust-joints k=10 up -y no hidden pairs tracked butterworth bone prior, pbd "
+                                  "PARSE_model.mat 426x240 nms 0.1 10 candidates");
+  t.filter = TemporalFilter::None;
+  t.bonePrior = false;
+  t.consistentFacing = true;
+  r.tracking = trackingOptionsToJson(t);
+  EXPECT_NE(describeFusionRun(r).find(" tracked consistent facing, "), std::string::npos) << describeFusionRun(r);
 }
 
 }  // namespace

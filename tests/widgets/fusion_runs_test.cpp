@@ -196,6 +196,59 @@ private slots:
     QVERIFY(labelled >= static_cast<int>(results.framesets.size() * w.cameraViewCount()));
   }
 
+  // Tracking from the panel: the same tracks and skeletons as `mvreid fuse --track` with the same
+  // options, said in the run's description, and every person labelled with its track.
+  void studioTracksAsTheCliDoes() {
+    const auto dir = copyOfDemo("studio-tracked");
+    const auto file = cliFuse(dir, temp_->path() / "cli-tracked.json", {"--method", "mre", "--flip", "--track", "--bone-prior"});
+    QVERIFY(!file.empty());
+    const FusionResults cli = loadFusionResults(file);
+    MainWindow w;
+    QString error;
+    QVERIFY2(test::showWithDataset(w, dir, &error), qPrintable(error));
+    FusionPanel* panel = w.fusionPanel();
+    auto* bonePrior = panel->findChild<QCheckBox*>("bonePrior");
+    QVERIFY(!bonePrior->isEnabled());  // a tracking option, without tracking
+    panel->findChild<QCheckBox*>("track")->setChecked(true);
+    QVERIFY(bonePrior->isEnabled());
+    bonePrior->setChecked(true);
+    panel->findChild<QCheckBox*>("flipAware")->setChecked(true);
+    QVERIFY(runFusion(w, FusionMethod::MinimumReprojectionError));
+    const FusionRunEntry* run = w.runs()->currentRun();
+    QVERIFY(run);
+    QVERIFY2(run->description.contains(" tracked bone prior"), qPrintable(run->description));
+    const FusionResults studio = loadFusionResults(run->path.toStdString());
+    QVERIFY(studio.tracking.is_object());
+    QCOMPARE(studio.tracks.size(), cli.tracks.size());
+    QVERIFY(!cli.tracks.empty());
+    QCOMPARE(studio.framesets.size(), cli.framesets.size());
+    for (std::size_t f = 0; f < cli.framesets.size(); ++f) {
+      const auto& a = cli.framesets[f].people;
+      const auto& b = studio.framesets[f].people;
+      QCOMPARE(b.size(), a.size());
+      for (std::size_t p = 0; p < a.size(); ++p) {
+        QCOMPARE(b[p].track, a[p].track);
+        for (int j = 0; j < kJointCount; ++j) {
+          QCOMPARE(b[p].pose.skeleton.valid[j], a[p].pose.skeleton.valid[j]);
+          if (a[p].pose.skeleton.valid[j]) QVERIFY((b[p].pose.skeleton.joints[j] - a[p].pose.skeleton.joints[j]).norm() < 1e-9);
+        }
+      }
+    }
+    const FrameSetFusionRecord& shown = studio.framesets.back();
+    w.setCurrentFrameSet(shown.frameset);
+    int labelled = 0;
+    for (const OverlaySkeleton& o : w.cameraView(0)->overlays())
+      if (o.kind == OverlayKind::Fused) {
+        QCOMPARE(o.label, QString("T%1").arg(*shown.people[static_cast<std::size_t>(o.source)].track));
+        ++labelled;
+      }
+    QVERIFY(labelled > 0);
+    // The panel keeps its settings when the window closes: none for the next window.
+    panel->findChild<QCheckBox*>("track")->setChecked(false);
+    panel->findChild<QCheckBox*>("flipAware")->setChecked(false);
+    bonePrior->setChecked(false);
+  }
+
   void studioRunIsSavedAndReopenedWithTheSameTable() {
     const auto dir = copyOfDemo("saved");
     QStringList table;
