@@ -10,17 +10,15 @@ namespace mvreid {
 
 std::optional<Eigen::Vector3d> facingDirection(const Skeleton3D& s, const Eigen::Vector3d& up) {
   Eigen::Vector3d right = Eigen::Vector3d::Zero();
-  int pairs = 0;
   for (const auto& [r, l] : {std::pair{Joint::RightHip, Joint::LeftHip}, std::pair{Joint::RightShoulder, Joint::LeftShoulder}}) {
     const int a = static_cast<int>(r), b = static_cast<int>(l);
     if (!s.valid[a] || !s.valid[b]) return std::nullopt;
     right += s.joints[a] - s.joints[b];
-    ++pairs;
   }
   const Eigen::Vector3d u = up.normalized();
   const Eigen::Vector3d f = u.cross(right);
   // A side (nearly) along up has no horizontal facing.
-  if (!(f.norm() > 1e-3 * right.norm()) || pairs == 0) return std::nullopt;
+  if (!(f.norm() > 1e-3 * right.norm())) return std::nullopt;
   return f.normalized();
 }
 
