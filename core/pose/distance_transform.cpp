@@ -1,7 +1,8 @@
 #include "pose/distance_transform.hpp"
 
+#include "pose/kernel_variant.hpp"
+
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #if defined(__x86_64__)
 #include <immintrin.h>
@@ -236,9 +237,10 @@ __attribute__((target("avx2"))) void maxRowsAvx2(const double* in, int n, int w,
   }
 }
 __attribute__((target("avx2"))) void maxRowsAvx2F(const float* in, int n, int w, double a, double b, int dshift,
-                                                   int m, int dstep, double range, float* out, int32_t* arg) {
+                                                   int m, int dstep, double range, float* out, int32_t* arg,
+                                                   std::vector<float>& costs) {
   if (w < 8) return maxRowsPortableF(in, n, w, a, b, dshift, m, dstep, range, out, arg);
-  std::vector<float> costs(n);
+  costs.resize(n);
   for (int i = 0; i < m; ++i) {
     const int q = dshift + i * dstep;
     const Window wnd = window(a, b, q, n, range);
@@ -263,17 +265,165 @@ __attribute__((target("avx2"))) void maxRowsAvx2F(const float* in, int n, int w,
     }
   }
 }
-std::atomic<bool> g_forcePortableDt{false};
-bool haveAvx2Dt() {
-  static const bool have = __builtin_cpu_supports("avx2");
-  return have && !g_forcePortableDt.load(std::memory_order_relaxed);
+#define MVREID_AVX512 __attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,fma")))
+
+// G groups of 16 lanes (x0 .. x0 + 16 G), the last one masked to `last`: independent running
+// maxima in flight, so the compare-and-blend chains of one group overlap the others'. Every lane
+// sees the float sums and strict comparisons of maxRowsPortableF, in the same order.
+template <int G>
+MVREID_AVX512 inline void maxLanesAvx512(const float* in, int w, int p0, int p1, const float* costs, int x0,
+                                         __mmask16 last, float* o, int32_t* g) {
+  __m512 best[G];
+  __m512i bi[G];
+  const __m512 c0 = _mm512_set1_ps(costs[p0]);
+  const float* row0 = in + static_cast<std::size_t>(p0) * w + x0;
+  for (int k = 0; k < G; ++k) {
+    const __mmask16 mk = k == G - 1 ? last : static_cast<__mmask16>(0xffff);
+    best[k] = _mm512_add_ps(c0, _mm512_maskz_loadu_ps(mk, row0 + 16 * k));
+    bi[k] = _mm512_set1_epi32(p0);
+  }
+  for (int p = p0 + 1; p <= p1; ++p) {
+    const __m512 c = _mm512_set1_ps(costs[p]);
+    const __m512i pv = _mm512_set1_epi32(p);
+    const float* row = in + static_cast<std::size_t>(p) * w + x0;
+    for (int k = 0; k < G; ++k) {
+      const __mmask16 mk = k == G - 1 ? last : static_cast<__mmask16>(0xffff);
+      const __m512 v = _mm512_add_ps(c, _mm512_maskz_loadu_ps(mk, row + 16 * k));
+      const __mmask16 gt = _mm512_cmp_ps_mask(v, best[k], _CMP_GT_OQ);
+      best[k] = _mm512_mask_mov_ps(best[k], gt, v);
+      bi[k] = _mm512_mask_mov_epi32(bi[k], gt, pv);
+    }
+  }
+  for (int k = 0; k < G; ++k) {
+    const __mmask16 mk = k == G - 1 ? last : static_cast<__mmask16>(0xffff);
+    _mm512_mask_storeu_ps(o + x0 + 16 * k, mk, best[k]);
+    _mm512_mask_storeu_epi32(g + x0 + 16 * k, mk, bi[k]);
+  }
+}
+
+MVREID_AVX512 void maxRowsAvx512F(const float* in, int n, int w, double a, double b, int dshift, int m, int dstep,
+                                  double range, float* out, int32_t* arg, std::vector<float>& costs) {
+  costs.resize(n);
+  for (int i = 0; i < m; ++i) {
+    const int q = dshift + i * dstep;
+    const Window wnd = window(a, b, q, n, range);
+    for (int p = wnd.p0; p <= wnd.p1; ++p) costs[p] = static_cast<float>(cost(a, b, q - p));
+    float* o = out + static_cast<std::size_t>(i) * w;
+    int32_t* g = arg + static_cast<std::size_t>(i) * w;
+    int x0 = 0;
+    for (; x0 + 64 <= w; x0 += 64) maxLanesAvx512<4>(in, w, wnd.p0, wnd.p1, costs.data(), x0, 0xffff, o, g);
+    const int rest = w - x0;
+    if (rest == 0) continue;
+    const int groups = (rest + 15) / 16;
+    const auto last = static_cast<__mmask16>(0xffffu >> (16 * groups - rest));
+    switch (groups) {
+      case 1: maxLanesAvx512<1>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
+      case 2: maxLanesAvx512<2>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
+      case 3: maxLanesAvx512<3>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
+      default: maxLanesAvx512<4>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
+    }
+  }
+}
+
+// Smallest and largest of v[0..n) (n > 0): min and max are exact, so any order gives the same.
+MVREID_AVX512 void minMaxAvx512(const float* v, std::size_t n, float& lo, float& hi) {
+  __m512 l = _mm512_set1_ps(v[0]), h = l;
+  std::size_t i = 0;
+  for (; i + 16 <= n; i += 16) {
+    const __m512 x = _mm512_loadu_ps(v + i);
+    // Masked forms with every lane set: GCC 12's unmasked ones warn of an undefined operand.
+    l = _mm512_maskz_min_ps(0xffff, l, x);
+    h = _mm512_maskz_max_ps(0xffff, h, x);
+  }
+  if (i < n) {
+    const auto mk = static_cast<__mmask16>((1u << (n - i)) - 1);
+    l = _mm512_mask_min_ps(l, mk, l, _mm512_maskz_loadu_ps(mk, v + i));
+    h = _mm512_mask_max_ps(h, mk, h, _mm512_maskz_loadu_ps(mk, v + i));
+  }
+  alignas(64) float ls[16], hs[16];
+  _mm512_store_ps(ls, l);
+  _mm512_store_ps(hs, h);
+  lo = *std::min_element(ls, ls + 16);
+  hi = *std::max_element(hs, hs + 16);
+}
+
+// dst (cols x rows) = transpose of src (rows x cols), 32-bit elements, in 8 x 8 tiles.
+MVREID_AVX512 void transpose32(const void* srcv, int rows, int cols, void* dstv) {
+  const auto* src = static_cast<const float*>(srcv);
+  auto* dst = static_cast<float*>(dstv);
+  const auto at = [](int r, int c, int stride) { return static_cast<std::size_t>(r) * stride + c; };
+  int r0 = 0;
+  for (; r0 + 8 <= rows; r0 += 8) {
+    int c0 = 0;
+    for (; c0 + 8 <= cols; c0 += 8) {
+      __m256 r[8], t[8];
+      for (int k = 0; k < 8; ++k) r[k] = _mm256_loadu_ps(src + at(r0 + k, c0, cols));
+      for (int k = 0; k < 8; k += 2) {
+        t[k] = _mm256_unpacklo_ps(r[k], r[k + 1]);
+        t[k + 1] = _mm256_unpackhi_ps(r[k], r[k + 1]);
+      }
+      for (int k = 0; k < 8; k += 4) {
+        r[k] = _mm256_shuffle_ps(t[k], t[k + 2], _MM_SHUFFLE(1, 0, 1, 0));
+        r[k + 1] = _mm256_shuffle_ps(t[k], t[k + 2], _MM_SHUFFLE(3, 2, 3, 2));
+        r[k + 2] = _mm256_shuffle_ps(t[k + 1], t[k + 3], _MM_SHUFFLE(1, 0, 1, 0));
+        r[k + 3] = _mm256_shuffle_ps(t[k + 1], t[k + 3], _MM_SHUFFLE(3, 2, 3, 2));
+      }
+      for (int k = 0; k < 4; ++k) {
+        _mm256_storeu_ps(dst + at(c0 + k, r0, rows), _mm256_permute2f128_ps(r[k], r[k + 4], 0x20));
+        _mm256_storeu_ps(dst + at(c0 + k + 4, r0, rows), _mm256_permute2f128_ps(r[k], r[k + 4], 0x31));
+      }
+    }
+    for (; c0 < cols; ++c0)
+      for (int k = 0; k < 8; ++k) dst[at(c0, r0 + k, rows)] = src[at(r0 + k, c0, cols)];
+  }
+  for (; r0 < rows; ++r0)
+    for (int c = 0; c < cols; ++c) dst[at(c, r0, rows)] = src[at(r0, c, cols)];
+}
+
+// The message update of shiftDistanceTransformMaxF on row-major values and child x: 8 cells
+// at a time, the double comparison of the float value plus the bias, the earlier mixture
+// keeping ties.
+MVREID_AVX512 void maxIntoMessageAvx512(const float* value, const int32_t* px, const int32_t* arg1, int leny,
+                                        int lenx, int cols, double bias, int8_t mixture, bool first, double* msg,
+                                        int32_t* Ix, int32_t* Iy, int8_t* Ik) {
+  const __m512d vb = _mm512_set1_pd(bias);
+  const __m128i vk = _mm_set1_epi8(mixture);
+  for (int i = 0; i < leny; ++i) {
+    const std::size_t r = static_cast<std::size_t>(i) * lenx;
+    const int32_t* a1 = arg1 + static_cast<std::size_t>(i) * cols;
+    for (int j = 0; j < lenx; j += 8) {
+      const auto valid = static_cast<__mmask8>(lenx - j >= 8 ? 0xff : (1u << (lenx - j)) - 1);
+      const std::size_t o = r + j;
+      const __m512d v = _mm512_add_pd(_mm512_maskz_cvtps_pd(0xff, _mm256_maskz_loadu_ps(valid, value + o)), vb);
+      const __mmask8 gt =
+          first ? valid : _mm512_mask_cmp_pd_mask(valid, v, _mm512_maskz_loadu_pd(valid, msg + o), _CMP_GT_OQ);
+      if (!gt) continue;
+      const __m256i x = _mm256_maskz_loadu_epi32(gt, px + o);
+      _mm512_mask_storeu_pd(msg + o, gt, v);
+      _mm256_mask_storeu_epi32(Ix + o, gt, x);
+      _mm256_mask_storeu_epi32(Iy + o, gt, _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), gt, x, a1, 4));
+      _mm_mask_storeu_epi8(Ik + o, gt, vk);
+    }
+  }
+}
+#undef MVREID_AVX512
+
+bool avx2Dt() {
+  const KernelVariant v = activeKernelVariant();
+  return v == KernelVariant::avx2 || v == KernelVariant::avx512;
 }
 #endif
 
 void maxRowsF(const float* in, int n, int w, double a, double b, int dshift, int m, int dstep, double range, float* out,
-              int32_t* arg) {
+              int32_t* arg, std::vector<float>& costs) {
 #if defined(__x86_64__)
-  if (haveAvx2Dt()) return maxRowsAvx2F(in, n, w, a, b, dshift, m, dstep, range, out, arg);
+  switch (activeKernelVariant()) {
+    case KernelVariant::avx512: return maxRowsAvx512F(in, n, w, a, b, dshift, m, dstep, range, out, arg, costs);
+    case KernelVariant::avx2: return maxRowsAvx2F(in, n, w, a, b, dshift, m, dstep, range, out, arg, costs);
+    case KernelVariant::portable: break;
+  }
+#else
+  (void)costs;
 #endif
   maxRowsPortableF(in, n, w, a, b, dshift, m, dstep, range, out, arg);
 }
@@ -281,7 +431,7 @@ void maxRowsF(const float* in, int n, int w, double a, double b, int dshift, int
 void maxRows(const double* in, int n, int w, double a, double b, int dshift, int m, int dstep, double range, double* out,
              int32_t* arg) {
 #if defined(__x86_64__)
-  if (haveAvx2Dt()) return maxRowsAvx2(in, n, w, a, b, dshift, m, dstep, range, out, arg);
+  if (avx2Dt()) return maxRowsAvx2(in, n, w, a, b, dshift, m, dstep, range, out, arg);
 #endif
   maxRowsPortable(in, n, w, a, b, dshift, m, dstep, range, out, arg);
 }
@@ -402,16 +552,42 @@ void shiftDistanceTransformMaxF(const float* score, int rows, int cols, const st
     return;
   }
   const std::size_t n1 = static_cast<std::size_t>(leny) * cols;
+  const std::size_t n2 = static_cast<std::size_t>(lenx) * leny;
   ws.ftmp.resize(n1);
   ws.arg1.resize(n1);
+  ws.ftmpT.resize(n1);
+  ws.foutT.resize(n2);
+  ws.arg2.resize(n2);
+  const auto mix = static_cast<int8_t>(mixture);
+  // Ranges are widened slightly: float sums round.
+  const auto widened = [](float lo, float hi) { return (hi - lo) * 1.0001 + 1e-4; };
+#if defined(__x86_64__)
+  if (activeKernelVariant() == KernelVariant::avx512) {
+    // The same steps on whole vectors; the passes' results come back to row-major order so
+    // that the message update runs over contiguous cells.
+    float lo, hi;
+    minMaxAvx512(score, static_cast<std::size_t>(rows) * cols, lo, hi);
+    maxRowsAvx512F(score, rows, cols, ay, by, offy, leny, step, widened(lo, hi), ws.ftmp.data(), ws.arg1.data(),
+                   ws.costs);
+    minMaxAvx512(ws.ftmp.data(), n1, lo, hi);
+    transpose32(ws.ftmp.data(), leny, cols, ws.ftmpT.data());
+    maxRowsAvx512F(ws.ftmpT.data(), cols, leny, ax, bx, offx, lenx, step, widened(lo, hi), ws.foutT.data(),
+                   ws.arg2.data(), ws.costs);
+    ws.fout.resize(n2);
+    ws.arg2T.resize(n2);
+    transpose32(ws.foutT.data(), lenx, leny, ws.fout.data());
+    transpose32(ws.arg2.data(), lenx, leny, ws.arg2T.data());
+    maxIntoMessageAvx512(ws.fout.data(), ws.arg2T.data(), ws.arg1.data(), leny, lenx, cols, bias, mix, first, msg, Ix,
+                         Iy, Ik);
+    return;
+  }
+#endif
   float lo = score[0], hi = score[0];
   for (std::size_t i = 1; i < static_cast<std::size_t>(rows) * cols; ++i) {
     lo = std::min(lo, score[i]);
     hi = std::max(hi, score[i]);
   }
-  // Ranges are widened slightly: float sums round.
-  maxRowsF(score, rows, cols, ay, by, offy, leny, step, (hi - lo) * 1.0001 + 1e-4, ws.ftmp.data(), ws.arg1.data());
-  ws.ftmpT.resize(n1);
+  maxRowsF(score, rows, cols, ay, by, offy, leny, step, widened(lo, hi), ws.ftmp.data(), ws.arg1.data(), ws.costs);
   float lo2 = ws.ftmp[0], hi2 = ws.ftmp[0];
   for (int i = 0; i < leny; ++i)
     for (int x = 0; x < cols; ++x) {
@@ -420,12 +596,8 @@ void shiftDistanceTransformMaxF(const float* score, int rows, int cols, const st
       lo2 = std::min(lo2, v);
       hi2 = std::max(hi2, v);
     }
-  const std::size_t n2 = static_cast<std::size_t>(lenx) * leny;
-  ws.foutT.resize(n2);
-  ws.arg2.resize(n2);
-  maxRowsF(ws.ftmpT.data(), cols, leny, ax, bx, offx, lenx, step, (hi2 - lo2) * 1.0001 + 1e-4, ws.foutT.data(),
-           ws.arg2.data());
-  const auto mix = static_cast<int8_t>(mixture);
+  maxRowsF(ws.ftmpT.data(), cols, leny, ax, bx, offx, lenx, step, widened(lo2, hi2), ws.foutT.data(), ws.arg2.data(),
+           ws.costs);
   for (int i = 0; i < leny; ++i) {
     const int32_t* a1 = ws.arg1.data() + static_cast<std::size_t>(i) * cols;
     double* mrow = msg + static_cast<std::size_t>(i) * lenx;
@@ -467,14 +639,6 @@ void bruteForceDistanceTransform(const double* score, int rows, int cols, const 
       Ix[static_cast<std::size_t>(j) * lenx + i] = bx;
       Iy[static_cast<std::size_t>(j) * lenx + i] = by;
     }
-}
-
-void forcePortableDistanceTransform(bool on) {
-#if defined(__x86_64__)
-  g_forcePortableDt = on;
-#else
-  (void)on;
-#endif
 }
 
 }  // namespace mvreid

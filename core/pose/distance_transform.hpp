@@ -17,7 +17,8 @@ struct DistanceTransformWorkspace {
   std::vector<double> tmpT, outT;
   std::vector<int32_t> arg1, arg2;
   std::vector<double> M;
-  std::vector<float> ftmp, ftmpT, foutT;
+  std::vector<float> ftmp, ftmpT, foutT, fout, costs;
+  std::vector<int32_t> arg2T;
   std::vector<int32_t> Ix, Iy;
   std::vector<double> invx, invy;
   std::vector<int> v;
@@ -49,9 +50,6 @@ void shiftDistanceTransformMaxF(const float* score, int rows, int cols, const st
 void envelopeDistanceTransform(const double* score, int rows, int cols, const std::array<double, 4>& w, int offx,
                                int offy, int lenx, int leny, int step, double* M, int32_t* Ix, int32_t* Iy,
                                DistanceTransformWorkspace& ws);
-
-// Use the portable loops even where AVX2 exists (to test them).
-void forcePortableDistanceTransform(bool on);
 
 // Brute-force evaluation of the same maximum (ties: smallest x, then smallest y), for tests.
 void bruteForceDistanceTransform(const double* score, int rows, int cols, const std::array<double, 4>& w, int offx,

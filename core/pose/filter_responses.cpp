@@ -1,9 +1,8 @@
 #include "pose/filter_responses.hpp"
 
-#include "pose/distance_transform.hpp"
+#include "pose/kernel_variant.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <map>
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -130,28 +129,67 @@ __attribute__((target("avx2,fma"))) void blockAvx2(const KernelArgs& a) {
   }
 }
 
-std::atomic<bool> g_forcePortable{false};
-bool haveAvx2() {
-  static const bool have = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return have && !g_forcePortable.load(std::memory_order_relaxed);
+// Strips of S output positions, one zmm of kFilterBlock filters each, the feature broadcast
+// from memory into the multiply-add. Each output sees the FMA sequence of blockAvx2 (dy, then
+// e, from zero), so the two give the same floats.
+template <int S>
+__attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,fma"))) inline void stripAvx512(const KernelArgs& a, int y,
+                                                                                          int x0) {
+  const int rowLen = a.sizx * kFeatureDims;
+  __m512 acc[S];
+  for (int p = 0; p < S; ++p) acc[p] = _mm512_setzero_ps();
+  for (int dy = 0; dy < a.sizy; ++dy) {
+    // Cells of a row are contiguous: position p of the strip starts p cells further.
+    const float* base = a.features->cell(y + dy, x0);
+    const float* w = a.weights + static_cast<std::size_t>(dy) * rowLen * kFilterBlock;
+    for (int e = 0; e < rowLen; ++e) {
+      const __m512 we = _mm512_loadu_ps(w + static_cast<std::size_t>(e) * kFilterBlock);
+      for (int p = 0; p < S; ++p) acc[p] = _mm512_fmadd_ps(_mm512_set1_ps(base[p * kFeatureDims + e]), we, acc[p]);
+    }
+  }
+  alignas(64) float tmp[S][kFilterBlock];
+  for (int p = 0; p < S; ++p) _mm512_store_ps(tmp[p], acc[p]);
+  for (int j = 0; j < kFilterBlock; ++j)
+    if (a.out[j]) {
+      float* o = a.out[j] + static_cast<std::size_t>(y) * a.cols + x0;
+      for (int p = 0; p < S; ++p) o[p] = tmp[p][j];
+    }
+}
+
+constexpr int kStripAvx512 = 16;
+
+__attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,fma"))) void blockAvx512(const KernelArgs& a) {
+  for (int y = 0; y < a.rows; ++y) {
+    int x0 = 0;
+    for (; x0 + kStripAvx512 <= a.cols; x0 += kStripAvx512) stripAvx512<kStripAvx512>(a, y, x0);
+    // The rest in strips of 8, 4, 2 and 1: no position is computed twice.
+    if (a.cols - x0 >= 8) {
+      stripAvx512<8>(a, y, x0);
+      x0 += 8;
+    }
+    if (a.cols - x0 >= 4) {
+      stripAvx512<4>(a, y, x0);
+      x0 += 4;
+    }
+    if (a.cols - x0 >= 2) {
+      stripAvx512<2>(a, y, x0);
+      x0 += 2;
+    }
+    if (a.cols - x0 >= 1) stripAvx512<1>(a, y, x0);
+  }
 }
 #endif
 
 }  // namespace
 
 void forcePortableKernels(bool on) {
-#ifdef MVREID_X86
-  g_forcePortable = on;
-#endif
-  forcePortableDistanceTransform(on);
+  if (on)
+    useKernelVariant(KernelVariant::portable);
+  else
+    useDefaultKernelVariant();
 }
 
-const char* responseKernelName() {
-#ifdef MVREID_X86
-  if (haveAvx2()) return "avx2-fma";
-#endif
-  return "portable";
-}
+const char* responseKernelName() { return kernelVariantName(activeKernelVariant()); }
 
 void computeResponseBlock(const FeatureMap& features, const PackedFilters& filters, int group, int block,
                           std::vector<ResponseMap>& out) {
@@ -170,9 +208,10 @@ void computeResponseBlock(const FeatureMap& features, const PackedFilters& filte
     a.out[j] = idx < g.filterIds.size() ? out[g.filterIds[idx]].data.data() : nullptr;
   }
 #ifdef MVREID_X86
-  if (haveAvx2()) {
-    blockAvx2(a);
-    return;
+  switch (activeKernelVariant()) {
+    case KernelVariant::avx512: return blockAvx512(a);
+    case KernelVariant::avx2: return blockAvx2(a);
+    case KernelVariant::portable: break;
   }
 #endif
   blockPortable(a);

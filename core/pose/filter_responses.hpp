@@ -2,7 +2,7 @@
 // Part filter responses (valid cross-correlation of HOG filters with a feature map), the
 // detector's hot loop. Filters of one size are packed in blocks of kFilterBlock so that one
 // pass over the features serves a whole block (a matrix product over an implicit im2col
-// layout); the kernel is multiversioned (AVX2+FMA when the CPU has it, portable otherwise).
+// layout); the kernel has AVX-512, AVX2+FMA and portable variants (pose/kernel_variant.hpp).
 
 #include <vector>
 
@@ -47,10 +47,11 @@ std::vector<ResponseMap> computeResponses(const FeatureMap& features, const Pack
 // Straightforward double-precision reference (for tests).
 std::vector<double> referenceResponse(const FeatureMap& features, const PartsFilter& filter);
 
-// Use the portable kernels even where AVX2 exists (to test them), for responses and transforms.
+// Use the portable kernels even where SIMD ones run (to test them), for responses and
+// transforms; false goes back to the default variant (useKernelVariant chooses any).
 void forcePortableKernels(bool on);
 
-// Name of the kernel variant in use ("avx2-fma" or "portable").
+// Name of the kernel variant in use ("avx512", "avx2" or "portable").
 const char* responseKernelName();
 
 }  // namespace mvreid

@@ -17,6 +17,7 @@
 
 #include "pose/distance_transform.hpp"
 #include "pose/filter_responses.hpp"
+#include "pose/kernel_variant.hpp"
 #include "util/error.hpp"
 #include "util/limits.hpp"
 
@@ -267,6 +268,7 @@ std::vector<int> nonMaximumSuppression(const std::vector<PartsDetection>& dets, 
 
 PartsDetector::PartsDetector(PartsModel model) : model_(std::move(model)) {
   validatePartsModel(model_);
+  activeKernelVariant();  // a wrong MVREID_KERNELS fails here, naming it, not in the middle of a detection
   auto packed = std::make_shared<Packed>();
   packed->filters = packFilters(model_.filters);
   packed_ = packed;

@@ -6,6 +6,11 @@
 // Start-up: the model read from the .mat and from the cache (DetectorStartup), and what a user
 // waits for, whole `mvreid detect` processes on one 320x240 image with a cold and a warm cache,
 // beside `mvreid --version` (the program's own start-up) (DetectProcess, wall clock).
+//
+// Kernel variants (pose/kernel_variant.hpp): PartsDetector/320x240 and DetectProcess/320x240
+// run once per variant this CPU supports (a second argument, the variant's index, portable
+// first; MVREID_KERNELS for the process), so their ratios come from one run. The label names
+// the variant.
 
 #include <benchmark/benchmark.h>
 
@@ -22,6 +27,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "pose/filter_responses.hpp"
+#include "pose/kernel_variant.hpp"
 #include "pose/parts_detector.hpp"
 #include "pose/parts_model_cache.hpp"
 #include "support/test_support.hpp"
@@ -59,7 +65,8 @@ cv::Mat image(const std::string& name) {
   return im;
 }
 
-void detect(benchmark::State& state, const std::string& name) {
+// variant: an index into supportedKernelVariants(), or -1 for the default.
+void detect(benchmark::State& state, const std::string& name, int variant) {
   const PartsDetector* det = detector();
   const cv::Mat im = image(name);
   if (!det || im.empty()) {
@@ -69,6 +76,7 @@ void detect(benchmark::State& state, const std::string& name) {
   DetectOptions opt;
   opt.downscale = false;  // time the detector on the image as given
   opt.threads = static_cast<int>(state.range(0));
+  if (variant >= 0) useKernelVariant(supportedKernelVariants().at(static_cast<std::size_t>(variant)));
   {
     // Warm-up: worker threads and their buffers are created on first use.
     auto c = det->detect(im, opt);
@@ -97,6 +105,7 @@ void detect(benchmark::State& state, const std::string& name) {
   // counts time spent waiting for a core; cpu_ms is what the detection itself costs.
   state.counters["cpu_ms"] = cpu / n;
   state.SetLabel(std::to_string(im.cols) + "x" + std::to_string(im.rows) + " " + responseKernelName());
+  useDefaultKernelVariant();
 }
 
 void startup(benchmark::State& state, bool cached) {
@@ -120,8 +129,8 @@ double childrenCpuMs() {
          1e-3 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
-// One whole process; `cold` empties the cache first.
-void process(benchmark::State& state, const std::vector<std::string>& args, bool cold) {
+// One whole process; `cold` empties the cache first; `kernels` (if not empty) is its MVREID_KERNELS.
+void process(benchmark::State& state, const std::vector<std::string>& args, bool cold, const std::string& kernels = "") {
   const auto model = test::sharedFile("models/PARSE_model.mat");
   const cv::Mat im = image("320x240");
   if (model.empty() || im.empty()) {
@@ -132,6 +141,10 @@ void process(benchmark::State& state, const std::vector<std::string>& args, bool
   const std::string png = (dir / "320x240.png").string();
   cv::imwrite(png, im);
   ::setenv("XDG_CACHE_HOME", (dir / "cache").c_str(), 1);
+  if (kernels.empty())
+    ::unsetenv("MVREID_KERNELS");
+  else
+    ::setenv("MVREID_KERNELS", kernels.c_str(), 1);
   std::vector<std::string> command;
   for (const auto& a : args) command.push_back(a == "MODEL" ? model.string() : a == "IMAGE" ? png : a);
   test::runCli(command);  // warm: page cache, model cache
@@ -150,6 +163,8 @@ void process(benchmark::State& state, const std::vector<std::string>& args, bool
   // The CPU the process itself used (all its threads): on a shared machine the wall clock also
   // counts waiting for a core.
   state.counters["process_cpu_ms"] = childCpu / static_cast<double>(state.iterations());
+  if (!kernels.empty()) state.SetLabel(kernels);
+  ::unsetenv("MVREID_KERNELS");
 }
 
 const bool registered = [] {
@@ -164,14 +179,26 @@ const bool registered = [] {
       ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
   benchmark::RegisterBenchmark("DetectProcess/320x240", [detectArgs](benchmark::State& s) { process(s, detectArgs, false); })
       ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
+  const auto& variants = supportedKernelVariants();
+  for (std::size_t v = 0; v + 1 < variants.size(); ++v) {
+    const std::string kernels = kernelVariantName(variants[v]);
+    benchmark::RegisterBenchmark(("DetectProcess/320x240_kernels_" + kernels).c_str(),
+                                 [detectArgs, kernels](benchmark::State& s) { process(s, detectArgs, false, kernels); })
+        ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
+  }
   for (const char* name : {"320x240", "640x480", "im0110", "im0111", "im0117", "im0124", "im0125"}) {
-    benchmark::RegisterBenchmark((std::string("PartsDetector/") + name).c_str(),
-                                 [name](benchmark::State& s) { detect(s, name); })
-        ->Arg(1)
-        ->Arg(2)
-        ->Unit(benchmark::kMillisecond)
-        ->UseRealTime()
-        ->Iterations(3);
+    const bool perVariant = std::string(name) == "320x240";
+    auto* b = benchmark::RegisterBenchmark((std::string("PartsDetector/") + name).c_str(), [name, perVariant](benchmark::State& s) {
+      detect(s, name, perVariant ? static_cast<int>(s.range(1)) : -1);
+    });
+    // Threads, and for 320x240 the kernel variant's index.
+    for (int threads : {1, 2}) {
+      if (perVariant)
+        for (std::size_t v = 0; v < variants.size(); ++v) b->Args({threads, static_cast<int>(v)});
+      else
+        b->Arg(threads);
+    }
+    b->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
   }
   return true;
 }();

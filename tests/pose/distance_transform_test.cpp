@@ -1,6 +1,9 @@
 #include "pose/distance_transform.hpp"
 
+#include <algorithm>
 #include <random>
+
+#include "pose/kernel_variant.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,10 +15,10 @@ struct Case {
 };
 
 // The fast transform, the original's envelope algorithm and a brute-force maximum agree.
-class DistanceTransform : public ::testing::TestWithParam<bool> {
+class DistanceTransform : public ::testing::TestWithParam<KernelVariant> {
 protected:
-  void SetUp() override { forcePortableDistanceTransform(GetParam()); }
-  void TearDown() override { forcePortableDistanceTransform(false); }
+  void SetUp() override { useKernelVariant(GetParam()); }
+  void TearDown() override { useDefaultKernelVariant(); }
 };
 
 TEST_P(DistanceTransform, AgreesWithBruteForceAndEnvelope) {
@@ -99,8 +102,63 @@ TEST_P(DistanceTransform, MessageMaximumOverMixtures) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Kernels, DistanceTransform, ::testing::Values(false, true),
-                         [](const auto& info) { return info.param ? "portable" : "native"; });
+INSTANTIATE_TEST_SUITE_P(Kernels, DistanceTransform, ::testing::ValuesIn(supportedKernelVariants()),
+                         [](const auto& info) { return std::string(kernelVariantName(info.param)); });
+
+// Every variant this CPU runs gives the portable loops' messages bit for bit (float sums and
+// strict comparisons in the same order), on grids whose widths leave every kind of vector tail.
+TEST(DistanceTransformVariants, GiveThePortableMessages) {
+  struct Grid {
+    int rows, cols, offx, offy, lenx, leny, step;
+  };
+  const Grid grids[] = {{23, 70, -3, 2, 70, 23, 1}, {41, 13, 1, -1, 13, 41, 1}, {5, 6, 0, 0, 6, 5, 1},
+                        {36, 37, 2, 3, 17, 15, 2}, {66, 81, 0, 1, 81, 66, 1}};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-1.5f, 1.5f);
+  std::uniform_real_distribution<double> wq(0.005, 0.05), wl(-0.02, 0.02);
+  DistanceTransformWorkspace ws;
+  for (const auto& g : grids) {
+    const int n = g.lenx * g.leny;
+    std::vector<std::vector<float>> scores(4, std::vector<float>(static_cast<std::size_t>(g.rows) * g.cols));
+    std::vector<std::array<double, 4>> ws4(4);
+    std::vector<double> biases(4);
+    for (int m = 0; m < 4; ++m) {
+      for (auto& v : scores[m]) v = u(rng);
+      // Ties between mixtures: mixture 3 repeats mixture 1 with its bias.
+      ws4[m] = {wq(rng), wl(rng), wq(rng), wl(rng)};
+      biases[m] = u(rng) * 0.1;
+    }
+    scores[3] = scores[1];
+    ws4[3] = ws4[1];
+    biases[3] = biases[1];
+    const auto run = [&](KernelVariant v, std::vector<double>& msg, std::vector<int32_t>& ix, std::vector<int32_t>& iy,
+                         std::vector<int8_t>& ik) {
+      useKernelVariant(v);
+      msg.assign(n, 0.0);
+      ix.assign(n, -1);
+      iy.assign(n, -1);
+      ik.assign(n, -1);
+      for (int m = 0; m < 4; ++m)
+        shiftDistanceTransformMaxF(scores[m].data(), g.rows, g.cols, ws4[m], g.offx, g.offy, g.lenx, g.leny, g.step,
+                                   biases[m], m, m == 0, msg.data(), ix.data(), iy.data(), ik.data(), ws);
+      useDefaultKernelVariant();
+    };
+    std::vector<double> msg0, msg;
+    std::vector<int32_t> ix0, iy0, ix, iy;
+    std::vector<int8_t> ik0, ik;
+    run(KernelVariant::portable, msg0, ix0, iy0, ik0);
+    EXPECT_EQ(std::count(ik0.begin(), ik0.end(), 3), 0) << "the earlier mixture keeps ties";
+    for (KernelVariant v : supportedKernelVariants()) {
+      run(v, msg, ix, iy, ik);
+      for (int i = 0; i < n; ++i) {
+        ASSERT_EQ(msg[i], msg0[i]) << kernelVariantName(v) << " grid " << g.cols << "x" << g.rows << " cell " << i;
+        ASSERT_EQ(ix[i], ix0[i]) << kernelVariantName(v) << " cell " << i;
+        ASSERT_EQ(iy[i], iy0[i]) << kernelVariantName(v) << " cell " << i;
+        ASSERT_EQ(ik[i], ik0[i]) << kernelVariantName(v) << " cell " << i;
+      }
+    }
+  }
+}
 
 }  // namespace
 }  // namespace mvreid

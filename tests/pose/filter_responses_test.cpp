@@ -1,6 +1,9 @@
 #include "pose/filter_responses.hpp"
 
+#include <cmath>
 #include <random>
+
+#include "pose/kernel_variant.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,10 +11,10 @@ namespace mvreid {
 namespace {
 
 // The blocked float kernel against a plain double cross-correlation, filters of two sizes.
-class FilterResponses : public ::testing::TestWithParam<bool> {
+class FilterResponses : public ::testing::TestWithParam<KernelVariant> {
 protected:
-  void SetUp() override { forcePortableKernels(GetParam()); }
-  void TearDown() override { forcePortableKernels(false); }
+  void SetUp() override { useKernelVariant(GetParam()); }
+  void TearDown() override { useDefaultKernelVariant(); }
 };
 
 TEST_P(FilterResponses, MatchReferenceCorrelation) {
@@ -44,8 +47,49 @@ TEST_P(FilterResponses, MatchReferenceCorrelation) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Kernels, FilterResponses, ::testing::Values(false, true),
-                         [](const auto& info) { return info.param ? "portable" : "native"; });
+INSTANTIATE_TEST_SUITE_P(Kernels, FilterResponses, ::testing::ValuesIn(supportedKernelVariants()),
+                         [](const auto& info) { return std::string(kernelVariantName(info.param)); });
+
+// The SIMD variants run the same fused multiply-adds per output, so they agree bit for bit;
+// the portable loop (multiply, then add) within rounding. 35 feature columns leave response
+// rows of 31 = 16 + 8 + 4 + 2 + 1 positions (every strip of the AVX-512 kernel) and 30.
+TEST(FilterResponseVariants, SimdVariantsAgreeBitForBit) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(0.0f, 0.3f), wu(-0.2f, 0.2f);
+  FeatureMap f;
+  f.rows = 9;
+  f.cols = 35;
+  f.data.resize(static_cast<std::size_t>(f.rows) * f.cols * kFeatureDims);
+  for (auto& v : f.data) v = u(rng);
+  std::vector<PartsFilter> filters;
+  for (int i = 0; i < 19; ++i) {
+    PartsFilter pf;
+    pf.sizy = i < 18 ? 5 : 3;
+    pf.sizx = i < 18 ? 5 : 6;
+    pf.w.resize(static_cast<std::size_t>(pf.sizy) * pf.sizx * kFeatureDims);
+    for (auto& v : pf.w) v = wu(rng);
+    filters.push_back(pf);
+  }
+  const auto packed = packFilters(filters);
+  const auto responsesOf = [&](KernelVariant v) {
+    useKernelVariant(v);
+    auto r = computeResponses(f, packed);
+    useDefaultKernelVariant();
+    return r;
+  };
+  const auto portable = responsesOf(KernelVariant::portable);
+  std::vector<std::vector<ResponseMap>> simd;
+  for (KernelVariant v : supportedKernelVariants())
+    if (v != KernelVariant::portable) simd.push_back(responsesOf(v));
+  for (std::size_t s = 0; s < simd.size(); ++s)
+    for (std::size_t i = 0; i < filters.size(); ++i) {
+      ASSERT_EQ(simd[s][i].data.size(), portable[i].data.size());
+      for (std::size_t k = 0; k < portable[i].data.size(); ++k) {
+        ASSERT_EQ(simd[s][i].data[k], simd[0][i].data[k]) << "variant " << s << " filter " << i << " at " << k;
+        ASSERT_NEAR(simd[s][i].data[k], portable[i].data[k], 1e-5f * (1 + std::abs(portable[i].data[k])));
+      }
+    }
+}
 
 }  // namespace
 }  // namespace mvreid

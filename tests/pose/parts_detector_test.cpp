@@ -3,7 +3,7 @@
 
 #include "pose/parts_detector.hpp"
 
-#include "pose/filter_responses.hpp"
+#include "pose/kernel_variant.hpp"
 #include "util/error.hpp"
 
 #include <algorithm>
@@ -70,11 +70,42 @@ class PbdParity : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PbdParity, MatchesOriginal) { checkParity(GetParam()); }
 
-// The portable (non-AVX2) kernels keep parity too.
-TEST(PbdParityPortable, MatchesOriginal) {
-  forcePortableKernels(true);
-  checkParity("im0117");
-  forcePortableKernels(false);
+// The other kernel variants this CPU runs keep parity too (the fastest, the default, runs
+// above), and the SIMD ones find the very same candidates.
+TEST(PbdParityVariants, MatchOriginal) {
+  const auto& variants = supportedKernelVariants();
+  for (std::size_t i = 0; i + 1 < variants.size(); ++i) {
+    SCOPED_TRACE(kernelVariantName(variants[i]));
+    useKernelVariant(variants[i]);
+    checkParity("im0117");
+    useDefaultKernelVariant();
+  }
+}
+
+TEST(PbdParityVariants, SimdVariantsFindTheSameCandidates) {
+  MVREID_SHARED_FILE(modelPath, "models/PARSE_model.mat");
+  MVREID_SHARED_FILE(png, "pbd-reference/im0111.png");
+  const PartsDetector detector(readPartsModel(modelPath));
+  const RgbImage image = rgbImageFromMat(cv::imread(png.string(), cv::IMREAD_COLOR));
+  std::vector<std::vector<PartsDetection>> found;
+  for (KernelVariant v : supportedKernelVariants())
+    if (v != KernelVariant::portable) {
+      useKernelVariant(v);
+      found.push_back(detector.detectAll(image, -1.0, 2));
+      useDefaultKernelVariant();
+    }
+  for (std::size_t v = 1; v < found.size(); ++v) {
+    ASSERT_EQ(found[v].size(), found[0].size());
+    for (std::size_t i = 0; i < found[0].size(); ++i) {
+      ASSERT_EQ(found[v][i].score, found[0][i].score) << i;
+      ASSERT_EQ(found[v][i].level, found[0][i].level) << i;
+      for (std::size_t p = 0; p < found[0][i].parts.size(); ++p) {
+        ASSERT_EQ(found[v][i].parts[p].x1, found[0][i].parts[p].x1) << i << " part " << p;
+        ASSERT_EQ(found[v][i].parts[p].y1, found[0][i].parts[p].y1) << i << " part " << p;
+        ASSERT_EQ(found[v][i].parts[p].mixture, found[0][i].parts[p].mixture) << i << " part " << p;
+      }
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Reference, PbdParity,
