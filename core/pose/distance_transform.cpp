@@ -108,17 +108,26 @@ struct Window {
 
 inline double cost(double a, double b, int d) { return a * square(d) + b * d; }
 
-// Candidates p whose deformation cost a d^2 + b d (d = q - p) is at least t, plus pc = clamp(q).
-Window windowAbove(double a, double b, int q, int n, double t) {
-  const int pc = std::clamp(q, 0, n - 1);
-  // a d^2 + b d >= t, a < 0: d between the roots.
+// Offsets d = q - p whose deformation cost a d^2 + b d is at least t (a < 0: between the
+// roots), widened by one; `none` when no d reaches t.
+struct Offsets {
+  bool none = true;
+  double dlo = 0, dhi = 0;
+};
+
+Offsets offsetsAbove(double a, double b, double t) {
   const double disc = b * b + 4 * a * t;
-  if (!(disc >= 0)) return {pc, pc};
+  if (!(disc >= 0)) return {};
   const double r = std::sqrt(disc);
   const double d1 = (-b + r) / (2 * a), d2 = (-b - r) / (2 * a);
-  const double dlo = std::floor(std::min(d1, d2)) - 1, dhi = std::ceil(std::max(d1, d2)) + 1;
-  // p = q - d
-  const double plo = std::max(0.0, q - dhi), phi = std::min(static_cast<double>(n - 1), q - dlo);
+  return {false, std::floor(std::min(d1, d2)) - 1, std::ceil(std::max(d1, d2)) + 1};
+}
+
+// Candidates p = q - d for the offsets, plus pc = clamp(q).
+Window windowOf(const Offsets& o, int q, int n) {
+  const int pc = std::clamp(q, 0, n - 1);
+  if (o.none) return {pc, pc};
+  const double plo = std::max(0.0, q - o.dhi), phi = std::min(static_cast<double>(n - 1), q - o.dlo);
   Window wnd{static_cast<int>(plo), static_cast<int>(phi)};
   if (plo > phi) wnd = {pc, pc};
   wnd.p0 = std::min(wnd.p0, pc);
@@ -126,10 +135,24 @@ Window windowAbove(double a, double b, int q, int n, double t) {
   return wnd;
 }
 
-Window window(double a, double b, int q, int n, double range) {
-  const int pc = std::clamp(q, 0, n - 1);
-  return windowAbove(a, b, q, n, cost(a, b, q - pc) - range);
-}
+// The windows of one pass. For q inside [0, n) the threshold is the same, cost(0) - range, so
+// its offsets are found once; outside, per q (the nearest valid p then has a cost of its own).
+class Windows {
+public:
+  Windows(double a, double b, int n, double range)
+      : a_(a), b_(b), n_(n), range_(range), inside_(offsetsAbove(a, b, cost(a, b, 0) - range)) {}
+  Window at(int q) const {
+    if (q >= 0 && q < n_) return windowOf(inside_, q, n_);
+    const int pc = std::clamp(q, 0, n_ - 1);
+    return windowOf(offsetsAbove(a_, b_, cost(a_, b_, q - pc) - range_), q, n_);
+  }
+
+private:
+  double a_, b_;
+  int n_;
+  double range_;
+  Offsets inside_;
+};
 
 double rangeOf(const double* v, std::size_t n) {
   double lo = v[0], hi = v[0];
@@ -142,9 +165,10 @@ double rangeOf(const double* v, std::size_t n) {
 
 void maxRowsPortable(const double* in, int n, int w, double a, double b, int dshift, int m, int dstep, double range,
                      double* out, int32_t* arg) {
+  const Windows windows(a, b, n, range);
   for (int i = 0; i < m; ++i) {
     const int q = dshift + i * dstep;
-    const Window wnd = window(a, b, q, n, range);
+    const Window wnd = windows.at(q);
     double* o = out + static_cast<std::size_t>(i) * w;
     int32_t* g = arg + static_cast<std::size_t>(i) * w;
     {
@@ -171,9 +195,10 @@ void maxRowsPortable(const double* in, int n, int w, double a, double b, int dsh
 
 void maxRowsPortableF(const float* in, int n, int w, double a, double b, int dshift, int m, int dstep, double range,
                       float* out, int32_t* arg) {
+  const Windows windows(a, b, n, range);
   for (int i = 0; i < m; ++i) {
     const int q = dshift + i * dstep;
-    const Window wnd = window(a, b, q, n, range);
+    const Window wnd = windows.at(q);
     float* o = out + static_cast<std::size_t>(i) * w;
     int32_t* g = arg + static_cast<std::size_t>(i) * w;
     {
@@ -200,9 +225,10 @@ void maxRowsPortableF(const float* in, int n, int w, double a, double b, int dsh
 #if defined(__x86_64__)
 __attribute__((target("avx2"))) void maxRowsAvx2(const double* in, int n, int w, double a, double b, int dshift,
                                                   int m, int dstep, double range, double* out, int32_t* arg) {
+  const Windows windows(a, b, n, range);
   for (int i = 0; i < m; ++i) {
     const int q = dshift + i * dstep;
-    const Window wnd = window(a, b, q, n, range);
+    const Window wnd = windows.at(q);
     double* o = out + static_cast<std::size_t>(i) * w;
     int32_t* g = arg + static_cast<std::size_t>(i) * w;
     int x = 0;
@@ -241,9 +267,10 @@ __attribute__((target("avx2"))) void maxRowsAvx2F(const float* in, int n, int w,
                                                    std::vector<float>& costs) {
   if (w < 8) return maxRowsPortableF(in, n, w, a, b, dshift, m, dstep, range, out, arg);
   costs.resize(n);
+  const Windows windows(a, b, n, range);
   for (int i = 0; i < m; ++i) {
     const int q = dshift + i * dstep;
-    const Window wnd = window(a, b, q, n, range);
+    const Window wnd = windows.at(q);
     for (int p = wnd.p0; p <= wnd.p1; ++p) costs[p] = static_cast<float>(cost(a, b, q - p));
     float* o = out + static_cast<std::size_t>(i) * w;
     int32_t* g = arg + static_cast<std::size_t>(i) * w;
@@ -304,9 +331,10 @@ MVREID_AVX512 inline void maxLanesAvx512(const float* in, int w, int p0, int p1,
 MVREID_AVX512 void maxRowsAvx512F(const float* in, int n, int w, double a, double b, int dshift, int m, int dstep,
                                   double range, float* out, int32_t* arg, std::vector<float>& costs) {
   costs.resize(n);
+  const Windows windows(a, b, n, range);
   for (int i = 0; i < m; ++i) {
     const int q = dshift + i * dstep;
-    const Window wnd = window(a, b, q, n, range);
+    const Window wnd = windows.at(q);
     for (int p = wnd.p0; p <= wnd.p1; ++p) costs[p] = static_cast<float>(cost(a, b, q - p));
     float* o = out + static_cast<std::size_t>(i) * w;
     int32_t* g = arg + static_cast<std::size_t>(i) * w;
