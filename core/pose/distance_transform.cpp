@@ -295,7 +295,7 @@ __attribute__((target("avx2"))) void maxRowsAvx2F(const float* in, int n, int w,
 #define MVREID_AVX512 __attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,fma")))
 
 // G groups of 16 lanes (x0 .. x0 + 16 G), the last one masked to `last`: independent running
-// maxima in flight, so the compare-and-blend chains of one group overlap the others'. Every lane
+// maxima in flight, so the compare-and-blend chain of one group overlaps the others'. Every lane
 // sees the float sums and strict comparisons of maxRowsPortableF, in the same order.
 template <int G>
 MVREID_AVX512 inline void maxLanesAvx512(const float* in, int w, int p0, int p1, const float* costs, int x0,
@@ -338,17 +338,21 @@ MVREID_AVX512 void maxRowsAvx512F(const float* in, int n, int w, double a, doubl
     for (int p = wnd.p0; p <= wnd.p1; ++p) costs[p] = static_cast<float>(cost(a, b, q - p));
     float* o = out + static_cast<std::size_t>(i) * w;
     int32_t* g = arg + static_cast<std::size_t>(i) * w;
+    // All of a row's lanes in one call where they fit in 8 groups (16 registers of maxima and
+    // pointers): as many independent chains as the row offers.
     int x0 = 0;
-    for (; x0 + 64 <= w; x0 += 64) maxLanesAvx512<4>(in, w, wnd.p0, wnd.p1, costs.data(), x0, 0xffff, o, g);
-    const int rest = w - x0;
-    if (rest == 0) continue;
-    const int groups = (rest + 15) / 16;
+    for (; w - x0 > 128; x0 += 128) maxLanesAvx512<8>(in, w, wnd.p0, wnd.p1, costs.data(), x0, 0xffff, o, g);
+    const int rest = w - x0, groups = (rest + 15) / 16;
     const auto last = static_cast<__mmask16>(0xffffu >> (16 * groups - rest));
     switch (groups) {
       case 1: maxLanesAvx512<1>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
       case 2: maxLanesAvx512<2>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
       case 3: maxLanesAvx512<3>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
-      default: maxLanesAvx512<4>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
+      case 4: maxLanesAvx512<4>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
+      case 5: maxLanesAvx512<5>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
+      case 6: maxLanesAvx512<6>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
+      case 7: maxLanesAvx512<7>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
+      default: maxLanesAvx512<8>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
     }
   }
 }

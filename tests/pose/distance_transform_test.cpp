@@ -112,7 +112,7 @@ TEST(DistanceTransformVariants, GiveThePortableMessages) {
     int rows, cols, offx, offy, lenx, leny, step;
   };
   const Grid grids[] = {{23, 70, -3, 2, 70, 23, 1}, {41, 13, 1, -1, 13, 41, 1}, {5, 6, 0, 0, 6, 5, 1},
-                        {36, 37, 2, 3, 17, 15, 2}, {66, 81, 0, 1, 81, 66, 1}};
+                        {36, 37, 2, 3, 17, 15, 2}, {66, 81, 0, 1, 81, 66, 1}, {9, 150, 4, 0, 150, 9, 1}};
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> u(-1.5f, 1.5f);
   std::uniform_real_distribution<double> wq(0.005, 0.05), wl(-0.02, 0.02);
