@@ -156,27 +156,35 @@ __attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,fma"))) inline void st
     }
 }
 
-constexpr int kStripAvx512 = 16;
-
+// Each row in as few strips as 16 positions allow, of (nearly) equal widths: a strip of 8 or
+// more keeps both FMA pipes busy (their latency needs 8 chains), so only rows narrower than 8
+// run short strips.
 __attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,fma"))) void blockAvx512(const KernelArgs& a) {
-  for (int y = 0; y < a.rows; ++y) {
-    int x0 = 0;
-    for (; x0 + kStripAvx512 <= a.cols; x0 += kStripAvx512) stripAvx512<kStripAvx512>(a, y, x0);
-    // The rest in strips of 8, 4, 2 and 1: no position is computed twice.
-    if (a.cols - x0 >= 8) {
-      stripAvx512<8>(a, y, x0);
-      x0 += 8;
+  using Strip = void (*)(const KernelArgs&, int, int);
+  static constexpr Strip strips[] = {nullptr,
+                                     stripAvx512<1>,
+                                     stripAvx512<2>,
+                                     stripAvx512<3>,
+                                     stripAvx512<4>,
+                                     stripAvx512<5>,
+                                     stripAvx512<6>,
+                                     stripAvx512<7>,
+                                     stripAvx512<8>,
+                                     stripAvx512<9>,
+                                     stripAvx512<10>,
+                                     stripAvx512<11>,
+                                     stripAvx512<12>,
+                                     stripAvx512<13>,
+                                     stripAvx512<14>,
+                                     stripAvx512<15>,
+                                     stripAvx512<16>};
+  const int count = (a.cols + 15) / 16;
+  for (int y = 0; y < a.rows; ++y)
+    for (int s = 0, x0 = 0; s < count; ++s) {
+      const int width = (a.cols - x0 + (count - s) - 1) / (count - s);
+      strips[width](a, y, x0);
+      x0 += width;
     }
-    if (a.cols - x0 >= 4) {
-      stripAvx512<4>(a, y, x0);
-      x0 += 4;
-    }
-    if (a.cols - x0 >= 2) {
-      stripAvx512<2>(a, y, x0);
-      x0 += 2;
-    }
-    if (a.cols - x0 >= 1) stripAvx512<1>(a, y, x0);
-  }
 }
 #endif
 
