@@ -123,6 +123,13 @@ Offsets offsetsAbove(double a, double b, double t) {
   return {false, std::floor(std::min(d1, d2)) - 1, std::ceil(std::max(d1, d2)) + 1};
 }
 
+// The offsets whose cost is at least cost(d0) - range. Not inlined (nor windowCosts): the
+// SIMD variants call them as they are, built for the base instruction set where no multiply
+// and add is fused, so their windows and costs are the portable ones, bit for bit.
+[[gnu::noinline]] Offsets offsetsWithin(double a, double b, int d0, double range) {
+  return offsetsAbove(a, b, cost(a, b, d0) - range);
+}
+
 // Candidates p = q - d for the offsets, plus pc = clamp(q).
 Window windowOf(const Offsets& o, int q, int n) {
   const int pc = std::clamp(q, 0, n - 1);
@@ -140,11 +147,10 @@ Window windowOf(const Offsets& o, int q, int n) {
 class Windows {
 public:
   Windows(double a, double b, int n, double range)
-      : a_(a), b_(b), n_(n), range_(range), inside_(offsetsAbove(a, b, cost(a, b, 0) - range)) {}
+      : a_(a), b_(b), n_(n), range_(range), inside_(offsetsWithin(a, b, 0, range)) {}
   Window at(int q) const {
     if (q >= 0 && q < n_) return windowOf(inside_, q, n_);
-    const int pc = std::clamp(q, 0, n_ - 1);
-    return windowOf(offsetsAbove(a_, b_, cost(a_, b_, q - pc) - range_), q, n_);
+    return windowOf(offsetsWithin(a_, b_, q - std::clamp(q, 0, n_ - 1), range_), q, n_);
   }
 
 private:
@@ -153,6 +159,11 @@ private:
   double range_;
   Offsets inside_;
 };
+
+// costs[p] for p in the window of output q, as floats.
+[[gnu::noinline]] void windowCosts(double a, double b, int q, const Window& wnd, float* costs) {
+  for (int p = wnd.p0; p <= wnd.p1; ++p) costs[p] = static_cast<float>(cost(a, b, q - p));
+}
 
 double rangeOf(const double* v, std::size_t n) {
   double lo = v[0], hi = v[0];
@@ -194,15 +205,17 @@ void maxRowsPortable(const double* in, int n, int w, double a, double b, int dsh
 }
 
 void maxRowsPortableF(const float* in, int n, int w, double a, double b, int dshift, int m, int dstep, double range,
-                      float* out, int32_t* arg) {
+                      float* out, int32_t* arg, std::vector<float>& costs) {
+  costs.resize(n);
   const Windows windows(a, b, n, range);
   for (int i = 0; i < m; ++i) {
     const int q = dshift + i * dstep;
     const Window wnd = windows.at(q);
+    windowCosts(a, b, q, wnd, costs.data());
     float* o = out + static_cast<std::size_t>(i) * w;
     int32_t* g = arg + static_cast<std::size_t>(i) * w;
     {
-      const float c = static_cast<float>(cost(a, b, q - wnd.p0));
+      const float c = costs[wnd.p0];
       const float* src = in + static_cast<std::size_t>(wnd.p0) * w;
       for (int x = 0; x < w; ++x) {
         o[x] = c + src[x];
@@ -210,7 +223,7 @@ void maxRowsPortableF(const float* in, int n, int w, double a, double b, int dsh
       }
     }
     for (int p = wnd.p0 + 1; p <= wnd.p1; ++p) {
-      const float c = static_cast<float>(cost(a, b, q - p));
+      const float c = costs[p];
       const float* src = in + static_cast<std::size_t>(p) * w;
       for (int x = 0; x < w; ++x) {
         const float v = c + src[x];
@@ -265,13 +278,13 @@ __attribute__((target("avx2"))) void maxRowsAvx2(const double* in, int n, int w,
 __attribute__((target("avx2"))) void maxRowsAvx2F(const float* in, int n, int w, double a, double b, int dshift,
                                                    int m, int dstep, double range, float* out, int32_t* arg,
                                                    std::vector<float>& costs) {
-  if (w < 8) return maxRowsPortableF(in, n, w, a, b, dshift, m, dstep, range, out, arg);
+  if (w < 8) return maxRowsPortableF(in, n, w, a, b, dshift, m, dstep, range, out, arg, costs);
   costs.resize(n);
   const Windows windows(a, b, n, range);
   for (int i = 0; i < m; ++i) {
     const int q = dshift + i * dstep;
     const Window wnd = windows.at(q);
-    for (int p = wnd.p0; p <= wnd.p1; ++p) costs[p] = static_cast<float>(cost(a, b, q - p));
+    windowCosts(a, b, q, wnd, costs.data());
     float* o = out + static_cast<std::size_t>(i) * w;
     int32_t* g = arg + static_cast<std::size_t>(i) * w;
     // Groups of 8 lanes; the last one overlaps the previous so no lane is left to scalar code
@@ -335,7 +348,7 @@ MVREID_AVX512 void maxRowsAvx512F(const float* in, int n, int w, double a, doubl
   for (int i = 0; i < m; ++i) {
     const int q = dshift + i * dstep;
     const Window wnd = windows.at(q);
-    for (int p = wnd.p0; p <= wnd.p1; ++p) costs[p] = static_cast<float>(cost(a, b, q - p));
+    windowCosts(a, b, q, wnd, costs.data());
     float* o = out + static_cast<std::size_t>(i) * w;
     int32_t* g = arg + static_cast<std::size_t>(i) * w;
     // All of a row's lanes in one call where they fit in 8 groups (16 registers of maxima and
@@ -457,7 +470,7 @@ void maxRowsF(const float* in, int n, int w, double a, double b, int dshift, int
 #else
   (void)costs;
 #endif
-  maxRowsPortableF(in, n, w, a, b, dshift, m, dstep, range, out, arg);
+  maxRowsPortableF(in, n, w, a, b, dshift, m, dstep, range, out, arg, costs);
 }
 
 void maxRows(const double* in, int n, int w, double a, double b, int dshift, int m, int dstep, double range, double* out,
