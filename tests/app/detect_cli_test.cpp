@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -38,13 +39,9 @@ std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-TEST(DetectCli, NmsCsvMatchesReferenceZeroBased) {
-  MVREID_SHARED_FILE(model, "models/PARSE_model.mat");
-  MVREID_SHARED_FILE(png, "pbd-reference/im0124.png");
-  MVREID_SHARED_FILE(ref, "pbd-reference/im0124.nms.csv");
-  const auto r = runCli({"detect", "--model", model.string(), "--nms", "0.1", "--top", "0", png.string()});
-  ASSERT_EQ(r.exitCode, 0) << r.err;
-  const auto got = parseCsv(r.out);
+// `mvreid detect --nms 0.1 --top 0` csv output against the reference's NMS rows (1-based).
+void expectReferenceNms(const std::string& out, const std::filesystem::path& ref) {
+  const auto got = parseCsv(out);
   const auto want = parseCsv(slurp(ref));
   ASSERT_EQ(got.size(), want.size());
   for (std::size_t i = 0; i < got.size(); ++i) {
@@ -56,6 +53,34 @@ TEST(DetectCli, NmsCsvMatchesReferenceZeroBased) {
     EXPECT_EQ(got[i][130], want[i][130] - 1);
     EXPECT_NEAR(got[i][131], want[i][131], 1e-3);
   }
+}
+
+TEST(DetectCli, NmsCsvMatchesReferenceZeroBased) {
+  MVREID_SHARED_FILE(model, "models/PARSE_model.mat");
+  MVREID_SHARED_FILE(png, "pbd-reference/im0124.png");
+  MVREID_SHARED_FILE(ref, "pbd-reference/im0124.nms.csv");
+  const auto r = runCli({"detect", "--model", model.string(), "--nms", "0.1", "--top", "0", png.string()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  expectReferenceNms(r.out, ref);
+}
+
+// MVREID_KERNELS picks the kernel variant: the portable one still gives the reference's
+// detections; a name that is no variant fails, naming the variable.
+TEST(DetectCli, KernelVariantFromTheEnvironment) {
+  MVREID_SHARED_FILE(model, "models/PARSE_model.mat");
+  MVREID_SHARED_FILE(png, "pbd-reference/im0124.png");
+  MVREID_SHARED_FILE(ref, "pbd-reference/im0124.nms.csv");
+  const std::vector<std::string> args{"detect", "--model", model.string(), "--nms", "0.1", "--top", "0", png.string()};
+  ::setenv("MVREID_KERNELS", "portable", 1);
+  const auto portable = runCli(args);
+  ::setenv("MVREID_KERNELS", "avx3", 1);
+  const auto unknown = runCli(args);
+  ::unsetenv("MVREID_KERNELS");
+  ASSERT_EQ(portable.exitCode, 0) << portable.err;
+  expectReferenceNms(portable.out, ref);
+  EXPECT_NE(unknown.exitCode, 0);
+  EXPECT_NE(unknown.err.find("MVREID_KERNELS"), std::string::npos) << unknown.err;
+  EXPECT_NE(unknown.err.find("avx3"), std::string::npos) << unknown.err;
 }
 
 TEST(DetectCli, JsonHasJointsInProjectOrderAndTiming) {
