@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "pose/kernel_variant.hpp"
 #include "support/test_support.hpp"
 
 namespace {
@@ -64,20 +65,23 @@ TEST(DetectCli, NmsCsvMatchesReferenceZeroBased) {
   expectReferenceNms(r.out, ref);
 }
 
-// MVREID_KERNELS picks the kernel variant: the portable one still gives the reference's
-// detections; a name that is no variant fails, naming the variable.
+// MVREID_KERNELS picks the kernel variant: one other than the default (the next fastest this
+// CPU runs) still gives the reference's detections; a name that is no variant fails, naming
+// the variable.
 TEST(DetectCli, KernelVariantFromTheEnvironment) {
   MVREID_SHARED_FILE(model, "models/PARSE_model.mat");
-  MVREID_SHARED_FILE(png, "pbd-reference/im0124.png");
-  MVREID_SHARED_FILE(ref, "pbd-reference/im0124.nms.csv");
+  MVREID_SHARED_FILE(png, "pbd-reference/im0125.png");
+  MVREID_SHARED_FILE(ref, "pbd-reference/im0125.nms.csv");
+  const auto& variants = mvreid::supportedKernelVariants();
+  const char* other = mvreid::kernelVariantName(variants[variants.size() >= 2 ? variants.size() - 2 : 0]);
   const std::vector<std::string> args{"detect", "--model", model.string(), "--nms", "0.1", "--top", "0", png.string()};
-  ::setenv("MVREID_KERNELS", "portable", 1);
-  const auto portable = runCli(args);
+  ::setenv("MVREID_KERNELS", other, 1);
+  const auto chosen = runCli(args);
   ::setenv("MVREID_KERNELS", "avx3", 1);
   const auto unknown = runCli(args);
   ::unsetenv("MVREID_KERNELS");
-  ASSERT_EQ(portable.exitCode, 0) << portable.err;
-  expectReferenceNms(portable.out, ref);
+  ASSERT_EQ(chosen.exitCode, 0) << other << ": " << chosen.err;
+  expectReferenceNms(chosen.out, ref);
   EXPECT_NE(unknown.exitCode, 0);
   EXPECT_NE(unknown.err.find("MVREID_KERNELS"), std::string::npos) << unknown.err;
   EXPECT_NE(unknown.err.find("avx3"), std::string::npos) << unknown.err;
