@@ -123,7 +123,7 @@ Offsets offsetsAbove(double a, double b, double t) {
   return {false, std::floor(std::min(d1, d2)) - 1, std::ceil(std::max(d1, d2)) + 1};
 }
 
-// The offsets whose cost is at least cost(d0) - range. Not inlined (nor windowCosts): the
+// The offsets whose cost is at least cost(d0) - range. Not inlined (nor fillCostTable): the
 // SIMD variants call them as they are, built for the base instruction set where no multiply
 // and add is fused, so their windows and costs are the portable ones, bit for bit.
 [[gnu::noinline]] Offsets offsetsWithin(double a, double b, int d0, double range) {
@@ -160,10 +160,28 @@ private:
   Offsets inside_;
 };
 
-// costs[p] for p in the window of output q, as floats.
-[[gnu::noinline]] void windowCosts(double a, double b, int q, const Window& wnd, float* costs) {
-  for (int p = wnd.p0; p <= wnd.p1; ++p) costs[p] = static_cast<float>(cost(a, b, q - p));
+// The deformation costs of one pass as floats, by offset d = q - p over every offset the pass
+// meets (p < n, q = dshift + i dstep, i < m): found once, not once per output row.
+[[gnu::noinline]] void fillCostTable(double a, double b, int dmin, int dmax, float* table) {
+  for (int d = dmin; d <= dmax; ++d) table[d - dmin] = static_cast<float>(cost(a, b, d));
 }
+
+class CostTable {
+public:
+  CostTable(double a, double b, int n, int dshift, int m, int dstep, std::vector<float>& storage)
+      : dmin_(dshift - (n - 1)) {
+    const int dmax = dshift + (m - 1) * dstep;
+    storage.resize(static_cast<std::size_t>(dmax - dmin_ + 1));
+    fillCostTable(a, b, dmin_, dmax, storage.data());
+    table_ = storage.data();
+  }
+  // For output q: the cost of candidate p is at(q)[-p].
+  const float* at(int q) const { return table_ + (q - dmin_); }
+
+private:
+  int dmin_;
+  const float* table_ = nullptr;
+};
 
 double rangeOf(const double* v, std::size_t n) {
   double lo = v[0], hi = v[0];
@@ -206,16 +224,16 @@ void maxRowsPortable(const double* in, int n, int w, double a, double b, int dsh
 
 void maxRowsPortableF(const float* in, int n, int w, double a, double b, int dshift, int m, int dstep, double range,
                       float* out, int32_t* arg, std::vector<float>& costs) {
-  costs.resize(n);
+  const CostTable table(a, b, n, dshift, m, dstep, costs);
   const Windows windows(a, b, n, range);
   for (int i = 0; i < m; ++i) {
     const int q = dshift + i * dstep;
     const Window wnd = windows.at(q);
-    windowCosts(a, b, q, wnd, costs.data());
+    const float* cq = table.at(q);
     float* o = out + static_cast<std::size_t>(i) * w;
     int32_t* g = arg + static_cast<std::size_t>(i) * w;
     {
-      const float c = costs[wnd.p0];
+      const float c = cq[-wnd.p0];
       const float* src = in + static_cast<std::size_t>(wnd.p0) * w;
       for (int x = 0; x < w; ++x) {
         o[x] = c + src[x];
@@ -223,7 +241,7 @@ void maxRowsPortableF(const float* in, int n, int w, double a, double b, int dsh
       }
     }
     for (int p = wnd.p0 + 1; p <= wnd.p1; ++p) {
-      const float c = costs[p];
+      const float c = cq[-p];
       const float* src = in + static_cast<std::size_t>(p) * w;
       for (int x = 0; x < w; ++x) {
         const float v = c + src[x];
@@ -279,23 +297,23 @@ __attribute__((target("avx2"))) void maxRowsAvx2F(const float* in, int n, int w,
                                                    int m, int dstep, double range, float* out, int32_t* arg,
                                                    std::vector<float>& costs) {
   if (w < 8) return maxRowsPortableF(in, n, w, a, b, dshift, m, dstep, range, out, arg, costs);
-  costs.resize(n);
+  const CostTable table(a, b, n, dshift, m, dstep, costs);
   const Windows windows(a, b, n, range);
   for (int i = 0; i < m; ++i) {
     const int q = dshift + i * dstep;
     const Window wnd = windows.at(q);
-    windowCosts(a, b, q, wnd, costs.data());
+    const float* cq = table.at(q);
     float* o = out + static_cast<std::size_t>(i) * w;
     int32_t* g = arg + static_cast<std::size_t>(i) * w;
     // Groups of 8 lanes; the last one overlaps the previous so no lane is left to scalar code
     // (overlapping lanes compute the same values twice).
     for (int x0 = 0; x0 < w; x0 += 8) {
       const int x = std::min(x0, w - 8);
-      __m256 best = _mm256_add_ps(_mm256_set1_ps(costs[wnd.p0]),
+      __m256 best = _mm256_add_ps(_mm256_set1_ps(cq[-wnd.p0]),
                                   _mm256_loadu_ps(in + static_cast<std::size_t>(wnd.p0) * w + x));
       __m256i bi = _mm256_set1_epi32(wnd.p0);
       for (int p = wnd.p0 + 1; p <= wnd.p1; ++p) {
-        const __m256 v = _mm256_add_ps(_mm256_broadcast_ss(&costs[p]), _mm256_loadu_ps(in + static_cast<std::size_t>(p) * w + x));
+        const __m256 v = _mm256_add_ps(_mm256_broadcast_ss(cq - p), _mm256_loadu_ps(in + static_cast<std::size_t>(p) * w + x));
         const __m256 gt = _mm256_cmp_ps(v, best, _CMP_GT_OQ);
         best = _mm256_blendv_ps(best, v, gt);
         bi = _mm256_castps_si256(_mm256_blendv_ps(_mm256_castsi256_ps(bi), _mm256_castsi256_ps(_mm256_set1_epi32(p)), gt));
@@ -311,11 +329,11 @@ __attribute__((target("avx2"))) void maxRowsAvx2F(const float* in, int n, int w,
 // maxima in flight, so the compare-and-blend chain of one group overlaps the others'. Every lane
 // sees the float sums and strict comparisons of maxRowsPortableF, in the same order.
 template <int G>
-MVREID_AVX512 inline void maxLanesAvx512(const float* in, int w, int p0, int p1, const float* costs, int x0,
+MVREID_AVX512 inline void maxLanesAvx512(const float* in, int w, int p0, int p1, const float* cq, int x0,
                                          __mmask16 last, float* o, int32_t* g) {
   __m512 best[G];
   __m512i bi[G];
-  const __m512 c0 = _mm512_set1_ps(costs[p0]);
+  const __m512 c0 = _mm512_set1_ps(cq[-p0]);
   const float* row0 = in + static_cast<std::size_t>(p0) * w + x0;
   for (int k = 0; k < G; ++k) {
     const __mmask16 mk = k == G - 1 ? last : static_cast<__mmask16>(0xffff);
@@ -323,7 +341,7 @@ MVREID_AVX512 inline void maxLanesAvx512(const float* in, int w, int p0, int p1,
     bi[k] = _mm512_set1_epi32(p0);
   }
   for (int p = p0 + 1; p <= p1; ++p) {
-    const __m512 c = _mm512_set1_ps(costs[p]);
+    const __m512 c = _mm512_set1_ps(cq[-p]);
     const __m512i pv = _mm512_set1_epi32(p);
     const float* row = in + static_cast<std::size_t>(p) * w + x0;
     for (int k = 0; k < G; ++k) {
@@ -343,29 +361,29 @@ MVREID_AVX512 inline void maxLanesAvx512(const float* in, int w, int p0, int p1,
 
 MVREID_AVX512 void maxRowsAvx512F(const float* in, int n, int w, double a, double b, int dshift, int m, int dstep,
                                   double range, float* out, int32_t* arg, std::vector<float>& costs) {
-  costs.resize(n);
+  const CostTable table(a, b, n, dshift, m, dstep, costs);
   const Windows windows(a, b, n, range);
   for (int i = 0; i < m; ++i) {
     const int q = dshift + i * dstep;
     const Window wnd = windows.at(q);
-    windowCosts(a, b, q, wnd, costs.data());
+    const float* cq = table.at(q);
     float* o = out + static_cast<std::size_t>(i) * w;
     int32_t* g = arg + static_cast<std::size_t>(i) * w;
     // All of a row's lanes in one call where they fit in 8 groups (16 registers of maxima and
     // pointers): as many independent chains as the row offers.
     int x0 = 0;
-    for (; w - x0 > 128; x0 += 128) maxLanesAvx512<8>(in, w, wnd.p0, wnd.p1, costs.data(), x0, 0xffff, o, g);
+    for (; w - x0 > 128; x0 += 128) maxLanesAvx512<8>(in, w, wnd.p0, wnd.p1, cq, x0, 0xffff, o, g);
     const int rest = w - x0, groups = (rest + 15) / 16;
     const auto last = static_cast<__mmask16>(0xffffu >> (16 * groups - rest));
     switch (groups) {
-      case 1: maxLanesAvx512<1>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
-      case 2: maxLanesAvx512<2>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
-      case 3: maxLanesAvx512<3>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
-      case 4: maxLanesAvx512<4>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
-      case 5: maxLanesAvx512<5>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
-      case 6: maxLanesAvx512<6>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
-      case 7: maxLanesAvx512<7>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
-      default: maxLanesAvx512<8>(in, w, wnd.p0, wnd.p1, costs.data(), x0, last, o, g); break;
+      case 1: maxLanesAvx512<1>(in, w, wnd.p0, wnd.p1, cq, x0, last, o, g); break;
+      case 2: maxLanesAvx512<2>(in, w, wnd.p0, wnd.p1, cq, x0, last, o, g); break;
+      case 3: maxLanesAvx512<3>(in, w, wnd.p0, wnd.p1, cq, x0, last, o, g); break;
+      case 4: maxLanesAvx512<4>(in, w, wnd.p0, wnd.p1, cq, x0, last, o, g); break;
+      case 5: maxLanesAvx512<5>(in, w, wnd.p0, wnd.p1, cq, x0, last, o, g); break;
+      case 6: maxLanesAvx512<6>(in, w, wnd.p0, wnd.p1, cq, x0, last, o, g); break;
+      case 7: maxLanesAvx512<7>(in, w, wnd.p0, wnd.p1, cq, x0, last, o, g); break;
+      default: maxLanesAvx512<8>(in, w, wnd.p0, wnd.p1, cq, x0, last, o, g); break;
     }
   }
 }
