@@ -462,9 +462,24 @@ MVREID_AVX512 void maxIntoMessageAvx512(const float* value, const int32_t* px, c
           first ? valid : _mm512_mask_cmp_pd_mask(valid, v, _mm512_maskz_loadu_pd(valid, msg + o), _CMP_GT_OQ);
       if (!gt) continue;
       const __m256i x = _mm256_maskz_loadu_epi32(gt, px + o);
+      // The child's y at its x: outputs next to each other have their maxima next to each other,
+      // so the 16 entries of the row from the first lane's x mostly hold them all (a permute),
+      // else a gather.
+      const int base = px[o];
+      const __m256i idx = _mm256_sub_epi32(x, _mm256_set1_epi32(base));
+      __m256i y;
+      if (_mm256_mask_cmplt_epu32_mask(gt, idx, _mm256_set1_epi32(16)) == gt) {
+        const int left = cols - base;  // entries of the row from base on, at least 1
+        const auto m0 = static_cast<__mmask8>(left >= 8 ? 0xff : (1u << left) - 1);
+        const auto m1 = static_cast<__mmask8>(left >= 16 ? 0xff : left <= 8 ? 0 : (1u << (left - 8)) - 1);
+        y = _mm256_permutex2var_epi32(_mm256_maskz_loadu_epi32(m0, a1 + base), idx,
+                                      _mm256_maskz_loadu_epi32(m1, a1 + base + 8));
+      } else {
+        y = _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), gt, x, a1, 4);
+      }
       _mm512_mask_storeu_pd(msg + o, gt, v);
       _mm256_mask_storeu_epi32(Ix + o, gt, x);
-      _mm256_mask_storeu_epi32(Iy + o, gt, _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), gt, x, a1, 4));
+      _mm256_mask_storeu_epi32(Iy + o, gt, y);
       _mm_mask_storeu_epi8(Ik + o, gt, vk);
     }
   }
