@@ -131,7 +131,7 @@ Offsets offsetsAbove(double a, double b, double t) {
 }
 
 // Candidates p = q - d for the offsets, plus pc = clamp(q).
-Window windowOf(const Offsets& o, int q, int n) {
+[[gnu::always_inline]] inline Window windowOf(const Offsets& o, int q, int n) {
   const int pc = std::clamp(q, 0, n - 1);
   if (o.none) return {pc, pc};
   const double plo = std::max(0.0, q - o.dhi), phi = std::min(static_cast<double>(n - 1), q - o.dlo);
@@ -148,7 +148,7 @@ class Windows {
 public:
   Windows(double a, double b, int n, double range)
       : a_(a), b_(b), n_(n), range_(range), inside_(offsetsWithin(a, b, 0, range)) {}
-  Window at(int q) const {
+  [[gnu::always_inline]] Window at(int q) const {
     if (q >= 0 && q < n_) return windowOf(inside_, q, n_);
     return windowOf(offsetsWithin(a_, b_, q - std::clamp(q, 0, n_ - 1), range_), q, n_);
   }
@@ -340,9 +340,12 @@ MVREID_AVX512 inline void maxLanesAvx512(const float* in, int w, int p0, int p1,
     best[k] = _mm512_add_ps(c0, _mm512_maskz_loadu_ps(mk, row0 + 16 * k));
     bi[k] = _mm512_set1_epi32(p0);
   }
+  // p in every lane, stepped in a register: one blend per group, no broadcast from a scalar.
+  __m512i pv = _mm512_set1_epi32(p0);
+  const __m512i one = _mm512_set1_epi32(1);
   for (int p = p0 + 1; p <= p1; ++p) {
     const __m512 c = _mm512_set1_ps(cq[-p]);
-    const __m512i pv = _mm512_set1_epi32(p);
+    pv = _mm512_add_epi32(pv, one);
     const float* row = in + static_cast<std::size_t>(p) * w + x0;
     for (int k = 0; k < G; ++k) {
       const __mmask16 mk = k == G - 1 ? last : static_cast<__mmask16>(0xffff);
