@@ -294,6 +294,14 @@ std::vector<PartsDetection> PartsDetector::detectAll(const RgbImage& image, doub
 
 namespace {
 
+// Sizes a per-thread buffer for n elements, never shrinking it: levels go from large to small
+// and the next detection starts large again, and growing back would zero the buffer each time.
+template <typename T>
+T* atLeast(std::vector<T>& v, std::size_t n) {
+  if (v.size() < n) v.resize(n);
+  return v.data();
+}
+
 // Message passing for one root level and component; collects root positions >= threshold.
 void passMessages(const PartsModel& model, int c, const std::vector<PartInfo>& info, const FeaturePyramid& pyra,
                   const std::vector<std::vector<ResponseMap>>& resp, int rlevel, MessageWorkspace& mw) {
@@ -313,7 +321,7 @@ void passMessages(const PartsModel& model, int c, const std::vector<PartInfo>& i
     rows[k] = r0.rows;
     cols[k] = r0.cols;
     const std::size_t N = static_cast<std::size_t>(rows[k]) * cols[k];
-    score[k].resize(N * K);
+    atLeast(score[k], N * K);
     for (int m = 0; m < K; ++m) {
       const auto& r = resp[out.level[k]][part.filterIds[m]];
       std::copy(r.data.begin(), r.data.end(), score[k].begin() + N * m);
@@ -333,13 +341,13 @@ void passMessages(const PartsModel& model, int c, const std::vector<PartInfo>& i
     pp.rows = Ny;
     pp.cols = Nx;
     // Every cell is written below (each parent mixture allows some child mixture).
-    pp.ix.resize(N * L);
-    pp.iy.resize(N * L);
-    pp.ik.resize(N * L);
-    best.resize(N);
+    atLeast(pp.ix, N * L);
+    atLeast(pp.iy, N * L);
+    atLeast(pp.ik, N * L);
+    atLeast(best, N);
     const int step = info[k].step;
     auto& fscore = mw.fscore;
-    fscore.assign(score[k].begin(), score[k].end());
+    std::copy(score[k].begin(), score[k].begin() + static_cast<std::ptrdiff_t>(Nc * K), atLeast(fscore, Nc * K));
     const int virtpady = (step - 1) * pyra.pady, virtpadx = (step - 1) * pyra.padx;
     for (int l = 0; l < L; ++l) {
       bool first = true;
@@ -369,8 +377,8 @@ void passMessages(const PartsModel& model, int c, const std::vector<PartInfo>& i
   const std::size_t N = static_cast<std::size_t>(rows[0]) * cols[0];
   out.rows = rows[0];
   out.cols = cols[0];
-  out.rscore.resize(N);
-  out.rmix.resize(N);
+  atLeast(out.rscore, N);
+  atLeast(out.rmix, N);
   for (int m = 0; m < K; ++m) {
     const double b = model.biases[root.biasIds.size() == 1 ? root.biasIds[0] : root.biasIds[m]];
     const double* s = score[0].data() + N * m;
