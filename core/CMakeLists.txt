@@ -33,7 +33,9 @@ mvreid_core_module(util       LIBS Eigen3::Eigen nlohmann_json::nlohmann_json Th
 mvreid_core_module(geometry   DEPENDS util LIBS ${MVREID_OPENCV} opencv_calib3d)
 mvreid_core_module(calibration DEPENDS geometry util LIBS ${MVREID_OPENCV} tomlplusplus::tomlplusplus)
 mvreid_core_module(skeleton   DEPENDS util)
-mvreid_core_module(pose       DEPENDS skeleton util LIBS ${MVREID_OPENCV} PkgConfig::MATIO ZLIB::ZLIB)
+# matio is resolved with dlopen on first use (pose/matio_library.cpp): its header only.
+mvreid_core_module(pose       DEPENDS skeleton util LIBS ${MVREID_OPENCV} ZLIB::ZLIB ${CMAKE_DL_LIBS})
+target_include_directories(mvreid_pose SYSTEM PUBLIC ${MATIO_INCLUDE_DIRS})
 mvreid_core_module(eval       DEPENDS skeleton geometry util)
 mvreid_core_module(dataset    DEPENDS calibration geometry skeleton util LIBS ${MVREID_OPENCV})
 mvreid_core_module(fusion     DEPENDS geometry skeleton pose dataset eval util)
@@ -57,20 +59,21 @@ target_compile_definitions(mvreid_util PRIVATE MVREID_INSTALL_LIBDIR="${CMAKE_IN
                            MVREID_OPENCV_IO_BUILD_DIR="$<TARGET_FILE_DIR:mvreid_opencv_io>")
 add_dependencies(mvreid_util mvreid_opencv_io)
 
-# PUBLIC for a compiled module, INTERFACE while a module has no sources yet.
-function(mvreid_scope target out)
-  get_target_property(type ${target} TYPE)
-  if(type STREQUAL "INTERFACE_LIBRARY")
-    set(${out} INTERFACE PARENT_SCOPE)
-  else()
-    set(${out} PUBLIC PARENT_SCOPE)
-  endif()
-endfunction()
-
+# libmvreid_rosbag_io.so: librosbag (and the roslib, Python and Boost behind it) behind the C
+# interface of dataset/rosbag_io_abi.h, loaded by dataset/rosbag_io_plugin.cpp when a bag is
+# first read; found as the OpenCV plugin is.
 if(MVREID_HAVE_ROSBAG)
-  mvreid_scope(mvreid_dataset scope)
-  target_link_libraries(mvreid_dataset ${scope} mvreid_rosbag)
-  target_compile_definitions(mvreid_dataset ${scope} MVREID_HAVE_ROSBAG=1)
+  add_library(mvreid_rosbag_io MODULE rosbag_io/mvreid_rosbag_io.cpp)
+  mvreid_warnings(mvreid_rosbag_io)
+  target_include_directories(mvreid_rosbag_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(mvreid_rosbag_io PRIVATE mvreid_rosbag)
+  set_target_properties(mvreid_rosbag_io PROPERTIES CXX_VISIBILITY_PRESET hidden)
+  install(TARGETS mvreid_rosbag_io LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/mvreid)
+  target_compile_definitions(mvreid_dataset PUBLIC MVREID_HAVE_ROSBAG=1
+                             PRIVATE MVREID_ROSBAG_IO_BUILD_DIR="$<TARGET_FILE_DIR:mvreid_rosbag_io>")
+  add_dependencies(mvreid_dataset mvreid_rosbag_io)
+else()
+  target_compile_definitions(mvreid_dataset PRIVATE MVREID_ROSBAG_IO_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 endif()
 
 add_library(mvreid_core INTERFACE)

@@ -29,11 +29,15 @@ set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "People re-identification in calibrated mul
  desktop application.")
 # Debian's own shared-library dependencies of every installed binary (Qt6, VTK, PCL, OpenCV...).
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-# Plugins loaded at run time, which dpkg-shlibdeps cannot see.
+# Libraries and plugins loaded at run time with dlopen, which dpkg-shlibdeps cannot see: matio
+# for .mat files (pose/matio_library.cpp, by its soname libmatio.so.11), Qt's platform and SVG
+# plugins. The project's own plugins are installed binaries, whose dependencies it does see.
+set(MVREID_DLOPEN_DEPENDS libmatio11)
 if(MVREID_BUILD_GUI)
-  set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins, libqt6svg6")
+  list(APPEND MVREID_DLOPEN_DEPENDS qt6-qpa-plugins libqt6svg6)
   set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-translations-l10n")
 endif()
+string(JOIN ", " CPACK_DEBIAN_PACKAGE_DEPENDS ${MVREID_DLOPEN_DEPENDS})
 include(CPack)
 
 if(MVREID_BUILD_TESTS)
@@ -51,7 +55,8 @@ if(MVREID_BUILD_TESTS)
     set_tests_properties(packaging.metainfo_valid PROPERTIES LABELS packaging)
   endif()
   add_test(NAME packaging.deb_installs_and_runs
-    COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${CMAKE_BINARY_DIR} -DGUI=${MVREID_BUILD_GUI}
+    COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DGUI=${MVREID_BUILD_GUI}
+            -DROSBAG=${MVREID_HAVE_ROSBAG}
             -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckPackage.cmake)
   set_tests_properties(packaging.deb_installs_and_runs PROPERTIES LABELS "packaging;gui" TIMEOUT 600
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;${MVREID_RENDER_TEST_ENV}")

@@ -1,6 +1,7 @@
 # Builds the Debian package, unpacks it with dpkg -x into a temporary root and runs the
-# installed programs from there: `mvreid --version`, OpenCV's codecs plugin, a demo dataset
-# written by the installed CLI, and the studio's screenshot mode on it.
+# installed programs from there: `mvreid --version` (which loads neither matio nor librosbag),
+# OpenCV's codecs plugin, a .mat model read through matio, a bag imported through the ROS bag
+# plugin, a demo dataset written by the installed CLI, and the studio's screenshot mode on it.
 set(work "${BINARY_DIR}/check-package")
 file(REMOVE_RECURSE "${work}")
 file(MAKE_DIRECTORY "${work}")
@@ -50,6 +51,43 @@ if(NOT rc EQUAL 0 OR libs MATCHES "not found" OR NOT libs MATCHES "libopencv_img
 endif()
 if(NOT depends MATCHES "libopencv-imgcodecs" OR NOT depends MATCHES "libopencv-videoio")
   message(FATAL_ERROR "package does not depend on OpenCV's codecs and video (the plugin's): '${depends}'")
+endif()
+
+# matio and librosbag are loaded only when a .mat file or a bag is read: the program links
+# neither, the package still depends on both.
+execute_process(COMMAND ldd "${root}/usr/bin/mvreid" OUTPUT_VARIABLE libs RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0 OR libs MATCHES "libmatio|librosbag|libhdf5")
+  message(FATAL_ERROR "installed mvreid links matio or librosbag, which it should load on first use:\n${libs}")
+endif()
+if(NOT depends MATCHES "libmatio11")
+  message(FATAL_ERROR "package does not depend on matio (loaded with dlopen): '${depends}'")
+endif()
+file(MAKE_DIRECTORY "${work}/cache")
+execute_process(COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${work}/cache MVREID_NO_CACHE=1
+                        "${root}/usr/bin/mvreid" detect --model "${SOURCE_DIR}/tests/data/malformed/model/valid_tiny.mat"
+                        --top 1 "${SOURCE_DIR}/tests/data/malformed/dataset/valid/images/a0.jpg"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "^[-0-9.]+(,[-0-9.]+)+\n$")
+  message(FATAL_ERROR "installed mvreid detect on a .mat model failed (${rc}): '${out}' ${err}")
+endif()
+if(ROSBAG)
+  file(GLOB plugin "${root}/usr/lib/mvreid/libmvreid_rosbag_io.so" "${root}/usr/lib/*/mvreid/libmvreid_rosbag_io.so")
+  if(NOT plugin)
+    message(FATAL_ERROR "package lacks /usr/<libdir>/mvreid/libmvreid_rosbag_io.so")
+  endif()
+  execute_process(COMMAND ldd "${plugin}" OUTPUT_VARIABLE libs RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0 OR libs MATCHES "not found" OR NOT libs MATCHES "librosbag")
+    message(FATAL_ERROR "installed ${plugin} does not resolve its libraries:\n${libs}")
+  endif()
+  if(NOT depends MATCHES "librosbag")
+    message(FATAL_ERROR "package does not depend on librosbag (the plugin's): '${depends}'")
+  endif()
+  execute_process(COMMAND "${root}/usr/bin/mvreid" import rosbag "${SOURCE_DIR}/tests/data/malformed/rosbag/valid.bag"
+                          --output "${work}/bag" --quiet
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT EXISTS "${work}/bag/dataset.json" OR NOT EXISTS "${work}/bag/images/cam2/000003.jpg")
+    message(FATAL_ERROR "installed mvreid import rosbag failed (${rc}): ${err}")
+  endif()
 endif()
 
 if(GUI)

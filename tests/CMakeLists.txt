@@ -25,6 +25,14 @@ foreach(module ${MVREID_TEST_MODULES})
   if(module STREQUAL "app")
     add_dependencies(test_app mvreid)
   endif()
+  # Tests that write .mat files call matio themselves; the product resolves it at run time.
+  if(module MATCHES "^(pose|calibration|app)$")
+    target_link_libraries(test_${module} PRIVATE PkgConfig::MATIO)
+  endif()
+  # The bag import tests write their bags with librosbag; the product reads them through its plugin.
+  if(module STREQUAL "dataset" AND MVREID_HAVE_ROSBAG)
+    target_link_libraries(test_${module} PRIVATE mvreid_rosbag)
+  endif()
   # The programs under test keep their parts-model cache in the build tree, never in the user's:
   # a separate property, as gtest_discover_tests keeps only the first entry of an ENVIRONMENT list.
   gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module}

@@ -8,16 +8,10 @@
 #include "dataset/import_common.hpp"
 #include "dataset/importers.hpp"
 #include "dataset/ros_wire.hpp"
+#include "dataset/rosbag_io_plugin.hpp"
 #include "util/error.hpp"
 #include "util/file_io.hpp"
 #include "util/limits.hpp"
-
-#ifdef MVREID_HAVE_ROSBAG
-#include <rosbag/bag.h>
-#include <rosbag/view.h>
-
-#include <ros/serialization.h>
-#endif
 
 namespace mvreid {
 namespace fs = std::filesystem;
@@ -64,15 +58,11 @@ Camera cameraFromInfo(const std::string& id, const roswire::CameraInfo& info, co
 }
 
 // The serialized bytes of one message, its declared size checked before they are copied out.
-std::vector<unsigned char> messageBytes(const rosbag::MessageInstance& m, const std::string& where) {
-  const std::uint32_t size = m.size();
-  if (size > kMaxBagMessageBytes)
-    throw Error(where, "", "size", "declares " + formatByteCount(size) + ", more than the " +
+std::vector<unsigned char> messageBytes(RosbagFile& bag, const BagMessage& m, const std::string& where) {
+  if (m.size > kMaxBagMessageBytes)
+    throw Error(where, "", "size", "declares " + formatByteCount(m.size) + ", more than the " +
                                        formatByteCount(static_cast<double>(kMaxBagMessageBytes)) + " this program reads per message");
-  std::vector<unsigned char> bytes(size);
-  ros::serialization::OStream stream(bytes.data(), size);
-  m.write(stream);
-  return bytes;
+  return bag.bytes(m);
 }
 
 }  // namespace
@@ -84,25 +74,15 @@ Dataset importRosbag(const RosbagImportOptions& options, const fs::path& output,
     throw Error(bagName, "", "", fs::exists(options.bag, ec) ? "is not a regular file (expected a .bag file)" : "bag file not found");
   // librosbag trusts the lengths it reads: the file's structure is checked first.
   roswire::checkBagStructure(bagName);
-  rosbag::Bag bag;
-  try {
-    bag.open(bagName, rosbag::bagmode::Read);
-  } catch (const std::exception& e) {
-    throw Error(bagName, "", "", std::string("cannot open the bag: ") + e.what());
-  }
+  RosbagFile bag(bagName);
 
   // Topics by type.
   std::vector<std::string> imageTopics, infoTopics;
-  try {
-    rosbag::View all(bag);
-    for (const rosbag::ConnectionInfo* c : all.getConnections()) {
-      if (c->datatype == "sensor_msgs/Image" && std::find(imageTopics.begin(), imageTopics.end(), c->topic) == imageTopics.end())
-        imageTopics.push_back(c->topic);
-      if (c->datatype == "sensor_msgs/CameraInfo" && std::find(infoTopics.begin(), infoTopics.end(), c->topic) == infoTopics.end())
-        infoTopics.push_back(c->topic);
-    }
-  } catch (const std::exception& e) {
-    throw Error(bagName, "", "", std::string("cannot read the bag: ") + e.what());
+  for (const BagConnection& c : bag.connections()) {
+    if (c.type == "sensor_msgs/Image" && std::find(imageTopics.begin(), imageTopics.end(), c.topic) == imageTopics.end())
+      imageTopics.push_back(c.topic);
+    if (c.type == "sensor_msgs/CameraInfo" && std::find(infoTopics.begin(), infoTopics.end(), c.topic) == infoTopics.end())
+      infoTopics.push_back(c.topic);
   }
   std::sort(imageTopics.begin(), imageTopics.end());
   if (!options.imageTopics.empty()) {
@@ -136,33 +116,32 @@ Dataset importRosbag(const RosbagImportOptions& options, const fs::path& output,
   for (const auto& [id, t] : infoOfCamera)
     if (std::find(ids.begin(), ids.end(), id) != ids.end()) topics.push_back(t);
   try {
-    rosbag::View view(bag, rosbag::TopicQuery(topics));
-    const std::size_t total = view.size();
+    const std::size_t total = bag.selectTopics(topics);
     std::size_t done = 0;
-    for (const rosbag::MessageInstance& m : view) {
+    for (BagMessage m; bag.next(m);) {
       progress.throwIfCancelled();
       ++done;
-      if (m.getDataType() == "sensor_msgs/CameraInfo") {
-        const std::string id = cameraIdFromTopic(m.getTopic());
+      if (m.type == "sensor_msgs/CameraInfo") {
+        const std::string id = cameraIdFromTopic(m.topic);
         if (infos.count(id)) continue;
-        const std::string where = bagName + ": topic \"" + m.getTopic() + "\" camera_info";
-        const std::vector<unsigned char> bytes = messageBytes(m, where);
+        const std::string where = bagName + ": topic \"" + m.topic + "\" camera_info";
+        const std::vector<unsigned char> bytes = messageBytes(bag, m, where);
         infos.emplace(id, cameraFromInfo(id, roswire::decodeCameraInfo(bytes.data(), bytes.size(), where), where));
         continue;
       }
-      if (m.getDataType() != "sensor_msgs/Image") continue;
-      const std::string& id = cameraOfTopic.at(m.getTopic());
+      if (m.type != "sensor_msgs/Image") continue;
+      const std::string& id = cameraOfTopic.at(m.topic);
       CameraStream& s = streams[id];
       s.camera = id;
-      const std::string where = bagName + ": topic \"" + m.getTopic() + "\" message " + std::to_string(s.frames.size());
-      const std::vector<unsigned char> bytes = messageBytes(m, where);
+      const std::string where = bagName + ": topic \"" + m.topic + "\" message " + std::to_string(s.frames.size());
+      const std::vector<unsigned char> bytes = messageBytes(bag, m, where);
       const roswire::Image msg = roswire::decodeImage(bytes.data(), bytes.size(), where);
       const cv::Mat image = roswire::imageToBgr(msg, where);
       const std::string rel = "images/" + id + "/" + cv::format("%06zu.jpg", s.frames.size());
       detail::writeStagedImage(image, staged, rel, where);
       sources[rel] = where;
       // The camera's own stamp; the recording time only if the driver left it empty.
-      const double t = msg.header.stampIsZero() ? m.getTime().toSec() : msg.header.stamp();
+      const double t = msg.header.stampIsZero() ? m.time() : msg.header.stamp();
       s.frames.push_back({t, rel});
       if (done % 16 == 0) progress(done, total, "reading");
     }
@@ -173,7 +152,6 @@ Dataset importRosbag(const RosbagImportOptions& options, const fs::path& output,
   } catch (const std::exception& e) {
     throw Error(bagName, "", "", std::string("cannot read the bag: ") + e.what());
   }
-  bag.close();
 
   Rig rig;
   if (!options.calibration.empty()) {

@@ -1,11 +1,10 @@
 #include "pose/parse_evaluation.hpp"
 
-#include <matio.h>
-
 #include <algorithm>
 #include <memory>
 
 #include "pose/mat5_structure.hpp"
+#include "pose/matio_library.hpp"
 #include "util/error.hpp"
 
 namespace mvreid {
@@ -33,10 +32,11 @@ std::vector<ParsePose> readParseLabels(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(file, "", "", "cannot open: no such file");
   if (!isMat5File(path)) throw Error(file, "", "", "not a MATLAB .mat file (a MATLAB 5 header is expected)");
-  std::unique_ptr<mat_t, int (*)(mat_t*)> mat(Mat_Open(file.c_str(), MAT_ACC_RDONLY), Mat_Close);
+  const MatioLibrary& matio = matioLibrary(file);
+  std::unique_ptr<mat_t, decltype(matio.close)> mat(matio.open(file.c_str(), MAT_ACC_RDONLY), matio.close);
   if (!mat) throw Error(file, "", "", "not a MATLAB .mat file");
   if (const std::string bad = mat5StructureProblem(path); !bad.empty()) throw Error(file, "", "ptsAll", "the file " + bad);
-  std::unique_ptr<matvar_t, void (*)(matvar_t*)> v(Mat_VarRead(mat.get(), "ptsAll"), Mat_VarFree);
+  std::unique_ptr<matvar_t, decltype(matio.varFree)> v(matio.varRead(mat.get(), "ptsAll"), matio.varFree);
   if (!v) throw Error(file, "", "ptsAll", "is missing or unreadable");
   if (v->class_type != MAT_C_DOUBLE || v->isComplex || v->rank < 2 || v->dims[0] != kParseJointCount ||
       v->dims[1] != 2 || !v->data)

@@ -1,32 +1,19 @@
 #include "pose/parts_model.hpp"
 
-#include <matio.h>
-
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <iterator>
 #include <memory>
-#include <mutex>
 #include <sstream>
 
 #include "pose/mat5_structure.hpp"
+#include "pose/matio_library.hpp"
 #include "util/error.hpp"
 
 namespace mvreid {
 namespace {
-
-// matio reports problems through its logger; keep the last message for our error text
-// instead of letting it print to stderr.
-thread_local std::string g_matioMessage;
-void matioLog(int /*level*/, char* message) {
-  if (message) g_matioMessage = message;
-}
-void installMatioLogger() {
-  static std::once_flag once;
-  std::call_once(once, [] { Mat_LogInitFunc("mvreid", matioLog); });
-}
 
 // Integer-valued numbers without decimals in messages ("index 9", not "index 9.000000").
 std::string number(double x) {
@@ -36,16 +23,9 @@ std::string number(double x) {
   return s.str();
 }
 
-struct MatCloser {
-  void operator()(mat_t* m) const { Mat_Close(m); }
-};
-struct VarFreer {
-  void operator()(matvar_t* v) const { Mat_VarFree(v); }
-};
-
 class Reader {
 public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  Reader(std::string file, const MatioLibrary& matio) : file_(std::move(file)), matio_(matio) {}
 
   [[noreturn]] void fail(const std::string& field, const std::string& message) const {
     throw Error(file_, "", field, message);
@@ -67,7 +47,7 @@ public:
   matvar_t* field(matvar_t* s, const char* name, std::size_t index, const std::string& path) const {
     if (!s || s->class_type != MAT_C_STRUCT) fail(path, "is not a struct");
     if (index >= count(s)) fail(path, "has no element " + std::to_string(index + 1));
-    matvar_t* f = Mat_VarGetStructFieldByName(s, name, index);
+    matvar_t* f = matio_.structField(s, name, index);
     if (!f) fail(path + "." + name, "is missing");
     return f;
   }
@@ -127,6 +107,7 @@ public:
 
 private:
   std::string file_;
+  const MatioLibrary& matio_;
 };
 
 // The parts whose parent chain starting at `start` comes back to itself ("2 -> 3 -> 2",
@@ -152,20 +133,21 @@ std::string parentLoop(const std::vector<int>& parents, std::size_t start) {
 }  // namespace
 
 PartsModel readPartsModel(const std::filesystem::path& path) {
-  installMatioLogger();
-  Reader r(path.string());
+  const std::string file = path.string();
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) r.fail("", "cannot open: no such file");
-  g_matioMessage.clear();
-  if (!isMat5File(path)) r.fail("", "not a MATLAB .mat file (a MATLAB 5 header is expected, as -v6/-v7 write)");
-  std::unique_ptr<mat_t, MatCloser> mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(file, "", "", "cannot open: no such file");
+  if (!isMat5File(path)) throw Error(file, "", "", "not a MATLAB .mat file (a MATLAB 5 header is expected, as -v6/-v7 write)");
+  const MatioLibrary& matio = matioLibrary(file);
+  Reader r(file, matio);
+  clearMatioMessage();
+  std::unique_ptr<mat_t, decltype(matio.close)> mat(matio.open(path.c_str(), MAT_ACC_RDONLY), matio.close);
   if (!mat) r.fail("", "not a MATLAB .mat file");
   // Named after the variable we need: a cut file cannot be trusted to hold it whole.
   if (const std::string bad = mat5StructureProblem(path); !bad.empty()) r.fail("model", "the file " + bad);
-  std::unique_ptr<matvar_t, VarFreer> modelVar(Mat_VarRead(mat.get(), "model"));
+  std::unique_ptr<matvar_t, decltype(matio.varFree)> modelVar(matio.varRead(mat.get(), "model"), matio.varFree);
   if (!modelVar) {
-    r.fail("model", g_matioMessage.empty() ? "is missing or unreadable (truncated file?)"
-                                           : "unreadable: " + g_matioMessage);
+    r.fail("model", matioMessage().empty() ? "is missing or unreadable (truncated file?)"
+                                           : "unreadable: " + matioMessage());
   }
   matvar_t* m = modelVar.get();
   if (m->class_type != MAT_C_STRUCT || Reader::count(m) != 1) r.fail("model", "expected a 1x1 struct");
@@ -238,7 +220,7 @@ PartsModel readPartsModel(const std::filesystem::path& path) {
     if (nc == 0) r.fail("model.components", "is empty");
     for (std::size_t c = 0; c < nc; ++c) {
       const std::string cp = "model.components{" + std::to_string(c + 1) + "}";
-      matvar_t* parts = Mat_VarGetCell(comps, static_cast<int>(c));
+      matvar_t* parts = matio.cell(comps, static_cast<int>(c));
       if (!parts || parts->class_type != MAT_C_STRUCT) r.fail(cp, "expected a struct array of parts");
       const std::size_t np = Reader::count(parts);
       if (np == 0) r.fail(cp, "has no parts");

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
-#include <optional>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -21,20 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::runCli;
-
-// Sets an environment variable for the children started in a scope.
-class ScopedEnvironment {
-public:
-  ScopedEnvironment(const char* name, const std::string& value) : name_(name) {
-    if (const char* old = std::getenv(name)) old_ = old;
-    ::setenv(name, value.c_str(), 1);
-  }
-  ~ScopedEnvironment() { old_ ? ::setenv(name_, old_->c_str(), 1) : ::unsetenv(name_); }
-
-private:
-  const char* name_;
-  std::optional<std::string> old_;
-};
+using test::ScopedEnvironment;
 
 // First run: the .mat read, the entry written; second run: the entry read; a corrupt entry:
 // rebuilt. The output is the reference's every time.
@@ -149,6 +135,33 @@ TEST(DetectStartup, OtherFormatsReadThroughTheCodecsPluginAndItsAbsenceIsNamed) 
                                                     "which was not found (looked for " + missing + ")"),
             std::string::npos)
       << bmp.err;
+}
+
+// matio (and the HDF5 behind it) is loaded only when a .mat file is read: with the library
+// missing, a detection with the model in the cache gives the output it gave with it, and one
+// that must read the .mat fails naming the file and the library. The source tree's tiny model
+// keeps the three runs cheap.
+TEST(DetectStartup, MatioIsLoadedOnlyToReadAMatFileAndItsAbsenceIsNamed) {
+  const fs::path model = test::sourceDir() / "tests/data/malformed/model/valid_tiny.mat";
+  const fs::path image = test::sourceDir() / "tests/data/malformed/dataset/valid/images/a0.jpg";
+  test::TempDir home;
+  ScopedEnvironment xdg("XDG_CACHE_HOME", home.path().string());
+  const std::vector<std::string> args = {"detect", "--model", model.string(), "--top", "3", image.string()};
+  const auto withMatio = runCli(args);  // reads the .mat, writes the cache entry
+  ASSERT_EQ(withMatio.exitCode, 0) << withMatio.err;
+  ASSERT_EQ(std::count(withMatio.out.begin(), withMatio.out.end(), '\n'), 3) << withMatio.out;
+  const std::string missing = (home / "none" / "libmatio.so.11").string();
+  ScopedEnvironment none("MVREID_MATIO_LIBRARY", missing);
+  const auto cached = runCli(args);
+  EXPECT_EQ(cached.exitCode, 0) << cached.err;
+  EXPECT_EQ(cached.out, withMatio.out);
+  ScopedEnvironment off("MVREID_NO_CACHE", "1");
+  const auto uncached = runCli(args);
+  EXPECT_NE(uncached.exitCode, 0);
+  EXPECT_NE(uncached.err.find(model.string() + ": reading a .mat file needs the matio library " + missing +
+                              ", which cannot be loaded ("),
+            std::string::npos)
+      << uncached.err;
 }
 
 }  // namespace

@@ -73,5 +73,30 @@ TEST(ImportCli, BadInputGivesOneClearMessage) {
   EXPECT_EQ(loadDataset(tmp / "ds").framesets.size(), 1u);
 }
 
+#ifdef MVREID_HAVE_ROSBAG
+// librosbag and the libraries behind it live in the plugin libmvreid_rosbag_io.so, found in the
+// build tree here: a bag imports through it (the corpus's valid bag: two cameras, four frames
+// each at the same stamps), and without it the import fails naming the bag and the plugin,
+// leaving no output folder.
+TEST(ImportCli, RosbagReadsThroughItsPluginAndItsAbsenceIsNamed) {
+  const fs::path bag = test::sourceDir() / "tests/data/malformed/rosbag/valid.bag";
+  test::TempDir tmp;
+  const auto r = test::runCli({"import", "rosbag", bag.string(), "--output", (tmp / "ds").string(), "--quiet"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const Dataset d = loadDataset(tmp / "ds");
+  EXPECT_EQ(d.cameras, (std::vector<std::string>{"cam1", "cam2"}));
+  EXPECT_EQ(d.framesets.size(), 4u);
+  const std::string missing = (tmp / "none" / "libmvreid_rosbag_io.so").string();
+  test::ScopedEnvironment none("MVREID_ROSBAG_IO_PLUGIN", missing);
+  const auto without = test::runCli({"import", "rosbag", bag.string(), "--output", (tmp / "ds2").string(), "--quiet"});
+  EXPECT_NE(without.exitCode, 0);
+  EXPECT_NE(without.err.find(bag.string() + ": a ROS bag needs the ROS bag plugin libmvreid_rosbag_io.so, which was not found "
+                                            "(looked for " + missing + ")"),
+            std::string::npos)
+      << without.err;
+  EXPECT_FALSE(fs::exists(tmp / "ds2"));
+}
+#endif
+
 }  // namespace
 }  // namespace mvreid

@@ -1,0 +1,34 @@
+#pragma once
+// The project's own plugins (libmvreid_*.so): libraries whose dependencies are too costly to load
+// at every start of the program, loaded with dlopen when first needed. A plugin is looked for in
+// the file named by its environment variable if that is set, else beside the executable, in the
+// installed library folder (../<libdir>/mvreid from the executable's folder, /usr/lib/mvreid for
+// the package) and in the build tree.
+
+#include <string>
+
+namespace mvreid {
+
+struct PluginLibrary {
+  void* handle = nullptr;  // dlopen's, kept for the life of the process; nullptr when not loaded
+  std::string file;        // the file loaded
+  // Why it could not be loaded, after `what` ("OpenCV's codecs plugin x.so, which was not found
+  // (looked for ...)"); "" when loaded.
+  std::string problem;
+};
+
+// `what` names the plugin in problems ("OpenCV's codecs plugin"), `name` is its file name,
+// `environment` the variable that names another file, `buildDir` the folder the build puts it in.
+PluginLibrary openPluginLibrary(const std::string& what, const std::string& name, const char* environment,
+                                const std::string& buildDir);
+
+void* pluginSymbol(const PluginLibrary& plugin, const char* symbol);
+
+// The function `symbol` of a loaded plugin; false when it lacks it.
+template <typename F>
+bool bindPluginFunction(const PluginLibrary& plugin, const char* symbol, F& f) {
+  f = reinterpret_cast<F>(pluginSymbol(plugin, symbol));
+  return f != nullptr;
+}
+
+}  // namespace mvreid
