@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <opencv2/imgproc.hpp>
@@ -229,6 +230,11 @@ private:
 
 constexpr std::uint32_t kMaxRecordHeaderBytes = 1u << 20;
 
+bool isConnection(const std::map<std::string, std::string>& fields) {
+  const auto op = fields.find("op");
+  return op != fields.end() && op->second.size() == 1 && op->second[0] == 0x07;
+}
+
 }  // namespace
 
 void checkBagStructure(const std::string& path) {
@@ -241,6 +247,8 @@ void checkBagStructure(const std::string& path) {
   bool lastChunkOpen = false;
   std::set<std::uint64_t> chunks;
   std::vector<std::pair<std::uint64_t, std::string>> chunkRefs;
+  std::set<std::uint64_t> records;                                  // where each record starts
+  std::optional<std::pair<std::uint64_t, std::string>> indexRef;  // the bag header's index_pos
   while (pos < bag.size()) {
     const std::string where = path + ": record at byte " + std::to_string(pos);
     const std::uint32_t headerLength = bag.u32(pos, where, "header length");
@@ -271,13 +279,14 @@ void checkBagStructure(const std::string& path) {
           const std::uint32_t h = bag.u32(dataAt + 4 + inner, at, "header length");
           if (h > size - inner - 4) throw Error(at, "", "header length", "runs past the chunk");
           if (h > kMaxRecordHeaderBytes) throw Error(at, "", "header length", "declares " + std::to_string(h) + " bytes");
-          headerFields(bag.read(dataAt + 4 + inner + 4, h, at, "header"), at);
+          const auto innerFields = headerFields(bag.read(dataAt + 4 + inner + 4, h, at, "header"), at);
           if (size - inner - 4 - h < 4) throw Error(at, "", "data length", "cut");
           const std::uint32_t d = bag.u32(dataAt + 4 + inner + 4 + h, at, "data length");
           if (d > size - inner - 8 - h) throw Error(at, "", "data length", "declares " + std::to_string(d) + " bytes, past the chunk");
           if (d > kMaxBagMessageBytes)
             throw Error(at, "", "data length", "declares a message of " + formatByteCount(d) + ", more than " +
                                                   formatByteCount(static_cast<double>(kMaxBagMessageBytes)));
+          if (isConnection(innerFields)) headerFields(bag.read(dataAt + 4 + inner + 8 + h, d, at, "connection"), at + " connection");
           inner += 8 + static_cast<std::uint64_t>(h) + d;
         }
       }
@@ -297,13 +306,21 @@ void checkBagStructure(const std::string& path) {
     } else if (code == 0x03) {  // bag header: where librosbag looks for the index
       const std::uint64_t index = binaryField<std::uint64_t>(fields, "index_pos", where);
       if (index < magic.size() || index > bag.size()) throw Error(where, "", "index_pos", "points outside the file (truncated bag?)");
+      if (!indexRef) indexRef.emplace(index, where);  // librosbag reads the first
     } else if (code == 0x06) {  // chunk info: where librosbag looks for a chunk
       chunkRefs.emplace_back(binaryField<std::uint64_t>(fields, "chunk_pos", where), where);
+    } else if (code == 0x07) {  // connection: its data is another header, which librosbag parses as such
+      headerFields(bag.read(dataAt + 4, dataLength, where, "connection"), where + " connection");
     }
+    records.insert(pos);
     pos = dataAt + 4 + dataLength;
   }
   for (const auto& [at, where] : chunkRefs)
     if (!chunks.count(at)) throw Error(where, "", "chunk_pos", "points at no chunk");
+  // librosbag reads the records from there on: it must be the start of one (or the end of an
+  // empty bag), never the middle of a record whose bytes would be taken for lengths.
+  if (indexRef && indexRef->first != bag.size() && !records.count(indexRef->first))
+    throw Error(indexRef->second, "", "index_pos", "points inside a record, at no record's start");
 }
 
 }  // namespace mvreid::roswire

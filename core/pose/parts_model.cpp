@@ -89,8 +89,16 @@ public:
   int integer(const matvar_t* v, const std::string& path) const {
     const double x = scalar(v, path);
     if (x != std::floor(x)) fail(path, "expected an integer, got " + std::to_string(x));
+    return toInt(x, path);
+  }
+
+  // A number converted to int (truncated) once it is known to fit: the model's sizes and offsets
+  // are small, and converting a value an int cannot hold is undefined.
+  int toInt(double x, const std::string& path) const {
+    if (std::abs(x) > kLargestInteger) fail(path, number(x) + " is beyond " + number(kLargestInteger) + " in size");
     return static_cast<int>(x);
   }
+  static constexpr double kLargestInteger = 1e9;
 
   // 1-based indices in the file -> 0-based, each checked against [1, limit].
   std::vector<int> indices(const matvar_t* v, std::size_t limit, const std::string& path) const {
@@ -205,9 +213,9 @@ PartsModel readPartsModel(const std::filesystem::path& path) {
         if (x != std::floor(x)) r.fail(p + ".anchor", "expected integers");
       PartsDeformation d;
       std::copy(w.begin(), w.end(), d.w.begin());
-      d.anchorX = static_cast<int>(a[0]);
-      d.anchorY = static_cast<int>(a[1]);
-      d.anchorScale = static_cast<int>(a[2]);
+      d.anchorX = r.toInt(a[0], p + ".anchor");
+      d.anchorY = r.toInt(a[1], p + ".anchor");
+      d.anchorScale = r.toInt(a[2], p + ".anchor");
       if (d.anchorScale < 0) r.fail(p + ".anchor", "negative scale offset");
       model.defs.push_back(d);
     }
@@ -296,8 +304,8 @@ PartsModel readPartsModel(const std::filesystem::path& path) {
   {
     const auto ms = r.numbers(r.field(m, "maxsize", 0, "model"), "model.maxsize");
     if (ms.size() != 2) r.fail("model.maxsize", "expected [rows cols]");
-    model.maxsizeY = static_cast<int>(ms[0]);
-    model.maxsizeX = static_cast<int>(ms[1]);
+    model.maxsizeY = r.toInt(ms[0], "model.maxsize");
+    model.maxsizeX = r.toInt(ms[1], "model.maxsize");
     model.interval = r.integer(r.field(m, "interval", 0, "model"), "model.interval");
     model.sbin = r.integer(r.field(m, "sbin", 0, "model"), "model.sbin");
     model.thresh = r.scalar(r.field(m, "thresh", 0, "model"), "model.thresh");

@@ -85,6 +85,14 @@ int main(int argc, char** argv) {
     put32(b, b.find(std::string("\x09\0\0\0plumb_bob", 13)) + 13, 0x7FFFFFFFu);  // two billion coefficients
     writeAll(dir + "/camera_info_2G_coefficients.bag", b);
   }
+  {
+    // The bag header's index_pos one byte into the first connection record, whose bytes librosbag
+    // would then take for lengths.
+    std::string b = bytes;
+    const std::size_t at = b.find("index_pos=") + 10;
+    put32(b, at, get32(b, at) + 1);
+    writeAll(dir + "/index_pos_inside_record.bag", b);
+  }
   writeAll(dir + "/truncated.bag", bytes.substr(0, bytes.size() / 2));
   return 0;
 }
