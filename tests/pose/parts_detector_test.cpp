@@ -25,8 +25,9 @@ namespace {
 using test::readReferenceCsv;
 using test::sameAsReference;
 
-// Every reference candidate above -1 and the NMS output of one reference image.
-void checkParity(const std::string& name) {
+// Every reference candidate above -1 and the NMS output of one reference image; `found`, if
+// given, receives the port's candidates.
+void checkParity(const std::string& name, std::vector<PartsDetection>* found = nullptr) {
   MVREID_SHARED_FILE(modelPath, "models/PARSE_model.mat");
   MVREID_SHARED_FILE(png, "pbd-reference/" + name + ".png");
   MVREID_SHARED_FILE(allCsv, "pbd-reference/" + name + ".all.csv.gz");
@@ -36,6 +37,7 @@ void checkParity(const std::string& name) {
   const cv::Mat image = cv::imread(png.string(), cv::IMREAD_COLOR);
   ASSERT_FALSE(image.empty());
   const auto dets = detector.detectAll(rgbImageFromMat(image), -1.0, 2);
+  if (found) *found = dets;
 
   // All candidates above -1: the same set.
   const auto ref = readReferenceCsv(allCsv);
@@ -70,39 +72,27 @@ class PbdParity : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PbdParity, MatchesOriginal) { checkParity(GetParam()); }
 
-// The other kernel variants this CPU runs keep parity too (the fastest, the default, runs
-// above), and the SIMD ones find the very same candidates.
-TEST(PbdParityVariants, MatchOriginal) {
-  const auto& variants = supportedKernelVariants();
-  for (std::size_t i = 0; i + 1 < variants.size(); ++i) {
-    SCOPED_TRACE(kernelVariantName(variants[i]));
-    useKernelVariant(variants[i]);
-    checkParity("im0117");
+// Every kernel variant this CPU runs keeps parity, and the SIMD ones find the very same
+// candidates, bit for bit.
+TEST(PbdParityVariants, MatchOriginalAndSimdVariantsAgree) {
+  std::vector<std::vector<PartsDetection>> simd;
+  for (KernelVariant v : supportedKernelVariants()) {
+    SCOPED_TRACE(kernelVariantName(v));
+    useKernelVariant(v);
+    std::vector<PartsDetection> found;
+    checkParity("im0117", &found);
     useDefaultKernelVariant();
+    if (v != KernelVariant::portable) simd.push_back(std::move(found));
   }
-}
-
-TEST(PbdParityVariants, SimdVariantsFindTheSameCandidates) {
-  MVREID_SHARED_FILE(modelPath, "models/PARSE_model.mat");
-  MVREID_SHARED_FILE(png, "pbd-reference/im0111.png");
-  const PartsDetector detector(readPartsModel(modelPath));
-  const RgbImage image = rgbImageFromMat(cv::imread(png.string(), cv::IMREAD_COLOR));
-  std::vector<std::vector<PartsDetection>> found;
-  for (KernelVariant v : supportedKernelVariants())
-    if (v != KernelVariant::portable) {
-      useKernelVariant(v);
-      found.push_back(detector.detectAll(image, -1.0, 2));
-      useDefaultKernelVariant();
-    }
-  for (std::size_t v = 1; v < found.size(); ++v) {
-    ASSERT_EQ(found[v].size(), found[0].size());
-    for (std::size_t i = 0; i < found[0].size(); ++i) {
-      ASSERT_EQ(found[v][i].score, found[0][i].score) << i;
-      ASSERT_EQ(found[v][i].level, found[0][i].level) << i;
-      for (std::size_t p = 0; p < found[0][i].parts.size(); ++p) {
-        ASSERT_EQ(found[v][i].parts[p].x1, found[0][i].parts[p].x1) << i << " part " << p;
-        ASSERT_EQ(found[v][i].parts[p].y1, found[0][i].parts[p].y1) << i << " part " << p;
-        ASSERT_EQ(found[v][i].parts[p].mixture, found[0][i].parts[p].mixture) << i << " part " << p;
+  for (std::size_t v = 1; v < simd.size(); ++v) {
+    ASSERT_EQ(simd[v].size(), simd[0].size());
+    for (std::size_t i = 0; i < simd[0].size(); ++i) {
+      ASSERT_EQ(simd[v][i].score, simd[0][i].score) << i;
+      ASSERT_EQ(simd[v][i].level, simd[0][i].level) << i;
+      for (std::size_t p = 0; p < simd[0][i].parts.size(); ++p) {
+        ASSERT_EQ(simd[v][i].parts[p].x1, simd[0][i].parts[p].x1) << i << " part " << p;
+        ASSERT_EQ(simd[v][i].parts[p].y1, simd[0][i].parts[p].y1) << i << " part " << p;
+        ASSERT_EQ(simd[v][i].parts[p].mixture, simd[0][i].parts[p].mixture) << i << " part " << p;
       }
     }
   }
