@@ -56,7 +56,7 @@ if(MVREID_BUILD_TESTS)
   endif()
   add_test(NAME packaging.deb_installs_and_runs
     COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DGUI=${MVREID_BUILD_GUI}
-            -DROSBAG=${MVREID_HAVE_ROSBAG}
+            -DROSBAG=${MVREID_HAVE_ROSBAG} -DMPI=${MVREID_MPI}
             -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckPackage.cmake)
   set_tests_properties(packaging.deb_installs_and_runs PROPERTIES LABELS "packaging;gui" TIMEOUT 600
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;${MVREID_RENDER_TEST_ENV}")

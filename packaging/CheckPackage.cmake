@@ -1,5 +1,5 @@
 # Builds the Debian package, unpacks it with dpkg -x into a temporary root and runs the
-# installed programs from there: `mvreid --version` (which loads neither matio nor librosbag),
+# installed programs from there: `mvreid --version` (which loads neither matio, librosbag nor MPI),
 # OpenCV's codecs plugin, a .mat model read through matio, a bag imported through the ROS bag
 # plugin, a demo dataset written by the installed CLI, and the studio's screenshot mode on it.
 set(work "${BINARY_DIR}/check-package")
@@ -56,8 +56,21 @@ endif()
 # matio and librosbag are loaded only when a .mat file or a bag is read: the program links
 # neither, the package still depends on both.
 execute_process(COMMAND ldd "${root}/usr/bin/mvreid" OUTPUT_VARIABLE libs RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0 OR libs MATCHES "libmatio|librosbag|libhdf5")
-  message(FATAL_ERROR "installed mvreid links matio or librosbag, which it should load on first use:\n${libs}")
+if(NOT rc EQUAL 0 OR libs MATCHES "libmatio|librosbag|libhdf5|libmpi")
+  message(FATAL_ERROR "installed mvreid links matio, librosbag or MPI, which it should load on first use:\n${libs}")
+endif()
+if(MPI)
+  file(GLOB plugin "${root}/usr/lib/mvreid/libmvreid_mpi.so" "${root}/usr/lib/*/mvreid/libmvreid_mpi.so")
+  if(NOT plugin)
+    message(FATAL_ERROR "package lacks /usr/<libdir>/mvreid/libmvreid_mpi.so")
+  endif()
+  execute_process(COMMAND ldd "${plugin}" OUTPUT_VARIABLE libs RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0 OR libs MATCHES "not found" OR NOT libs MATCHES "libmpi")
+    message(FATAL_ERROR "installed ${plugin} does not resolve its libraries:\n${libs}")
+  endif()
+  if(NOT depends MATCHES "libopenmpi")
+    message(FATAL_ERROR "package does not depend on Open MPI (the MPI plugin's): '${depends}'")
+  endif()
 endif()
 if(NOT depends MATCHES "libmatio11")
   message(FATAL_ERROR "package does not depend on matio (loaded with dlopen): '${depends}'")

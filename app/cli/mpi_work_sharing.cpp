@@ -12,9 +12,8 @@
 #include "util/error.hpp"
 
 #ifdef MVREID_HAVE_MPI
-#define OMPI_SKIP_MPICXX 1  // the C interface only (Open MPI's mpi.h would bring its C++ bindings)
-#define MPICH_SKIP_MPICXX 1
-#include <mpi.h>
+#include "cli/mpi_abi.h"
+#include "util/plugin_library.hpp"
 #endif
 
 namespace mvreid::cli {
@@ -30,6 +29,43 @@ bool launchedAsRank() {
 }
 
 enum Tag : int { kReady = 1, kResult = 2, kFailure = 3, kItem = 4 };
+
+// MPI, reached through the plugin libmvreid_mpi.so (cli/mpi_abi.h), loaded only in a rank.
+struct Mpi {
+  int (*abi)() = nullptr;
+  int (*init)(int*, char***, int*, int*) = nullptr;
+  int (*finalize)() = nullptr;
+  int (*abort)(int) = nullptr;
+  int (*sendBytes)(const void*, int, int, int) = nullptr;
+  int (*recvBytes)(void*, int, int, int) = nullptr;
+  int (*sendInt64)(long long, int, int) = nullptr;
+  int (*recvInt64)(long long*, int, int) = nullptr;
+  int (*probe)(int*, int*, int*, int*) = nullptr;
+  int (*bcastUint64)(unsigned long long*, int) = nullptr;
+  int (*bcastBytes)(void*, int, int) = nullptr;
+};
+Mpi gMpiCalls;
+
+// The plugin's functions, or why it cannot be used.
+std::string loadMpi() {
+  const PluginLibrary lib = openPluginLibrary("the MPI plugin", "libmvreid_mpi.so", "MVREID_MPI_PLUGIN", MVREID_MPI_BUILD_DIR,
+                                              /*global=*/true);
+  if (!lib.problem.empty()) return lib.problem;
+  Mpi& m = gMpiCalls;
+  if (!bindPluginFunction(lib, "mvreid_mpi_abi", m.abi) || !bindPluginFunction(lib, "mvreid_mpi_init", m.init) ||
+      !bindPluginFunction(lib, "mvreid_mpi_finalize", m.finalize) || !bindPluginFunction(lib, "mvreid_mpi_abort", m.abort) ||
+      !bindPluginFunction(lib, "mvreid_mpi_send_bytes", m.sendBytes) ||
+      !bindPluginFunction(lib, "mvreid_mpi_recv_bytes", m.recvBytes) ||
+      !bindPluginFunction(lib, "mvreid_mpi_send_int64", m.sendInt64) ||
+      !bindPluginFunction(lib, "mvreid_mpi_recv_int64", m.recvInt64) || !bindPluginFunction(lib, "mvreid_mpi_probe", m.probe) ||
+      !bindPluginFunction(lib, "mvreid_mpi_bcast_uint64", m.bcastUint64) ||
+      !bindPluginFunction(lib, "mvreid_mpi_bcast_bytes", m.bcastBytes))
+    return "the MPI plugin " + lib.file + ", which lacks the plugin's functions";
+  if (m.abi() != MVREID_MPI_ABI)
+    return "the MPI plugin " + lib.file + ", which is of another version (interface " + std::to_string(m.abi()) + ", expected " +
+           std::to_string(MVREID_MPI_ABI) + ")";
+  return "";
+}
 
 std::string withIndex(std::int64_t index, const std::string& text) {
   std::string out(sizeof index, '\0');
@@ -63,11 +99,7 @@ FailureHook failureHook() {
 
 class MpiWorkSharing final : public WorkSharing {
 public:
-  MpiWorkSharing() {
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-    MPI_Comm_size(MPI_COMM_WORLD, &ranks_);
-    hook_ = failureHook();
-  }
+  MpiWorkSharing(int rank, int ranks) : rank_(rank), ranks_(ranks) { hook_ = failureHook(); }
   int rank() const override { return rank_; }
   int ranks() const override { return ranks_; }
   bool started() const { return started_; }
@@ -81,10 +113,10 @@ public:
   }
 
   std::string broadcast(const std::string& bytes) override {
-    std::uint64_t size = bytes.size();
-    MPI_Bcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+    unsigned long long size = bytes.size();
+    gMpiCalls.bcastUint64(&size, 0);
     std::string out = rank_ == 0 ? bytes : std::string(size, '\0');
-    MPI_Bcast(out.data(), static_cast<int>(size), MPI_BYTE, 0, MPI_COMM_WORLD);
+    gMpiCalls.bcastBytes(out.data(), static_cast<int>(size), 0);
     return out;
   }
 
@@ -109,28 +141,24 @@ private:
       }
       if (item >= 0) owner[item] = worker;
       else ++stopped;
-      MPI_Send(&item, 1, MPI_INT64_T, worker, kItem, MPI_COMM_WORLD);
+      gMpiCalls.sendInt64(item, worker, kItem);
     };
     while (stopped < ranks_ - 1) {
       if (cancel && cancel->load(std::memory_order_relaxed)) return std::nullopt;
-      int pending = 0;
-      MPI_Status status;
-      MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &pending, &status);
+      int pending = 0, worker = -1, tag = -1, size = 0;
+      gMpiCalls.probe(&pending, &worker, &tag, &size);
       if (!pending) {
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
         continue;
       }
-      int size = 0;
-      MPI_Get_count(&status, MPI_BYTE, &size);
       std::string message(static_cast<std::size_t>(size), '\0');
-      MPI_Recv(message.data(), size, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      const int worker = status.MPI_SOURCE;
+      gMpiCalls.recvBytes(message.data(), size, worker, tag);
       const std::int64_t index = indexOf(message);
       const bool known = index >= 0 && static_cast<std::size_t>(index) < count;
-      if (status.MPI_TAG == kFailure)
+      if (tag == kFailure)
         throw Error("", "rank " + std::to_string(worker) + (known ? ", " + itemName(index) : std::string()), "",
                     message.substr(sizeof index));
-      if (status.MPI_TAG == kResult && known) done(static_cast<std::size_t>(index), message.substr(sizeof index));
+      if (tag == kResult && known) done(static_cast<std::size_t>(index), message.substr(sizeof index));
       handOut(worker);
     }
     return owner;
@@ -139,10 +167,10 @@ private:
   // Another rank: asks for items and sends back each result, until rank 0 says there are no more.
   // After a failure it waits for rank 0 to end the job.
   void serve(std::size_t count, const Work& work) {
-    MPI_Send(nullptr, 0, MPI_BYTE, 0, kReady, MPI_COMM_WORLD);
+    gMpiCalls.sendBytes(nullptr, 0, 0, kReady);
     for (;;) {
-      std::int64_t item = -1;
-      MPI_Recv(&item, 1, MPI_INT64_T, 0, kItem, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      long long item = -1;
+      gMpiCalls.recvInt64(&item, 0, kItem);
       if (item < 0 || static_cast<std::size_t>(item) >= count) return;
       int tag = kResult;
       std::string reply;
@@ -159,9 +187,9 @@ private:
         tag = kFailure;
         reply = withIndex(item, e.what());
       }
-      MPI_Send(reply.data(), static_cast<int>(reply.size()), MPI_BYTE, 0, tag, MPI_COMM_WORLD);
+      gMpiCalls.sendBytes(reply.data(), static_cast<int>(reply.size()), 0, tag);
       if (tag == kFailure) {
-        MPI_Recv(&item, 1, MPI_INT64_T, 0, kItem, MPI_COMM_WORLD, MPI_STATUS_IGNORE);  // ended by rank 0
+        gMpiCalls.recvInt64(&item, 0, kItem);  // ended by rank 0
         return;
       }
     }
@@ -181,10 +209,15 @@ MpiWorkSharing* gMpi = nullptr;
 void startWorkSharing(int& argc, char**& argv) {
 #ifdef MVREID_HAVE_MPI
   if (!launchedAsRank()) return;
-  int provided = 0;
+  // A rank that went on alone would redo the whole run and overwrite the others' file.
+  if (const std::string problem = loadMpi(); !problem.empty()) {
+    std::cerr << "mvreid: started as a rank of an MPI job, which needs " << problem << "\n";
+    std::exit(1);
+  }
+  int rank = 0, ranks = 1;
   // Only the main thread calls MPI; detection's own threads never do.
-  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
-  static MpiWorkSharing mpi;
+  gMpiCalls.init(&argc, &argv, &rank, &ranks);
+  static MpiWorkSharing mpi(rank, ranks);
   gMpi = &mpi;
 #else
   (void)argc;
@@ -205,9 +238,9 @@ int endWorkSharing(int code) {
   if (!gMpi) return code;
   if (code != 0 && gMpi->started() && gMpi->ranks() > 1) {
     std::cerr << std::flush;
-    MPI_Abort(MPI_COMM_WORLD, code);
+    gMpiCalls.abort(code);
   }
-  MPI_Finalize();
+  gMpiCalls.finalize();
 #endif
   return code;
 }

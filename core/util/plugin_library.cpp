@@ -34,7 +34,7 @@ std::vector<fs::path> candidates(const std::string& name, const char* environmen
 }  // namespace
 
 PluginLibrary openPluginLibrary(const std::string& what, const std::string& name, const char* environment,
-                                const std::string& buildDir) {
+                                const std::string& buildDir, bool global) {
   PluginLibrary p;
   std::string looked;
   for (const fs::path& file : candidates(name, environment, buildDir)) {
@@ -42,7 +42,7 @@ PluginLibrary openPluginLibrary(const std::string& what, const std::string& name
     std::error_code ec;
     if (!fs::exists(file, ec)) continue;
     p.file = file.string();
-    p.handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+    p.handle = ::dlopen(file.c_str(), RTLD_NOW | (global ? RTLD_GLOBAL : RTLD_LOCAL));
     if (!p.handle) {
       const char* why = ::dlerror();
       p.problem = what + " " + p.file + ", which cannot be loaded (" + (why ? why : "no reason given") + ")";

@@ -19,8 +19,10 @@ struct PluginLibrary {
 
 // `what` names the plugin in problems ("OpenCV's codecs plugin"), `name` is its file name,
 // `environment` the variable that names another file, `buildDir` the folder the build puts it in.
+// `global` makes its symbols and its libraries' visible to libraries loaded later (Open MPI's
+// components, which it loads itself, expect libmpi's symbols there).
 PluginLibrary openPluginLibrary(const std::string& what, const std::string& name, const char* environment,
-                                const std::string& buildDir);
+                                const std::string& buildDir, bool global = false);
 
 void* pluginSymbol(const PluginLibrary& plugin, const char* symbol);
 

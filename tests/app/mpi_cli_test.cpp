@@ -99,6 +99,19 @@ TEST_F(MpiCli, FailingOrDyingRankFailsTheRunAndLeavesTheFrameSetsBefore) {
   }
 }
 
+// MPI lives in the plugin libmvreid_mpi.so, loaded only in a rank (the tests above run through
+// it): a rank that cannot load it fails naming it, rather than redoing the whole run alone.
+TEST(MpiCliPlugin, ARankWithoutThePluginFailsNamingIt) {
+  test::TempDir tmp;
+  const std::string missing = (tmp / "none" / "libmvreid_mpi.so").string();
+  const auto r = mpirun(1, {"--version"}, {"MVREID_MPI_PLUGIN=" + missing});
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("mvreid: started as a rank of an MPI job, which needs the MPI plugin libmvreid_mpi.so, which was "
+                       "not found (looked for " + missing + ")"),
+            std::string::npos)
+      << r.err;
+}
+
 TEST(MpiCliDetect, ImagesOnThreeRanksAreTheSingleProcessOutput) {
   MVREID_SHARED_FILE(model, "models/PARSE_model.mat");
   MVREID_SHARED_FILE(image, "pbd-reference/im0110.png");
