@@ -39,7 +39,7 @@ target_include_directories(mvreid_pose SYSTEM PUBLIC ${MATIO_INCLUDE_DIRS})
 mvreid_core_module(eval       DEPENDS skeleton geometry util)
 mvreid_core_module(dataset    DEPENDS calibration geometry skeleton util LIBS ${MVREID_OPENCV})
 mvreid_core_module(fusion     DEPENDS geometry skeleton pose dataset eval util)
-mvreid_core_module(features   DEPENDS skeleton util LIBS ${MVREID_OPENCV} opencv_features2d)
+mvreid_core_module(features   DEPENDS skeleton util LIBS ${MVREID_OPENCV})
 mvreid_core_module(reid       DEPENDS features skeleton eval dataset pose fusion util)
 mvreid_core_module(tracking   DEPENDS fusion geometry skeleton util)
 mvreid_core_module(pipeline   DEPENDS pose fusion tracking reid dataset eval util)
@@ -58,6 +58,17 @@ install(TARGETS mvreid_opencv_io LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/mvr
 target_compile_definitions(mvreid_util PRIVATE MVREID_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
                            MVREID_OPENCV_IO_BUILD_DIR="$<TARGET_FILE_DIR:mvreid_opencv_io>")
 add_dependencies(mvreid_util mvreid_opencv_io)
+
+# libmvreid_opencv_features.so: OpenCV's SIFT (opencv_features2d and the opencv_flann behind it)
+# behind features/opencv_features_abi.h, loaded by features/sift.cpp on first use.
+add_library(mvreid_opencv_features MODULE opencv_features/mvreid_opencv_features.cpp)
+mvreid_warnings(mvreid_opencv_features)
+target_include_directories(mvreid_opencv_features PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mvreid_opencv_features PRIVATE opencv_core opencv_features2d)
+set_target_properties(mvreid_opencv_features PROPERTIES CXX_VISIBILITY_PRESET hidden)
+install(TARGETS mvreid_opencv_features LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/mvreid)
+target_compile_definitions(mvreid_features PRIVATE MVREID_OPENCV_FEATURES_BUILD_DIR="$<TARGET_FILE_DIR:mvreid_opencv_features>")
+add_dependencies(mvreid_features mvreid_opencv_features)
 
 # libmvreid_rosbag_io.so: librosbag (and the roslib, Python and Boost behind it) behind the C
 # interface of dataset/rosbag_io_abi.h, loaded by dataset/rosbag_io_plugin.cpp when a bag is

@@ -29,6 +29,10 @@ foreach(module ${MVREID_TEST_MODULES})
   if(module MATCHES "^(pose|calibration|app)$")
     target_link_libraries(test_${module} PRIVATE PkgConfig::MATIO)
   endif()
+  # The SIFT tests compare against OpenCV's own SIFT; the product reaches it through its plugin.
+  if(module STREQUAL "features")
+    target_link_libraries(test_${module} PRIVATE opencv_features2d)
+  endif()
   # The bag import tests write their bags with librosbag; the product reads them through its plugin.
   if(module STREQUAL "dataset" AND MVREID_HAVE_ROSBAG)
     target_link_libraries(test_${module} PRIVATE mvreid_rosbag)

@@ -2,12 +2,54 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 
-#include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "features/opencv_features_abi.h"
+#include "util/error.hpp"
+#include "util/plugin_library.hpp"
+
 namespace mvreid {
+namespace {
+
+// OpenCV's SIFT, reached through the plugin libmvreid_opencv_features.so
+// (features/opencv_features_abi.h), loaded on first use.
+struct Plugin {
+  int (*abi)() = nullptr;
+  int (*sift)(const unsigned char*, int, int, size_t, const float*, int, float*, char*, size_t) = nullptr;
+  std::string problem;  // why it could not be loaded ("" when loaded)
+};
+
+Plugin load() {
+  Plugin p;
+  const PluginLibrary lib = openPluginLibrary("OpenCV's features plugin", "libmvreid_opencv_features.so",
+                                              "MVREID_OPENCV_FEATURES_PLUGIN", MVREID_OPENCV_FEATURES_BUILD_DIR);
+  if (!lib.problem.empty()) {
+    p.problem = lib.problem;
+    return p;
+  }
+  if (!bindPluginFunction(lib, "mvreid_opencv_features_abi", p.abi) ||
+      !bindPluginFunction(lib, "mvreid_opencv_features_sift", p.sift)) {
+    p.problem = "OpenCV's features plugin " + lib.file + ", which lacks the plugin's functions";
+    return p;
+  }
+  if (p.abi() != MVREID_OPENCV_FEATURES_ABI)
+    p.problem = "OpenCV's features plugin " + lib.file + ", which is of another version (interface " + std::to_string(p.abi()) +
+                ", expected " + std::to_string(MVREID_OPENCV_FEATURES_ABI) + ")";
+  return p;  // kept loaded for the life of the process
+}
+
+const Plugin& plugin() {
+  static std::once_flag once;
+  static Plugin p;
+  std::call_once(once, [] { p = load(); });
+  if (!p.problem.empty()) throw Error("", "", "", "SIFT descriptors need " + p.problem);
+  return p;
+}
+
+}  // namespace
 
 std::vector<std::vector<float>> computeSift(const cv::Mat& image, const std::vector<SiftKeypoint>& keypoints) {
   std::vector<std::vector<float>> out;
@@ -28,30 +70,27 @@ std::vector<std::vector<float>> computeSift(const cv::Mat& image, const std::vec
   const cv::Point2f shift = roi.empty() ? cv::Point2f() : cv::Point2f(static_cast<float>(roi.x), static_cast<float>(roi.y));
   const cv::Mat region = roi.empty() ? image : image(roi);
   cv::Mat grey;
-  if (region.channels() == 3) {
+  if (region.channels() == 3 || region.channels() == 4) {  // as cv::SIFT itself converts them
     cv::cvtColor(region, grey, cv::COLOR_BGR2GRAY);
   } else {
     grey = region;
   }
   if (grey.depth() != CV_8U) grey.convertTo(grey, CV_8U);
-  std::vector<cv::KeyPoint> kps;
-  kps.reserve(keypoints.size());
-  for (std::size_t i = 0; i < keypoints.size(); ++i) {
-    cv::KeyPoint kp(keypoints[i].center - shift, siftKeypointSize(keypoints[i].patchSide), 0.f);
-    kp.octave = 0;
-    kp.class_id = static_cast<int>(i);  // to map rows back should OpenCV reorder or drop any
-    kps.push_back(kp);
+  const Plugin& p = plugin();
+  std::vector<float> points;  // x, y, size
+  points.reserve(3 * keypoints.size());
+  for (const SiftKeypoint& k : keypoints) {
+    points.push_back(k.center.x - shift.x);
+    points.push_back(k.center.y - shift.y);
+    points.push_back(siftKeypointSize(k.patchSide));
   }
-  thread_local cv::Ptr<cv::SIFT> sift = cv::SIFT::create();
-  cv::Mat desc;
-  sift->compute(grey, kps, desc);
-  out.assign(keypoints.size(), std::vector<float>(128, 0.f));
-  if (desc.rows != static_cast<int>(kps.size())) throw std::runtime_error("SIFT: descriptor count mismatch");
-  for (int r = 0; r < desc.rows; ++r) {
-    const int id = kps[static_cast<std::size_t>(r)].class_id;
-    const float* row = desc.ptr<float>(r);
-    out[static_cast<std::size_t>(id)].assign(row, row + 128);
-  }
+  std::vector<float> desc(128 * keypoints.size());
+  char error[256] = {};
+  if (!p.sift(grey.data, grey.rows, grey.cols, grey.step[0], points.data(), static_cast<int>(keypoints.size()), desc.data(),
+              error, sizeof error))
+    throw std::runtime_error(error);
+  out.reserve(keypoints.size());
+  for (std::size_t i = 0; i < keypoints.size(); ++i) out.emplace_back(desc.begin() + 128 * i, desc.begin() + 128 * (i + 1));
   return out;
 }
 

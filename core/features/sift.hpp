@@ -1,6 +1,8 @@
 #pragma once
 // SIFT descriptors (OpenCV's cv::SIFT, Lowe 2004) at given keypoints with orientation 0:
-// the keypoints come from the skeleton, which gives no orientation (§3.2.1).
+// the keypoints come from the skeleton, which gives no orientation (§3.2.1). cv::SIFT is reached
+// through the plugin libmvreid_opencv_features.so (features/opencv_features_abi.h), found as
+// util/plugin_library.hpp says; computeSift throws Error naming it when it cannot be loaded.
 
 #include <vector>
 

@@ -178,6 +178,17 @@ TEST(DemoReid, CliPrintsMetricsAndTable) {
   const auto missing = test::runCli({"reid", "--dataset", folder, "--gallery", "99"});
   EXPECT_EQ(missing.exitCode, 1);
   EXPECT_NE(missing.err.find("frame-set 99"), std::string::npos);
+
+  // SIFT is OpenCV's, inside the plugin libmvreid_opencv_features.so (the run of every method
+  // above went through it): without the plugin a SIFT run fails naming it.
+  const std::string none = (dir / "none" / "libmvreid_opencv_features.so").string();
+  test::ScopedEnvironment unplugged("MVREID_OPENCV_FEATURES_PLUGIN", none);
+  const auto sift = test::runCli({"reid", "--dataset", folder, "--gallery", "0", "--descriptor", "sift"});
+  EXPECT_EQ(sift.exitCode, 1);
+  EXPECT_NE(sift.err.find("SIFT descriptors need OpenCV's features plugin libmvreid_opencv_features.so, which was not found "
+                          "(looked for " + none + ")"),
+            std::string::npos)
+      << sift.err;
 }
 
 TEST(DemoReid, CliUsesFusedResultsWhenGiven) {
