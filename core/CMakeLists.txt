@@ -30,7 +30,7 @@ set(MVREID_OPENCV opencv_core opencv_imgproc)
 
 mvreid_core_module(util       LIBS Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads opencv_core opencv_imgproc
                               JPEG::JPEG PNG::PNG ${CMAKE_DL_LIBS})
-mvreid_core_module(geometry   DEPENDS util LIBS ${MVREID_OPENCV} opencv_calib3d)
+mvreid_core_module(geometry   DEPENDS util LIBS ${MVREID_OPENCV})
 mvreid_core_module(calibration DEPENDS geometry util LIBS ${MVREID_OPENCV} tomlplusplus::tomlplusplus)
 mvreid_core_module(skeleton   DEPENDS util)
 # matio is resolved with dlopen on first use (pose/matio_library.cpp): its header only.

@@ -29,6 +29,11 @@ foreach(module ${MVREID_TEST_MODULES})
   if(module MATCHES "^(pose|calibration|app)$")
     target_link_libraries(test_${module} PRIVATE PkgConfig::MATIO)
   endif()
+  # The geometry and calibration tests compare against OpenCV's calib3d, which the product does
+  # not use (linked without --as-needed, it would pull in features2d and flann).
+  if(module MATCHES "^(geometry|calibration)$")
+    target_link_libraries(test_${module} PRIVATE opencv_calib3d)
+  endif()
   # The SIFT tests compare against OpenCV's own SIFT; the product reaches it through its plugin.
   if(module STREQUAL "features")
     target_link_libraries(test_${module} PRIVATE opencv_features2d)
