@@ -8,16 +8,9 @@
 #include <opencv2/features2d.hpp>
 
 #include "features/opencv_features_abi.h"
+#include "util/plugin_error.hpp"
 
-namespace {
-
-void report(const char* what, char* error, std::size_t size) {
-  if (!error || size == 0) return;
-  std::strncpy(error, what, size - 1);
-  error[size - 1] = '\0';
-}
-
-}  // namespace
+using mvreid::reportPluginError;
 
 extern "C" {
 
@@ -40,7 +33,7 @@ __attribute__((visibility("default"))) int mvreid_opencv_features_sift(const uns
     cv::Mat desc;
     sift->compute(image, kps, desc);
     if (desc.rows != count || desc.cols != 128 || desc.type() != CV_32F) {
-      report("SIFT: descriptor count mismatch", error, error_size);
+      reportPluginError("SIFT: descriptor count mismatch", error, error_size);
       return 0;
     }
     for (int r = 0; r < desc.rows; ++r)
@@ -48,9 +41,9 @@ __attribute__((visibility("default"))) int mvreid_opencv_features_sift(const uns
                   128 * sizeof(float));
     return 1;
   } catch (const std::exception& e) {
-    report(e.what(), error, error_size);
+    reportPluginError(e.what(), error, error_size);
   } catch (...) {
-    report("unknown error", error, error_size);
+    reportPluginError("unknown error", error, error_size);
   }
   return 0;
 }

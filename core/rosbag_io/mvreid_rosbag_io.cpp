@@ -14,14 +14,11 @@
 #include <ros/serialization.h>
 
 #include "dataset/rosbag_io_abi.h"
+#include "util/plugin_error.hpp"
 
 namespace {
 
-void report(const char* what, char* error, std::size_t size) {
-  if (!error || size == 0) return;
-  std::strncpy(error, what, size - 1);
-  error[size - 1] = '\0';
-}
+using mvreid::reportPluginError;
 
 struct Bag {
   rosbag::Bag bag;
@@ -48,9 +45,9 @@ __attribute__((visibility("default"))) void* mvreid_rosbag_io_open(const char* p
     b->bag.open(path, rosbag::bagmode::Read);
     return b.release();
   } catch (const std::exception& e) {
-    report(e.what(), error, error_size);
+    reportPluginError(e.what(), error, error_size);
   } catch (...) {
-    report("unknown error", error, error_size);
+    reportPluginError("unknown error", error, error_size);
   }
   return nullptr;
 }
@@ -69,9 +66,9 @@ __attribute__((visibility("default"))) long mvreid_rosbag_io_connection_count(vo
     b->connections = b->all->getConnections();
     return static_cast<long>(b->connections.size());
   } catch (const std::exception& e) {
-    report(e.what(), error, error_size);
+    reportPluginError(e.what(), error, error_size);
   } catch (...) {
-    report("unknown error", error, error_size);
+    reportPluginError("unknown error", error, error_size);
   }
   return -1;
 }
@@ -94,9 +91,9 @@ __attribute__((visibility("default"))) void* mvreid_rosbag_io_messages_open(void
     *count = m->view->size();
     return m.release();
   } catch (const std::exception& e) {
-    report(e.what(), error, error_size);
+    reportPluginError(e.what(), error, error_size);
   } catch (...) {
-    report("unknown error", error, error_size);
+    reportPluginError("unknown error", error, error_size);
   }
   return nullptr;
 }
@@ -129,9 +126,9 @@ __attribute__((visibility("default"))) int mvreid_rosbag_io_messages_next(void* 
     message->size = m->size;
     return 1;
   } catch (const std::exception& e) {
-    report(e.what(), error, error_size);
+    reportPluginError(e.what(), error, error_size);
   } catch (...) {
-    report("unknown error", error, error_size);
+    reportPluginError("unknown error", error, error_size);
   }
   return -1;
 }
@@ -144,9 +141,9 @@ __attribute__((visibility("default"))) int mvreid_rosbag_io_messages_bytes(void*
     m->it->write(stream);
     return 1;
   } catch (const std::exception& e) {
-    report(e.what(), error, error_size);
+    reportPluginError(e.what(), error, error_size);
   } catch (...) {
-    report("unknown error", error, error_size);
+    reportPluginError("unknown error", error, error_size);
   }
   return 0;
 }
