@@ -10,6 +10,33 @@
 namespace mvreid {
 namespace {
 
+// Features of rows x cols cells and `count` filters, the first `big` of bigY x bigX cells and the
+// rest smallY x smallX, uniformly random from `seed` (features first, then each filter).
+struct RandomFilters {
+  FeatureMap features;
+  std::vector<PartsFilter> filters;
+};
+
+RandomFilters randomFilters(unsigned seed, int rows, int cols, int count, int big, int bigY, int bigX, int smallY,
+                            int smallX) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0.0f, 0.3f), wu(-0.2f, 0.2f);
+  RandomFilters r;
+  r.features.rows = rows;
+  r.features.cols = cols;
+  r.features.data.resize(static_cast<std::size_t>(rows) * cols * kFeatureDims);
+  for (auto& v : r.features.data) v = u(rng);
+  for (int i = 0; i < count; ++i) {
+    PartsFilter pf;
+    pf.sizy = i < big ? bigY : smallY;
+    pf.sizx = i < big ? bigX : smallX;
+    pf.w.resize(static_cast<std::size_t>(pf.sizy) * pf.sizx * kFeatureDims);
+    for (auto& v : pf.w) v = wu(rng);
+    r.filters.push_back(pf);
+  }
+  return r;
+}
+
 // The blocked float kernel against a plain double cross-correlation, filters of two sizes.
 class FilterResponses : public ::testing::TestWithParam<KernelVariant> {
 protected:
@@ -18,22 +45,9 @@ protected:
 };
 
 TEST_P(FilterResponses, MatchReferenceCorrelation) {
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<float> u(0.0f, 0.3f), wu(-0.2f, 0.2f);
-  FeatureMap f;
-  f.rows = 23;
-  f.cols = 31;
-  f.data.resize(static_cast<std::size_t>(f.rows) * f.cols * kFeatureDims);
-  for (auto& v : f.data) v = u(rng);
-  std::vector<PartsFilter> filters;
-  for (int i = 0; i < 21; ++i) {
-    PartsFilter pf;
-    pf.sizy = i < 17 ? 5 : 4;
-    pf.sizx = i < 17 ? 5 : 6;
-    pf.w.resize(static_cast<std::size_t>(pf.sizy) * pf.sizx * kFeatureDims);
-    for (auto& v : pf.w) v = wu(rng);
-    filters.push_back(pf);
-  }
+  const RandomFilters problem = randomFilters(3, 23, 31, 21, 17, 5, 5, 4, 6);
+  const FeatureMap& f = problem.features;
+  const std::vector<PartsFilter>& filters = problem.filters;
   const auto packed = packFilters(filters);
   EXPECT_EQ(packed.groups.size(), 2u);
   const auto resp = computeResponses(f, packed);
@@ -54,22 +68,9 @@ INSTANTIATE_TEST_SUITE_P(Kernels, FilterResponses, ::testing::ValuesIn(supported
 // the portable loop (multiply, then add) within rounding. 35 feature columns leave response
 // rows of 31 = 16 + 8 + 4 + 2 + 1 positions (every strip of the AVX-512 kernel) and 30.
 TEST(FilterResponseVariants, SimdVariantsAgreeBitForBit) {
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<float> u(0.0f, 0.3f), wu(-0.2f, 0.2f);
-  FeatureMap f;
-  f.rows = 9;
-  f.cols = 35;
-  f.data.resize(static_cast<std::size_t>(f.rows) * f.cols * kFeatureDims);
-  for (auto& v : f.data) v = u(rng);
-  std::vector<PartsFilter> filters;
-  for (int i = 0; i < 19; ++i) {
-    PartsFilter pf;
-    pf.sizy = i < 18 ? 5 : 3;
-    pf.sizx = i < 18 ? 5 : 6;
-    pf.w.resize(static_cast<std::size_t>(pf.sizy) * pf.sizx * kFeatureDims);
-    for (auto& v : pf.w) v = wu(rng);
-    filters.push_back(pf);
-  }
+  const RandomFilters problem = randomFilters(9, 9, 35, 19, 18, 5, 5, 3, 6);
+  const FeatureMap& f = problem.features;
+  const std::vector<PartsFilter>& filters = problem.filters;
   const auto packed = packFilters(filters);
   const auto responsesOf = [&](KernelVariant v) {
     useKernelVariant(v);
