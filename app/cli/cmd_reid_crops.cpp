@@ -8,15 +8,17 @@
 #include "cli/command.hpp"
 #include "pose/parts_detector.hpp"
 #include "pose/parts_model_cache.hpp"
+#include "reid/crop_descriptors.hpp"
 #include "reid/crop_signatures.hpp"
+#include "reid/metric_file.hpp"
 #include "util/error.hpp"
 
 namespace mvreid::cli {
 namespace {
 
 struct CropCliOptions {
-  std::string query, gallery, model, output;
-  std::string descriptor = "hist-rgb";
+  std::string query, gallery, model, output, metric;
+  std::string descriptor;  // hist-rgb by default; a metric's own with --metric
   std::string distance;
   std::string strategy = "spm";
   std::string theta = "default";
@@ -30,9 +32,74 @@ std::filesystem::path defaultModel() {
   return std::filesystem::path(shared ? shared : "../shared") / "models" / "PARSE_model.mat";
 }
 
+// The stripe descriptor of whole crops, ranked by a learned metric or a plain distance; no
+// detector runs.
+void runStripeCrops(const CropCliOptions& o) {
+  StripeDescriptorOptions stripe;
+  std::optional<MetricFile> metric;
+  if (!o.metric.empty()) {
+    metric = readMetricFile(o.metric);
+    if (!o.descriptor.empty() && o.descriptor != metric->descriptor.name)
+      throw Error(o.metric, "", "descriptor.name",
+                  "the metric was trained on \"" + metric->descriptor.name + "\", --descriptor asks for \"" + o.descriptor + "\"");
+    stripe = stripeOptionsFromMetric(metric->descriptor, o.metric);
+    checkMetricDescriptor(*metric, stripeMetricDescriptor(stripe), o.metric);
+    if (!o.distance.empty()) throw Error("", "", "--distance", "a metric file is its own distance; give one or the other");
+  }
+  CropRankingOptions ro;
+  ro.crossCamera = o.crossCamera;
+  if (!o.distance.empty()) {
+    const auto d = parseDistance(o.distance);
+    if (!d) throw Error("", "", "--distance", "unknown distance \"" + o.distance + "\"");
+    ro.distance = *d;
+  }
+  if (metric) ro.metric = &metric->metric;
+  const Progress progress = interruptibleProgress(true);
+  const auto query = listCropSet(o.query), gallery = listCropSet(o.gallery);
+  const auto t0 = std::chrono::steady_clock::now();
+  const Eigen::MatrixXf qd = describeCrops(query, stripe, o.threads, progress);
+  const Eigen::MatrixXf gd = describeCrops(gallery, stripe, o.threads, progress);
+  const ReidMetrics m = rankCrops(qd, query, gd, gallery, ro);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::json out = {
+      {"query", o.query},
+      {"gallery", o.gallery},
+      {"descriptor", "stripe"},
+      {"descriptor_length", stripeDescriptorLength(stripe)},
+      {"distance", metric ? std::string(metricKindName(metric->metric.kind)) : std::string(distanceName(ro.distance))},
+      {"excluded_from_ranking", o.crossCamera ? "same image; same identity and camera" : "same image"},
+      {"query_images", query.size()},
+      {"gallery_images", gallery.size()},
+      {"gallery_identities", m.galleryIdentities},
+      {"queries", m.queries},
+      {"cmc", m.cmc.rate},
+      {"rank1", m.rank1},
+      {"rank5", m.cmc.rate.size() >= 5 ? m.cmc.rate[4] : 1.0},
+      {"nauc", m.nAuc},
+      {"mAP", m.mAP},
+      {"chance_rank1", m.galleryIdentities ? 1.0 / m.galleryIdentities : 0.0},
+      {"reference", {{"method", "deep transformer model (published on this validation split)"},
+                     {"rank1", 0.929},
+                     {"mAP", 0.915}}},
+      {"seconds", seconds}};
+  if (metric) {
+    out["metric"] = {{"file", o.metric},
+                     {"kind", std::string(metricKindName(metric->metric.kind))},
+                     {"dimension", metric->metric.dimension()},
+                     {"training_set", metric->trainingSet},
+                     {"training_images", metric->metric.examples}};
+  }
+  emitJson(out, o.output);
+}
+
 void runCrops(const CropCliOptions& o) {
-  const auto kind = parseDescriptor(o.descriptor);
-  if (!kind) throw Error("", "", "--descriptor", "unknown descriptor \"" + o.descriptor + "\"");
+  if (!o.metric.empty() || o.descriptor == "stripe") {
+    runStripeCrops(o);
+    return;
+  }
+  const std::string descriptor = o.descriptor.empty() ? "hist-rgb" : o.descriptor;
+  const auto kind = parseDescriptor(descriptor);
+  if (!kind) throw Error("", "", "--descriptor", "unknown descriptor \"" + descriptor + "\"");
   DistanceKind dist = defaultDistance(*kind);
   if (!o.distance.empty()) {
     const auto d = parseDistance(o.distance);
@@ -40,7 +107,7 @@ void runCrops(const CropCliOptions& o) {
     dist = *d;
   }
   if (!distanceApplies(*kind, dist))
-    throw Error("", "", "--distance", std::string(distanceName(dist)) + " does not apply to " + o.descriptor);
+    throw Error("", "", "--distance", std::string(distanceName(dist)) + " does not apply to " + descriptor);
   const auto strategy = parseStrategy(o.strategy);
   if (!strategy) throw Error("", "", "--strategy", "expected spm, fsm or fsm-same-camera");
 
@@ -93,7 +160,8 @@ void setupReidCrops(CLI::App& app) {
   cmd->add_option("--query", o->query, "Query folder: <identity>/<camera>_<angle>.png")->required();
   cmd->add_option("--gallery", o->gallery, "Gallery folder, same layout")->required();
   cmd->add_option("--model", o->model, "Parts model (default $MVREID_SHARED/models/PARSE_model.mat)");
-  cmd->add_option("--descriptor", o->descriptor, "hist-rgb | hist-hsv | hist-rg | sift | surf | surf128");
+  cmd->add_option("--descriptor", o->descriptor, "hist-rgb | hist-hsv | hist-rg | sift | surf | surf128 | stripe (whole crop)");
+  cmd->add_option("--metric", o->metric, "Metric file of reid-train: its descriptor of the whole crop, its distance");
   cmd->add_option("--distance", o->distance, "correlation | chi-square | intersection | bhattacharyya | euclidean");
   cmd->add_option("--strategy", o->strategy, "spm | fsm | fsm-same-camera");
   cmd->add_option("--theta", o->theta, "Joint weights: 14 values, 7 per joint group, or default");
