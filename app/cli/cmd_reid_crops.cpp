@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <optional>
 
 #include "cli/command.hpp"
 #include "pose/parts_detector.hpp"
@@ -24,6 +25,9 @@ struct CropCliOptions {
   std::string theta = "default";
   bool crossCamera = false;
   int threads = 2;
+  // The stripe descriptor's settings, when given (a metric file brings its own).
+  std::optional<std::string> illumination;
+  std::optional<int> hsvBins, scales;
   double personHeight = 150.0;
 };
 
@@ -34,15 +38,33 @@ std::filesystem::path defaultModel() {
 
 // The stripe descriptor of whole crops, ranked by a learned metric or a plain distance; no
 // detector runs.
+// The stripe descriptor's options of the command line over `base`.
+StripeDescriptorOptions stripeOptions(const CropCliOptions& o, StripeDescriptorOptions base) {
+  if (o.illumination) {
+    const auto ill = parseIllumination(*o.illumination);
+    if (!ill) throw Error("", "", "--illumination", "expected retinex or none");
+    base.illumination = *ill;
+  }
+  if (o.hsvBins) base.hsvBins = *o.hsvBins;
+  if (o.scales) base.scales = *o.scales;
+  try {
+    checkStripeDescriptorOptions(base);
+  } catch (const Error& e) {
+    throw Error("", "", "--" + e.field(), e.reason());
+  }
+  return base;
+}
+
 void runStripeCrops(const CropCliOptions& o) {
-  StripeDescriptorOptions stripe;
+  StripeDescriptorOptions stripe = stripeOptions(o, {});
   std::optional<MetricFile> metric;
   if (!o.metric.empty()) {
     metric = readMetricFile(o.metric);
     if (!o.descriptor.empty() && o.descriptor != metric->descriptor.name)
       throw Error(o.metric, "", "descriptor.name",
                   "the metric was trained on \"" + metric->descriptor.name + "\", --descriptor asks for \"" + o.descriptor + "\"");
-    stripe = stripeOptionsFromMetric(metric->descriptor, o.metric);
+    // The metric's own descriptor, with what the command line changes refused where it differs.
+    stripe = stripeOptions(o, stripeOptionsFromMetric(metric->descriptor, o.metric));
     checkMetricDescriptor(*metric, stripeMetricDescriptor(stripe), o.metric);
     if (!o.distance.empty()) throw Error("", "", "--distance", "a metric file is its own distance; give one or the other");
   }
@@ -53,7 +75,7 @@ void runStripeCrops(const CropCliOptions& o) {
     if (!d) throw Error("", "", "--distance", "unknown distance \"" + o.distance + "\"");
     ro.distance = *d;
   }
-  if (metric) ro.metric = &metric->metric;
+  if (metric) ro.metric = std::make_shared<const LearnedMetric>(metric->metric);
   const Progress progress = interruptibleProgress(true);
   const auto query = listCropSet(o.query), gallery = listCropSet(o.gallery);
   const auto t0 = std::chrono::steady_clock::now();
@@ -97,6 +119,9 @@ void runCrops(const CropCliOptions& o) {
     runStripeCrops(o);
     return;
   }
+  if (o.illumination || o.hsvBins || o.scales)
+    throw Error("", "", o.illumination ? "--illumination" : o.hsvBins ? "--hsv-bins" : "--scales",
+                "a setting of the stripe descriptor (--descriptor stripe or a --metric file)");
   const std::string descriptor = o.descriptor.empty() ? "hist-rgb" : o.descriptor;
   const auto kind = parseDescriptor(descriptor);
   if (!kind) throw Error("", "", "--descriptor", "unknown descriptor \"" + descriptor + "\"");
@@ -165,6 +190,9 @@ void setupReidCrops(CLI::App& app) {
   cmd->add_option("--distance", o->distance, "correlation | chi-square | intersection | bhattacharyya | euclidean");
   cmd->add_option("--strategy", o->strategy, "spm | fsm | fsm-same-camera");
   cmd->add_option("--theta", o->theta, "Joint weights: 14 values, 7 per joint group, or default");
+  cmd->add_option("--illumination", o->illumination, "stripe: retinex | none");
+  cmd->add_option("--hsv-bins", o->hsvBins, "stripe: HSV bins per channel");
+  cmd->add_option("--scales", o->scales, "stripe: scales (the image and its halvings)");
   cmd->add_flag("--cross-camera", o->crossCamera, "Leave out gallery images of the query's identity and camera");
   cmd->add_option("--person-height", o->personHeight, "Height the crops are scaled to before detection")
       ->check(CLI::Range(40.0, 600.0));

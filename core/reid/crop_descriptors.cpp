@@ -5,8 +5,11 @@
 #include <map>
 #include <mutex>
 #include <numeric>
+#include <optional>
+#include <span>
 #include <thread>
 
+#include "reid/metric_gallery.hpp"
 #include "util/image_file.hpp"
 
 namespace mvreid {
@@ -59,34 +62,44 @@ ReidMetrics rankCrops(const Eigen::MatrixXf& qd, const std::vector<CropItem>& qu
                       const std::vector<CropItem>& gallery, const CropRankingOptions& options) {
   std::map<std::string, int> ids;
   for (const CropItem& g : gallery) ids.emplace(g.identity, static_cast<int>(ids.size()));
-  // Row-major copies: one descriptor contiguous in memory.
-  using Rows = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  const Rows qr = qd, gr = gd;
-  const std::size_t n = static_cast<std::size_t>(qd.cols());
-  Eigen::MatrixXf qp, gp;  // projected when a metric is given
+  // With a metric: one model per gallery crop, one view each.
+  std::optional<MetricGallery> metricGallery;
+  Eigen::MatrixXf queryProjected;
   if (options.metric) {
-    qp = (qd.rowwise() - options.metric->mean.transpose()) * options.metric->projection;
-    gp = (gd.rowwise() - options.metric->mean.transpose()) * options.metric->projection;
+    metricGallery.emplace(options.metric);
+    metricGallery->reserve(gallery.size(), 1);
+    const Eigen::MatrixXf projected = metricGallery->project(gd);
+    for (std::size_t g = 0; g < gallery.size(); ++g)
+      metricGallery->addProjected(ids.at(gallery[g].identity), projected.row(static_cast<Eigen::Index>(g)));
+    queryProjected = metricGallery->project(qd);
   }
+  // Row-major copies for the plain distances: one descriptor contiguous in memory.
+  using Rows = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const Rows qr = options.metric ? Rows() : Rows(qd), gr = options.metric ? Rows() : Rows(gd);
+  const std::size_t n = static_cast<std::size_t>(qd.cols());
   std::vector<QueryRanking> rankings;
   std::vector<double> dist(gallery.size());
   std::vector<std::size_t> order(gallery.size());
   for (std::size_t q = 0; q < query.size(); ++q) {
-    for (std::size_t g = 0; g < gallery.size(); ++g) {
-      const auto qi = static_cast<Eigen::Index>(q), gi = static_cast<Eigen::Index>(g);
-      dist[g] = options.metric ? static_cast<double>((qp.row(qi) - gp.row(gi)).squaredNorm())
-                               : descriptorDistance(std::span<const float>(qr.row(qi).data(), n),
-                                                    std::span<const float>(gr.row(gi).data(), n), options.distance);
+    const auto qi = static_cast<Eigen::Index>(q);
+    if (metricGallery) {
+      dist = metricGallery->projectedDistances(queryProjected.row(qi));
+    } else {
+      for (std::size_t g = 0; g < gallery.size(); ++g)
+        dist[g] = descriptorDistance(std::span<const float>(qr.row(qi).data(), n),
+                                     std::span<const float>(gr.row(static_cast<Eigen::Index>(g)).data(), n),
+                                     options.distance);
     }
     std::iota(order.begin(), order.end(), std::size_t{0});
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return dist[a] < dist[b]; });
-    const CropItem& qi = query[q];
+    const CropItem& item = query[q];
     QueryRanking r;
-    const auto it = ids.find(qi.identity);
+    const auto it = ids.find(item.identity);
     r.identity = it == ids.end() ? -1 : it->second;
     for (std::size_t g : order) {
       const CropItem& gi = gallery[g];
-      if (gi.identity == qi.identity && (gi.view == qi.view || (options.crossCamera && gi.camera == qi.camera))) continue;
+      if (gi.identity == item.identity && (gi.view == item.view || (options.crossCamera && gi.camera == item.camera)))
+        continue;
       r.rankedIdentities.push_back(ids.at(gi.identity));
     }
     rankings.push_back(std::move(r));

@@ -3,6 +3,7 @@
 // and their ranking: with a learned metric (metric_learning.hpp) or a plain distance, each query
 // crop against every gallery crop, the same exclusions and metrics as evaluateCropReid.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,7 +28,7 @@ Eigen::MatrixXf describeCrops(const std::vector<CropItem>& items, const StripeDe
 std::vector<int> cropIdentityIndices(const std::vector<CropItem>& items);
 
 struct CropRankingOptions {
-  const LearnedMetric* metric = nullptr;  // when set: the metric's distance
+  std::shared_ptr<const LearnedMetric> metric;  // when set: the metric's distance (metric_gallery.hpp)
   DistanceKind distance = DistanceKind::Euclidean;  // without a metric (descriptorDistance)
   bool crossCamera = false;  // leave out gallery crops of the query's identity and camera
 };

@@ -96,10 +96,10 @@ TunedMetric tuneAndTrainMetric(const Eigen::MatrixXf& descriptors, const std::ve
         row.regularisation = r;
         row.dimension = d;
         try {
-          const LearnedMetric m = trainMetric(fitX, fitLabels, t);
-          row.learnedDimension = m.dimension();
+          const auto m = std::make_shared<const LearnedMetric>(trainMetric(fitX, fitLabels, t));
+          row.learnedDimension = m->dimension();
           CropRankingOptions ro;
-          ro.metric = &m;
+          ro.metric = m;
           ro.crossCamera = o.crossCamera;
           row.metrics = rankCrops(tuneX, tuneItems, tuneX, tuneItems, ro);
         } catch (const Error&) {
