@@ -72,7 +72,7 @@ MatchingRunOutput runMatching(const Dataset& dataset, const Annotations& annotat
     const auto observations =
         fromThePerson ? observationsFromFusion(dataset, *fusion, &annotations, PersonSamplingOptions{}).observations
                       : observationsFromSkeletons(dataset, request.useFusion && fusion
-                                                               ? skeletonsFromFusionResults(*fusion, &annotations, dataset.rig)
+                                                               ? skeletonsFromFusionResults(*fusion, &annotations)
                                                                : skeletonsFromAnnotations(annotations));
     const GallerySelection gallery = parseGallerySelection(request.gallery);
     out.crops.reserve(observations.size());

@@ -24,7 +24,7 @@ namespace {
 struct EvalPoseOptions {
   std::string dataset;
   std::vector<std::string> results;
-  double radius = 30.0;
+  double radius = kDetectionRadiusPx;
   std::string json, csv, summaryCsv;
   std::string reference;
   double maxDistance = ReferenceComparisonOptions{}.maxDistanceMetres;

@@ -49,8 +49,11 @@ struct SeriesSummary {
   std::array<double, kJointGroupCount> theta{};
 };
 
+// §4.2.1's R: a joint within this distance of its annotation is detected.
+inline constexpr double kDetectionRadiusPx = 30.0;
+
 struct PoseEvaluationReport {
-  double radiusPx = 30.0;
+  double radiusPx = kDetectionRadiusPx;
   std::vector<SeriesSummary> series;
   // Figs. 4.3/4.4: per picture (ordered by camera, then frame-set, then person) eq. 4.1 for each
   // series (NaN where a series has no pose for the picture), and MRE's reprojection error.
@@ -67,7 +70,7 @@ public:
   void add(const std::string& series, const PictureKey& picture, const Skeleton2D& estimate, const Skeleton2D& truth);
   // MRE's own reprojection error for a picture (the method's criterion, Figs. 4.3/4.4 green).
   void addReprojectionError(const PictureKey& picture, double errorPx);
-  PoseEvaluationReport report(double radiusPx = 30.0) const;
+  PoseEvaluationReport report(double radiusPx = kDetectionRadiusPx) const;
   bool empty() const { return samples_.empty(); }
 
 private:

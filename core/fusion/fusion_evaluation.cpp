@@ -1,8 +1,10 @@
 #include "fusion/fusion_evaluation.hpp"
 
 #include <algorithm>
-#include <limits>
+#include <cmath>
 #include <set>
+
+#include "fusion/fused_person_identity.hpp"
 
 namespace mvreid {
 namespace {
@@ -12,41 +14,13 @@ struct Match {
   std::string person;
 };
 
-// Mean joint distance between a fused person's reprojections and an annotated person.
-double matchCost(const FusionResults& results, const FusedPersonRecord& p, const Annotations& truth, int frameset,
-                 const std::string& person) {
-  double sum = 0.0;
-  int count = 0;
-  for (std::size_t v = 0; v < results.cameras.size(); ++v) {
-    const PersonAnnotation* a = findAnnotation(truth, frameset, results.cameras[v], person);
-    if (!a) continue;
-    const PoseError e = poseError(p.pose.reprojected[v], a->skeleton());
-    sum += e.totalPx;
-    count += e.joints;
-  }
-  return count ? sum / count : std::numeric_limits<double>::infinity();
-}
-
+// The fused people of one frame-set that are annotated persons of it (fused_person_identity.hpp),
+// nearest first.
 std::vector<Match> matchPeople(const FusionResults& results, const FrameSetFusionRecord& f, const Annotations& truth,
-                               const std::vector<std::string>& persons, double maxError) {
-  struct Pair {
-    double cost;
-    std::size_t fused, person;
-  };
-  std::vector<Pair> pairs;
-  for (std::size_t i = 0; i < f.people.size(); ++i)
-    for (std::size_t q = 0; q < persons.size(); ++q) {
-      const double c = matchCost(results, f.people[i], truth, f.frameset, persons[q]);
-      if (c < maxError) pairs.push_back({c, i, q});
-    }
-  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.cost < b.cost; });
-  std::vector<bool> fusedUsed(f.people.size(), false), personUsed(persons.size(), false);
+                               const FusedIdentityOptions& options) {
   std::vector<Match> out;
-  for (const Pair& p : pairs) {
-    if (fusedUsed[p.fused] || personUsed[p.person]) continue;
-    fusedUsed[p.fused] = personUsed[p.person] = true;
-    out.push_back({&f.people[p.fused], persons[p.person]});
-  }
+  for (const IdentifiedPerson& p : identifyFusedPeople(f, results.cameras, &truth, options))
+    if (std::isfinite(p.distancePx)) out.push_back({&f.people[p.fused], p.person});
   return out;
 }
 
@@ -88,7 +62,7 @@ FusionEvaluation evaluateFusionResults(const Annotations& truth, const std::vect
       for (const auto& a : truth.items)
         if (a.frameset == f.frameset && !a.person.empty()) personSet.insert(a.person);
       const std::vector<std::string> persons(personSet.begin(), personSet.end());
-      const auto matches = matchPeople(res, f, truth, persons, options.maxMatchErrorPx);
+      const auto matches = matchPeople(res, f, truth, options.identity);
       if (ri == 0) {
         out.annotatedPeople += static_cast<int>(persons.size());
         out.matchedPeople += static_cast<int>(matches.size());

@@ -1,14 +1,15 @@
 #pragma once
 // Pose evaluation of fusion results against a dataset's annotations (§4.2.1): fused people are
-// matched to annotated people per frame-set by their reprojections, then every matched view is
-// one picture for the single-camera best detection, for each results file's method, and for
-// MRE's reprojection error.
+// the annotated people their reprojections lie nearest to (fusion/fused_person_identity.hpp's
+// rule), then every matched view is one picture for the single-camera best detection, for each
+// results file's method, and for MRE's reprojection error.
 
 #include <string>
 #include <vector>
 
 #include "dataset/annotations.hpp"
 #include "eval/pose_evaluation.hpp"
+#include "fusion/fused_person_identity.hpp"
 #include "fusion/fusion_result.hpp"
 
 namespace mvreid {
@@ -16,9 +17,7 @@ namespace mvreid {
 inline constexpr const char* kSingleCameraSeries = "single_camera_best";
 
 struct FusionEvaluationOptions {
-  // A fused person matches an annotated one when their mean joint distance over the views both
-  // have is below this (pixels).
-  double maxMatchErrorPx = 80.0;
+  FusedIdentityOptions identity;  // which annotated person a fused person is
 };
 
 // Name of a results file's series: the method, "+flip" / "+robust" for the options, "+floor"

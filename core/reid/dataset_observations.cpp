@@ -2,8 +2,7 @@
 
 #include <algorithm>
 
-#include "reid/identity_labels.hpp"
-#include "reid/person_sampling.hpp"
+#include "fusion/fused_person_identity.hpp"
 #include "util/error.hpp"
 
 namespace mvreid {
@@ -22,13 +21,12 @@ ViewSkeletons skeletonsFromAnnotations(const Annotations& annotations) {
   return out;
 }
 
-ViewSkeletons skeletonsFromFusionResults(const FusionResults& results, const Annotations* annotations, const Rig& rig,
+ViewSkeletons skeletonsFromFusionResults(const FusionResults& results, const Annotations* annotations,
                                          int* unidentified) {
-  const std::vector<LocatedPerson> labels = annotations ? locateAnnotatedPeople(*annotations, rig) : std::vector<LocatedPerson>{};
   ViewSkeletons out;
   int missing = 0;
   for (const FrameSetFusionRecord& fs : results.framesets) {
-    const std::vector<std::string> identity = fusedPersonIdentities(fs, labels);
+    const std::vector<std::string> identity = fusedPersonIdentities(fs, results.cameras, annotations);
     for (std::size_t i = 0; i < fs.people.size(); ++i) {
       if (identity[i].empty()) {
         ++missing;

@@ -22,13 +22,12 @@ using ViewSkeletons = std::map<std::tuple<int, std::string, std::string>, Skelet
 // Only joints annotated as visible (occluded joints would describe the occluder).
 ViewSkeletons skeletonsFromAnnotations(const Annotations& annotations);
 
-// The reprojected skeletons of fused results (§2.3), one per view. A fused person's identity
-// is the majority of the per-view source persons recorded by the fusion; without any, the
-// annotated person it matches in 3D (identity_labels.hpp; `rig` is the one the results were
-// fused in) when `annotations` is given. People left without identity are counted in
+// The reprojected skeletons of fused results (§2.3), one per view, of the fused people with an
+// identity (fusion/fused_person_identity.hpp: by position against `annotations`, which may be
+// null, else as the results record it). People left without identity are counted in
 // `unidentified` and skipped. (person_sampling.hpp builds observations from the same results
 // with the 3D skeletons: body-shaped patches, occlusion.)
-ViewSkeletons skeletonsFromFusionResults(const FusionResults& results, const Annotations* annotations, const Rig& rig,
+ViewSkeletons skeletonsFromFusionResults(const FusionResults& results, const Annotations* annotations,
                                          int* unidentified = nullptr);
 
 // One observation per (frame-set, person) with at least one view; images are decoded once

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <map>
-#include <tuple>
 
 #include "geometry/triangulation.hpp"
 
@@ -41,32 +40,6 @@ std::vector<LocatedPerson> locateAnnotatedPeople(const Annotations& annotations,
       if (const TriangulatedPoint t = triangulate(rig, observations)) p.joints[static_cast<std::size_t>(j)] = *t.point;
     }
     out.push_back(std::move(p));
-  }
-  return out;
-}
-
-std::vector<std::string> matchLabels(const std::vector<Skeleton3D>& skeletons, const std::vector<LocatedPerson>& labels,
-                                     const LabelMatchOptions& options) {
-  std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;  // distance, skeleton, label
-  for (std::size_t s = 0; s < skeletons.size(); ++s)
-    for (std::size_t l = 0; l < labels.size(); ++l) {
-      double sum = 0;
-      int n = 0;
-      for (int j = 0; j < kJointCount; ++j) {
-        const auto& at = labels[l].joints[static_cast<std::size_t>(j)];
-        if (!at || !skeletons[s].valid[static_cast<std::size_t>(j)]) continue;
-        sum += (skeletons[s].joints[static_cast<std::size_t>(j)] - *at).norm();
-        ++n;
-      }
-      if (n > 0 && sum / n <= options.maxDistance) pairs.emplace_back(sum / n, s, l);
-    }
-  std::sort(pairs.begin(), pairs.end());
-  std::vector<std::string> out(skeletons.size());
-  std::vector<bool> taken(labels.size(), false);
-  for (const auto& [distance, s, l] : pairs) {
-    if (!out[s].empty() || taken[l]) continue;
-    out[s] = labels[l].person;
-    taken[l] = true;
   }
   return out;
 }

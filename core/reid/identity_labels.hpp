@@ -1,9 +1,8 @@
 #pragma once
-// Which labelled person a fused skeleton is. Identity labels are annotations (per frame-set,
-// camera and person, a few joints or a whole skeleton); each labelled person is located in 3D by
-// triangulating every joint labelled in two or more views, and a fused person takes the label
-// whose located joints lie nearest to its own. One rule for the CLI, the studio and the tests, so
-// a label keeps meaning the same person whatever detector or fusion produced the skeletons.
+// Identity labels located in 3D. Identity labels are annotations (per frame-set, camera and
+// person, a few joints or a whole skeleton); each labelled person is located by triangulating
+// every joint labelled in two or more views. (Which labelled person a fused skeleton is, is
+// fusion/fused_person_identity.hpp's rule, in the views.)
 
 #include <optional>
 #include <string>
@@ -28,17 +27,5 @@ struct LocatedPerson {
 // Occluded joints (visibility 1) count: their position was marked. Cameras the rig does not have
 // are ignored.
 std::vector<LocatedPerson> locateAnnotatedPeople(const Annotations& annotations, const Rig& rig);
-
-struct LabelMatchOptions {
-  // A fused person is a labelled one when the mean distance between their joints (the joints
-  // both have) is at most this (metres). People stand at least a shoulder's width apart.
-  double maxDistance = 0.5;
-};
-
-// For each skeleton (one frame-set's fused people), the label it is, or an empty string: pairs are
-// taken by increasing distance, one skeleton per label and one label per skeleton, so a second
-// skeleton of one person (a duplicate upper body, say) stays unlabelled.
-std::vector<std::string> matchLabels(const std::vector<Skeleton3D>& skeletons, const std::vector<LocatedPerson>& labels,
-                                     const LabelMatchOptions& options = {});
 
 }  // namespace mvreid

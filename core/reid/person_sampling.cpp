@@ -4,6 +4,7 @@
 #include <map>
 
 #include "features/joint_keypoints.hpp"
+#include "fusion/fused_person_identity.hpp"
 #include "geometry/projection.hpp"
 #include "reid/body_part_regions.hpp"
 #include "util/error.hpp"
@@ -55,42 +56,11 @@ BackgroundModel loadBackground(const Dataset& dataset, const PersonSamplingOptio
   return {};
 }
 
-std::vector<std::string> fusedPersonIdentities(const FrameSetFusionRecord& frameset, const std::vector<LocatedPerson>& labels,
-                                               const LabelMatchOptions& match) {
-  std::vector<std::string> out(frameset.people.size());
-  std::vector<Skeleton3D> open;
-  std::vector<std::size_t> openIndex;
-  for (std::size_t i = 0; i < frameset.people.size(); ++i) {
-    std::map<std::string, int> votes;
-    for (const std::string& s : frameset.people[i].sourcePerson)
-      if (!s.empty()) ++votes[s];
-    int most = 0;
-    for (const auto& [name, n] : votes)
-      if (n > most) out[i] = name, most = n;
-    if (out[i].empty()) {
-      open.push_back(frameset.people[i].pose.skeleton);
-      openIndex.push_back(i);
-    }
-  }
-  if (open.empty()) return out;
-  std::vector<LocatedPerson> here;
-  for (const LocatedPerson& l : labels) {
-    if (l.frameset != frameset.frameset) continue;
-    // A label the fusion already recorded is taken.
-    if (std::find(out.begin(), out.end(), l.person) == out.end()) here.push_back(l);
-  }
-  const std::vector<std::string> matched = matchLabels(open, here, match);
-  for (std::size_t k = 0; k < open.size(); ++k) out[openIndex[k]] = matched[k];
-  return out;
-}
-
-
 FusedObservations observationsFromFusion(const Dataset& dataset, const FusionResults& results,
                                          const Annotations* annotations, const PersonSamplingOptions& options,
                                          const Progress& progress) {
   checkPersonSamplingOptions(options);
   FusedObservations out;
-  const std::vector<LocatedPerson> labels = annotations ? locateAnnotatedPeople(*annotations, dataset.rig) : std::vector<LocatedPerson>{};
   BackgroundModel background;
   if (options.masks()) {
     background = loadBackground(dataset, options, &results, progress);
@@ -108,7 +78,7 @@ FusedObservations observationsFromFusion(const Dataset& dataset, const FusionRes
     progress.throwIfCancelled();
     const FrameSet* fs = dataset.findFrameSet(record.frameset);
     if (!fs) throw Error("", "frame-set " + std::to_string(record.frameset), "frameset", "not in the dataset");
-    const std::vector<std::string> identity = fusedPersonIdentities(record, labels);
+    const std::vector<std::string> identity = fusedPersonIdentities(record, results.cameras, annotations);
     std::vector<Skeleton3D> skeletons;
     for (const FusedPersonRecord& p : record.people) skeletons.push_back(p.pose.skeleton);
     std::map<std::string, PersonObservation> byPerson;

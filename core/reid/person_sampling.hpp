@@ -18,7 +18,6 @@
 #include "fusion/fusion_result.hpp"
 #include "reid/background_model.hpp"
 #include "reid/body_shape.hpp"
-#include "reid/identity_labels.hpp"
 #include "reid/reid_evaluation.hpp"
 #include "util/progress.hpp"
 
@@ -64,22 +63,15 @@ void checkPersonSamplingOptions(const PersonSamplingOptions& options);
 BackgroundModel loadBackground(const Dataset& dataset, const PersonSamplingOptions& options,
                                const FusionResults* people = nullptr, const Progress& progress = {});
 
-// Identity of each fused person of one frame-set: the majority of the per-view source persons the
-// fusion recorded; for the others, the labelled person (identity_labels.hpp) it matches among
-// `labels` (those of any frame-set may be given; only this frame-set's are used). Empty = unknown.
-std::vector<std::string> fusedPersonIdentities(const FrameSetFusionRecord& frameset,
-                                               const std::vector<LocatedPerson>& labels,
-                                               const LabelMatchOptions& match = {});
-
 struct FusedObservations {
   std::vector<PersonObservation> observations;  // (frame-set, person) order, views in camera order
   int unidentified = 0;                         // fused people without identity (skipped)
   std::string background;                       // BackgroundModel::source, empty without
 };
 
-// One observation per identified fused person and frame-set, sampled as the options say; every
-// fused person (identified or not) hides what is behind it. `annotations` (may be null) give the
-// identities the results do not record. Reports per frame-set and honours cancel.
+// One observation per identified fused person and frame-set (fusion/fused_person_identity.hpp:
+// by position against `annotations`, which may be null, else as the results record it), sampled
+// as the options say; every fused person (identified or not) hides what is behind it. Reports per frame-set and honours cancel.
 FusedObservations observationsFromFusion(const Dataset& dataset, const FusionResults& results,
                                          const Annotations* annotations, const PersonSamplingOptions& options,
                                          const Progress& progress = {});

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <set>
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -25,10 +26,10 @@
 #include "dataset/annotations.hpp"
 #include "dataset/importers.hpp"
 #include "fusion/floor_plane.hpp"
+#include "fusion/fused_person_identity.hpp"
 #include "fusion/person_association.hpp"
 #include "pose/parts_detector.hpp"
 #include "pose/parts_model.hpp"
-#include "reid/identity_labels.hpp"
 #include "support/test_support.hpp"
 
 namespace mvreid {
@@ -269,15 +270,21 @@ TEST(PanopticRealData, PeoplePerFrameSetStandOnALevelFloor) {
   // person behind the man in grey has candidates in three views, and the best proposal for a
   // neighbour takes one of them. Looking ahead (the proposal that
   // leaves the most people), all three are found: each is a different person of the identity
-  // labels (head and neck marked by hand, triangulated on their own), on the floor, 1.4-2.1 m
-  // tall. Greedy alone finds two.
+  // labels (head and neck marked by hand; fused_person_identity.hpp's rule), on the floor,
+  // 1.4-2.1 m tall. Greedy alone finds two.
   const Annotations labels = loadAnnotations(test::sourceDir() / "tests/data/panoptic-identities" / kAnnotationsFileName);
-  const std::vector<LocatedPerson> everyLabel = locateAnnotatedPeople(labels, d.rig);
   auto labelledIn = [&](const FrameSet& fs) {
-    std::vector<LocatedPerson> out;
-    for (const auto& l : everyLabel)
-      if (l.frameset == fs.index) out.push_back(l);
-    return out;
+    std::set<std::string> persons;
+    for (const PersonAnnotation& a : labels.items)
+      if (a.frameset == fs.index) persons.insert(a.person);
+    return persons.size();
+  };
+  // The labelled person each fused person of a frame-set is ("": none).
+  auto namesOf = [&](const std::vector<FusedPerson>& people, const FrameSet& fs) {
+    FrameSetFusionRecord record;
+    record.frameset = fs.index;
+    for (std::size_t p = 0; p < people.size(); ++p) record.people.push_back(makePersonRecord(static_cast<int>(p), people[p]));
+    return fusedPersonIdentities(record, d.cameras, &labels);
   };
   // A frame-set's candidates at size 1 (from above) with those at further sizes, merged best
   // first, as the detector merges its sizes.
@@ -291,8 +298,7 @@ TEST(PanopticRealData, PeoplePerFrameSetStandOnALevelFloor) {
     }
     return candidates;
   };
-  const std::vector<LocatedPerson> located = labelledIn(d.framesets[0]);
-  ASSERT_EQ(located.size(), 3u);
+  ASSERT_EQ(labelledIn(d.framesets[0]), 3u);
   const std::vector<ViewCandidates> multiScale = withSizes(detections[0], d.framesets[0], {1.5});
   FrameSetFusionOptions greedyOnFloor = onFloor;
   greedyOnFloor.association.lookAhead = false;
@@ -300,7 +306,7 @@ TEST(PanopticRealData, PeoplePerFrameSetStandOnALevelFloor) {
   const auto three = fuseFrameSet(d.rig, multiScale, onFloor);
   std::vector<Skeleton3D> threeSkeletons;
   for (const auto& p : three) threeSkeletons.push_back(p.pose.skeleton);
-  const auto names = matchLabels(threeSkeletons, located);
+  const auto names = namesOf(three, d.framesets[0]);
   std::printf("frame-set 0 at sizes 1 and 1.5 on the floor:");
   for (std::size_t i = 0; i < three.size(); ++i)
     std::printf(" %s (%.2f m)", names[i].empty() ? "?" : names[i].c_str(), statureAbove(*level, threeSkeletons[i]));
@@ -320,8 +326,7 @@ TEST(PanopticRealData, PeoplePerFrameSetStandOnALevelFloor) {
   // Not in the sanitizer build, which does not detect frame-set 3.
   const auto third = std::find(detected.begin(), detected.end(), std::size_t{3});
   if (third == detected.end()) return;
-  const std::vector<LocatedPerson> located3 = labelledIn(d.framesets[3]);
-  ASSERT_EQ(located3.size(), 3u);
+  ASSERT_EQ(labelledIn(d.framesets[3]), 3u);
   const auto t3 = std::chrono::steady_clock::now();
   const std::vector<ViewCandidates> frameSet3 = withSizes(detections[third - detected.begin()], d.framesets[3], {1.5, 2.0});
   FrameSetFusionOptions noPairs = onFloor;
@@ -330,7 +335,7 @@ TEST(PanopticRealData, PeoplePerFrameSetStandOnALevelFloor) {
   const auto withPairs = fuseFrameSet(d.rig, frameSet3, onFloor);
   std::vector<Skeleton3D> skeletons3;
   for (const auto& p : withPairs) skeletons3.push_back(p.pose.skeleton);
-  const auto names3 = matchLabels(skeletons3, located3);
+  const auto names3 = namesOf(withPairs, d.framesets[3]);
   std::printf("frame-set 3 at sizes 1, 1.5 and 2 on the floor:");
   for (std::size_t i = 0; i < withPairs.size(); ++i)
     std::printf(" %s (%.2f m, %d views)", names3[i].empty() ? "?" : names3[i].c_str(), statureAbove(*level, skeletons3[i]),

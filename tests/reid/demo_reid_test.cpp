@@ -211,15 +211,14 @@ TEST(DemoReid, CliUsesFusedResultsWhenGiven) {
     for (auto& p : fs.people)
       for (auto& s : p.sourcePerson) s.clear();
   const Annotations annotations = loadAnnotations(std::filesystem::path(folder) / kAnnotationsFileName);
-  const Rig rig = loadDataset(folder).rig;
   int unidentified = -1;
-  const ViewSkeletons named = skeletonsFromFusionResults(results, nullptr, rig, &unidentified);
+  const ViewSkeletons named = skeletonsFromFusionResults(results, nullptr, &unidentified);
   EXPECT_EQ(unidentified, 0);
-  const ViewSkeletons recovered = skeletonsFromFusionResults(anonymous, &annotations, rig, &unidentified);
+  const ViewSkeletons recovered = skeletonsFromFusionResults(anonymous, &annotations, &unidentified);
   EXPECT_EQ(unidentified, 0);
   EXPECT_EQ(recovered.size(), named.size());
   for (const auto& [key, skeleton] : named) EXPECT_TRUE(recovered.count(key)) << std::get<2>(key);
-  EXPECT_TRUE(skeletonsFromFusionResults(anonymous, nullptr, rig, &unidentified).empty());
+  EXPECT_TRUE(skeletonsFromFusionResults(anonymous, nullptr, &unidentified).empty());
   EXPECT_GT(unidentified, 0);
 }
 

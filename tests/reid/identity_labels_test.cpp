@@ -1,4 +1,4 @@
-// Which labelled person a fused skeleton is: labels located in 3D from their annotated joints.
+// Identity labels located in 3D from their annotated joints.
 
 #include "reid/identity_labels.hpp"
 
@@ -55,26 +55,6 @@ TEST(IdentityLabels, LocatesLabelledJointsSeenInTwoViews) {
   Annotations one;
   label(one, rig, 0, "carla", personAt(0, 0), {1});
   EXPECT_FALSE(locateAnnotatedPeople(one, rig).front().located());
-}
-
-TEST(IdentityLabels, MatchesOneSkeletonPerLabelNearestFirst) {
-  const Rig rig = test::circleRig(4);
-  Annotations a;
-  label(a, rig, 0, "anna", personAt(0.2, 0.1), {0, 1, 2});
-  label(a, rig, 0, "bruno", personAt(-0.8, 0.5), {1, 3});
-  const auto labels = locateAnnotatedPeople(a, rig);
-  // Fused skeletons: bruno a little off, anna, a duplicate of anna 0.2 m away, and a stranger.
-  Skeleton3D brunoOff = personAt(-0.8, 0.5);
-  for (auto& j : brunoOff.joints) j += Eigen::Vector3d(0.1, -0.05, 0.08);
-  Skeleton3D annaDuplicate = personAt(0.2, 0.1);
-  for (auto& j : annaDuplicate.joints) j.x() += 0.2;
-  const std::vector<Skeleton3D> fused = {brunoOff, annaDuplicate, personAt(0.2, 0.1), personAt(3, 3)};
-  const auto ids = matchLabels(fused, labels);
-  EXPECT_EQ(ids, (std::vector<std::string>{"bruno", "", "anna", ""}));
-  // Beyond the distance nobody matches.
-  LabelMatchOptions strict;
-  strict.maxDistance = 0.1;
-  EXPECT_EQ(matchLabels(fused, labels, strict), (std::vector<std::string>{"", "", "anna", ""}));
 }
 
 }  // namespace

@@ -4,8 +4,8 @@
 // again (p01, p04, p05 twice, p06 three times).
 //
 // Truth: the labels (head and neck per view, identities decided by looking at the images). The
-// fused people come from the README's HD fusion options; each is tied to a label by 3D distance
-// (identity_labels.hpp), and every method is evaluated with leave-one-frame-set-out galleries,
+// fused people come from the README's HD fusion options; each is tied to a label by the distance
+// of its reprojections to the labels (fusion/fused_person_identity.hpp), and every method is evaluated with leave-one-frame-set-out galleries,
 // with the method's square patches at the reprojected joints (before) and with the patches from
 // the person (after: body parts of the 3D skeleton, on the foreground against the median
 // background, occluded joints left out).
@@ -20,6 +20,7 @@
 #include "dataset/importers.hpp"
 #include "geometry/projection.hpp"
 #include "pipeline/fusion_run.hpp"
+#include "reid/identity_labels.hpp"
 #include "reid/person_sampling.hpp"
 #include "support/test_support.hpp"
 
