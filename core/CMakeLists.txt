@@ -45,6 +45,8 @@ mvreid_core_module(tracking   DEPENDS fusion geometry skeleton util)
 mvreid_core_module(pipeline   DEPENDS pose fusion tracking reid dataset eval util)
 mvreid_core_module(synthetic  DEPENDS dataset geometry skeleton util LIBS ${MVREID_OPENCV})
 mvreid_core_module(annotation DEPENDS dataset geometry skeleton util)
+# What the studio draws over a frame-set (views and 3D scene), computed without Qt.
+mvreid_core_module(overlay    DEPENDS annotation fusion pose dataset eval skeleton util)
 
 # libmvreid_opencv_io.so: image formats other than JPEG/PNG and video, loaded by
 # util/opencv_io_plugin.cpp on first use (C interface: util/opencv_io_abi.h). It is looked for
@@ -90,5 +92,5 @@ endif()
 add_library(mvreid_core INTERFACE)
 target_link_libraries(mvreid_core INTERFACE
   mvreid_util mvreid_geometry mvreid_calibration mvreid_skeleton mvreid_pose mvreid_eval
-  mvreid_dataset mvreid_fusion mvreid_tracking mvreid_features mvreid_reid mvreid_pipeline mvreid_synthetic mvreid_annotation)
+  mvreid_dataset mvreid_fusion mvreid_tracking mvreid_features mvreid_reid mvreid_pipeline mvreid_synthetic mvreid_annotation mvreid_overlay)
 target_compile_definitions(mvreid_util PUBLIC MVREID_VERSION="${PROJECT_VERSION}")

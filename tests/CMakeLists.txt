@@ -12,7 +12,7 @@ target_compile_definitions(mvreid_test_support PUBLIC
   MVREID_BINARY_DIR="${CMAKE_BINARY_DIR}"
   MVREID_CLI_PATH="$<TARGET_FILE:mvreid>")
 
-set(MVREID_TEST_MODULES util geometry calibration skeleton pose eval dataset synthetic fusion tracking features reid pipeline annotation app)
+set(MVREID_TEST_MODULES util geometry calibration skeleton pose eval dataset synthetic fusion tracking features reid pipeline annotation overlay app)
 foreach(module ${MVREID_TEST_MODULES})
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
   if(NOT test_sources)

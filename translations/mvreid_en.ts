@@ -181,6 +181,93 @@
     </message>
 </context>
 <context>
+    <name>mvreid::AnnotationController</name>
+    <message>
+        <source>&amp;Undo</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Undo the last edit and go to where it was made</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Undone: %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Redone: %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&amp;Delete joint</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Toggle &amp;visible/occluded</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Swap &amp;left and right</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&amp;Accept proposed joint</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Accept proposals in this &amp;view</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Accept proposals in &amp;every view</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>Accepted %n proposed joint(s) in every view</source>
+        <translation><numerusform>Accepted %n proposed joint in every view</numerusform><numerusform>Accepted %n proposed joints in every view</numerusform></translation>
+    </message>
+    <message>
+        <source>Add &amp;person</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Assign &amp;identity</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&amp;Copy from previous frame-set</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>Copied %n joint(s) from the previous frame-set</source>
+        <translation><numerusform>Copied %n joint from the previous frame-set</numerusform><numerusform>Copied %n joints from the previous frame-set</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1; %n left out for their warning</source>
+        <translation><numerusform>%1; %n left out for its warning</numerusform><numerusform>%1; %n left out for their warning</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>Assigned identity %1 in %n view(s)</source>
+        <translation><numerusform>Assigned identity %1 in %n view</numerusform><numerusform>Assigned identity %1 in %n views</numerusform></translation>
+    </message>
+    <message>
+        <source>Detection picked: choose its identity and press I, or add a person from it (P)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Accepted the proposal</source>
+        <translation type="unfinished" />
+    </message>
+    <message numerus="yes">
+        <source>Accepted %n proposed joint(s)</source>
+        <translation><numerusform>Accepted %n proposed joint</numerusform><numerusform>Accepted %n proposed joints</numerusform></translation>
+    </message>
+</context>
+<context>
     <name>mvreid::AnnotationHistoryView</name>
     <message>
         <source>Select an entry to undo or redo up to it</source>
@@ -559,6 +646,18 @@
         <source>%1 (no image)</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>T%1 (filled)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>T%1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>fused joint: ● within %1 px of the annotation, ✕ beyond</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>mvreid::ChartView</name>
@@ -683,6 +782,21 @@
     </message>
     <message>
         <source>partly annotated</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>mvreid::FrameSetImages</name>
+    <message>
+        <source>image missing: %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>cannot read %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Cannot show an image: %1</source>
         <translation type="unfinished" />
     </message>
 </context>
@@ -1109,6 +1223,41 @@
     </message>
 </context>
 <context>
+    <name>mvreid::HelpMenu</name>
+    <message>
+        <source>&amp;Help</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&amp;Keyboard shortcuts</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&amp;About mvreid studio</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>About mvreid studio</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&lt;b&gt;mvreid studio %1&lt;/b&gt;&lt;br&gt;People re-identification in calibrated multi-camera networks.&lt;br&gt;&lt;br&gt;Qt %2&lt;br&gt;VTK %3&lt;br&gt;PCL %4&lt;br&gt;OpenCV %5</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&lt;table&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Down, Right&lt;/b&gt;&lt;/td&gt;&lt;td&gt;next frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Up, Left&lt;/b&gt;&lt;/td&gt;&lt;td&gt;previous frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;N&lt;/b&gt;&lt;/td&gt;&lt;td&gt;next incomplete frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;P&lt;/b&gt;&lt;/td&gt;&lt;td&gt;add a person (from the picked detection, if any)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;place the armed joint (on the image only)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;move a joint (kept on the image)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td colspan=2&gt;Keys act on the view under the mouse and on the joint under it, else the armed one:&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Delete&lt;/b&gt;&lt;/td&gt;&lt;td&gt;clear the joint&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;V&lt;/b&gt;&lt;/td&gt;&lt;td&gt;toggle visible/occluded&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;M&lt;/b&gt;&lt;/td&gt;&lt;td&gt;swap left and right&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the proposal (under the mouse, else the armed joint's)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the person's proposals in this view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Shift+A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the person's proposals in every view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+C&lt;/b&gt;&lt;/td&gt;&lt;td&gt;copy the previous frame-set's joints where they are missing&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;I&lt;/b&gt;&lt;/td&gt;&lt;td&gt;assign the chosen identity to the current annotation&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Shift+click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;pick a detection (then I makes it an annotation)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Z; Ctrl+Y, Ctrl+Shift+Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;undo; redo (both go to where the edit was made)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;J&lt;/b&gt;&lt;/td&gt;&lt;td&gt;joint initials always shown&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Wheel, right drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;zoom, pan a view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F&lt;/b&gt;&lt;/td&gt;&lt;td&gt;fit the views&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Double click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;enlarge a view / back to the grid (places nothing)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Home&lt;/b&gt;&lt;/td&gt;&lt;td&gt;reset the 3D view&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;maximise the current view / back to the grid&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F11&lt;/b&gt;&lt;/td&gt;&lt;td&gt;the views only / back to the panels&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Space&lt;/b&gt;&lt;/td&gt;&lt;td&gt;play / pause the frame-sets&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+O&lt;/b&gt;&lt;/td&gt;&lt;td&gt;open fusion results&lt;/td&gt;&lt;/tr&gt;</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
     <name>mvreid::MainWindow</name>
     <message>
         <source>mvreid studio</source>
@@ -1187,34 +1336,6 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <source>&amp;Undo</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>&amp;Redo</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>&amp;Delete joint</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Toggle &amp;visible/occluded</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Swap &amp;left and right</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>&amp;Accept proposed joint</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>&amp;Copy from previous frame-set</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>&amp;View</source>
         <translation type="unfinished" />
     </message>
@@ -1252,30 +1373,6 @@
     </message>
     <message>
         <source>&amp;Run</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>&amp;Help</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>&amp;Keyboard shortcuts</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>&amp;About mvreid studio</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>About mvreid studio</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>&lt;b&gt;mvreid studio %1&lt;/b&gt;&lt;br&gt;People re-identification in calibrated multi-camera networks.&lt;br&gt;&lt;br&gt;Qt %2&lt;br&gt;VTK %3&lt;br&gt;PCL %4&lt;br&gt;OpenCV %5</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Keyboard shortcuts</source>
         <translation type="unfinished" />
     </message>
     <message>
@@ -1333,14 +1430,6 @@
     <message>
         <source>&amp;Matching</source>
         <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Assign &amp;identity</source>
-        <translation type="unfinished" />
-    </message>
-    <message numerus="yes">
-        <source>Assigned identity %1 in %n view(s)</source>
-        <translation><numerusform>Assigned identity %1 in %n view</numerusform><numerusform>Assigned identity %1 in %n views</numerusform></translation>
     </message>
     <message>
         <source>Saved the run in %1</source>
@@ -1419,46 +1508,6 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <source>fused joint: ● within %1 px of the annotation, ✕ beyond</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;maximise the current view / back to the grid&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F11&lt;/b&gt;&lt;/td&gt;&lt;td&gt;the views only / back to the panels&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Space&lt;/b&gt;&lt;/td&gt;&lt;td&gt;play / pause the frame-sets&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+O&lt;/b&gt;&lt;/td&gt;&lt;td&gt;open fusion results&lt;/td&gt;&lt;/tr&gt;</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Undo the last edit and go to where it was made</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Undone: %1</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Redone: %1</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Accept proposals in this &amp;view</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Accept proposals in &amp;every view</source>
-        <translation type="unfinished" />
-    </message>
-    <message numerus="yes">
-        <source>Accepted %n proposed joint(s) in every view</source>
-        <translation><numerusform>Accepted %n proposed joint in every view</numerusform><numerusform>Accepted %n proposed joints in every view</numerusform></translation>
-    </message>
-    <message>
-        <source>Add &amp;person</source>
-        <translation type="unfinished" />
-    </message>
-    <message numerus="yes">
-        <source>Copied %n joint(s) from the previous frame-set</source>
-        <translation><numerusform>Copied %n joint from the previous frame-set</numerusform><numerusform>Copied %n joints from the previous frame-set</numerusform></translation>
-    </message>
-    <message>
         <source>Next &amp;incomplete frame-set</source>
         <translation type="unfinished" />
     </message>
@@ -1474,10 +1523,6 @@
         <source>Write each annotated joint's initials beside it (always shown under the mouse)</source>
         <translation type="unfinished" />
     </message>
-    <message>
-        <source>&lt;table&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Down, Right&lt;/b&gt;&lt;/td&gt;&lt;td&gt;next frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Up, Left&lt;/b&gt;&lt;/td&gt;&lt;td&gt;previous frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;N&lt;/b&gt;&lt;/td&gt;&lt;td&gt;next incomplete frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;P&lt;/b&gt;&lt;/td&gt;&lt;td&gt;add a person (from the picked detection, if any)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;place the armed joint (on the image only)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;move a joint (kept on the image)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td colspan=2&gt;Keys act on the view under the mouse and on the joint under it, else the armed one:&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Delete&lt;/b&gt;&lt;/td&gt;&lt;td&gt;clear the joint&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;V&lt;/b&gt;&lt;/td&gt;&lt;td&gt;toggle visible/occluded&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;M&lt;/b&gt;&lt;/td&gt;&lt;td&gt;swap left and right&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the proposal (under the mouse, else the armed joint's)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the person's proposals in this view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Shift+A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the person's proposals in every view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+C&lt;/b&gt;&lt;/td&gt;&lt;td&gt;copy the previous frame-set's joints where they are missing&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;I&lt;/b&gt;&lt;/td&gt;&lt;td&gt;assign the chosen identity to the current annotation&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Shift+click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;pick a detection (then I makes it an annotation)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Z; Ctrl+Y, Ctrl+Shift+Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;undo; redo (both go to where the edit was made)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;J&lt;/b&gt;&lt;/td&gt;&lt;td&gt;joint initials always shown&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Wheel, right drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;zoom, pan a view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F&lt;/b&gt;&lt;/td&gt;&lt;td&gt;fit the views&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Double click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;enlarge a view / back to the grid (places nothing)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Home&lt;/b&gt;&lt;/td&gt;&lt;td&gt;reset the 3D view&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
-        <translation type="unfinished" />
-    </message>
     <message numerus="yes">
         <source>%n image(s) missing, first: %1</source>
         <translation><numerusform>%n image missing: %1</numerusform><numerusform>%n images missing, first: %1</numerusform></translation>
@@ -1491,43 +1536,7 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <source>image missing: %1</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>cannot read %1</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Cannot show an image: %1</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>Add a person to annotate (P)</source>
-        <translation type="unfinished" />
-    </message>
-    <message numerus="yes">
-        <source>%1; %n left out for their warning</source>
-        <translation><numerusform>%1; %n left out for its warning</numerusform><numerusform>%1; %n left out for their warning</numerusform></translation>
-    </message>
-    <message>
-        <source>Detection picked: choose its identity and press I, or add a person from it (P)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Accepted the proposal</source>
-        <translation type="unfinished" />
-    </message>
-    <message numerus="yes">
-        <source>Accepted %n proposed joint(s)</source>
-        <translation><numerusform>Accepted %n proposed joint</numerusform><numerusform>Accepted %n proposed joints</numerusform></translation>
-    </message>
-    <message>
-        <source>T%1 (filled)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>T%1</source>
         <translation type="unfinished" />
     </message>
 </context>

@@ -181,6 +181,93 @@
     </message>
 </context>
 <context>
+    <name>mvreid::AnnotationController</name>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Annulla</translation>
+    </message>
+    <message>
+        <source>Undo the last edit and go to where it was made</source>
+        <translation>Annulla l'ultima modifica e va dove è stata fatta</translation>
+    </message>
+    <message>
+        <source>Undone: %1</source>
+        <translation>Annullato: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Ripeti</translation>
+    </message>
+    <message>
+        <source>Redone: %1</source>
+        <translation>Ripetuto: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Delete joint</source>
+        <translation>&amp;Elimina giunto</translation>
+    </message>
+    <message>
+        <source>Toggle &amp;visible/occluded</source>
+        <translation>Alterna &amp;visibile/occluso</translation>
+    </message>
+    <message>
+        <source>Swap &amp;left and right</source>
+        <translation>Scambia &amp;sinistra e destra</translation>
+    </message>
+    <message>
+        <source>&amp;Accept proposed joint</source>
+        <translation>A&amp;ccetta il giunto proposto</translation>
+    </message>
+    <message>
+        <source>Accept proposals in this &amp;view</source>
+        <translation>Accetta le proposte in questa &amp;vista</translation>
+    </message>
+    <message>
+        <source>Accept proposals in &amp;every view</source>
+        <translation>Accetta le proposte in &amp;ogni vista</translation>
+    </message>
+    <message numerus="yes">
+        <source>Accepted %n proposed joint(s) in every view</source>
+        <translation><numerusform>Accettata %n articolazione proposta in ogni vista</numerusform><numerusform>Accettate %n articolazioni proposte in ogni vista</numerusform></translation>
+    </message>
+    <message>
+        <source>Add &amp;person</source>
+        <translation>Aggiungi &amp;persona</translation>
+    </message>
+    <message>
+        <source>Assign &amp;identity</source>
+        <translation>Assegna &amp;identità</translation>
+    </message>
+    <message>
+        <source>&amp;Copy from previous frame-set</source>
+        <translation>&amp;Copia dal frame-set precedente</translation>
+    </message>
+    <message numerus="yes">
+        <source>Copied %n joint(s) from the previous frame-set</source>
+        <translation><numerusform>Copiata %n articolazione dal frame-set precedente</numerusform><numerusform>Copiate %n articolazioni dal frame-set precedente</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1; %n left out for their warning</source>
+        <translation><numerusform>%1; %n esclusa per il suo avviso</numerusform><numerusform>%1; %n escluse per il loro avviso</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>Assigned identity %1 in %n view(s)</source>
+        <translation><numerusform>Identità %1 assegnata in %n vista</numerusform><numerusform>Identità %1 assegnata in %n viste</numerusform></translation>
+    </message>
+    <message>
+        <source>Detection picked: choose its identity and press I, or add a person from it (P)</source>
+        <translation>Rilevamento scelto: scegli la sua identità e premi I, o aggiungi da esso una persona (P)</translation>
+    </message>
+    <message>
+        <source>Accepted the proposal</source>
+        <translation>Proposta accettata</translation>
+    </message>
+    <message numerus="yes">
+        <source>Accepted %n proposed joint(s)</source>
+        <translation><numerusform>Accettata %n articolazione proposta</numerusform><numerusform>Accettate %n articolazioni proposte</numerusform></translation>
+    </message>
+</context>
+<context>
     <name>mvreid::AnnotationHistoryView</name>
     <message>
         <source>Select an entry to undo or redo up to it</source>
@@ -559,6 +646,18 @@
         <source>%1 (no image)</source>
         <translation>%1 (nessuna immagine)</translation>
     </message>
+    <message>
+        <source>T%1 (filled)</source>
+        <translation>T%1 (colmata)</translation>
+    </message>
+    <message>
+        <source>T%1</source>
+        <translation>T%1</translation>
+    </message>
+    <message>
+        <source>fused joint: ● within %1 px of the annotation, ✕ beyond</source>
+        <translation>giunto fuso: ● entro %1 px dall'annotazione, ✕ oltre</translation>
+    </message>
 </context>
 <context>
     <name>mvreid::ChartView</name>
@@ -684,6 +783,21 @@
     <message>
         <source>partly annotated</source>
         <translation>annotato in parte</translation>
+    </message>
+</context>
+<context>
+    <name>mvreid::FrameSetImages</name>
+    <message>
+        <source>image missing: %1</source>
+        <translation>immagine mancante: %1</translation>
+    </message>
+    <message>
+        <source>cannot read %1</source>
+        <translation>impossibile leggere %1</translation>
+    </message>
+    <message>
+        <source>Cannot show an image: %1</source>
+        <translation>Impossibile mostrare un'immagine: %1</translation>
     </message>
 </context>
 <context>
@@ -1109,6 +1223,41 @@
     </message>
 </context>
 <context>
+    <name>mvreid::HelpMenu</name>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Aiuto</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard shortcuts</source>
+        <translation>&amp;Scorciatoie da tastiera</translation>
+    </message>
+    <message>
+        <source>&amp;About mvreid studio</source>
+        <translation>&amp;Informazioni su mvreid studio</translation>
+    </message>
+    <message>
+        <source>About mvreid studio</source>
+        <translation>Informazioni su mvreid studio</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;mvreid studio %1&lt;/b&gt;&lt;br&gt;People re-identification in calibrated multi-camera networks.&lt;br&gt;&lt;br&gt;Qt %2&lt;br&gt;VTK %3&lt;br&gt;PCL %4&lt;br&gt;OpenCV %5</source>
+        <translation>&lt;b&gt;mvreid studio %1&lt;/b&gt;&lt;br&gt;Re-identificazione di persone in reti di telecamere calibrate.&lt;br&gt;&lt;br&gt;Qt %2&lt;br&gt;VTK %3&lt;br&gt;PCL %4&lt;br&gt;OpenCV %5</translation>
+    </message>
+    <message>
+        <source>&lt;table&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Down, Right&lt;/b&gt;&lt;/td&gt;&lt;td&gt;next frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Up, Left&lt;/b&gt;&lt;/td&gt;&lt;td&gt;previous frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;N&lt;/b&gt;&lt;/td&gt;&lt;td&gt;next incomplete frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;P&lt;/b&gt;&lt;/td&gt;&lt;td&gt;add a person (from the picked detection, if any)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;place the armed joint (on the image only)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;move a joint (kept on the image)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td colspan=2&gt;Keys act on the view under the mouse and on the joint under it, else the armed one:&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Delete&lt;/b&gt;&lt;/td&gt;&lt;td&gt;clear the joint&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;V&lt;/b&gt;&lt;/td&gt;&lt;td&gt;toggle visible/occluded&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;M&lt;/b&gt;&lt;/td&gt;&lt;td&gt;swap left and right&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the proposal (under the mouse, else the armed joint's)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the person's proposals in this view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Shift+A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the person's proposals in every view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+C&lt;/b&gt;&lt;/td&gt;&lt;td&gt;copy the previous frame-set's joints where they are missing&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;I&lt;/b&gt;&lt;/td&gt;&lt;td&gt;assign the chosen identity to the current annotation&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Shift+click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;pick a detection (then I makes it an annotation)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Z; Ctrl+Y, Ctrl+Shift+Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;undo; redo (both go to where the edit was made)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;J&lt;/b&gt;&lt;/td&gt;&lt;td&gt;joint initials always shown&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Wheel, right drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;zoom, pan a view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F&lt;/b&gt;&lt;/td&gt;&lt;td&gt;fit the views&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Double click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;enlarge a view / back to the grid (places nothing)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Home&lt;/b&gt;&lt;/td&gt;&lt;td&gt;reset the 3D view&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
+        <translation>&lt;table&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Pag Giù, Destra&lt;/b&gt;&lt;/td&gt;&lt;td&gt;frame-set successivo&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Pag Su, Sinistra&lt;/b&gt;&lt;/td&gt;&lt;td&gt;frame-set precedente&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;N&lt;/b&gt;&lt;/td&gt;&lt;td&gt;frame-set incompleto successivo&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;P&lt;/b&gt;&lt;/td&gt;&lt;td&gt;aggiunge una persona (dal rilevamento scelto, se c'è)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Clic&lt;/b&gt;&lt;/td&gt;&lt;td&gt;posiziona il giunto armato (solo sull'immagine)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Trascinamento&lt;/b&gt;&lt;/td&gt;&lt;td&gt;sposta un giunto (tenuto sull'immagine)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td colspan=2&gt;I tasti agiscono sulla vista sotto il mouse e sul giunto sotto di esso, altrimenti su quello armato:&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Canc&lt;/b&gt;&lt;/td&gt;&lt;td&gt;cancella il giunto&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;V&lt;/b&gt;&lt;/td&gt;&lt;td&gt;alterna visibile/occluso&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;M&lt;/b&gt;&lt;/td&gt;&lt;td&gt;scambia sinistra e destra&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accetta la proposta (sotto il mouse, altrimenti quella del giunto armato)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accetta le proposte della persona in questa vista&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Maiusc+A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accetta le proposte della persona in ogni vista&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Maiusc+C&lt;/b&gt;&lt;/td&gt;&lt;td&gt;copia i giunti del frame-set precedente dove mancano&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;I&lt;/b&gt;&lt;/td&gt;&lt;td&gt;assegna l'identità scelta all'annotazione corrente&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Maiusc+clic&lt;/b&gt;&lt;/td&gt;&lt;td&gt;sceglie un rilevamento (poi I ne fa un'annotazione)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Z; Ctrl+Y, Ctrl+Maiusc+Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;annulla; ripeti (entrambi vanno dove la modifica è stata fatta)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;J&lt;/b&gt;&lt;/td&gt;&lt;td&gt;iniziali dei giunti sempre visibili&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Rotella, trascinamento destro&lt;/b&gt;&lt;/td&gt;&lt;td&gt;zoom, spostamento di una vista&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F&lt;/b&gt;&lt;/td&gt;&lt;td&gt;adatta le viste&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Doppio clic&lt;/b&gt;&lt;/td&gt;&lt;td&gt;ingrandisce una vista / torna alla griglia (non posiziona nulla)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Home&lt;/b&gt;&lt;/td&gt;&lt;td&gt;ripristina la vista 3D&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;maximise the current view / back to the grid&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F11&lt;/b&gt;&lt;/td&gt;&lt;td&gt;the views only / back to the panels&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Space&lt;/b&gt;&lt;/td&gt;&lt;td&gt;play / pause the frame-sets&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+O&lt;/b&gt;&lt;/td&gt;&lt;td&gt;open fusion results&lt;/td&gt;&lt;/tr&gt;</source>
+        <translation>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;massimizza la vista corrente / torna alla griglia&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F11&lt;/b&gt;&lt;/td&gt;&lt;td&gt;solo le viste / torna ai pannelli&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Spazio&lt;/b&gt;&lt;/td&gt;&lt;td&gt;riproduci / metti in pausa i frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Maiusc+O&lt;/b&gt;&lt;/td&gt;&lt;td&gt;apre i risultati della fusione&lt;/td&gt;&lt;/tr&gt;</translation>
+    </message>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation>Scorciatoie da tastiera</translation>
+    </message>
+</context>
+<context>
     <name>mvreid::MainWindow</name>
     <message>
         <source>mvreid studio</source>
@@ -1187,34 +1336,6 @@
         <translation>&amp;Modifica</translation>
     </message>
     <message>
-        <source>&amp;Undo</source>
-        <translation>&amp;Annulla</translation>
-    </message>
-    <message>
-        <source>&amp;Redo</source>
-        <translation>&amp;Ripeti</translation>
-    </message>
-    <message>
-        <source>&amp;Delete joint</source>
-        <translation>&amp;Elimina giunto</translation>
-    </message>
-    <message>
-        <source>Toggle &amp;visible/occluded</source>
-        <translation>Alterna &amp;visibile/occluso</translation>
-    </message>
-    <message>
-        <source>Swap &amp;left and right</source>
-        <translation>Scambia &amp;sinistra e destra</translation>
-    </message>
-    <message>
-        <source>&amp;Accept proposed joint</source>
-        <translation>A&amp;ccetta il giunto proposto</translation>
-    </message>
-    <message>
-        <source>&amp;Copy from previous frame-set</source>
-        <translation>&amp;Copia dal frame-set precedente</translation>
-    </message>
-    <message>
         <source>&amp;View</source>
         <translation>&amp;Visualizza</translation>
     </message>
@@ -1253,30 +1374,6 @@
     <message>
         <source>&amp;Run</source>
         <translation>&amp;Esegui</translation>
-    </message>
-    <message>
-        <source>&amp;Help</source>
-        <translation>&amp;Aiuto</translation>
-    </message>
-    <message>
-        <source>&amp;Keyboard shortcuts</source>
-        <translation>&amp;Scorciatoie da tastiera</translation>
-    </message>
-    <message>
-        <source>&amp;About mvreid studio</source>
-        <translation>&amp;Informazioni su mvreid studio</translation>
-    </message>
-    <message>
-        <source>About mvreid studio</source>
-        <translation>Informazioni su mvreid studio</translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;mvreid studio %1&lt;/b&gt;&lt;br&gt;People re-identification in calibrated multi-camera networks.&lt;br&gt;&lt;br&gt;Qt %2&lt;br&gt;VTK %3&lt;br&gt;PCL %4&lt;br&gt;OpenCV %5</source>
-        <translation>&lt;b&gt;mvreid studio %1&lt;/b&gt;&lt;br&gt;Re-identificazione di persone in reti di telecamere calibrate.&lt;br&gt;&lt;br&gt;Qt %2&lt;br&gt;VTK %3&lt;br&gt;PCL %4&lt;br&gt;OpenCV %5</translation>
-    </message>
-    <message>
-        <source>Keyboard shortcuts</source>
-        <translation>Scorciatoie da tastiera</translation>
     </message>
     <message>
         <source>%1 - mvreid studio</source>
@@ -1333,14 +1430,6 @@
     <message>
         <source>&amp;Matching</source>
         <translation>&amp;Confronto</translation>
-    </message>
-    <message>
-        <source>Assign &amp;identity</source>
-        <translation>Assegna &amp;identità</translation>
-    </message>
-    <message numerus="yes">
-        <source>Assigned identity %1 in %n view(s)</source>
-        <translation><numerusform>Identità %1 assegnata in %n vista</numerusform><numerusform>Identità %1 assegnata in %n viste</numerusform></translation>
     </message>
     <message>
         <source>Saved the run in %1</source>
@@ -1419,46 +1508,6 @@
         <translation>Ripristina la &amp;disposizione</translation>
     </message>
     <message>
-        <source>fused joint: ● within %1 px of the annotation, ✕ beyond</source>
-        <translation>giunto fuso: ● entro %1 px dall'annotazione, ✕ oltre</translation>
-    </message>
-    <message>
-        <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;maximise the current view / back to the grid&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F11&lt;/b&gt;&lt;/td&gt;&lt;td&gt;the views only / back to the panels&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Space&lt;/b&gt;&lt;/td&gt;&lt;td&gt;play / pause the frame-sets&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+O&lt;/b&gt;&lt;/td&gt;&lt;td&gt;open fusion results&lt;/td&gt;&lt;/tr&gt;</source>
-        <translation>&lt;tr&gt;&lt;td&gt;&lt;b&gt;Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;massimizza la vista corrente / torna alla griglia&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F11&lt;/b&gt;&lt;/td&gt;&lt;td&gt;solo le viste / torna ai pannelli&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Spazio&lt;/b&gt;&lt;/td&gt;&lt;td&gt;riproduci / metti in pausa i frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Maiusc+O&lt;/b&gt;&lt;/td&gt;&lt;td&gt;apre i risultati della fusione&lt;/td&gt;&lt;/tr&gt;</translation>
-    </message>
-    <message>
-        <source>Undo the last edit and go to where it was made</source>
-        <translation>Annulla l'ultima modifica e va dove è stata fatta</translation>
-    </message>
-    <message>
-        <source>Undone: %1</source>
-        <translation>Annullato: %1</translation>
-    </message>
-    <message>
-        <source>Redone: %1</source>
-        <translation>Ripetuto: %1</translation>
-    </message>
-    <message>
-        <source>Accept proposals in this &amp;view</source>
-        <translation>Accetta le proposte in questa &amp;vista</translation>
-    </message>
-    <message>
-        <source>Accept proposals in &amp;every view</source>
-        <translation>Accetta le proposte in &amp;ogni vista</translation>
-    </message>
-    <message numerus="yes">
-        <source>Accepted %n proposed joint(s) in every view</source>
-        <translation><numerusform>Accettata %n articolazione proposta in ogni vista</numerusform><numerusform>Accettate %n articolazioni proposte in ogni vista</numerusform></translation>
-    </message>
-    <message>
-        <source>Add &amp;person</source>
-        <translation>Aggiungi &amp;persona</translation>
-    </message>
-    <message numerus="yes">
-        <source>Copied %n joint(s) from the previous frame-set</source>
-        <translation><numerusform>Copiata %n articolazione dal frame-set precedente</numerusform><numerusform>Copiate %n articolazioni dal frame-set precedente</numerusform></translation>
-    </message>
-    <message>
         <source>Next &amp;incomplete frame-set</source>
         <translation>Frame-set &amp;incompleto successivo</translation>
     </message>
@@ -1474,10 +1523,6 @@
         <source>Write each annotated joint's initials beside it (always shown under the mouse)</source>
         <translation>Scrive le iniziali di ogni articolazione annotata accanto a essa (sotto il mouse sempre)</translation>
     </message>
-    <message>
-        <source>&lt;table&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Down, Right&lt;/b&gt;&lt;/td&gt;&lt;td&gt;next frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Page Up, Left&lt;/b&gt;&lt;/td&gt;&lt;td&gt;previous frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;N&lt;/b&gt;&lt;/td&gt;&lt;td&gt;next incomplete frame-set&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;P&lt;/b&gt;&lt;/td&gt;&lt;td&gt;add a person (from the picked detection, if any)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;place the armed joint (on the image only)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;move a joint (kept on the image)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td colspan=2&gt;Keys act on the view under the mouse and on the joint under it, else the armed one:&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Delete&lt;/b&gt;&lt;/td&gt;&lt;td&gt;clear the joint&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;V&lt;/b&gt;&lt;/td&gt;&lt;td&gt;toggle visible/occluded&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;M&lt;/b&gt;&lt;/td&gt;&lt;td&gt;swap left and right&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the proposal (under the mouse, else the armed joint's)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the person's proposals in this view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Shift+A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accept the person's proposals in every view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Shift+C&lt;/b&gt;&lt;/td&gt;&lt;td&gt;copy the previous frame-set's joints where they are missing&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;I&lt;/b&gt;&lt;/td&gt;&lt;td&gt;assign the chosen identity to the current annotation&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Shift+click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;pick a detection (then I makes it an annotation)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Z; Ctrl+Y, Ctrl+Shift+Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;undo; redo (both go to where the edit was made)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;J&lt;/b&gt;&lt;/td&gt;&lt;td&gt;joint initials always shown&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Wheel, right drag&lt;/b&gt;&lt;/td&gt;&lt;td&gt;zoom, pan a view&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F&lt;/b&gt;&lt;/td&gt;&lt;td&gt;fit the views&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Double click&lt;/b&gt;&lt;/td&gt;&lt;td&gt;enlarge a view / back to the grid (places nothing)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Home&lt;/b&gt;&lt;/td&gt;&lt;td&gt;reset the 3D view&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
-        <translation>&lt;table&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Pag Giù, Destra&lt;/b&gt;&lt;/td&gt;&lt;td&gt;frame-set successivo&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Pag Su, Sinistra&lt;/b&gt;&lt;/td&gt;&lt;td&gt;frame-set precedente&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;N&lt;/b&gt;&lt;/td&gt;&lt;td&gt;frame-set incompleto successivo&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;P&lt;/b&gt;&lt;/td&gt;&lt;td&gt;aggiunge una persona (dal rilevamento scelto, se c'è)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Clic&lt;/b&gt;&lt;/td&gt;&lt;td&gt;posiziona il giunto armato (solo sull'immagine)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Trascinamento&lt;/b&gt;&lt;/td&gt;&lt;td&gt;sposta un giunto (tenuto sull'immagine)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td colspan=2&gt;I tasti agiscono sulla vista sotto il mouse e sul giunto sotto di esso, altrimenti su quello armato:&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Canc&lt;/b&gt;&lt;/td&gt;&lt;td&gt;cancella il giunto&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;V&lt;/b&gt;&lt;/td&gt;&lt;td&gt;alterna visibile/occluso&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;M&lt;/b&gt;&lt;/td&gt;&lt;td&gt;scambia sinistra e destra&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accetta la proposta (sotto il mouse, altrimenti quella del giunto armato)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accetta le proposte della persona in questa vista&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Maiusc+A&lt;/b&gt;&lt;/td&gt;&lt;td&gt;accetta le proposte della persona in ogni vista&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Maiusc+C&lt;/b&gt;&lt;/td&gt;&lt;td&gt;copia i giunti del frame-set precedente dove mancano&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;I&lt;/b&gt;&lt;/td&gt;&lt;td&gt;assegna l'identità scelta all'annotazione corrente&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Maiusc+clic&lt;/b&gt;&lt;/td&gt;&lt;td&gt;sceglie un rilevamento (poi I ne fa un'annotazione)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Ctrl+Z; Ctrl+Y, Ctrl+Maiusc+Z&lt;/b&gt;&lt;/td&gt;&lt;td&gt;annulla; ripeti (entrambi vanno dove la modifica è stata fatta)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;J&lt;/b&gt;&lt;/td&gt;&lt;td&gt;iniziali dei giunti sempre visibili&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Rotella, trascinamento destro&lt;/b&gt;&lt;/td&gt;&lt;td&gt;zoom, spostamento di una vista&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;F&lt;/b&gt;&lt;/td&gt;&lt;td&gt;adatta le viste&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Doppio clic&lt;/b&gt;&lt;/td&gt;&lt;td&gt;ingrandisce una vista / torna alla griglia (non posiziona nulla)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Home&lt;/b&gt;&lt;/td&gt;&lt;td&gt;ripristina la vista 3D&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</translation>
-    </message>
     <message numerus="yes">
         <source>%n image(s) missing, first: %1</source>
         <translation><numerusform>%n immagine mancante: %1</numerusform><numerusform>%n immagini mancanti, la prima: %1</numerusform></translation>
@@ -1491,44 +1536,8 @@
         <translation>Aperto il dataset %1; %2</translation>
     </message>
     <message>
-        <source>image missing: %1</source>
-        <translation>immagine mancante: %1</translation>
-    </message>
-    <message>
-        <source>cannot read %1</source>
-        <translation>impossibile leggere %1</translation>
-    </message>
-    <message>
-        <source>Cannot show an image: %1</source>
-        <translation>Impossibile mostrare un'immagine: %1</translation>
-    </message>
-    <message>
         <source>Add a person to annotate (P)</source>
         <translation>Aggiungi una persona da annotare (P)</translation>
-    </message>
-    <message numerus="yes">
-        <source>%1; %n left out for their warning</source>
-        <translation><numerusform>%1; %n esclusa per il suo avviso</numerusform><numerusform>%1; %n escluse per il loro avviso</numerusform></translation>
-    </message>
-    <message>
-        <source>Detection picked: choose its identity and press I, or add a person from it (P)</source>
-        <translation>Rilevamento scelto: scegli la sua identità e premi I, o aggiungi da esso una persona (P)</translation>
-    </message>
-    <message>
-        <source>Accepted the proposal</source>
-        <translation>Proposta accettata</translation>
-    </message>
-    <message numerus="yes">
-        <source>Accepted %n proposed joint(s)</source>
-        <translation><numerusform>Accettata %n articolazione proposta</numerusform><numerusform>Accettate %n articolazioni proposte</numerusform></translation>
-    </message>
-    <message>
-        <source>T%1 (filled)</source>
-        <translation>T%1 (colmata)</translation>
-    </message>
-    <message>
-        <source>T%1</source>
-        <translation>T%1</translation>
     </message>
 </context>
 <context>

@@ -13,6 +13,9 @@
 #include <QToolTip>
 #include <QWheelEvent>
 
+#include "eval/pose_evaluation.hpp"
+#include "widgets/scene_builder.hpp"
+
 namespace mvreid {
 
 namespace {
@@ -52,21 +55,48 @@ bool rightSide(int joint) { return jointName(joint).starts_with("right_"); }
 // Left joints and bones in a lighter tint of the person's colour.
 QColor leftTint(const QColor& c) { return c.lighter(160); }
 
-constexpr const char* kInitials[kJointCount] = {
-    QT_TRANSLATE_NOOP("joint initials", "H"),  QT_TRANSLATE_NOOP("joint initials", "N"),
-    QT_TRANSLATE_NOOP("joint initials", "RS"), QT_TRANSLATE_NOOP("joint initials", "RE"),
-    QT_TRANSLATE_NOOP("joint initials", "RW"), QT_TRANSLATE_NOOP("joint initials", "LS"),
-    QT_TRANSLATE_NOOP("joint initials", "LE"), QT_TRANSLATE_NOOP("joint initials", "LW"),
-    QT_TRANSLATE_NOOP("joint initials", "RH"), QT_TRANSLATE_NOOP("joint initials", "RK"),
-    QT_TRANSLATE_NOOP("joint initials", "RA"), QT_TRANSLATE_NOOP("joint initials", "LH"),
-    QT_TRANSLATE_NOOP("joint initials", "LK"), QT_TRANSLATE_NOOP("joint initials", "LA"),
+QColor identityColor(int identity) {
+  if (identity == kNoIdentity) return QColor(210, 230, 255);
+  const scene::Rgb c = scene::identityColor(identity);
+  return QColor(c.r, c.g, c.b);
+}
+
+// A skeleton in its identity's colour: best detections lighter, candidates faint.
+QColor overlayColor(const OverlaySkeleton& o) {
+  QColor c = identityColor(o.identity);
+  if (o.kind == OverlayKind::Detection) c = c.lighter(140);
+  if (o.kind == OverlayKind::Candidates) c.setAlpha(110);
+  return c;
+}
+
+// Per joint its label (the core's, skeleton.cpp, shown through QCoreApplication::translate(
+// "joints", jointLabel(j)); marked here so lupdate collects them) and the initials drawn beside it.
+struct JointTexts {
+  const char* label;
+  const char* initials;
+};
+constexpr JointTexts kJointTexts[kJointCount] = {
+    {QT_TRANSLATE_NOOP("joints", "Head"), QT_TRANSLATE_NOOP("joint initials", "H")},
+    {QT_TRANSLATE_NOOP("joints", "Neck"), QT_TRANSLATE_NOOP("joint initials", "N")},
+    {QT_TRANSLATE_NOOP("joints", "Right shoulder"), QT_TRANSLATE_NOOP("joint initials", "RS")},
+    {QT_TRANSLATE_NOOP("joints", "Right elbow"), QT_TRANSLATE_NOOP("joint initials", "RE")},
+    {QT_TRANSLATE_NOOP("joints", "Right wrist"), QT_TRANSLATE_NOOP("joint initials", "RW")},
+    {QT_TRANSLATE_NOOP("joints", "Left shoulder"), QT_TRANSLATE_NOOP("joint initials", "LS")},
+    {QT_TRANSLATE_NOOP("joints", "Left elbow"), QT_TRANSLATE_NOOP("joint initials", "LE")},
+    {QT_TRANSLATE_NOOP("joints", "Left wrist"), QT_TRANSLATE_NOOP("joint initials", "LW")},
+    {QT_TRANSLATE_NOOP("joints", "Right hip"), QT_TRANSLATE_NOOP("joint initials", "RH")},
+    {QT_TRANSLATE_NOOP("joints", "Right knee"), QT_TRANSLATE_NOOP("joint initials", "RK")},
+    {QT_TRANSLATE_NOOP("joints", "Right ankle"), QT_TRANSLATE_NOOP("joint initials", "RA")},
+    {QT_TRANSLATE_NOOP("joints", "Left hip"), QT_TRANSLATE_NOOP("joint initials", "LH")},
+    {QT_TRANSLATE_NOOP("joints", "Left knee"), QT_TRANSLATE_NOOP("joint initials", "LK")},
+    {QT_TRANSLATE_NOOP("joints", "Left ankle"), QT_TRANSLATE_NOOP("joint initials", "LA")},
 };
 
 QString jointText(int joint) { return QCoreApplication::translate("joints", jointLabel(joint).data()); }
 
 }  // namespace
 
-QString jointInitials(int joint) { return QCoreApplication::translate("joint initials", kInitials[joint]); }
+QString jointInitials(int joint) { return QCoreApplication::translate("joint initials", kJointTexts[joint].initials); }
 
 CameraView::CameraView(int cameraIndex, const QString& name, QWidget* parent)
     : QWidget(parent), camera_(cameraIndex), name_(name) {
@@ -96,6 +126,13 @@ void CameraView::setImageProblem(const QString& problem) {
   problem_ = problem;
   setToolTip(problem);
   update();
+}
+
+void CameraView::showOverlays(const ViewOverlays& o) {
+  setOverlays(o.skeletons);
+  jointsCompared_ = o.jointsCompared;
+  setAnnotation(o.annotation, identityColor(o.annotationIdentity));
+  setProposals(o.proposals);
 }
 
 void CameraView::setOverlays(std::vector<OverlaySkeleton> overlays) {
@@ -159,12 +196,6 @@ void CameraView::setProposals(std::vector<JointProposal> proposals) {
   update();
 }
 
-void CameraView::setLegend(const QString& legend) {
-  if (legend == legend_) return;
-  legend_ = legend;
-  update();
-}
-
 void CameraView::setArmedJoint(int joint) {
   armed_ = joint;
   update();
@@ -198,8 +229,7 @@ void CameraView::resizeEvent(QResizeEvent*) {
   if (fitted_) fit();
 }
 
-void CameraView::drawSkeleton(QPainter& p, const Skeleton2D& s, const QColor& color, bool dashed,
-                              const std::optional<PerJoint<QColor>>& jointColors, double radius,
+void CameraView::drawSkeleton(QPainter& p, const Skeleton2D& s, const QColor& color, bool dashed, double radius,
                               const std::optional<PerJoint<bool>>& jointFar) const {
   // Small discs (candidates) get thin bones.
   for (const auto& [a, b] : skeletonBones()) {
@@ -213,7 +243,7 @@ void CameraView::drawSkeleton(QPainter& p, const Skeleton2D& s, const QColor& co
   }
   for (int j = 0; j < kJointCount; ++j) {
     if (!s.valid[static_cast<std::size_t>(j)]) continue;
-    const QColor c = jointColors ? (*jointColors)[static_cast<std::size_t>(j)] : color;
+    const QColor& c = color;
     const auto& q = s.joints[static_cast<std::size_t>(j)];
     const QPointF at = imageToWidget({q.x(), q.y()});
     if (jointFar && (*jointFar)[static_cast<std::size_t>(j)]) {
@@ -244,7 +274,13 @@ void CameraView::drawSkeleton(QPainter& p, const Skeleton2D& s, const QColor& co
   p.setBrush(Qt::NoBrush);
 }
 
+QString CameraView::label(const OverlaySkeleton& o) {
+  if (!o.track) return {};
+  return o.filled ? tr("T%1 (filled)").arg(*o.track) : tr("T%1").arg(*o.track);
+}
+
 void CameraView::drawLabel(QPainter& p, const OverlaySkeleton& o) const {
+  const QString text = label(o);
   std::optional<QPointF> top;
   for (int j = 0; j < kJointCount; ++j) {
     if (!o.skeleton.valid[static_cast<std::size_t>(j)]) continue;
@@ -257,20 +293,20 @@ void CameraView::drawLabel(QPainter& p, const OverlaySkeleton& o) const {
   bold.setBold(true);
   p.setFont(bold);
   const QFontMetricsF m(bold);
-  const QRectF box(top->x() - m.horizontalAdvance(o.label) / 2.0 - 4.0, top->y() - m.height() - 12.0,
-                   m.horizontalAdvance(o.label) + 8.0, m.height() + 2.0);
+  const QRectF box(top->x() - m.horizontalAdvance(text) / 2.0 - 4.0, top->y() - m.height() - 12.0,
+                   m.horizontalAdvance(text) + 8.0, m.height() + 2.0);
   p.setPen(Qt::NoPen);
   p.setBrush(QColor(0, 0, 0, 160));
   p.drawRoundedRect(box, 3, 3);
-  p.setPen(o.color);
-  p.drawText(box, Qt::AlignCenter, o.label);
+  p.setPen(overlayColor(o));
+  p.drawText(box, Qt::AlignCenter, text);
   p.setBrush(Qt::NoBrush);
   p.setFont(font());
 }
 
 void CameraView::drawAnnotation(QPainter& p) const {
   const Skeleton2D sk = annotation_->skeleton();
-  drawSkeleton(p, sk, annotationColor_, false, std::nullopt, 0.0);
+  drawSkeleton(p, sk, annotationColor_, false, 0.0);
   QFont small = font();
   small.setPointSizeF(std::max(6.0, small.pointSizeF() * 0.8));
   small.setBold(true);
@@ -372,16 +408,16 @@ void CameraView::paintEvent(QPaintEvent*) {
   p.setClipRect(target.intersected(QRectF(rect())));
   for (const auto& o : overlays_) {
     if (!visible_[static_cast<int>(o.kind)]) continue;
-    drawSkeleton(p, o.skeleton, o.color, o.dashed, o.jointColors, o.kind == OverlayKind::Candidates ? 2.0 : 3.5, o.jointFar);
+    drawSkeleton(p, o.skeleton, overlayColor(o), o.dashed, o.kind == OverlayKind::Candidates ? 2.0 : 3.5, o.jointFar);
   }
 
   if (picked_ >= 0 && picked_ < static_cast<int>(overlays_.size())) {
     const OverlaySkeleton& o = overlays_[static_cast<std::size_t>(picked_)];
-    drawSkeleton(p, o.skeleton, QColor(255, 255, 255), false, std::nullopt, 4.5);
-    drawSkeleton(p, o.skeleton, o.color, false, o.jointColors, 3.0, o.jointFar);
+    drawSkeleton(p, o.skeleton, QColor(255, 255, 255), false, 4.5);
+    drawSkeleton(p, o.skeleton, overlayColor(o), false, 3.0, o.jointFar);
   }
   for (const auto& o : overlays_)
-    if (!o.label.isEmpty() && visible_[static_cast<int>(o.kind)]) drawLabel(p, o);
+    if (o.track && visible_[static_cast<int>(o.kind)]) drawLabel(p, o);
   p.setClipping(false);
 
   if (annotation_) drawAnnotation(p);
@@ -393,13 +429,14 @@ void CameraView::paintEvent(QPaintEvent*) {
     p.drawLine(w - QPointF(0, 6), w + QPointF(0, 6));
   }
 
-  if (!legend_.isEmpty()) {
-    const QRectF box(6, height() - 24, std::min<double>(width() - 12, p.fontMetrics().horizontalAdvance(legend_) + 12), 18);
+  if (jointsCompared_ && visible_[static_cast<int>(OverlayKind::Fused)]) {
+    const QString legend = tr("fused joint: \u25cf within %1 px of the annotation, \u2715 beyond").arg(kDetectionRadiusPx);
+    const QRectF box(6, height() - 24, std::min<double>(width() - 12, p.fontMetrics().horizontalAdvance(legend) + 12), 18);
     p.setPen(Qt::NoPen);
     p.setBrush(QColor(0, 0, 0, 150));
     p.drawRoundedRect(box, 4, 4);
     p.setPen(Qt::white);
-    p.drawText(box, Qt::AlignCenter, legend_);
+    p.drawText(box, Qt::AlignCenter, legend);
     p.setBrush(Qt::NoBrush);
   }
 

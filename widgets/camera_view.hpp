@@ -1,6 +1,7 @@
 #pragma once
 // One camera's image with switchable overlays (skeletons of several kinds, the annotation being
-// edited, proposals). Zoom with the wheel, pan with the right or middle button, a double click
+// edited, proposals), as core computes them (overlay/view_overlays.hpp); the view draws them in
+// their identity's colour. Zoom with the wheel, pan with the right or middle button, a double click
 // enlarges the view (and never places anything). A left click reports the armed joint's pixel
 // once it cannot be the start of a double click; a left drag moves a placed joint. The view only
 // reports: what a click does is the annotation tool's rule.
@@ -16,27 +17,10 @@
 
 #include "annotation/joint_proposals.hpp"
 #include "dataset/annotations.hpp"
+#include "overlay/view_overlays.hpp"
 #include "skeleton/skeleton.hpp"
 
 namespace mvreid {
-
-enum class OverlayKind { Detection = 0, Fused, Candidates, GroundTruth, Count };
-
-struct OverlaySkeleton {
-  OverlayKind kind = OverlayKind::GroundTruth;
-  Skeleton2D skeleton;
-  QColor color;
-  bool dashed = false;
-  // Optional per-joint colours (e.g. error within/beyond the detection radius).
-  std::optional<PerJoint<QColor>> jointColors;
-  // Per joint, whether it lies beyond the detection radius of the annotation: such joints are
-  // drawn as crosses, the others as discs ringed in white (shape, not colour, so the identity
-  // colour stays readable).
-  std::optional<PerJoint<bool>> jointFar;
-  int source = -1;  // Fused: the fused person's index in its frame-set record
-  // Drawn above the skeleton's highest joint, e.g. a fused person's track ("T2").
-  QString label;
-};
 
 // The joint's initials as drawn beside it ("H", "RW", ...), translated.
 QString jointInitials(int joint);
@@ -55,8 +39,12 @@ public:
   void setImageProblem(const QString& problem);
   const QString& imageProblem() const { return problem_; }
 
+  // Everything core computed for this view: skeletons, the annotation and its proposals.
+  void showOverlays(const ViewOverlays& overlays);
   void setOverlays(std::vector<OverlaySkeleton> overlays);
   const std::vector<OverlaySkeleton>& overlays() const { return overlays_; }
+  // What is written above a skeleton: a fused person's track ("T2", "T2 (filled)"), or nothing.
+  static QString label(const OverlaySkeleton& overlay);
   void setOverlayVisible(OverlayKind kind, bool visible);
   bool overlayVisible(OverlayKind kind) const { return visible_[static_cast<int>(kind)]; }
   // The editable annotation of the current person in this view (drawn on top, draggable): right
@@ -68,8 +56,6 @@ public:
   void setArmedJoint(int joint);
   void setShowInitials(bool always);
   void setSelected(bool selected);
-  // A line explaining the overlay's marks, drawn in the bottom left corner (empty: none).
-  void setLegend(const QString& legend);
   // The detection (overlay index) picked with Shift+click, drawn highlighted; -1 for none.
   int pickedOverlay() const { return picked_; }
   void clearPickedOverlay();
@@ -108,8 +94,7 @@ protected:
   void leaveEvent(QEvent* event) override;
 
 private:
-  void drawSkeleton(QPainter& p, const Skeleton2D& s, const QColor& color, bool dashed,
-                    const std::optional<PerJoint<QColor>>& jointColors, double radius,
+  void drawSkeleton(QPainter& p, const Skeleton2D& s, const QColor& color, bool dashed, double radius,
                     const std::optional<PerJoint<bool>>& jointFar = std::nullopt) const;
   void drawLabel(QPainter& p, const OverlaySkeleton& o) const;
   void drawAnnotation(QPainter& p) const;
@@ -131,7 +116,7 @@ private:
   std::optional<PersonAnnotation> annotation_;
   QColor annotationColor_ = Qt::white;
   std::vector<JointProposal> proposals_;
-  QString legend_;
+  bool jointsCompared_ = false;  // fused joints marked against the annotation: the legend says how
   int armed_ = -1;
   int picked_ = -1;
   int hoveredJoint_ = -1;

@@ -1,7 +1,5 @@
 #include "candidate_source.hpp"
 
-#include <QtConcurrent>
-
 namespace mvreid {
 namespace {
 
@@ -16,23 +14,12 @@ std::vector<ViewCandidateSet> toSets(FrameSetDetections d) {
 
 }  // namespace
 
-CandidateSource::CandidateSource(QObject* parent) : QObject(parent) {
-  connect(&watcher_, &QFutureWatcher<Result>::finished, this, [this] {
-    Result r = watcher_.result();
-    pending_ = -1;
-    error_ = r.error;
-    if (r.detector) detector_ = r.detector;
-    if (r.error.isEmpty()) {
-      cache_[r.frameset] = std::move(r.views);
-      emit ready(r.frameset);
-    }
-  });
-}
+CandidateSource::CandidateSource(QObject* parent) : QObject(parent) {}
 
-CandidateSource::~CandidateSource() { watcher_.waitForFinished(); }
+CandidateSource::~CandidateSource() = default;
 
 void CandidateSource::clear() {
-  watcher_.waitForFinished();
+  job_.abandon();
   cache_.clear();
   detector_.reset();
   pending_ = -1;
@@ -55,7 +42,8 @@ std::optional<std::vector<ViewCandidateSet>> CandidateSource::candidates(const D
     }
   }
   if (!(spec == cachedSpec_)) {
-    watcher_.waitForFinished();
+    job_.abandon();
+    pending_ = -1;
     cache_.clear();
     detector_.reset();
     cachedSpec_ = spec;
@@ -66,18 +54,23 @@ std::optional<std::vector<ViewCandidateSet>> CandidateSource::candidates(const D
   pending_ = frameset;
   auto ds = std::make_shared<Dataset>(dataset);
   std::shared_ptr<const FrameSetDetector> detector = detector_;
-  watcher_.setFuture(QtConcurrent::run([ds, detector, spec, frameset]() mutable {
-    Result r;
-    r.frameset = frameset;
-    try {
-      if (!detector) detector = std::make_shared<const FrameSetDetector>(*ds, spec);
-      r.detector = detector;
-      r.views = toSets(detectFrameSet(*ds, *ds->findFrameSet(frameset), *detector));
-    } catch (const std::exception& e) {
-      r.error = QString::fromStdString(e.what());
-    }
-    return r;
-  }));
+  job_.run<Result>(
+      [ds, detector, spec, frameset](const Progress& progress) mutable {
+        Result r;
+        r.frameset = frameset;
+        if (!detector) detector = std::make_shared<const FrameSetDetector>(*ds, spec);
+        r.detector = detector;
+        r.views = toSets(detectFrameSet(*ds, *ds->findFrameSet(frameset), *detector, progress));
+        return r;
+      },
+      [this](JobOutcome<Result> done) {
+        pending_ = -1;
+        error_ = done.message();
+        if (!done.result) return;
+        detector_ = done.result->detector;
+        cache_[done.result->frameset] = std::move(done.result->views);
+        emit ready(done.result->frameset);
+      });
   return std::nullopt;
 }
 

@@ -10,21 +10,17 @@
 #include <string>
 #include <vector>
 
-#include <QFutureWatcher>
 #include <QObject>
 #include <QString>
 
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
+#include "overlay/view_overlays.hpp"
 #include "pipeline/frameset_detection.hpp"
 #include "pose/pose_candidate.hpp"
+#include "widgets/background_job.hpp"
 
 namespace mvreid {
-
-struct ViewCandidateSet {
-  ViewCandidates candidates;
-  std::vector<std::string> owner;  // simulated: whose annotation each candidate came from
-};
 
 class CandidateSource : public QObject {
   Q_OBJECT
@@ -45,13 +41,12 @@ private:
   struct Result {
     int frameset = -1;
     std::vector<ViewCandidateSet> views;
-    QString error;
     std::shared_ptr<const FrameSetDetector> detector;  // loaded once per spec
   };
   DetectorSpec cachedSpec_;
   std::map<int, std::vector<ViewCandidateSet>> cache_;
   std::shared_ptr<const FrameSetDetector> detector_;
-  QFutureWatcher<Result> watcher_;
+  BackgroundJob job_;
   int pending_ = -1;
   QString error_;
 };

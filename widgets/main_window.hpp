@@ -17,6 +17,7 @@
 #include "dataset/dataset.hpp"
 #include "dataset/ground_truth.hpp"
 #include "geometry/camera.hpp"
+#include "overlay/view_overlays.hpp"
 #include "widgets/camera_view.hpp"
 
 class QAction;
@@ -28,15 +29,15 @@ class QMenu;
 
 namespace mvreid {
 
+class AnnotationController;
 class AnnotationHistoryView;
 class AnnotationPanel;
 class AnnotationSession;
-struct ToolResult;
-struct FrameSetFusionRecord;
+class DockLayout;
 class FrameSetBrowser;
 class FusionPanel;
 class FusionRuns;
-class ImageCache;
+class FrameSetImages;
 class RunComparisonPanel;
 class RunsPanel;
 class ViewGrid;
@@ -112,7 +113,7 @@ public:
   void resetLayout();
   // Only the camera views (F11), and back to the docks as they were.
   void setViewsOnly(bool on);
-  bool viewsOnly() const { return viewsOnly_; }
+  bool viewsOnly() const;
 
 protected:
   void closeEvent(QCloseEvent* event) override;
@@ -121,9 +122,6 @@ protected:
 private:
   bool openFailed(const std::exception& e, QString* error);
   void createDocks();
-  void arrangeDocks();
-  void unelideDockTabs();
-  void applyDefaultProportions();
   void showCurrentRun();
   void createActions();
   void showRig(const Rig& rig, const QString& title);
@@ -134,34 +132,20 @@ private:
   void refreshStatus();
   void rememberDataset(const QString& folder);
   void updateRecentMenu();
-  void onJointPlaced(int camera, int joint, QPointF pixel);
-  void onJointMoved(int camera, int joint, QPointF from, QPointF to);
-  void onDetectionPicked(int camera, const Skeleton2D& skeleton);
-  void onImageReady(const QString& path, const QImage& image, const QString& error);
-  void editCurrentJoint(int action);
   // Follows the tool after an undo, a redo or a click: its frame-set and view become current.
   void followTool();
-  void flushClicks();
-  void showResult(const ToolResult& result, const QString& done);
-  void markMissingImages();
-  void showAbout();
-  void showShortcuts();
-  QString imagePathOf(int frameset, std::size_t camera) const;
-  const FrameSetFusionRecord* fusedRecord() const;
+  // What the views and the 3D scene draw of the current frame-set, without the candidates.
+  FrameSetOverlayInput overlayInput() const;
 
   std::unique_ptr<Dataset> dataset_;
   Rig rig_;
   GroundTruth3D truth_;
   int frameset_ = -1;
-  bool layoutRestored_ = false;
-  bool viewsOnly_ = false;
-  QByteArray beforeViewsOnly_;
   bool opening_ = false;
-  // Images that cannot be shown, with the reason (missing at open, or failed to decode).
-  std::map<QString, QString> imageProblems_;
 
   AnnotationSession* session_ = nullptr;
-  ImageCache* images_ = nullptr;
+  AnnotationController* annotation_ = nullptr;  // the views' and Edit menu's annotation events
+  FrameSetImages* images_ = nullptr;  // the shown frame-set's, and those that cannot be shown
   SceneView* scene_ = nullptr;
   FrameSetBrowser* browser_ = nullptr;
   FusionPanel* fusion_ = nullptr;
@@ -175,10 +159,8 @@ private:
   AnnotationPanel* annotationPanel_ = nullptr;
   AnnotationHistoryView* historyView_ = nullptr;
   CandidateSource* candidates_ = nullptr;
-  QAction* undoAction_ = nullptr;
-  QAction* redoAction_ = nullptr;
   QAction* initialsAction_ = nullptr;
-  std::map<QString, QDockWidget*> docks_;
+  DockLayout* docks_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   std::vector<QAction*> overlayActions_;

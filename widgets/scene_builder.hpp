@@ -14,6 +14,7 @@
 
 #include "fusion/floor_plane.hpp"
 #include "geometry/camera.hpp"
+#include "overlay/view_overlays.hpp"
 #include "skeleton/skeleton.hpp"
 
 class vtkActor;
@@ -65,11 +66,8 @@ Floor estimateFloor(const Rig& rig);
 // plane's normal becomes up and the grid centre drops onto the plane.
 Floor floorOnPlane(const Floor& rigFloor, const FloorPlane& plane);
 
-struct SceneSkeleton {
-  Skeleton3D skeleton;
-  int identity = 0;
-  bool groundTruth = false;
-};
+// A true or fused 3D skeleton and the identity its colour stands for (overlay/view_overlays.hpp).
+using SceneSkeleton = mvreid::SceneSkeleton;
 
 struct SceneOptions {
   bool showImagePlanes = true;

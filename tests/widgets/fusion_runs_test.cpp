@@ -189,7 +189,7 @@ private slots:
           QVERIFY(o.source >= 0 && o.source < static_cast<int>(record.people.size()));
           const FusedPersonRecord& person = record.people[static_cast<std::size_t>(o.source)];
           QVERIFY(person.track);
-          QCOMPARE(o.label, QString("T%1").arg(*person.track));
+          QCOMPARE(CameraView::label(o), QString("T%1").arg(*person.track));
           ++labelled;
         }
     }
@@ -239,7 +239,7 @@ private slots:
     int labelled = 0;
     for (const OverlaySkeleton& o : w.cameraView(0)->overlays())
       if (o.kind == OverlayKind::Fused) {
-        QCOMPARE(o.label, QString("T%1").arg(*shown.people[static_cast<std::size_t>(o.source)].track));
+        QCOMPARE(CameraView::label(o), QString("T%1").arg(*shown.people[static_cast<std::size_t>(o.source)].track));
         ++labelled;
       }
     QVERIFY(labelled > 0);

@@ -400,7 +400,7 @@ private slots:
       OverlaySkeleton o;
       o.kind = OverlayKind::Fused;
       o.skeleton = s;
-      o.color = QColor(255, 0, 0);
+      o.identity = 0;  // the first identity's colour, a red
       view.setOverlays({o});
       view.setOverlayVisible(OverlayKind::Fused, true);
       const QImage shot = view.grab().toImage().convertToFormat(QImage::Format_RGB32);
