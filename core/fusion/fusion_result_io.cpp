@@ -180,57 +180,60 @@ void readSearch(const JsonReader& r, const Json& j, FusedPose& pose) {
 
 }  // namespace
 
-Json fusionResultsToJson(const FusionResults& results) {
-  Json framesets = Json::array();
-  for (const auto& f : results.framesets) {
-    Json people = Json::array();
-    for (const auto& p : f.people) {
-      Json views = Json::object();
-      for (std::size_t v = 0; v < results.cameras.size() && v < p.pose.viewCount(); ++v) {
-        const CandidateChoice& c = p.pose.chosen[v];
-        Json view = {{"used", static_cast<bool>(p.pose.viewUsed[v])},
-                     {"candidate", c.index},
-                     {"mirrored", c.mirrored},
-                     {"centroid", c.centroid},
-                     {"observed", skeleton2DToJson(p.pose.observed[v])},
-                     {"reprojected", skeleton2DToJson(p.pose.reprojected[v])},
-                     {"error_px", perJointToJson(p.pose.errorPx[v])},
-                     {"error_sum_px", p.pose.viewErrorPx[v]}};
-        // Detectors with confidences (imported ones): the weight of each observed joint.
-        const PerJoint<double>& conf = p.pose.observed[v].confidence;
-        if (std::any_of(conf.begin(), conf.end(), [](double c) { return c != 1.0; })) {
-          PerJoint<double> shown;
-          for (int j = 0; j < kJointCount; ++j)
-            shown[j] = p.pose.observed[v].valid[j] ? conf[j] : std::numeric_limits<double>::quiet_NaN();
-          view["observed_confidence"] = perJointToJson(shown);
-        }
-        if (v < p.bestDetection.size() && p.bestDetection[v]) view["best_detection"] = skeleton2DToJson(*p.bestDetection[v]);
-        if (v < p.sourcePerson.size() && !p.sourcePerson[v].empty()) view["source_person"] = p.sourcePerson[v];
-        if (v < p.pose.excluded.size()) {
-          Json excluded = jointList(p.pose.excluded[v]);
-          if (!excluded.empty()) view["excluded"] = std::move(excluded);
-        }
-        views[results.cameras[v]] = std::move(view);
+Json frameSetRecordToJson(const FrameSetFusionRecord& f, const std::vector<std::string>& cameras) {
+  Json people = Json::array();
+  for (const auto& p : f.people) {
+    Json views = Json::object();
+    for (std::size_t v = 0; v < cameras.size() && v < p.pose.viewCount(); ++v) {
+      const CandidateChoice& c = p.pose.chosen[v];
+      Json view = {{"used", static_cast<bool>(p.pose.viewUsed[v])},
+                   {"candidate", c.index},
+                   {"mirrored", c.mirrored},
+                   {"centroid", c.centroid},
+                   {"observed", skeleton2DToJson(p.pose.observed[v])},
+                   {"reprojected", skeleton2DToJson(p.pose.reprojected[v])},
+                   {"error_px", perJointToJson(p.pose.errorPx[v])},
+                   {"error_sum_px", p.pose.viewErrorPx[v]}};
+      // Detectors with confidences (imported ones): the weight of each observed joint.
+      const PerJoint<double>& conf = p.pose.observed[v].confidence;
+      if (std::any_of(conf.begin(), conf.end(), [](double c) { return c != 1.0; })) {
+        PerJoint<double> shown;
+        for (int j = 0; j < kJointCount; ++j)
+          shown[j] = p.pose.observed[v].valid[j] ? conf[j] : std::numeric_limits<double>::quiet_NaN();
+        view["observed_confidence"] = perJointToJson(shown);
       }
-      Json person = {{"person", p.person},
-                     {"method", fusionMethodName(p.pose.method)},
-                     {"skeleton3d", skeleton3DToJson(p.pose.skeleton)},
-                     {"total_error_px", p.pose.totalErrorPx},
-                     {"mean_error_px", p.pose.meanErrorPx()},
-                     {"joint_error_px", perJointToJson(p.pose.jointErrorPx)},
-                     {"association_error", p.associationErrorFraction},
-                     {"search", searchToJson(p.pose)},
-                     {"views", std::move(views)}};
-      if (p.track) person["track"] = *p.track;
-      Json interpolated = jointList(p.interpolated);
-      if (!interpolated.empty()) person["interpolated"] = std::move(interpolated);
-      if (p.filled) person["filled"] = true;
-      people.push_back(std::move(person));
+      if (v < p.bestDetection.size() && p.bestDetection[v]) view["best_detection"] = skeleton2DToJson(*p.bestDetection[v]);
+      if (v < p.sourcePerson.size() && !p.sourcePerson[v].empty()) view["source_person"] = p.sourcePerson[v];
+      if (v < p.pose.excluded.size()) {
+        Json excluded = jointList(p.pose.excluded[v]);
+        if (!excluded.empty()) view["excluded"] = std::move(excluded);
+      }
+      views[cameras[v]] = std::move(view);
     }
-    Json record = {{"frameset", f.frameset}, {"people", std::move(people)}};
-    if (f.timestamp) record["timestamp"] = *f.timestamp;
-    framesets.push_back(std::move(record));
+    Json person = {{"person", p.person},
+                   {"method", fusionMethodName(p.pose.method)},
+                   {"skeleton3d", skeleton3DToJson(p.pose.skeleton)},
+                   {"total_error_px", p.pose.totalErrorPx},
+                   {"mean_error_px", p.pose.meanErrorPx()},
+                   {"joint_error_px", perJointToJson(p.pose.jointErrorPx)},
+                   {"association_error", p.associationErrorFraction},
+                   {"search", searchToJson(p.pose)},
+                   {"views", std::move(views)}};
+    if (p.track) person["track"] = *p.track;
+    Json interpolated = jointList(p.interpolated);
+    if (!interpolated.empty()) person["interpolated"] = std::move(interpolated);
+    if (p.filled) person["filled"] = true;
+    people.push_back(std::move(person));
   }
+  Json record = {{"frameset", f.frameset}, {"people", std::move(people)}};
+  if (f.timestamp) record["timestamp"] = *f.timestamp;
+  return record;
+}
+
+namespace {
+
+// Everything of the file but its frame-sets ("framesets": []).
+Json fusionResultsHeaderToJson(const FusionResults& results, Json framesets) {
   Json out = {{"schema", kFusionResultsSchema},
               {"version", kFusionResultsVersion},
               {"dataset", results.dataset},
@@ -257,6 +260,14 @@ Json fusionResultsToJson(const FusionResults& results) {
     out["floor"] = {{"normal", {n.x(), n.y(), n.z()}}, {"offset_m", results.floor->offset}, {"ankles", results.floor->support}};
   }
   return out;
+}
+
+}  // namespace
+
+Json fusionResultsToJson(const FusionResults& results) {
+  Json framesets = Json::array();
+  for (const auto& f : results.framesets) framesets.push_back(frameSetRecordToJson(f, results.cameras));
+  return fusionResultsHeaderToJson(results, std::move(framesets));
 }
 
 FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
@@ -433,6 +444,84 @@ FusionResults loadFusionResults(const std::filesystem::path& path) {
 
 void saveFusionResults(const FusionResults& results, const std::filesystem::path& path) {
   writeJsonFileAtomic(path, fusionResultsToJson(results));
+}
+
+namespace {
+
+// A frame-set's text as it stands inside the file's "framesets" array (writeJsonFileAtomic's
+// indent of 2, two levels down): the same bytes the whole document's dump gives it.
+std::string frameSetText(const FrameSetFusionRecord& record, const std::vector<std::string>& cameras) {
+  const std::string alone = dumpJson(frameSetRecordToJson(record, cameras), 2);
+  std::string text = "    ";
+  text.reserve(alone.size() + alone.size() / 4);
+  // Every newline of the dump is its layout (strings have theirs escaped).
+  for (std::size_t at = 0; at < alone.size();) {
+    const std::size_t nl = alone.find('\n', at);
+    if (nl == std::string::npos) {
+      text.append(alone, at, std::string::npos);
+      break;
+    }
+    text.append(alone, at, nl + 1 - at);
+    text += "    ";
+    at = nl + 1;
+  }
+  return text;
+}
+
+}  // namespace
+
+FusionResultsWriter::FusionResultsWriter(std::filesystem::path path, double maxShare)
+    : path_(std::move(path)), maxShare_(maxShare) {}
+
+void FusionResultsWriter::changed(std::size_t index) {
+  if (index < texts_.size()) texts_[index].reset();
+}
+
+void FusionResultsWriter::changedAll() { texts_.clear(); }
+
+bool FusionResultsWriter::due() const {
+  if (!written_) return true;
+  const double since = std::chrono::duration<double>(Clock::now() - lastEnd_).count();
+  return since * maxShare_ >= lastSeconds_ * (1.0 - maxShare_);
+}
+
+bool FusionResultsWriter::save(const FusionResults& results, bool force) {
+  if (!force && !due()) {
+    pending_ = true;
+    return false;
+  }
+  const auto start = Clock::now();
+  texts_.resize(results.framesets.size());
+  std::string header = dumpJson(fusionResultsHeaderToJson(results, Json::array()), 2);
+  std::string bytes;
+  if (!results.framesets.empty()) {
+    static const std::string kEmpty = "\n  \"framesets\": []";
+    const std::size_t at = header.find(kEmpty);
+    if (at == std::string::npos) throw Error(path_.string(), "", "framesets", "not in the results header");
+    std::size_t size = header.size();
+    for (std::size_t i = 0; i < results.framesets.size(); ++i) {
+      if (!texts_[i]) texts_[i] = frameSetText(results.framesets[i], results.cameras);
+      size += texts_[i]->size() + 2;
+    }
+    bytes.reserve(size + 16);
+    bytes.append(header, 0, at + kEmpty.size() - 1);
+    bytes += '\n';
+    for (std::size_t i = 0; i < texts_.size(); ++i) {
+      bytes += *texts_[i];
+      bytes += i + 1 < texts_.size() ? ",\n" : "\n";
+    }
+    bytes += "  ]";
+    bytes.append(header, at + kEmpty.size(), std::string::npos);
+  } else {
+    bytes = std::move(header);
+  }
+  bytes += '\n';
+  writeFileAtomic(path_, bytes);
+  lastEnd_ = Clock::now();
+  lastSeconds_ = std::chrono::duration<double>(lastEnd_ - start).count();
+  written_ = true;
+  pending_ = false;
+  return true;
 }
 
 }  // namespace mvreid

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <numeric>
 #include <optional>
 #include <thread>
@@ -814,7 +815,9 @@ MreSearchMode mreSearchModeFromName(std::string_view name, const std::string& fi
   throw Error("", "", field, "expected exact, fast or auto, got \"" + std::string(name) + "\"");
 }
 
-double pixelsPerRadianLowerBound(const Camera& camera) {
+namespace {
+
+double computePixelsPerRadianLowerBound(const Camera& camera) {
   Eigen::Matrix2d K2;
   K2 << camera.K(0, 0), camera.K(0, 1), 0.0, camera.K(1, 1);
   double g = smallestSingularValue2(K2);
@@ -835,6 +838,35 @@ double pixelsPerRadianLowerBound(const Camera& camera) {
       if (J.allFinite()) stretch = std::min(stretch, smallestSingularValue2(J));
     }
   return g * std::max(0.0, stretch) * 0.9;
+}
+
+// The bound depends on the intrinsics only, and takes 625 undistortions to compute: computed
+// once per intrinsics in a process (every search of a run asks for the same few cameras).
+struct Intrinsics {
+  int width, height;
+  Eigen::Matrix3d K;
+  std::vector<double> distortion;
+  bool operator==(const Intrinsics& o) const {
+    return width == o.width && height == o.height && K == o.K && distortion == o.distortion;
+  }
+};
+
+}  // namespace
+
+double pixelsPerRadianLowerBound(const Camera& camera) {
+  static std::mutex mutex;
+  static std::vector<std::pair<Intrinsics, double>> known;
+  const Intrinsics key{camera.width, camera.height, camera.K, camera.distortion};
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (const auto& [k, g] : known)
+      if (k == key) return g;
+  }
+  const double g = computePixelsPerRadianLowerBound(camera);
+  std::lock_guard<std::mutex> lock(mutex);
+  if (known.size() >= 256) known.clear();  // a bound on what a long-lived studio keeps
+  known.emplace_back(key, g);
+  return g;
 }
 
 MreSearchResult searchMinimumReprojectionError(const Rig& rig, const std::vector<std::vector<Skeleton2D>>& perView,

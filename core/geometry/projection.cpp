@@ -1,6 +1,8 @@
 #include "geometry/projection.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include <Eigen/LU>
 
@@ -30,10 +32,9 @@ Eigen::Vector2d distortNormalized(const Eigen::Vector2d& xn, const std::vector<d
   return {tilted.x() * w, tilted.y() * w};
 }
 
-Eigen::Vector2d undistortNormalized(const Eigen::Vector2d& xd, const std::vector<double>& d) {
-  bool any = false;
-  for (double v : d) any = any || v != 0.0;
-  if (!any) return xd;
+namespace {
+
+Eigen::Vector2d undistortByNewton(const Eigen::Vector2d& xd, const std::vector<double>& d) {
   // Newton's method on f(x) = distort(x) - xd with a numeric Jacobian: converges in a few
   // steps where OpenCV's fixed-point iteration needs many.
   Eigen::Vector2d x = xd;
@@ -50,6 +51,71 @@ Eigen::Vector2d undistortNormalized(const Eigen::Vector2d& xd, const std::vector
     x -= step;
     if (step.norm() < 1e-16) break;
   }
+  return x;
+}
+
+// Fusion undistorts every observed joint several times (association, the search's rays, each
+// triangulation), a dozen distortions each: the answers of this thread's latest undistortions,
+// by their exact input bits and distortion model, are kept (a pure function: the same bits out).
+class UndistortionMemo {
+public:
+  bool find(const Eigen::Vector2d& xd, const std::vector<double>& d, Eigen::Vector2d& out) {
+    model_ = modelId(d);
+    slot_ = &slots_[hash(xd) & (kSlots - 1)];
+    if (slot_->model != model_ || std::memcmp(slot_->in, xd.data(), sizeof slot_->in) != 0) return false;
+    out = {slot_->out[0], slot_->out[1]};
+    return true;
+  }
+  // After find() missed, for the same input.
+  void keep(const Eigen::Vector2d& xd, const Eigen::Vector2d& out) {
+    slot_->model = model_;
+    std::memcpy(slot_->in, xd.data(), sizeof slot_->in);
+    slot_->out[0] = out.x();
+    slot_->out[1] = out.y();
+  }
+
+private:
+  static constexpr std::size_t kSlots = 4096;
+  static constexpr std::size_t kModels = 64;
+  struct Slot {
+    std::uint32_t model = 0;  // 0: empty
+    double in[2], out[2];
+  };
+  std::uint32_t modelId(const std::vector<double>& d) {
+    for (std::size_t i = 0; i < models_.size(); ++i)
+      if (models_[i] == d) return static_cast<std::uint32_t>(i + 1 + epoch_);
+    if (models_.size() == kModels) {  // forget every answer: ids are never reused for another model
+      models_.clear();
+      epoch_ += kModels;
+    }
+    models_.push_back(d);
+    return static_cast<std::uint32_t>(models_.size() + epoch_);
+  }
+  std::size_t hash(const Eigen::Vector2d& xd) const {
+    std::uint64_t a, b;
+    std::memcpy(&a, &xd.x(), sizeof a);
+    std::memcpy(&b, &xd.y(), sizeof b);
+    std::uint64_t h = (a ^ (b * 0x9E3779B97F4A7C15ULL) ^ (static_cast<std::uint64_t>(model_) << 32)) * 0xBF58476D1CE4E5B9ULL;
+    return static_cast<std::size_t>(h >> 40);
+  }
+  std::vector<Slot> slots_ = std::vector<Slot>(kSlots);
+  std::vector<std::vector<double>> models_;
+  std::uint32_t epoch_ = 0;
+  std::uint32_t model_ = 0;
+  Slot* slot_ = nullptr;
+};
+
+}  // namespace
+
+Eigen::Vector2d undistortNormalized(const Eigen::Vector2d& xd, const std::vector<double>& d) {
+  bool any = false;
+  for (double v : d) any = any || v != 0.0;
+  if (!any) return xd;
+  thread_local UndistortionMemo memo;
+  Eigen::Vector2d x;
+  if (memo.find(xd, d, x)) return x;
+  x = undistortByNewton(xd, d);
+  memo.keep(xd, x);
   return x;
 }
 

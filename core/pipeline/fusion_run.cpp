@@ -133,11 +133,22 @@ FloorOptions runFloorOptions(const FusionRunOptions& options) {
 
 // The end of a run whose frame-sets are all fused: tracking, then the floor under every person,
 // and the complete file.
-void completeRun(FusionResults& results, const Dataset& dataset, const FusionRunOptions& options, bool save) {
+void completeRun(FusionResults& results, const Dataset& dataset, const FusionRunOptions& options,
+                 std::optional<FusionResultsWriter>& writer) {
   trackPeople(results, dataset.rig, options.tracking);
   results.complete = true;
   results.floor = estimateFloorPlane(results.skeletons(), options.up, runFloorOptions(options));
-  if (save) saveFusionResults(results, options.output);
+  if (writer) {
+    if (options.tracking.enabled) writer->changedAll();  // tracks and filled gaps in every frame-set
+    writer->save(results, true);
+  }
+}
+
+// The file of a cancelled run: what finished (saves may have been skipped while it ran fast).
+FusionRun cancelledRun(FusionRun& run, std::optional<FusionResultsWriter>& writer) {
+  run.cancelled = true;
+  if (writer && writer->pending()) writer->save(run.results, true);
+  return std::move(run);
 }
 
 // A frame-set's record between ranks: in the results file's own format (doubles written so
@@ -184,8 +195,9 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, c
   const FrameSetDetector detector(dataset, options.detectorSpec(), truth);
   FusionResults& results = run.results;
   results = emptyResults(dataset, options, detector);
-  const bool save = !options.output.empty();
-  if (save) saveFusionResults(results, options.output);  // a valid (empty) file from the start
+  std::optional<FusionResultsWriter> writer;
+  if (!options.output.empty()) writer.emplace(options.output);
+  if (writer) writer->save(results, true);  // a valid (empty) file from the start
 
   FrameSetFusionOptions fusion = frameSetFusionOptions(options, progress);
   const bool floorPass = options.floorPass && !fusion.floor;
@@ -194,17 +206,13 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, c
     const FrameSet& fs = *selected[i];
     progress(i, selected.size(), "frame-set " + std::to_string(fs.index));
     FrameSetDetections detections = detectFrameSet(dataset, fs, detector, progress);
-    if (progress.cancelled()) {
-      run.cancelled = true;
-      return run;
-    }
+    if (progress.cancelled()) return cancelledRun(run, writer);
     try {
       results.framesets.push_back(fuseDetectedFrameSet(dataset, fs, detections, fusion));
     } catch (const Cancelled&) {
-      run.cancelled = true;
-      return run;
+      return cancelledRun(run, writer);
     }
-    if (save) saveFusionResults(results, options.output);
+    if (writer) writer->save(results);
     if (floorPass)
       kept.push_back(std::move(detections));
     else if (onFrameSet)
@@ -213,22 +221,21 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, c
   if (floorPass) {
     fusion.floor = estimateFloorPlane(results.skeletons(), options.up, runFloorOptions(options));
     for (std::size_t i = 0; i < selected.size(); ++i) {
-      if (progress.cancelled()) {
-        run.cancelled = true;
-        return run;
-      }
+      if (progress.cancelled()) return cancelledRun(run, writer);
       try {
         results.framesets[i] = fuseDetectedFrameSet(dataset, *selected[i], kept[i], fusion);
       } catch (const Cancelled&) {
-        run.cancelled = true;
-        return run;
+        return cancelledRun(run, writer);
       }
-      if (save) saveFusionResults(results, options.output);
+      if (writer) {
+        writer->changed(i);
+        writer->save(results);
+      }
       if (onFrameSet) onFrameSet(results.framesets[i]);
     }
   }
   progress(selected.size(), selected.size(), "done");
-  completeRun(results, dataset, options, save);
+  completeRun(results, dataset, options, writer);
   return run;
 }
 
@@ -245,8 +252,9 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, W
   results.ranks = sharing.ranks();
   const FusionResults header = results;
   const bool root = sharing.rank() == 0;
-  const bool save = root && !options.output.empty();
-  if (save) saveFusionResults(results, options.output);
+  std::optional<FusionResultsWriter> writer;
+  if (root && !options.output.empty()) writer.emplace(options.output);
+  if (writer) writer->save(results, true);
 
   Progress cancelOnly;  // the work's: progress is drawn by rank 0 as results arrive
   cancelOnly.cancel = progress.cancel;
@@ -272,14 +280,11 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, W
     if (++count < n) progress(count, n, name(i));
     const std::size_t before = inOrder;
     for (; inOrder < n && arrived[inOrder]; ++inOrder) results.framesets.push_back(std::move(*arrived[inOrder]));
-    if (save && inOrder > before) saveFusionResults(results, options.output);
+    if (writer && inOrder > before) writer->save(results);
   };
   if (root) progress(0, n, n ? name(0) : std::string());
   const std::optional<std::vector<int>> owners = sharing.share(n, firstFusion, firstArrived, name, progress.cancel);
-  if (!owners) {
-    run.cancelled = true;
-    return run;
-  }
+  if (!owners) return cancelledRun(run, writer);
   if (floorPass) {
     // The floor from every frame-set's people where they are gathered; each frame-set fused
     // again by the rank that holds its detections.
@@ -293,16 +298,16 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, W
     };
     const auto secondArrived = [&](std::size_t i, std::string&& bytes) {
       results.framesets[i] = recordFromBytes(bytes);
-      if (save) saveFusionResults(results, options.output);
+      if (writer) {
+        writer->changed(i);
+        writer->save(results);
+      }
     };
-    if (!sharing.share(n, secondFusion, secondArrived, name, progress.cancel, *owners)) {
-      run.cancelled = true;
-      return run;
-    }
+    if (!sharing.share(n, secondFusion, secondArrived, name, progress.cancel, *owners)) return cancelledRun(run, writer);
   }
   if (!root) return run;
   progress(n, n, "done");
-  completeRun(results, dataset, options, save);
+  completeRun(results, dataset, options, writer);
   return run;
 }
 

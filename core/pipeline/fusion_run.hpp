@@ -3,8 +3,9 @@
 // fusion panel: per frame-set, 2D candidates per view (detectFrameSet: the parts-based detector,
 // the simulated one or imported detections), grouped into people, associated across views and
 // fused (§2.3). With an output
-// path the results file is rewritten atomically after every frame-set, so a cancelled run leaves
-// a valid partial file ("complete": false).
+// path the results file is rewritten atomically as frame-sets finish (FusionResultsWriter: after
+// each one, unless writing would take more than a tenth of the run), so a killed run leaves a
+// valid partial file ("complete": false) and a cancelled one a file of every finished frame-set.
 
 #include <cstddef>
 #include <filesystem>

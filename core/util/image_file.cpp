@@ -410,26 +410,36 @@ ImageHeader readImageHeader(const unsigned char* data, std::size_t size, const s
 }
 
 ImageHeader readImageFileHeader(const std::filesystem::path& path) {
-  // Most headers sit in the first kilobytes; a JPEG's frame header may follow large metadata, a
-  // TIFF directory may sit at the end of the file: then the whole file is read.
+  // Most headers sit in the first kilobytes: the first 16 KB are read (a dataset's images are all
+  // checked when it is opened), then up to 256 KB; a JPEG's frame header may follow large
+  // metadata, a TIFF directory may sit at the end of the file: then the whole file is read.
   const std::string name = path.string();
   {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd >= 0) {
-      std::vector<unsigned char> head(256 * 1024);
+      struct Closer {
+        int fd;
+        ~Closer() { ::close(fd); }
+      } closer{fd};
+      std::vector<unsigned char> head;
       std::size_t got = 0;
-      for (;;) {
-        const ssize_t n = ::read(fd, head.data() + got, head.size() - got);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) break;
-        got += static_cast<std::size_t>(n);
-        if (got == head.size()) break;
+      bool eof = false;
+      for (std::size_t want : {std::size_t{16} * 1024, std::size_t{256} * 1024}) {
+        head.resize(want);
+        while (got < want) {
+          const ssize_t n = ::read(fd, head.data() + got, want - got);
+          if (n < 0 && errno == EINTR) continue;
+          if (n <= 0) {
+            eof = true;
+            break;
+          }
+          got += static_cast<std::size_t>(n);
+        }
+        bool needMore = false;
+        const ImageHeader h = readImageHeader(head.data(), got, name, eof, &needMore);
+        if (!needMore) return h;
+        if (eof) break;
       }
-      ::close(fd);
-      const bool whole = got < head.size();
-      bool needMore = false;
-      const ImageHeader h = readImageHeader(head.data(), got, name, whole, &needMore);
-      if (!needMore) return h;
     }
   }
   const std::string bytes = readFileBytes(path, kMaxImageFileBytes);

@@ -25,7 +25,9 @@
 #include <sys/resource.h>
 
 #include "../fusion/synthetic_rig.hpp"
+#include "dataset/dataset.hpp"
 #include "fusion/mre_search.hpp"
+#include "pipeline/fusion_run.hpp"
 #include "support/test_support.hpp"
 #include "util/json_file.hpp"
 
@@ -200,5 +202,136 @@ void fuseThroughput(benchmark::State& state) {
 
 BENCHMARK(fuseThroughput)->Name("FuseThroughput/rig8")->ArgName("ranks")->Arg(1)->Arg(2)->Arg(3)
     ->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+
+// Issue 28's table, whole `mvreid fuse` processes on the real recordings (../shared/data), wall
+// clock per frame-set with the process's CPU per frame-set beside it (the machine is shared):
+// - Live/pose2sim_imported: Pose2Sim's single-person recording, 4 views, every one of its 100
+//   video frames a frame-set, with the OpenPose keypoints its authors shipped
+//   (`import detections --format openpose --layout body_25b`), fused with `--detector imported
+//   --method mre --flip --robust-joints`, results written.
+// - Live/panoptic_pbd_single: the Panoptic demo (5 HD views, 5 frame-sets), the parts detector
+//   with the README's HD options (426x240, NMS 0.1, 10 candidates, flip, robust joints).
+// - Live/panoptic_pbd_best: the same with the README's best options (`--scales 1,1.5,2
+//   --floor-pass --up -y`).
+// FuseFrameSet/pose2sim_imported: the association and triangulation of one frame-set of the
+// first row in process (no files), one frame-set after another.
+namespace {
+
+std::string shared(const std::string& relative) { return test::sharedFile(relative).string(); }
+
+// The imported Pose2Sim dataset (the import decodes the videos: about 20 s, once).
+const std::string& pose2simImported() {
+  static test::TempDir dir;
+  static const std::string path = [] {
+    const std::string source = shared("data/pose2sim-demo/single-person");
+    if (source.empty()) return std::string();
+    const std::string p = (dir / "p2s").string();
+    if (test::runCli({"import", "pose2sim", source, "--every", "1", "--output", p, "--quiet"}).exitCode != 0 ||
+        test::runCli({"import", "detections", "--dataset", p, "--format", "openpose", "--layout", "body_25b",
+                      source + "/pose", "--quiet"})
+                .exitCode != 0)
+      return std::string();
+    return p;
+  }();
+  return path;
+}
+
+const std::string& panopticImported() {
+  static test::TempDir dir;
+  static const std::string path = [] {
+    const std::string source = shared("data/panoptic-demo");
+    if (source.empty()) return std::string();
+    const std::string p = (dir / "pan").string();
+    if (test::runCli({"import", "panoptic", source, "--cameras", "00_03,00_06,00_12,00_13,00_23", "--output", p,
+                      "--quiet"})
+            .exitCode != 0)
+      return std::string();
+    return p;
+  }();
+  return path;
+}
+
+// `dataset` imports the recording on first use (not at start-up: a filtered run skips it).
+void fuseProcess(benchmark::State& state, const std::string& cli, const std::string& (*datasetOf)(),
+                 const std::vector<std::string>& options, int framesets) {
+  const std::string& dataset = datasetOf();
+  if (dataset.empty()) {
+    state.SkipWithError("shared recording not found or not imported");
+    return;
+  }
+  static test::TempDir out;
+  std::vector<std::string> args = {"fuse", "--dataset", dataset, "--quiet", "--output", (out / "fused.json").string()};
+  for (auto& o : options) args.push_back(o == "MODEL" ? shared("models/PARSE_model.mat") : o);
+  double cpu = 0.0, wall = 0.0;
+  for (auto _ : state) {
+    const double before = childrenCpuSeconds();
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = test::runProgram(cli, args);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu += childrenCpuSeconds() - before;
+    if (r.exitCode != 0) {
+      state.SkipWithError(r.err.c_str());
+      return;
+    }
+  }
+  const double n = static_cast<double>(state.iterations()) * framesets;
+  state.counters["ms_per_frameset"] = 1e3 * wall / n;
+  state.counters["cpu_ms_per_frameset"] = 1e3 * cpu / n;
+}
+
+const std::vector<std::string> kPanopticHd = {"--method", "mre", "--detector", "pbd", "--model", "MODEL",
+                                              "--target-width", "426", "--target-height", "240", "--nms", "0.1",
+                                              "--candidates", "10", "--flip", "--robust-joints"};
+
+void fuseFrameSetInProcess(benchmark::State& state) {
+  if (pose2simImported().empty()) {
+    state.SkipWithError("shared recording not found or not imported");
+    return;
+  }
+  const Dataset dataset = loadDataset(pose2simImported());
+  DetectorSpec spec;
+  spec.detector = FusionDetector::Imported;
+  const FrameSetDetector detector(dataset, spec);
+  FrameSetFusionOptions fusion;
+  fusion.fusion.method = FusionMethod::MinimumReprojectionError;
+  fusion.fusion.flipAware = true;
+  fusion.fusion.robustJoints = true;
+  fusion.grouping = separateDetectionsGrouping();
+  std::vector<FrameSetDetections> detections;
+  for (const FrameSet& f : dataset.framesets) detections.push_back(detectFrameSet(dataset, f, detector));
+  std::size_t i = 0, people = 0;
+  for (auto _ : state) {
+    const FrameSetFusionRecord r = fuseDetectedFrameSet(dataset, dataset.framesets[i], detections[i], fusion);
+    people += r.people.size();
+    i = (i + 1) % dataset.framesets.size();
+  }
+  state.counters["people_per_frameset"] = static_cast<double>(people) / static_cast<double>(state.iterations());
+}
+
+// Each Live row runs the mvreid built with this binary; with MVREID_BASELINE_CLI=/path/to/mvreid
+// (a build of another commit, its plugins beside it) every row runs that one too
+// (".../baseline"), so before and after come from one run on the same load.
+const bool liveRegistered = [] {
+  std::vector<std::pair<std::string, std::string>> clis = {{"", test::cliPath().string()}};
+  if (const char* b = std::getenv("MVREID_BASELINE_CLI"); b && *b) clis.push_back({"/baseline", b});
+  auto best = kPanopticHd;
+  for (const char* a : {"--scales", "1,1.5,2", "--floor-pass", "--up", "-y"}) best.push_back(a);
+  const std::vector<std::string> imported = {"--detector", "imported", "--method", "mre", "--flip", "--robust-joints"};
+  for (const auto& entry : clis) {
+    const std::string suffix = entry.first, cli = entry.second;
+    benchmark::RegisterBenchmark(("Live/pose2sim_imported" + suffix).c_str(), [=](benchmark::State& st) { fuseProcess(st, cli, &pose2simImported, imported, 100); })
+        ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+    benchmark::RegisterBenchmark(("Live/panoptic_pbd_single" + suffix).c_str(), [=](benchmark::State& st) { fuseProcess(st, cli, &panopticImported, kPanopticHd, 5); })
+        ->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+    benchmark::RegisterBenchmark(("Live/panoptic_pbd_best" + suffix).c_str(), [=](benchmark::State& st) { fuseProcess(st, cli, &panopticImported, best, 5); })
+        ->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+  }
+  return true;
+}();
+
+}  // namespace
+
+BENCHMARK(fuseFrameSetInProcess)->Name("FuseFrameSet/pose2sim_imported")->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

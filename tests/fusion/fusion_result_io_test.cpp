@@ -257,3 +257,70 @@ TEST(FusionResultIo, ObservedConfidencesOfImportedDetectionsRoundTrip) {
 
 }  // namespace
 }  // namespace mvreid
+
+namespace mvreid {
+namespace {
+
+std::string fileBytes(const std::filesystem::path& p) { return readFileBytes(p); }
+
+// The writer's file is, byte for byte, what saveFusionResults writes for the same results: with no
+// frame-set, one, several, after a frame-set changed (the floor pass), and with tracks and a floor.
+TEST(FusionResultsWriter, WritesTheBytesSaveFusionResultsWrites) {
+  test::TempDir dir;
+  const FusionResults sample = sampleResults();
+  FusionResults res = sample;
+  res.framesets.clear();
+  res.complete = false;
+  res.floor.reset();
+  FusionResultsWriter writer(dir / "written.json", 1.0);  // every save due
+  const auto same = [&](const char* when) {
+    saveFusionResults(res, dir / "saved.json");
+    EXPECT_EQ(fileBytes(dir / "written.json"), fileBytes(dir / "saved.json")) << when;
+  };
+  ASSERT_TRUE(writer.save(res));
+  same("no frame-set");
+  for (int i = 0; i < 3; ++i) {
+    FrameSetFusionRecord f = sample.framesets[0];
+    f.frameset = 7 + i;
+    f.timestamp = 3.5 + 0.5 * i;
+    res.framesets.push_back(f);
+    ASSERT_TRUE(writer.save(res));
+    same("frame-sets appended");
+  }
+  res.framesets[1].people.clear();
+  writer.changed(1);
+  ASSERT_TRUE(writer.save(res));
+  same("a frame-set fused again");
+  res.framesets[0].people[0].track = 4;
+  res.framesets[2].people[0].filled = true;
+  res.tracking = Json{{"filter", "none"}};
+  res.complete = true;
+  res.floor = sample.floor;
+  writer.changedAll();
+  ASSERT_TRUE(writer.save(res));
+  same("tracked and complete");
+}
+
+// A save that is not due leaves the file as it was (valid, the earlier frame-sets) until a save
+// is due or forced; maxShare 0 makes no unforced save due after the first.
+TEST(FusionResultsWriter, SkipsSavesThatAreNotDueUntilForced) {
+  test::TempDir dir;
+  FusionResults res = sampleResults();
+  FusionResultsWriter writer(dir / "written.json", 0.0);
+  ASSERT_TRUE(writer.save(res));
+  const std::string first = fileBytes(dir / "written.json");
+  FrameSetFusionRecord f = res.framesets[0];
+  f.frameset = 8;
+  res.framesets.push_back(f);
+  EXPECT_FALSE(writer.save(res));
+  EXPECT_TRUE(writer.pending());
+  EXPECT_EQ(fileBytes(dir / "written.json"), first);
+  EXPECT_EQ(loadFusionResults(dir / "written.json").framesets.size(), 1u);
+  ASSERT_TRUE(writer.save(res, true));
+  EXPECT_FALSE(writer.pending());
+  saveFusionResults(res, dir / "saved.json");
+  EXPECT_EQ(fileBytes(dir / "written.json"), fileBytes(dir / "saved.json"));
+}
+
+}  // namespace
+}  // namespace mvreid

@@ -127,6 +127,27 @@ TEST(MreSearch, PixelsPerRadianBoundOfAPinholeIsTheSmallerFocalLength) {
   EXPECT_GT(g, 200.0);
 }
 
+// The bound is kept per intrinsics (size, K, distortion): asked again after other cameras', it
+// is the same; another pose of the same lens has the same bound, another lens its own.
+TEST(MreSearch, PixelsPerRadianBoundFollowsTheIntrinsics) {
+  Camera c = test::lookAtCamera("c", Eigen::Vector3d(0, -3, 1), Eigen::Vector3d(0, 0, 1));
+  c.distortion = {-0.2, 0.05, 0, 0, 0};
+  const double g = pixelsPerRadianLowerBound(c);
+  Camera wider = c;
+  wider.distortion = {-0.3, 0.08, 0, 0, 0};
+  const double gWider = pixelsPerRadianLowerBound(wider);
+  EXPECT_LT(gWider, g);  // stronger barrel distortion: smaller stretch at the border
+  Camera larger = c;
+  larger.width *= 2;
+  larger.height *= 2;
+  EXPECT_NE(pixelsPerRadianLowerBound(larger), g);  // the border lies elsewhere
+  Camera moved = test::lookAtCamera("m", Eigen::Vector3d(2, 1, 1), Eigen::Vector3d(0, 0, 1));
+  moved.distortion = c.distortion;
+  EXPECT_EQ(pixelsPerRadianLowerBound(moved), g);
+  EXPECT_EQ(pixelsPerRadianLowerBound(c), g);
+  EXPECT_EQ(pixelsPerRadianLowerBound(wider), gWider);
+}
+
 // A raised cancel flag stops every search mode, on one thread and on two, and reaches the
 // search through fusePose's options, so a run's cancel interrupts a large space too.
 TEST(MreSearch, CancelStopsTheSearch) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <thread>
 
 #include <opencv2/calib3d.hpp>
 
@@ -127,4 +128,36 @@ TEST(Projection, PinholeFormulaOfEq23) {
   ASSERT_TRUE(px);
   EXPECT_DOUBLE_EQ(px->x(), 500 * 0.25 + 320);
   EXPECT_DOUBLE_EQ(px->y(), 400 * -0.125 + 240);
+}
+
+// Undistortions are remembered per thread by their exact input and model: asked again, in any
+// order and after the memory has been overrun (more pixels and more models than it holds), each
+// answer is bit for bit what a thread that never undistorted anything computes.
+TEST(Projection, UndistortingAgainGivesTheSameBitsAsAFreshThread) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.6, 0.6);
+  std::vector<std::vector<double>> models;
+  for (int m = 0; m < 70; ++m) models.push_back({-0.2 - 0.001 * m, 0.05, 0.001, -0.0005, 0.01});
+  std::vector<Eigen::Vector2d> points;
+  for (int i = 0; i < 5000; ++i) points.emplace_back(u(rng), u(rng));
+  const auto freshThread = [&](const std::vector<double>& model, std::size_t n) {
+    std::vector<Eigen::Vector2d> out;
+    std::thread([&] {
+      for (std::size_t i = 0; i < n; ++i) out.push_back(undistortNormalized(points[i], model));
+    }).join();
+    return out;
+  };
+  const auto same = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() == b.x() && a.y() == b.y(); };
+  // One model, every point twice: remembered answers and answers pushed out by others.
+  const auto first = freshThread(models[0], points.size());
+  for (int round = 0; round < 2; ++round)
+    for (std::size_t i = 0; i < points.size(); ++i)
+      ASSERT_TRUE(same(undistortNormalized(points[i], models[0]), first[i])) << "point " << i << " round " << round;
+  // Many models in turn on a few points: models forgotten and learnt again.
+  std::vector<std::vector<Eigen::Vector2d>> fresh;
+  for (const auto& m : models) fresh.push_back(freshThread(m, 50));
+  for (int round = 0; round < 2; ++round)
+    for (std::size_t i = 0; i < 50; ++i)
+      for (std::size_t m = 0; m < models.size(); ++m)
+        ASSERT_TRUE(same(undistortNormalized(points[i], models[m]), fresh[m][i])) << "model " << m << " point " << i;
 }

@@ -16,6 +16,7 @@
 #include "fusion/fusion_result_io.hpp"
 #include "support/test_support.hpp"
 #include "util/error.hpp"
+#include "util/file_io.hpp"
 
 namespace mvreid {
 namespace {
@@ -178,6 +179,57 @@ TEST_F(FusionRunTest, CancellingLeavesAValidPartialFile) {
     EXPECT_EQ(saved.framesets[i].frameset, dataset.framesets[i].index);
     EXPECT_FALSE(saved.framesets[i].people.empty());
   }
+}
+
+// The file a run leaves is, byte for byte, what saveFusionResults writes of the run's results
+// (the writer serialises each frame-set once and may skip saves while the run is fast): a plain
+// run, a floor pass (every frame-set fused twice) and a tracked one (tracks added at the end).
+TEST_F(FusionRunTest, TheResultsFileHoldsTheRunsResultsByteForByte) {
+  const Dataset dataset = loadDataset(folder());
+  FusionRunOptions floor = mre();
+  floor.floorPass = true;
+  floor.up = Eigen::Vector3d::UnitZ();
+  FusionRunOptions tracked = mre();
+  tracked.tracking.enabled = true;
+  int n = 0;
+  for (FusionRunOptions o : {mre(), floor, tracked}) {
+    o.output = outputPath("bytes" + std::to_string(n) + ".json");
+    const FusionRun run = fuseDataset(dataset, o);
+    ASSERT_TRUE(run.results.complete);
+    const fs::path saved = outputPath("saved" + std::to_string(n) + ".json");
+    saveFusionResults(run.results, saved);
+    EXPECT_EQ(readFileBytes(o.output), readFileBytes(saved)) << "run " << n;
+    ++n;
+  }
+}
+
+// The floor pass fuses the first pass's detections again: it never detects (nor reads an image)
+// a second time. Once the second fusion has started the images are gone; the parts detector would
+// fail on the next frame-set had it to detect it again.
+TEST_F(FusionRunTest, TheFloorPassReusesTheFirstPassDetections) {
+  MVREID_SHARED_FILE(model, "models/PARSE_model.mat");
+  test::TempDir dir;
+  DemoOptions demo;
+  demo.framesets = 2;
+  demo.width = 320;
+  demo.height = 240;
+  writeDemoDataset(dir / "demo", demo);
+  const Dataset dataset = loadDataset(dir / "demo");
+  FusionRunOptions o = mre();
+  o.detector = FusionDetector::Pbd;
+  o.model = model;
+  o.pbd.topK = 20;
+  o.floorPass = true;
+  o.up = Eigen::Vector3d::UnitZ();
+  const fs::path images = dir / "demo" / "images", away = dir / "images-away";
+  std::vector<int> seen;
+  const FusionRun run = fuseDataset(dataset, o, {}, nullptr, [&](const FrameSetFusionRecord& r) {
+    if (seen.empty()) fs::rename(images, away);
+    seen.push_back(r.frameset);
+  });
+  EXPECT_TRUE(fs::exists(away));
+  EXPECT_TRUE(run.results.complete);
+  EXPECT_EQ(seen.size(), 2u);
 }
 
 TEST_F(FusionRunTest, BadInputThrowsAndWritesNothing) {
