@@ -1,5 +1,6 @@
 // mvreid demo: writes the built-in synthetic demo dataset (labelled "synthetic demo").
 
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -13,12 +14,17 @@
 namespace mvreid::cli {
 namespace {
 
-// "WxH" into the demo's image size.
+// "WxH" into the demo's image size: two whole numbers and nothing else (sscanf's %d would wrap
+// 4294967360 around to 64).
 void parseSize(const std::string& text, DemoOptions& demo) {
+  const std::size_t x = text.find_first_of("xX");
   int width = 0, height = 0;
-  char x = 0, rest = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &rest) != 3 || (x != 'x' && x != 'X') ||
-      width < 64 || height < 48 || width > 8192 || height > 8192)
+  auto whole = [&](std::size_t from, std::size_t to, int& value) {
+    const auto [end, error] = std::from_chars(text.data() + from, text.data() + to, value);
+    return from < to && error == std::errc() && end == text.data() + to;
+  };
+  if (x == std::string::npos || !whole(0, x, width) || !whole(x + 1, text.size(), height) || width < 64 || height < 48 ||
+      width > 8192 || height > 8192)
     throw Error("", "", "--size", "expected WIDTHxHEIGHT from 64x48 to 8192x8192 but got \"" + text + "\"");
   demo.width = width;
   demo.height = height;

@@ -48,6 +48,7 @@ void runExport(const ExportOptions& o) {
           checkPathName(name, o.results, "", "frame-set");
           staged.stage(fs::path(o.output) / name, dumpJson(json, -1) + "\n");
         }
+        if (interruptFlag()->load()) throw Cancelled();
         staged.commit();
         files = frames.size();
       } catch (...) {

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/command.hpp"
+#include "dataset/dataset_store.hpp"
 #include "dataset/detection_import.hpp"
 #include "dataset/detection_source_io.hpp"
 #include "dataset/importers.hpp"
@@ -91,7 +92,15 @@ void setupImportDetections(CLI::App* cmd) {
     const Dataset dataset = loadDataset(o->dataset, {.checkImages = false, .checkImageSizes = false});
     const DetectionSource source = importDetections(dataset, d, interruptibleProgress(o->quiet));
     const auto path = detectionSourcePath(dataset, source.name);
-    saveDetectionSource(source, path);
+    // What fuse will read: the file as written must read back, and hold something.
+    const std::string text = dumpJson(detectionSourceToJson(source), -1) + "\n";
+    const DetectionSource back = detectionSourceFromJson(parseJson(text, path.string()), path.string());
+    if (back.framesets.empty())
+      throw Error(o->input, "", "", "no detection of it matched a frame-set of the dataset: nothing to import");
+    if (interruptFlag()->load()) throw Cancelled();  // a signal during the last file: keep the previous source
+    DatasetStore store(dataset.folder);
+    store.write(pathInDataset(dataset.folder, path), text);
+    store.commit();
     nlohmann::json cameras = nlohmann::json::object();
     int unmatched = 0, matched = 0;
     for (const auto& [cam, r] : source.report) {

@@ -7,6 +7,7 @@
 #include "cli/command.hpp"
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
+#include "dataset/dataset_store.hpp"
 #include "dataset/persons.hpp"
 #include "util/error.hpp"
 #include "util/file_io.hpp"
@@ -31,7 +32,7 @@ struct Opened {
 
 Opened openDataset(const PersonsOptions& o) {
   // The one command that edits its dataset in place: dataset.json and annotations.json are read
-  // and written back, so they are not protected as inputs.
+  // and written back (under the dataset's lock, see edit()), so they are not protected as inputs.
   protectInputs(false);
   DatasetLoadOptions load;
   load.checkImages = false;
@@ -43,12 +44,21 @@ Opened openDataset(const PersonsOptions& o) {
   return d;
 }
 
-void save(const Opened& d, const Annotations& before) {
+// One edit: the dataset is locked, read, changed by `change` and written back in one transaction,
+// so edits of other processes in between are neither lost nor half-seen.
+template <typename F>
+void edit(const PersonsOptions& o, F&& change) {
+  DatasetStore store(o.dataset);
+  Opened d = openDataset(o);
+  const Annotations before = d.annotations;
+  change(d);
   if (!d.hadAnnotations && d.annotations.items.empty() && before.items.empty()) {
-    saveDatasetFile(d.dataset);
-    return;
+    store.writeJson(kDatasetFileName, datasetToJson(d.dataset));
+  } else {
+    stageAnnotatedDataset(store, d.dataset, d.saved, d.annotations, d.annotationsFile);
   }
-  saveAnnotatedDataset(d.dataset, d.saved, d.annotations, d.annotationsFile);
+  if (interruptFlag()->load()) throw Cancelled();
+  store.commit();
 }
 
 // Core's errors name no file: they are about dataset.json.
@@ -71,56 +81,49 @@ void runList(const PersonsOptions& o) {
 }
 
 void runAdd(const PersonsOptions& o) {
-  Opened d = openDataset(o);
-  std::string id;
-  inDataset(d, [&] { id = addPerson(d.dataset.persons, {o.id, o.name, o.description}); });
-  save(d, d.annotations);
-  std::string all;
-  for (const DatasetPerson& p : d.dataset.persons) all += (all.empty() ? "" : ", ") + p.id;
+  std::string id, all;
+  edit(o, [&](Opened& d) {
+    inDataset(d, [&] { id = addPerson(d.dataset.persons, {o.id, o.name, o.description}); });
+    for (const DatasetPerson& p : d.dataset.persons) all += (all.empty() ? "" : ", ") + p.id;
+  });
   std::printf("added person %s (persons: %s)\n", id.c_str(), all.c_str());
 }
 
 void runRename(const PersonsOptions& o) {
   if (!o.nameSet && o.id.empty()) throw Error("", "", "--name", "give --name NAME, --id NEW_ID or both");
-  Opened d = openDataset(o);
-  const Annotations before = d.annotations;
   int views = 0;
-  inDataset(d, [&] {
-    if (!findPerson(d.dataset.persons, o.person))
-      throw Error("", "person \"" + o.person + "\"", "id", "no such person in the dataset");
-    if (!o.id.empty()) views = changePersonId(d.dataset.persons, d.annotations, o.person, o.id);
-    if (o.nameSet) setPersonName(d.dataset.persons, o.id.empty() ? o.person : o.id, o.name);
+  edit(o, [&](Opened& d) {
+    inDataset(d, [&] {
+      if (!findPerson(d.dataset.persons, o.person))
+        throw Error("", "person \"" + o.person + "\"", "id", "no such person in the dataset");
+      if (!o.id.empty()) views = changePersonId(d.dataset.persons, d.annotations, o.person, o.id);
+      if (o.nameSet) setPersonName(d.dataset.persons, o.id.empty() ? o.person : o.id, o.name);
+    });
   });
-  save(d, before);
   if (!o.id.empty()) std::printf("person %s is now %s (%d annotated views)\n", o.person.c_str(), o.id.c_str(), views);
   if (o.nameSet) std::printf("person %s is named \"%s\"\n", (o.id.empty() ? o.person : o.id).c_str(), o.name.c_str());
 }
 
 void runDescribe(const PersonsOptions& o) {
-  Opened d = openDataset(o);
-  inDataset(d, [&] { setPersonDescription(d.dataset.persons, o.person, o.description); });
-  save(d, d.annotations);
+  edit(o, [&](Opened& d) { inDataset(d, [&] { setPersonDescription(d.dataset.persons, o.person, o.description); }); });
   std::printf("person %s: %s\n", o.person.c_str(), o.description.c_str());
 }
 
 void runMerge(const PersonsOptions& o) {
-  Opened d = openDataset(o);
-  const Annotations before = d.annotations;
   int views = 0;
-  inDataset(d, [&] { views = mergePersons(d.dataset.persons, d.annotations, o.person, o.into); });
-  save(d, before);
+  edit(o, [&](Opened& d) { inDataset(d, [&] { views = mergePersons(d.dataset.persons, d.annotations, o.person, o.into); }); });
   std::printf("merged person %s into %s (%d annotated views moved)\n", o.person.c_str(), o.into.c_str(), views);
 }
 
 void runRemove(const PersonsOptions& o) {
-  Opened d = openDataset(o);
-  const Annotations before = d.annotations;
-  const int views = annotatedViewsOf(d.annotations, o.person);
-  if (views > 0 && !o.withAnnotations)
-    throw Error((d.dataset.folder / kDatasetFileName).string(), "person \"" + o.person + "\"", "",
-                "has " + std::to_string(views) + " annotated views; --with-annotations removes them too");
-  inDataset(d, [&] { removePerson(d.dataset.persons, d.annotations, o.person); });
-  save(d, before);
+  int views = 0;
+  edit(o, [&](Opened& d) {
+    views = annotatedViewsOf(d.annotations, o.person);
+    if (views > 0 && !o.withAnnotations)
+      throw Error((d.dataset.folder / kDatasetFileName).string(), "person \"" + o.person + "\"", "",
+                  "has " + std::to_string(views) + " annotated views; --with-annotations removes them too");
+    inDataset(d, [&] { removePerson(d.dataset.persons, d.annotations, o.person); });
+  });
   std::printf("removed person %s (%d annotated views dropped)\n", o.person.c_str(), views);
 }
 

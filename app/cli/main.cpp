@@ -119,6 +119,7 @@ void emitText(const std::string& text, const std::string& output) {
   if (output.empty() || output == "-") {
     std::cout << text;
   } else {
+    if (gInterrupted.load()) throw Cancelled();  // a signal before the output replaces anything
     writeFileAtomic(output, text);
   }
 }
@@ -126,6 +127,7 @@ void emitText(const std::string& text, const std::string& output) {
 void emitJson(const nlohmann::json& json, const std::string& output) { emitText(dumpJson(json) + "\n", output); }
 
 void commitOutputs(OutputTransaction& files) {
+  if (gInterrupted.load()) throw Cancelled();
   releaseOutput();
   files.commit();
 }
@@ -205,6 +207,9 @@ int runCommandLine(int argc, char** argv) {
   app.fallthrough(false);
   for (const auto& setup : cli::commandRegistry()) setup(app);
   protectInputs(true);
+  // From the start, a signal only sets the flag: a command that never looks at it still ends
+  // through its own clean-up (staged files removed), never half-way through a write.
+  (void)cli::interruptFlag();
   std::streambuf* const terminal = std::cout.rdbuf(cli::heldOutput().rdbuf());
   struct Restore {
     std::streambuf* buffer;

@@ -15,6 +15,7 @@
 #include "geometry/rotation.hpp"
 #include "util/error.hpp"
 #include "util/json_file.hpp"
+#include "util/nesting.hpp"
 
 namespace mvreid {
 namespace fs = std::filesystem;
@@ -60,6 +61,7 @@ Rig readRigToml(const fs::path& path, double metresPerUnit) {
   const std::string file = path.string();
   if (!(metresPerUnit > 0) || !std::isfinite(metresPerUnit)) throw Error(file, "", "--unit", "expected a positive unit");
   const std::string bytes = readFileBytes(path);
+  checkTomlText(bytes, file);
   toml::table root;
   try {
     root = toml::parse(bytes, file);

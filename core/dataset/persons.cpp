@@ -4,6 +4,7 @@
 #include <set>
 #include <tuple>
 
+#include "dataset/dataset_store.hpp"
 #include "util/error.hpp"
 
 namespace mvreid {
@@ -117,22 +118,22 @@ int annotatedViewsOf(const Annotations& annotations, const std::string& id) {
 }
 
 void saveDatasetFile(const Dataset& dataset) {
-  writeJsonFileAtomic(dataset.folder / kDatasetFileName, datasetToJson(dataset));
+  DatasetStore store(dataset.folder);
+  store.writeJson(kDatasetFileName, datasetToJson(dataset));
+  store.commit();
+}
+
+void stageAnnotatedDataset(DatasetStore& store, const Dataset& dataset, const Persons& savedPersons,
+                           const Annotations& annotations, const std::filesystem::path& annotationsFile) {
+  if (dataset.persons != savedPersons) store.writeJson(kDatasetFileName, datasetToJson(dataset));
+  store.writeJson(pathInDataset(store.folder(), annotationsFile), annotationsToJson(annotations));
 }
 
 void saveAnnotatedDataset(const Dataset& dataset, const Persons& savedPersons, const Annotations& annotations,
                           const std::filesystem::path& annotationsFile) {
-  if (dataset.persons == savedPersons) {
-    saveAnnotations(annotations, annotationsFile);
-    return;
-  }
-  // The new persons followed by the old ones that are gone: a superset of both.
-  Dataset both = dataset;
-  for (const DatasetPerson& p : savedPersons)
-    if (!findPerson(dataset.persons, p.id)) both.persons.push_back(p);
-  if (both.persons != savedPersons) saveDatasetFile(both);
-  saveAnnotations(annotations, annotationsFile);
-  if (both.persons != dataset.persons) saveDatasetFile(dataset);
+  DatasetStore store(dataset.folder);
+  stageAnnotatedDataset(store, dataset, savedPersons, annotations, annotationsFile);
+  store.commit();
 }
 
 }  // namespace mvreid

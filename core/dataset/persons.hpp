@@ -13,6 +13,8 @@
 
 namespace mvreid {
 
+class DatasetStore;
+
 using Persons = std::vector<DatasetPerson>;
 
 const DatasetPerson* findPerson(const Persons& persons, const std::string& id);
@@ -42,13 +44,15 @@ int removePerson(Persons& persons, Annotations& annotations, const std::string& 
 // The number of views (frame-set, camera) annotated with this identity.
 int annotatedViewsOf(const Annotations& annotations, const std::string& id);
 
-// Writes the dataset's persons and its annotations so that at no moment does the annotations
-// file on disk refer to a person that dataset.json does not list (a kill between the writes
-// leaves a dataset that loads): dataset.json with the old and new persons, the annotations,
-// then dataset.json with the new persons alone. `savedPersons` is what dataset.json holds now.
+// Writes the dataset's persons (dataset.json, when they differ from `savedPersons`, what it holds
+// now) and its annotations (a file inside the dataset folder) as one edit of the dataset store:
+// both files or neither, under the dataset's lock.
 void saveAnnotatedDataset(const Dataset& dataset, const Persons& savedPersons, const Annotations& annotations,
                           const std::filesystem::path& annotationsFile);
-// dataset.json alone (the calibration is left as it is).
+// The same edit added to a store the caller holds (commit() is the caller's).
+void stageAnnotatedDataset(DatasetStore& store, const Dataset& dataset, const Persons& savedPersons,
+                           const Annotations& annotations, const std::filesystem::path& annotationsFile);
+// dataset.json alone (the calibration is left as it is), through the store.
 void saveDatasetFile(const Dataset& dataset);
 
 }  // namespace mvreid

@@ -1,14 +1,16 @@
 #include "dataset/staged_folder.hpp"
 
-#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <optional>
 #include <random>
 
 #include "dataset/dataset.hpp"
+#include "dataset/dataset_store.hpp"
 #include "util/error.hpp"
 #include "util/file_io.hpp"
+#include "util/temporary_file.hpp"
 
 namespace mvreid {
 namespace fs = std::filesystem;
@@ -23,18 +25,7 @@ void removeAbandoned(const fs::path& parent, const fs::path& target) {
   std::error_code ec;
   for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
-    if (name.rfind(prefix, 0) != 0) continue;
-    const std::string rest = name.substr(prefix.size());
-    const std::size_t dash = rest.find('-');
-    if (dash == std::string::npos || dash == 0) continue;
-    long pid = 0;
-    try {
-      pid = std::stol(rest.substr(0, dash));
-    } catch (const std::exception&) {
-      continue;
-    }
-    if (pid <= 0 || pid > 2147483647L || pid == ::getpid()) continue;
-    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // alive (or not ours to judge)
+    if (name.rfind(prefix, 0) != 0 || !processGone(temporaryOwner(name, prefix))) continue;
     std::error_code ignored;
     fs::remove_all(it->path(), ignored);
   }
@@ -94,9 +85,29 @@ std::string StagedFolder::shown(const std::string& p) const {
   return p;
 }
 
-void StagedFolder::commit() {
+void StagedFolder::commit(const Progress& progress) {
+  progress.throwIfCancelled();
   std::error_code ec;
   fs::path old;
+  // No other process edits the dataset while it is replaced (its waiting writers then find the
+  // new folder), and nothing the new dataset would not hold is thrown away with the old one.
+  std::optional<DatasetStore> store;
+  if (fs::exists(target_ / kDatasetFileName, ec)) {
+    store.emplace(target_);
+    std::string lost;
+    int count = 0;
+    for (fs::directory_iterator it(target_, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      if (name == kDatasetLockFileName || name == kDatasetJournalFileName) continue;
+      if (fs::exists(fs::symlink_status(staging_ / name))) continue;
+      if (count++ < 4) lost += (lost.empty() ? "" : ", ") + name;
+    }
+    if (count > 4) lost += " and " + std::to_string(count - 4) + " more";
+    if (count > 0)
+      throw Error(target_.string(), "", "",
+                  "holds " + lost + ", which the new dataset would not: refusing to replace it (move " +
+                      (count > 1 ? "them" : "it") + " away or choose a new folder)");
+  }
   if (fs::exists(fs::symlink_status(target_, ec))) {
     // Move the previous dataset aside first so a failure keeps one complete version.
     std::random_device rd;

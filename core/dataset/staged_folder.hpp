@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "util/progress.hpp"
+
 namespace mvreid {
 
 class StagedFolder {
@@ -24,8 +26,9 @@ public:
   const std::filesystem::path& target() const { return target_; }
   // `p` as the user will see it: a path inside the staging folder named inside the target.
   std::string shown(const std::string& p) const;
-  // Replaces `target` with the staged folder.
-  void commit();
+  // Replaces `target` with the staged folder, unless `progress` was cancelled meanwhile (a signal
+  // after the last piece of work still keeps the previous folder: Cancelled).
+  void commit(const Progress& progress = {});
 
 private:
   std::filesystem::path target_, staging_;

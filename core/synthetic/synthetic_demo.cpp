@@ -1,5 +1,6 @@
 #include "synthetic/synthetic_demo.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -31,7 +32,7 @@ std::string sizeText(const DemoOptions& o) { return std::to_string(o.width) + "x
 
 }  // namespace
 
-void checkDemoOptions(const DemoOptions& options) {
+void checkDemoOptions(const DemoOptions& options, bool keepImages) {
   if (options.cameras < 1 || options.cameras > kMaxDemoCameras)
     throw Error("", "", "cameras", "expected 1 to " + std::to_string(kMaxDemoCameras) + " cameras");
   if (options.people < 1 || options.people > kMaxDemoPeople)
@@ -39,6 +40,23 @@ void checkDemoOptions(const DemoOptions& options) {
   if (options.framesets <= 0) throw Error("", "", "framesets", "must be positive");
   if (!(options.rate > 0) || !std::isfinite(options.rate)) throw Error("", "", "rate", "must be positive");
   if (options.width < 64 || options.height < 48) throw Error("", "", "size", "expected at least 64x48 pixels");
+  if (options.width > kMaxImageSide || options.height > kMaxImageSide)
+    throw Error("", "", "size", "expected at most " + std::to_string(kMaxImageSide) + " pixels a side");
+  const double bytes = demoMemoryBytes(options, keepImages);
+  if (bytes > kMaxDemoMemoryBytes)
+    throw Error("", "", "size",
+                sizeText(options) + " with " + std::to_string(options.cameras) + (options.cameras == 1 ? " camera" : " cameras") +
+                    " needs about " + formatByteCount(bytes) + " of memory at once, more than the " +
+                    formatByteCount(kMaxDemoMemoryBytes) + " a demo may take (choose a smaller size or fewer cameras)");
+}
+
+double demoMemoryBytes(const DemoOptions& o, bool keepImages) {
+  const double pixels = static_cast<double>(o.width) * static_cast<double>(o.height);
+  const double perCamera = 3 + 12 + 3;     // room, light map, the frame-set's view
+  const double rendering = 3 + 2 + 3 * 12 + 3;  // painted view, labels, lit, noise and exposed floats, the result
+  double bytes = pixels * (perCamera * o.cameras + rendering);
+  if (keepImages) bytes += pixels * 3 * o.cameras * static_cast<double>(std::max(o.framesets, 0));
+  return bytes;
 }
 
 std::string demoSource(const DemoOptions& o) {
@@ -126,6 +144,7 @@ DemoScene synthesiseDemo(const DemoOptions& options, const Progress& progress, c
 }  // namespace
 
 DemoScene generateDemoScene(const DemoOptions& options, const Progress& progress) {
+  checkDemoOptions(options, true);
   std::vector<std::vector<cv::Mat>> images;
   DemoScene scene = synthesiseDemo(options, progress,
                                    [&](const Dataset&, std::vector<cv::Mat>&& views) { images.push_back(std::move(views)); });
@@ -147,7 +166,7 @@ Dataset writeDemoDataset(const fs::path& folder, const DemoOptions& options, con
   saveDataset(scene.dataset, root);
   saveAnnotations(scene.annotations, root / kAnnotationsFileName);
   saveGroundTruth3D(scene.truth, root / kGroundTruthFileName);
-  staged.commit();
+  staged.commit(progress);
   scene.dataset.folder = folder;
   return scene.dataset;
 }

@@ -33,8 +33,16 @@ struct DemoOptions {
   int height = 480;
 };
 
-// Throws Error naming the option ("cameras", "people", "framesets", "rate", "size").
-void checkDemoOptions(const DemoOptions& options);
+// The most memory a demo may take at once; a larger one is refused before anything is allocated.
+inline constexpr double kMaxDemoMemoryBytes = 4.0 * 1024 * 1024 * 1024;
+// The memory a demo of these options holds at once, in bytes: per camera its room (8-bit colour)
+// and light map (float colour) and its view of the frame-set, plus the float buffers of lighting
+// and noise of the view being rendered; with `keepImages` (generateDemoScene) every image too.
+double demoMemoryBytes(const DemoOptions& options, bool keepImages = false);
+
+// Throws Error naming the option ("cameras", "people", "framesets", "rate", "size"); "size" also
+// when the demo would need more than kMaxDemoMemoryBytes (the message gives the estimate).
+void checkDemoOptions(const DemoOptions& options, bool keepImages = false);
 
 // The dataset's source: the `mvreid demo` options that shape the scene (the seed, and the
 // cameras, people and size where they are not the defaults); frame-sets and rate are recorded

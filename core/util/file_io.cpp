@@ -1,10 +1,13 @@
 #include "util/file_io.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <mutex>
@@ -13,6 +16,7 @@
 #include <utility>
 
 #include "util/error.hpp"
+#include "util/temporary_file.hpp"
 
 namespace mvreid {
 namespace fs = std::filesystem;
@@ -48,15 +52,14 @@ bool isWithin(const std::string& path, const std::string& folder) {
   return folder.back() == '/' || path[folder.size()] == '/';
 }
 
-std::string randomSuffix() {
-  static std::mutex mutex;
-  static std::mt19937_64 generator{std::random_device{}()};
-  std::lock_guard<std::mutex> lock(mutex);
-  return std::to_string(::getpid()) + "-" + std::to_string(generator() % 1000000000ULL);
-}
+std::string randomSuffix() { return temporarySuffix(); }
 
 // Writes all bytes to fd; errno on failure.
 bool writeAll(int fd, const std::string& bytes) {
+  if (injectedWriteFailure()) {
+    errno = ENOSPC;
+    return false;
+  }
   std::size_t written = 0;
   while (written < bytes.size()) {
     const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
@@ -80,6 +83,62 @@ void syncFolder(const fs::path& folder) {
 fs::path folderOf(const fs::path& path) { return path.has_parent_path() ? path.parent_path() : fs::path("."); }
 
 }  // namespace
+
+std::string temporarySuffix() {
+  static std::mutex mutex;
+  static std::mt19937_64 generator{std::random_device{}()};
+  std::lock_guard<std::mutex> lock(mutex);
+  return std::to_string(::getpid()) + "-" + std::to_string(generator() % 1000000000ULL);
+}
+
+long temporaryOwner(const std::string& name, const std::string& prefix) {
+  const std::size_t at = name.find(prefix);
+  if (at == std::string::npos) return 0;
+  long pid = 0;
+  std::size_t i = at + prefix.size();
+  const std::size_t start = i;
+  for (; i < name.size() && name[i] >= '0' && name[i] <= '9' && i - start < 10; ++i) pid = pid * 10 + (name[i] - '0');
+  if (i == start || i >= name.size() || name[i] != '-' || pid > 2147483647L) return 0;
+  return pid;
+}
+
+bool processGone(long pid) { return pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH; }
+
+namespace {
+struct WriteFault {
+  std::atomic<long> failAt{0}, writes{0};
+  WriteFault() {
+    if (const char* text = std::getenv("MVREID_FAIL_WRITE")) failAt = std::atol(text);
+  }
+};
+WriteFault& writeFault() {
+  static WriteFault fault;
+  return fault;
+}
+}  // namespace
+
+void failWriteAt(long n) {
+  writeFault().writes = 0;
+  writeFault().failAt = n;
+}
+
+bool injectedWriteFailure() {
+  WriteFault& f = writeFault();
+  return f.failAt.load() > 0 && ++f.writes == f.failAt.load();
+}
+
+void writeNewFileSynced(const fs::path& path, const std::string& bytes, const std::string& shown) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw Error(shown, "", "", "cannot write: " + errnoText(errno));
+  const bool ok = writeAll(fd, bytes) && ::fsync(fd) == 0;
+  const int err = errno;
+  const bool closed = ::close(fd) == 0;
+  if (!closed || !ok) {
+    const int reported = ok ? errno : err;
+    ::unlink(path.c_str());
+    throw Error(shown, "", "", "cannot write: " + errnoText(reported));
+  }
+}
 
 std::string formatByteCount(double bytes) {
   char buf[32];
@@ -236,18 +295,41 @@ void OutputTransaction::discard() noexcept {
   staged_.clear();
 }
 
+namespace {
+
+// Temporaries and backups of a transaction whose process was killed (".name.tmp-<pid>-<n>",
+// ".name.old-<pid>-<n>"): removed once per folder and process, when a run writes there again.
+void removeAbandonedTemporaries(const fs::path& folder) {
+  static std::mutex mutex;
+  static std::set<std::string> cleaned;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!cleaned.insert(resolvedPath(folder)).second) return;
+  }
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.empty() || name[0] != '.') continue;
+    for (const char* mark : {".tmp-", ".old-"}) {
+      if (processGone(temporaryOwner(name, mark))) {
+        ::unlink(it->path().c_str());
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace
+
 void OutputTransaction::stage(const fs::path& path, const std::string& bytes) {
   const fs::path target = checkOutputPath(path);
+  removeAbandonedTemporaries(folderOf(target));
   for (const Staged& s : staged_)
     if (resolvedPath(s.target) == resolvedPath(target))
       throw Error(path.string(), "", "", "is named twice as an output of this run");
   const fs::path tmp = folderOf(target) / ("." + target.filename().string() + ".tmp-" + randomSuffix());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) throw Error(path.string(), "", "", "cannot write: " + errnoText(errno));
+  writeNewFileSynced(tmp, bytes, path.string());
   staged_.push_back({path, target, tmp});
-  const bool ok = writeAll(fd, bytes) && ::fsync(fd) == 0;
-  const int err = errno;
-  if (::close(fd) != 0 || !ok) throw Error(path.string(), "", "", "cannot write: " + errnoText(ok ? errno : err));
 }
 
 void OutputTransaction::commit() {

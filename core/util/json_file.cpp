@@ -4,11 +4,13 @@
 #include <cstdint>
 
 #include "util/error.hpp"
+#include "util/nesting.hpp"
 
 namespace mvreid {
 
 Json parseJson(const std::string& bytes, const std::string& file) {
   if (bytes.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(file, "", "", "is empty");
+  checkJsonText(bytes, file);
   try {
     return Json::parse(bytes);
   } catch (const Json::parse_error& e) {

@@ -4,6 +4,8 @@
 
 #include "support/test_support.hpp"
 #include "util/error.hpp"
+#include "util/file_io.hpp"
+#include "util/temporary_file.hpp"
 
 namespace mvreid {
 namespace {
@@ -120,34 +122,44 @@ TEST(Persons, DescriptionRoundTripsThroughDatasetJson) {
   EXPECT_FALSE(datasetToJson(d)["persons"][1].contains("description"));  // unset stays out
 }
 
-// A save that stops after dataset.json (the annotations cannot be written) leaves a dataset
-// whose persons still cover the annotations on disk: the old file validates against it.
-TEST(Persons, SaveNeverListsFewerPersonsThanTheAnnotationsOnDisk) {
+// A save whose second file cannot be written (a full disk) changes neither file: the persons and
+// the annotations on disk are still the previous ones, and they still agree.
+TEST(Persons, SaveOfPersonsAndAnnotationsIsAllOrNothing) {
   test::TempDir tmp;
   Dataset d = datasetIn(tmp.path());
   d.persons = {{"A", "", ""}, {"B", "", ""}};
+  saveDatasetFile(d);
   const Annotations old = twoPeople();
-  saveAnnotatedDataset(d, {}, old, tmp / kAnnotationsFileName);
+  saveAnnotatedDataset(d, d.persons, old, tmp / kAnnotationsFileName);
   const Persons saved = d.persons;
 
   Annotations now = old;
   removePerson(d.persons, now, "B");
   addPerson(d.persons, {"C", "", ""});
   setJoint(now, 1, "camB", "C", 0, {1, 2, Visibility::Visible});
-  EXPECT_THROW(saveAnnotatedDataset(d, saved, now, tmp / "missing-folder" / kAnnotationsFileName), Error);
-  Dataset midway = datasetFromJson(readJsonFile(tmp / kDatasetFileName), "dataset.json");
-  midway.rig = d.rig;
-  EXPECT_EQ(midway.persons, (Persons{{"A", "", ""}, {"C", "", ""}, {"B", "", ""}}));
-  EXPECT_NO_THROW(validateAnnotations(loadAnnotations(tmp / kAnnotationsFileName), midway, "annotations.json"));
+  failWriteAt(2);  // dataset.json is staged, annotations.json finds the disk full
+  const std::string e = test::errorText([&] { saveAnnotatedDataset(d, saved, now, tmp / kAnnotationsFileName); });
+  failWriteAt(0);
+  EXPECT_NE(e.find((tmp / kAnnotationsFileName).string() + ": cannot write: No space left on device"), std::string::npos) << e;
+  Dataset onDisk = datasetFromJson(readJsonFile(tmp / kDatasetFileName), "dataset.json");
+  EXPECT_EQ(onDisk.persons, saved);
+  EXPECT_EQ(loadAnnotations(tmp / kAnnotationsFileName).items, old.items);
+  for (const auto& entry : fs::directory_iterator(tmp.path()))
+    EXPECT_EQ(entry.path().filename().string().find(".mvreid-tmp-"), std::string::npos) << entry.path();
 
   // The whole save: exactly the new persons, and the annotations that refer to them.
   saveAnnotatedDataset(d, saved, now, tmp / kAnnotationsFileName);
   Dataset after = datasetFromJson(readJsonFile(tmp / kDatasetFileName), "dataset.json");
   after.rig = d.rig;
   EXPECT_EQ(after.persons, d.persons);
-  const Annotations onDisk = loadAnnotations(tmp / kAnnotationsFileName);
-  EXPECT_EQ(onDisk.items, now.items);
-  EXPECT_NO_THROW(validateAnnotations(onDisk, after, "annotations.json"));
+  const Annotations back = loadAnnotations(tmp / kAnnotationsFileName);
+  EXPECT_EQ(back.items, now.items);
+  EXPECT_NO_THROW(validateAnnotations(back, after, "annotations.json"));
+  // An annotations file outside the dataset is not the dataset's.
+  test::TempDir elsewhere;
+  EXPECT_NE(test::errorText([&] { saveAnnotatedDataset(d, saved, now, elsewhere / kAnnotationsFileName); })
+                .find("is not inside the dataset folder"),
+            std::string::npos);
 }
 
 }  // namespace
