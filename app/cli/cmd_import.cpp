@@ -92,11 +92,9 @@ void setupImportDetections(CLI::App* cmd) {
     const Dataset dataset = loadDataset(o->dataset, {.checkImages = false, .checkImageSizes = false});
     const DetectionSource source = importDetections(dataset, d, interruptibleProgress(o->quiet));
     const auto path = detectionSourcePath(dataset, source.name);
-    // What fuse will read: the file as written must read back, and hold something.
+    // What fuse will read: the file as written must read back.
     const std::string text = dumpJson(detectionSourceToJson(source), -1) + "\n";
-    const DetectionSource back = detectionSourceFromJson(parseJson(text, path.string()), path.string());
-    if (back.framesets.empty())
-      throw Error(o->input, "", "", "no detection of it matched a frame-set of the dataset: nothing to import");
+    detectionSourceFromJson(parseJson(text, path.string()), path.string());
     if (interruptFlag()->load()) throw Cancelled();  // a signal during the last file: keep the previous source
     DatasetStore store(dataset.folder);
     store.write(pathInDataset(dataset.folder, path), text);

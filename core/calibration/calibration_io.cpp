@@ -189,6 +189,10 @@ void validateRig(const Rig& rig, const std::string& file, double maxDistanceMetr
     // Camera ids name the image folders of datasets.
     checkPathName(c.id, file, item, "id");
     if (c.width < 0 || c.height < 0) throw Error(file, item, "image size", "must not be negative");
+    // 0x0 is "unknown" (formats that carry no size); one side alone is not an image.
+    if ((c.width == 0) != (c.height == 0))
+      throw Error(file, item, "image size", std::to_string(c.width) + "x" + std::to_string(c.height) +
+                                                ": a camera of 0 pixels on one side (give both sides, or neither)");
     if (c.width > kMaxImageSide || c.height > kMaxImageSide)
       throw Error(file, item, "image size", std::to_string(c.width) + "x" + std::to_string(c.height) + " is beyond " +
                                                 std::to_string(kMaxImageSide) + " pixels a side");
@@ -207,10 +211,14 @@ void validateRig(const Rig& rig, const std::string& file, double maxDistanceMetr
                   "expected 4, 5, 8, 12 or 14 coefficients (OpenCV's models) but got " + std::to_string(n));
     checkRotation(c.R, file, item, "R");
     if (!c.t.allFinite()) throw Error(file, item, "t", "holds a value that is not finite");
-    const double distance = c.centre().norm();
+    const double distance = c.centre().stableNorm();  // no overflow to inf for 1e300 m
     if (distance > maxDistanceMetres)
-      throw Error(file, item, "t", "puts the camera " + std::to_string(static_cast<long long>(distance)) +
-                                       " m from the origin: wrong units?");
+    {
+      char metres[32];
+      // Whole metres; 1e300 m printed as such, never wrapped around through an integer.
+      std::snprintf(metres, sizeof metres, distance < 1e15 ? "%.0f" : "%.3g", distance);
+      throw Error(file, item, "t", std::string("puts the camera ") + metres + " m from the origin: wrong units?");
+    }
   }
 }
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
+#include <charconv>
 #include <map>
 #include <set>
 #include <sstream>
@@ -15,7 +15,11 @@ namespace mvreid {
 namespace fs = std::filesystem;
 namespace {
 
-// The last run of digits in a name: "cam01.0042" -> 42, "000042" -> 42 (a frame number is whole).
+// A frame number has at most 9 digits (it must fit an int); a longer run is not one.
+constexpr long kNotAFrameNumber = -1;
+
+// The last run of digits in a name: "cam01.0042" -> 42, "000042" -> 42 (a frame number is whole);
+// kNotAFrameNumber when that run is longer than a frame number can be (never an earlier run).
 std::optional<long> lastInteger(const std::string& name) {
   std::optional<long> last;
   for (std::size_t i = 0; i < name.size();) {
@@ -25,10 +29,45 @@ std::optional<long> lastInteger(const std::string& name) {
     }
     std::size_t j = i;
     while (j < name.size() && std::isdigit(static_cast<unsigned char>(name[j]))) ++j;
-    if (j - i <= 15) last = std::stol(name.substr(i, j - i));
+    // Leading zeros do not count ("000000000042" is 42).
+    std::size_t k = i;
+    while (k + 1 < j && name[k] == '0') ++k;
+    last = j - k <= 9 ? std::stol(name.substr(k, j - k)) : kNotAFrameNumber;
     i = j;
   }
   return last;
+}
+
+// The frame number of a detection file (or row label) `name`, with the camera's id taken off its
+// front first ("cam01_000042" is frame 42, "cam01_keypoints" has none). Throws Error naming
+// `where` and `field` when there is none or it is too long.
+long frameNumberOf(std::string name, const std::string& camera, const std::string& where, const std::string& item,
+                   const std::string& field) {
+  if (!camera.empty() && name.compare(0, camera.size(), camera) == 0) name = name.substr(camera.size());
+  const auto frame = lastInteger(name);
+  if (!frame) throw Error(where, item, field, "no frame number in \"" + name + "\"");
+  if (*frame == kNotAFrameNumber)
+    throw Error(where, item, field, "the frame number of \"" + name + "\" has more than 9 digits");
+  return *frame;
+}
+
+// A number that is the whole cell, as C++ reads it ("3O5.2" is not 3).
+std::optional<double> wholeCellNumber(const std::string& cell) {
+  double value = 0;
+  const char* end = cell.data() + cell.size();
+  const char* begin = cell.data();
+  if (begin != end && *begin == '+') ++begin;
+  const auto [stop, error] = std::from_chars(begin, end, value);
+  if (error != std::errc() || stop != end) return std::nullopt;
+  return value;
+}
+
+// A COCO id: a whole number (1.5 is no image's id).
+long long wholeId(const JsonReader& r, const Json& object, const std::string& field) {
+  const double id = r.number(object, field);
+  if (id != std::floor(id) || std::abs(id) > 9007199254740992.0)
+    r.fail(field, "expected a whole number but got " + r.require(object, field).dump());
+  return static_cast<long long>(id);
 }
 
 // Frame number -> frame-set, per camera.
@@ -40,7 +79,7 @@ public:
       for (const auto& f : dataset.framesets) {
         const auto it = f.images.find(dataset.cameras[v]);
         const auto n = it == f.images.end() ? std::nullopt : lastInteger(fs::path(it->second).stem().string());
-        if (!n || byFrame_[v].count(*n)) {
+        if (!n || *n == kNotAFrameNumber || byFrame_[v].count(*n)) {
           named = false;
           break;
         }
@@ -204,8 +243,7 @@ void importOpenPose(const Dataset& dataset, const DetectionImportOptions& o, Sou
     if (i % 50 == 0) progress(i, files.size(), "reading detections");
     const auto& [v, file] = files[i];
     const std::string where = file.string();
-    const auto frame = lastInteger(file.stem().string());
-    if (!frame) throw Error(where, "", "", "no frame number in the file name");
+    const long frame = frameNumberOf(file.stem().string(), dataset.cameras[v], where, "", "file name");
     const Json json = readJsonFile(file);
     if (!json.is_object() || !json.contains("people") || !json["people"].is_array())
       throw Error(where, "", "people", "expected an OpenPose file with a list of people");
@@ -218,7 +256,7 @@ void importOpenPose(const Dataset& dataset, const DetectionImportOptions& o, Sou
       const auto k = readTriples(person["pose_keypoints_2d"], count, layoutName, where, item, "pose_keypoints_2d");
       if (auto c = toCandidate(mapKeypoints(layout, k), k)) people.push_back(std::move(*c));
     }
-    builder.add(v, *frame, std::move(people), where);
+    builder.add(v, frame, std::move(people), where);
   }
   progress(files.size(), files.size(), "reading detections");
 }
@@ -250,7 +288,7 @@ void importCoco(const Dataset& dataset, const DetectionImportOptions& o, SourceB
     if (!list.is_array()) r.fail("images", "expected a list of images");
     for (const auto& im : list) {
       const JsonReader ir = r.withItem("image " + (im.contains("id") ? im["id"].dump() : std::string("?")));
-      imageNames[static_cast<long long>(ir.number(im, "id"))] = ir.string(im, "file_name");
+      imageNames[wholeId(ir, im, "id")] = ir.string(im, "file_name");
     }
   }
   const Json results = readJsonFile(o.input);
@@ -267,7 +305,7 @@ void importCoco(const Dataset& dataset, const DetectionImportOptions& o, SourceB
     if (d.contains("file_name")) {
       file = r.string(d, "file_name");
     } else {
-      const long long id = static_cast<long long>(r.number(d, "image_id"));
+      const long long id = wholeId(r, d, "image_id");
       if (o.images.empty()) r.fail("image_id", "needs the COCO file of the images (--images) to find its file name");
       const auto it = imageNames.find(id);
       if (it == imageNames.end()) r.fail("image_id", "no image " + std::to_string(id) + " in " + o.images.string());
@@ -276,14 +314,10 @@ void importCoco(const Dataset& dataset, const DetectionImportOptions& o, SourceB
     const fs::path path(file);
     const auto view = cameraOfPath(dataset, path);
     if (!view) r.fail("file_name", "\"" + file + "\" names none of the dataset's cameras (as a folder or a prefix)");
-    std::string stem = path.stem().string();
-    const std::string& id = dataset.cameras[*view];
-    if (stem.compare(0, id.size(), id) == 0) stem = stem.substr(id.size());  // "cam01_000042": not the 01
-    const auto frame = lastInteger(stem);
-    if (!frame) r.fail("file_name", "no frame number in \"" + file + "\"");
+    const long frame = frameNumberOf(path.stem().string(), dataset.cameras[*view], where, item, "file_name");
     const auto k = readTriples(r.require(d, "keypoints"), count, layoutName, where, item, "keypoints");
     const std::optional<double> score = d.contains("score") ? std::optional<double>(r.number(d, "score")) : std::nullopt;
-    auto& entry = frames[{*view, *frame}];
+    auto& entry = frames[{*view, frame}];
     if (entry.second.empty()) entry.second = where + ": " + file;
     if (auto c = toCandidate(mapKeypoints(layout, k), k, score)) entry.first.push_back(std::move(*c));
   }
@@ -345,8 +379,8 @@ void importDlc(const Dataset& dataset, const DetectionImportOptions& o, SourceBu
     const auto view = cameraOfPath(dataset, fs::path(file.filename()));
     if (!view) continue;
     any = true;
-    std::ifstream in(file);
-    if (!in) throw Error(where, "", "", "cannot open");
+    // Bounded: a FIFO or /dev/zero named like a camera's CSV is refused, not read without end.
+    std::istringstream in(readFileBytes(file));
     std::string line;
     std::vector<std::string> individuals, parts, coords;
     std::vector<std::vector<std::string>> rows;
@@ -394,8 +428,7 @@ void importDlc(const Dataset& dataset, const DetectionImportOptions& o, SourceBu
       if (row.size() != coords.size())
         throw Error(where, item, "", "expected " + std::to_string(coords.size()) + " columns but got " + std::to_string(row.size()));
       const std::string label = row[first - 1];
-      const auto frame = lastInteger(fs::path(label).stem().string());
-      if (!frame) throw Error(where, item, "", "no frame number in the row label");
+      const long frame = frameNumberOf(fs::path(label).stem().string(), dataset.cameras[*view], where, item, "row label");
       ViewCandidates detections;
       for (const std::string& person : people) {
         std::vector<std::string> names;
@@ -407,11 +440,12 @@ void importDlc(const Dataset& dataset, const DetectionImportOptions& o, SourceBu
           Keypoint p;
           // Empty cells: the part was not found (multi-animal files leave absent individuals empty).
           if (!row[k.x].empty() && !row[k.y].empty() && !row[k.likelihood].empty()) {
-            try {
-              p = {std::stod(row[k.x]), std::stod(row[k.y]), std::stod(row[k.likelihood])};
-            } catch (const std::exception&) {
-              throw Error(where, item, k.part, "not a number");
-            }
+            const auto x = wholeCellNumber(row[k.x]), y = wholeCellNumber(row[k.y]),
+                       likelihood = wholeCellNumber(row[k.likelihood]);
+            if (!x || !y || !likelihood)
+              throw Error(where, item, k.part,
+                          "not a number: \"" + (!x ? row[k.x] : !y ? row[k.y] : row[k.likelihood]) + "\"");
+            p = {*x, *y, *likelihood};
             if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.confidence)) p = {};
             p.confidence = std::clamp(p.confidence, 0.0, 1.0);
           }
@@ -421,7 +455,7 @@ void importDlc(const Dataset& dataset, const DetectionImportOptions& o, SourceBu
         if (auto c = toCandidate(mapNamedKeypoints(mapping, names, keypoints), keypoints))
           detections.push_back(std::move(*c));
       }
-      builder.add(*view, *frame, std::move(detections), where);
+      builder.add(*view, frame, std::move(detections), where);
     }
   }
   if (!any) throw Error(o.input.string(), "", "", "no CSV file named after one of the dataset's cameras");
@@ -453,6 +487,10 @@ DetectionSource importDetections(const Dataset& dataset, const DetectionImportOp
   if (!(o.fps >= 0) || !std::isfinite(o.fps)) throw Error("", "", "--fps", "expected a positive frame rate");
   if (!o.name.empty() && !isDetectionSourceName(o.name))
     throw Error("", "", "--name", "a source name is letters, digits, '-', '_' and '.' and does not start with '.'");
+  if (o.format == DetectionFormat::Dlc && o.layout)
+    throw Error("", "", "layout", "applies to openpose and coco (dlc maps its body parts by name or by the mapping)");
+  if (o.format != DetectionFormat::Dlc && !o.mapping.empty()) throw Error("", "", "mapping", "applies to dlc only");
+  if (o.format != DetectionFormat::Coco && !o.images.empty()) throw Error("", "", "images", "applies to coco only");
   SourceBuilder builder(dataset, o);
   switch (o.format) {
     case DetectionFormat::OpenPose: importOpenPose(dataset, o, builder, progress); break;
@@ -460,6 +498,12 @@ DetectionSource importDetections(const Dataset& dataset, const DetectionImportOp
     case DetectionFormat::Dlc: importDlc(dataset, o, builder, progress); break;
   }
   DetectionSource source = builder.finish();
+  if (source.framesets.empty()) {
+    int files = 0;
+    for (const auto& [camera, r] : source.report) files += r.files;
+    throw Error(o.input.string(), "", "",
+                "none of its " + std::to_string(files) + " frame(s) of detections matched a frame-set of the dataset: nothing to import");
+  }
   source.format = detectionFormatName(o.format);
   source.layout = o.layout ? std::string(keypointLayoutName(*o.layout)) : "mapping";
   source.name = o.name.empty() ? detectionSourceName(source.format, source.layout) : o.name;

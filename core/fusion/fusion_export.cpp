@@ -47,6 +47,8 @@ std::string toTrc(const FusionResults& results, const TrcOptions& o) {
   if (results.framesets.empty()) throw Error("", "", "framesets", "the results have no frame-set to export");
   const double period = results.framePeriod();
   const double rate = 1.0 / period;
+  if (!std::isfinite(rate) || !(rate > 0) || !std::isfinite(period))
+    throw Error("", "", "framesets", "the frame-sets' timestamps give no frame rate for the TRC header");
   const double t0 = results.framesets.front().timestamp.value_or(0.0);
   const std::size_t frames = results.framesets.size();
   std::ostringstream out;

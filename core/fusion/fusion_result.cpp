@@ -50,8 +50,25 @@ FusedPersonRecord makePersonRecord(int index, const FusedPerson& person) {
   return r;
 }
 
+namespace {
+
+// What results record as their dataset (FusionRun): its name (else its folder's), with the
+// synthetic label.
+std::string fusionDatasetLabel(const Dataset& dataset) {
+  std::string label = dataset.name.empty() ? dataset.folder.filename().string() : dataset.name;
+  if (dataset.isSynthetic()) label += " (" + dataset.synthetic + ")";
+  return label;
+}
+
+}  // namespace
+
 void checkFusionResultsMatchDataset(const FusionResults& results, const Dataset& dataset, const std::string& file) {
   const std::string of = " of the dataset " + dataset.folder.string();
+  // Two recordings of one rig share cameras and frame times (two demos of other seeds do).
+  if (!results.dataset.empty() && results.dataset != fusionDatasetLabel(dataset))
+    throw Error(file, "", "dataset",
+                "\"" + results.dataset + "\", but the dataset " + dataset.folder.string() + " is \"" +
+                    fusionDatasetLabel(dataset) + "\": results of another recording?");
   for (const auto& cam : results.cameras)
     if (!dataset.cameraIndex(cam)) throw Error(file, "camera \"" + cam + "\"", "cameras", "not a camera" + of);
   for (const auto& f : results.framesets) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <set>
 
 #include "util/error.hpp"
 
@@ -44,6 +45,13 @@ void readPoints(const JsonReader& r, const Json& obj, const std::string& field, 
     for (int d = 0; d < N; ++d) {
       if (!(*it)[d].is_number()) r.fail(field, "joint \"" + it.key() + "\": expected numbers");
       joints[*joint][d] = (*it)[d].get<double>();
+      // Metres or pixels: anything this far is no person, and would overflow what is made of it
+      // (a turned TRC frame, squared distances) into values that are not finite.
+      if (!(std::abs(joints[*joint][d]) <= 1e6)) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%g", joints[*joint][d]);
+        r.fail(field, "joint \"" + it.key() + "\": " + text + " is beyond 1e+06");
+      }
     }
     valid[*joint] = true;
   }
@@ -356,16 +364,23 @@ FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
   if (!cameras.is_array()) r.fail("cameras", "expected an array of camera ids");
   for (const auto& c : cameras) {
     if (!c.is_string()) r.fail("cameras", "expected camera ids (strings)");
+    if (std::find(out.cameras.begin(), out.cameras.end(), c.get<std::string>()) != out.cameras.end())
+      throw Error(file, "camera \"" + c.get<std::string>() + "\"", "cameras", "appears twice");
     out.cameras.push_back(c.get<std::string>());
   }
   const std::size_t n = out.cameras.size();
   const Json& framesets = r.require(json, "framesets");
   if (!framesets.is_array()) r.fail("framesets", "expected an array");
+  std::set<int> seenFramesets;
   for (const auto& fj : framesets) {
     FrameSetFusionRecord f;
     f.frameset = r.integer(fj, "frameset");
     const JsonReader frr(file, "frame-set " + std::to_string(f.frameset));
-    if (fj.contains("timestamp")) f.timestamp = frr.number(fj, "timestamp");
+    if (!seenFramesets.insert(f.frameset).second) frr.fail("frameset", "appears twice");
+    if (fj.contains("timestamp")) {
+      f.timestamp = frr.number(fj, "timestamp");
+      if (!(std::abs(*f.timestamp) <= 1e12)) frr.fail("timestamp", "beyond 1e12 s (no recording's clock)");
+    }
     const Json& people = frr.require(fj, "people");
     if (!people.is_array()) frr.fail("people", "expected an array");
     for (const auto& pj : people) {

@@ -82,10 +82,12 @@ JointTheta parseTheta(const std::string& text, const std::string& field) {
     try {
       std::size_t used = 0;
       const double v = std::stod(item, &used);
-      if (used != item.size() || !(v >= 0) || !std::isfinite(v)) throw std::invalid_argument(item);
+      // Weights are relative: beyond 10^6 the weighted sums of distances lose their precision (and
+      // near the largest double they overflow to infinity, every gallery entry then tying).
+      if (used != item.size() || !(v >= 0) || !(v <= 1e6)) throw std::invalid_argument(item);
       values.push_back(v);
     } catch (const std::exception&) {
-      throw Error("", "", field, "expected finite non-negative numbers but got \"" + item + "\"");
+      throw Error("", "", field, "expected numbers from 0 to 1000000 but got \"" + item + "\"");
     }
   }
   if (values.size() == static_cast<std::size_t>(kJointCount)) {

@@ -179,6 +179,7 @@ TEST(FusionResultIo, ResultsOfAnotherRecordingAreRefused) {
   FusionResults res = sampleResults();
   Dataset d;
   d.folder = "/data/recording";
+  d.name = res.dataset;  // the dataset the run recorded
   d.cameras = res.cameras;
   for (int i : {6, 7}) d.framesets.push_back({i, 0.5 * i, {}});
   auto message = [&] {
@@ -200,6 +201,13 @@ TEST(FusionResultIo, ResultsOfAnotherRecordingAreRefused) {
   d.framesets.push_back({7, 3.5, {}});
   d.cameras.back() = "camX";
   EXPECT_NE(message().find("camera \"" + res.cameras.back() + "\": cameras: not a camera"), std::string::npos) << message();
+  // Another recording of the same rig at the same times (two demos of other seeds): its name.
+  d.cameras = res.cameras;
+  d.name = "another";
+  EXPECT_EQ(message(), "fused.json: dataset: \"" + res.dataset +
+                           "\", but the dataset /data/recording is \"another\": results of another recording?");
+  d.name.clear();  // a dataset without a name is known by its folder's
+  EXPECT_NE(message().find("the dataset /data/recording is \"recording\""), std::string::npos) << message();
 }
 
 TEST(FusionResultIo, BadFilesNameTheField) {

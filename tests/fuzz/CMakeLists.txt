@@ -37,6 +37,19 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/core/dataset/dataset.cpp)
     ${CMAKE_SOURCE_DIR}/tests/data/fuzz-seeds/detections_openpose_body_25b.json)
 endif()
 
+if(EXISTS ${CMAKE_SOURCE_DIR}/core/dataset/detection_import.cpp)
+  set(detection_library mvreid_dataset)
+else()
+  set(detection_library mvreid_detection)
+endif()
+mvreid_fuzz_target(fuzz_detections LIBS ${detection_library} mvreid_calibration SEEDS
+  ${CMAKE_SOURCE_DIR}/tests/data/fuzz-seeds/detections_openpose_body_25b.json
+  ${CMAKE_SOURCE_DIR}/tests/data/fuzz-seeds/detections_coco_results.json
+  ${CMAKE_SOURCE_DIR}/tests/data/fuzz-seeds/detections_dlc_cam1.csv
+  ${CMAKE_SOURCE_DIR}/tests/data/fuzz-seeds/calibration_easymocap.yml
+  ${CMAKE_SOURCE_DIR}/tests/data/fuzz-seeds/calibration_jarvis_cam1.yaml
+  ${MVREID_SHARED_DIR}/data/pose2sim-demo/single-person/pose/cam01_json/cam01.0000.json)
+
 mvreid_fuzz_target(fuzz_index_list LIBS mvreid_util SEEDS ${malformed}/index_lists)
 
 mvreid_fuzz_target(fuzz_fusion_results LIBS mvreid_fusion SEEDS ${malformed}/results
