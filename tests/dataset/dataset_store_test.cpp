@@ -16,6 +16,7 @@
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
 #include "dataset/persons.hpp"
+#include "dataset/two_camera_dataset.hpp"
 #include "support/test_support.hpp"
 #include "util/error.hpp"
 #include "util/file_io.hpp"
@@ -39,27 +40,9 @@ std::vector<std::string> leftovers(const fs::path& folder) {
   return found;
 }
 
-// A dataset of two 64x48 cameras and two frame-sets (images not needed: loaded without them).
+// The two-camera dataset, saved into `folder`.
 Dataset smallDataset(const fs::path& folder) {
-  Dataset d;
-  d.folder = folder;
-  d.name = "store";
-  d.cameras = {"camA", "camB"};
-  for (const char* id : {"camA", "camB"}) {
-    Camera c;
-    c.id = id;
-    c.width = 64;
-    c.height = 48;
-    c.K << 50, 0, 32, 0, 50, 24, 0, 0, 1;
-    d.rig.cameras.push_back(c);
-  }
-  for (int i = 0; i < 2; ++i) {
-    FrameSet f;
-    f.index = i;
-    f.timestamp = i;
-    for (const char* id : {"camA", "camB"}) f.images[id] = std::string(id) + ".png";
-    d.framesets.push_back(f);
-  }
+  Dataset d = test::twoCameraDataset(folder, "store");
   saveDataset(d, folder);
   return d;
 }

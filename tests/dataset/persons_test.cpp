@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "dataset/two_camera_dataset.hpp"
 #include "support/test_support.hpp"
 #include "util/error.hpp"
 #include "util/file_io.hpp"
@@ -91,27 +92,7 @@ TEST(Persons, RemoveDropsTheirAnnotations) {
   EXPECT_EQ(a.items.front().person, "B");
 }
 
-Dataset datasetIn(const fs::path& folder) {
-  Dataset d;
-  d.folder = folder;
-  d.name = "persons";
-  d.cameras = {"camA", "camB"};
-  for (const char* id : {"camA", "camB"}) {
-    Camera c;
-    c.id = id;
-    c.width = 64;
-    c.height = 48;
-    d.rig.cameras.push_back(c);
-  }
-  for (int i = 0; i < 2; ++i) {
-    FrameSet f;
-    f.index = i;
-    f.timestamp = i;
-    for (const char* id : {"camA", "camB"}) f.images[id] = std::string(id) + ".png";
-    d.framesets.push_back(f);
-  }
-  return d;
-}
+Dataset datasetIn(const fs::path& folder) { return test::twoCameraDataset(folder, "persons"); }
 
 TEST(Persons, DescriptionRoundTripsThroughDatasetJson) {
   test::TempDir tmp;
