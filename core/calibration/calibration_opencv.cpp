@@ -10,6 +10,7 @@
 #include "geometry/rotation.hpp"
 #include "util/error.hpp"
 #include "util/file_io.hpp"
+#include "util/nesting.hpp"
 
 namespace mvreid {
 namespace fs = std::filesystem;
@@ -33,9 +34,11 @@ cv::FileStorage openStorage(const fs::path& path) {
   // Read through the bounded reader (a FIFO or /dev/zero cannot grow without end), parsed from memory.
   const std::string text = readFileBytes(path);
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(path.string(), "", "", "is empty");
-  // OpenCV's parser dereferences null on some text cut by a NUL byte (a fuzz finding); YAML is text.
+  // OpenCV's parser dereferences null on some text cut by a NUL byte and recurses once per level
+  // of nesting (fuzz findings: a stack overflow on JSON 10^5 deep); YAML is bounded text.
   if (const auto nul = text.find('\0'); nul != std::string::npos)
     throw Error(path.string(), "", "", "holds a NUL byte at offset " + std::to_string(nul) + ": not a YAML text file");
+  checkYamlText(text, path.string());
   try {
     cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
     if (!fs.isOpened()) throw Error(path.string(), "", "", "cannot open as YAML");

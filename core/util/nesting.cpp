@@ -1,6 +1,8 @@
 #include "util/nesting.hpp"
 
+#include <algorithm>
 #include <cstddef>
+#include <vector>
 
 #include "util/error.hpp"
 
@@ -103,6 +105,62 @@ void checkTomlText(const std::string& bytes, const std::string& file) {
       inKey = true;
       keyParts = 1;
     }
+  }
+}
+
+void checkYamlText(const std::string& bytes, const std::string& file) {
+  checkNul(bytes, file);
+  const std::size_t n = bytes.size();
+  std::vector<std::size_t> blocks;  // indentation of the open block levels
+  int flow = 0;                      // open flow collections
+  std::size_t scalarIndent = std::string::npos;  // a block scalar's ('|', '>') owner line's indentation
+  std::size_t i = 0;
+  while (i < n) {
+    // A line: its indentation, then the block levels it opens.
+    std::size_t lineEnd = bytes.find('\n', i);
+    if (lineEnd == std::string::npos) lineEnd = n;
+    std::size_t at = i;
+    while (at < lineEnd && bytes[at] == ' ') ++at;
+    const std::size_t indent = at - i;
+    const bool blank = at == lineEnd || bytes[at] == '\r' || bytes[at] == '#';
+    if (scalarIndent != std::string::npos && (blank || indent > scalarIndent)) {
+      i = lineEnd + 1;  // the text of a block scalar
+      continue;
+    }
+    scalarIndent = std::string::npos;
+    if (!blank && flow == 0) {
+      while (!blocks.empty() && blocks.back() >= indent) blocks.pop_back();
+      blocks.push_back(indent);
+      // "- - - x" opens a sequence per dash.
+      while (at + 1 < lineEnd && bytes[at] == '-' && bytes[at + 1] == ' ') {
+        for (at += 2; at < lineEnd && bytes[at] == ' '; ++at) {
+        }
+        blocks.push_back(at - i);
+        if (blocks.size() > static_cast<std::size_t>(kMaxNestingDepth)) tooDeep(bytes, at, file, "nested");
+      }
+      if (blocks.size() > static_cast<std::size_t>(kMaxNestingDepth)) tooDeep(bytes, at, file, "nested");
+    }
+    // The rest of the line: quotes, comments and flow collections.
+    char last = ' ';
+    for (; at < lineEnd; ++at) {
+      const char c = bytes[at];
+      if (c == '#' && (at == i || bytes[at - 1] == ' ' || bytes[at - 1] == '\t')) break;
+      if (c == '"' || c == '\'') {
+        for (++at; at < n && bytes[at] != c; ++at)
+          if (c == '"' && bytes[at] == '\\') ++at;
+        if (at >= lineEnd) {  // a quoted scalar over several lines
+          lineEnd = bytes.find('\n', std::min(at, n));
+          if (lineEnd == std::string::npos) lineEnd = n;
+        }
+      } else if (c == '[' || c == '{') {
+        if (++flow + static_cast<int>(blocks.size()) > kMaxNestingDepth) tooDeep(bytes, at, file, "nested");
+      } else if ((c == ']' || c == '}') && flow > 0) {
+        --flow;
+      }
+      if (c != ' ' && c != '\t' && c != '\r') last = c;
+    }
+    if (flow == 0 && (last == '|' || last == '>')) scalarIndent = indent;
+    i = lineEnd + 1;
   }
 }
 

@@ -6,7 +6,7 @@
 
 namespace mvreid {
 
-// Nesting of JSON and TOML (arrays and objects or tables inside each other, and the parts of one
+// Nesting of JSON, TOML and YAML (arrays and objects or tables inside each other, and the parts of one
 // dotted TOML key): no file mvreid reads needs more than a dozen levels, and the parsers recurse
 // per level, so deeper text is refused before it is parsed (README "Limits").
 inline constexpr int kMaxNestingDepth = 64;
@@ -19,5 +19,9 @@ void checkJsonText(const std::string& bytes, const std::string& file);
 // The same for TOML: nested arrays and inline tables, and the parts of a dotted key or table
 // header ("a.b.c" is three levels).
 void checkTomlText(const std::string& bytes, const std::string& file);
+
+// The same for YAML (OpenCV's FileStorage recurses per level too): flow collections ('[', '{')
+// and block levels (deeper indentation, and each "- " of a sequence nested on one line).
+void checkYamlText(const std::string& bytes, const std::string& file);
 
 }  // namespace mvreid

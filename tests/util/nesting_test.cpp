@@ -54,5 +54,30 @@ TEST(Nesting, TomlDottedKeysHeadersAndNestedArraysAreBounded) {
   EXPECT_NO_THROW(checkTomlText(sixtyFour + " = " + std::string(kMaxNestingDepth, '[') + std::string(kMaxNestingDepth, ']') + "\n", "ok.toml"));
 }
 
+TEST(Nesting, YamlFlowAndBlockLevelsAreBounded) {
+  // An OpenCV calibration: block mappings, a tagged matrix with a flow sequence, comments, quotes.
+  const std::string ordinary =
+      "%YAML:1.0\n---\nnames:\n  - \"cam [0\"\n  - 'cam {1'\nK_cam0: !!opencv-matrix\n   rows: 3\n   cols: 3\n"
+      "   dt: d\n   data: [ 1000., 0., 960., # [[[[ a comment\n       0., 1000., 540., 0., 0., 1. ]\nnote: |\n"
+      "  - - - - - - text of a block scalar, [[[[[[[[[[\nlast: 1\n";
+  EXPECT_NO_THROW(checkYamlText(ordinary, "c.yaml"));
+  // JSON is YAML: a hundred thousand '[' are refused where they pass the limit, not parsed.
+  EXPECT_EQ(test::errorText([&] { checkYamlText("a: " + std::string(100000, '['), "f.yaml"); }),
+            "f.yaml: nested deeper than 64 levels at line 1, column 67 (refused before parsing: no file of mvreid needs that)");
+  // Block levels by indentation, and sequences nested on one line.
+  std::string indented;
+  for (int level = 0; level < 100; ++level) indented += std::string(level, ' ') + "k:\n";
+  EXPECT_NE(test::errorText([&] { checkYamlText(indented, "i.yaml"); }).find("deeper than 64 levels at line 65"),
+            std::string::npos);
+  std::string dashes;
+  for (int level = 0; level < 100; ++level) dashes += "- ";
+  EXPECT_NE(test::errorText([&] { checkYamlText(dashes + "x\n", "d.yaml"); }).find("deeper than 64 levels"),
+            std::string::npos);
+  // 63 levels by indentation under the root's are allowed.
+  std::string sixtyFour;
+  for (int level = 0; level < kMaxNestingDepth; ++level) sixtyFour += std::string(level, ' ') + "k:\n";
+  EXPECT_NO_THROW(checkYamlText(sixtyFour, "ok.yaml"));
+}
+
 }  // namespace
 }  // namespace mvreid
