@@ -41,11 +41,11 @@ find_path(MVREID_ROSBAG_INCLUDE rosbag/bag.h)
 set(MVREID_HAVE_ROSBAG OFF)
 if(MVREID_ROSBAG_LIB AND MVREID_ROSBAG_INCLUDE)
   set(MVREID_HAVE_ROSBAG ON)
-  add_library(mvreid_rosbag INTERFACE)
-  target_include_directories(mvreid_rosbag SYSTEM INTERFACE
+  add_library(mvreid_librosbag INTERFACE)
+  target_include_directories(mvreid_librosbag SYSTEM INTERFACE
     /usr/include/pluginlib /usr/include/class_loader /usr/include/rcpputils
     /usr/include/rcutils /usr/include/ament_index_cpp)
-  target_link_libraries(mvreid_rosbag INTERFACE rosbag rosbag_storage roscpp_serialization
+  target_link_libraries(mvreid_librosbag INTERFACE rosbag rosbag_storage roscpp_serialization
     rostime cpp_common console_bridge boost_filesystem)
 endif()
 

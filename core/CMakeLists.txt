@@ -30,28 +30,36 @@ set(MVREID_OPENCV opencv_core opencv_imgproc)
 
 mvreid_core_module(util       LIBS Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads opencv_core opencv_imgproc
                               JPEG::JPEG PNG::PNG ${CMAKE_DL_LIBS})
+# Every option of a run declared once (name, kind, default, range, help, settings and results keys).
+mvreid_core_module(options    DEPENDS util)
 mvreid_core_module(geometry   DEPENDS util LIBS ${MVREID_OPENCV})
 mvreid_core_module(calibration DEPENDS geometry util LIBS ${MVREID_OPENCV} tomlplusplus::tomlplusplus)
 mvreid_core_module(skeleton   DEPENDS util)
 # matio is resolved with dlopen on first use (pose/matio_library.cpp): its header only.
-mvreid_core_module(pose       DEPENDS skeleton util LIBS ${MVREID_OPENCV} ZLIB::ZLIB ${CMAKE_DL_LIBS})
+mvreid_core_module(pose       DEPENDS skeleton options util LIBS ${MVREID_OPENCV} ZLIB::ZLIB ${CMAKE_DL_LIBS})
 target_include_directories(mvreid_pose SYSTEM PUBLIC ${MATIO_INCLUDE_DIRS})
-mvreid_core_module(eval       DEPENDS skeleton geometry util)
 mvreid_core_module(dataset    DEPENDS calibration geometry skeleton util LIBS ${MVREID_OPENCV})
-mvreid_core_module(fusion     DEPENDS geometry skeleton pose dataset eval util)
+# Detection sources other than the parts detector: the simulated detector, imported detections.
+mvreid_core_module(detection  DEPENDS dataset pose skeleton options util LIBS ${MVREID_OPENCV})
+# ROS bags: the import, the decoding of the messages, and the loader of the bag plugin below.
+mvreid_core_module(rosbag     DEPENDS dataset calibration geometry util LIBS ${MVREID_OPENCV})
+mvreid_core_module(fusion     DEPENDS geometry skeleton pose dataset detection util)
 mvreid_core_module(features   DEPENDS skeleton util LIBS ${MVREID_OPENCV})
-mvreid_core_module(reid       DEPENDS features skeleton eval dataset pose fusion util)
-mvreid_core_module(tracking   DEPENDS fusion geometry skeleton util)
-mvreid_core_module(pipeline   DEPENDS pose fusion tracking reid dataset eval util)
+mvreid_core_module(reid       DEPENDS features skeleton dataset pose fusion util)
+mvreid_core_module(tracking   DEPENDS fusion geometry skeleton options util)
+# Every measure of §4 and the evaluations of runs (pose, fusion, re-identification, PARSE).
+mvreid_core_module(evaluation DEPENDS reid fusion features pose dataset detection skeleton geometry util)
+mvreid_core_module(pipeline   DEPENDS pose detection fusion tracking reid dataset evaluation options util)
 mvreid_core_module(synthetic  DEPENDS dataset geometry skeleton util LIBS ${MVREID_OPENCV})
 mvreid_core_module(annotation DEPENDS dataset geometry skeleton util)
 # What the studio draws over a frame-set (views and 3D scene), computed without Qt.
-mvreid_core_module(overlay    DEPENDS annotation fusion pose dataset eval skeleton util)
+mvreid_core_module(overlay    DEPENDS annotation fusion pose dataset detection evaluation skeleton util)
 
+# The plugins, each inside the module it serves (<module>/plugin/) beside its C interface:
 # libmvreid_opencv_io.so: image formats other than JPEG/PNG and video, loaded by
 # util/opencv_io_plugin.cpp on first use (C interface: util/opencv_io_abi.h). It is looked for
 # beside the executable, in <prefix>/<libdir>/mvreid and in the build tree.
-add_library(mvreid_opencv_io MODULE opencv_io/mvreid_opencv_io.cpp)
+add_library(mvreid_opencv_io MODULE util/plugin/mvreid_opencv_io.cpp)
 mvreid_warnings(mvreid_opencv_io)
 target_include_directories(mvreid_opencv_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mvreid_opencv_io PRIVATE opencv_core opencv_imgcodecs opencv_videoio)
@@ -63,7 +71,7 @@ add_dependencies(mvreid_util mvreid_opencv_io)
 
 # libmvreid_opencv_features.so: OpenCV's SIFT (opencv_features2d and the opencv_flann behind it)
 # behind features/opencv_features_abi.h, loaded by features/sift.cpp on first use.
-add_library(mvreid_opencv_features MODULE opencv_features/mvreid_opencv_features.cpp)
+add_library(mvreid_opencv_features MODULE features/plugin/mvreid_opencv_features.cpp)
 mvreid_warnings(mvreid_opencv_features)
 target_include_directories(mvreid_opencv_features PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mvreid_opencv_features PRIVATE opencv_core opencv_features2d)
@@ -73,24 +81,25 @@ target_compile_definitions(mvreid_features PRIVATE MVREID_OPENCV_FEATURES_BUILD_
 add_dependencies(mvreid_features mvreid_opencv_features)
 
 # libmvreid_rosbag_io.so: librosbag (and the roslib, Python and Boost behind it) behind the C
-# interface of dataset/rosbag_io_abi.h, loaded by dataset/rosbag_io_plugin.cpp when a bag is
+# interface of rosbag/rosbag_io_abi.h, loaded by rosbag/rosbag_io_plugin.cpp when a bag is
 # first read; found as the OpenCV plugin is.
 if(MVREID_HAVE_ROSBAG)
-  add_library(mvreid_rosbag_io MODULE rosbag_io/mvreid_rosbag_io.cpp)
+  add_library(mvreid_rosbag_io MODULE rosbag/plugin/mvreid_rosbag_io.cpp)
   mvreid_warnings(mvreid_rosbag_io)
   target_include_directories(mvreid_rosbag_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(mvreid_rosbag_io PRIVATE mvreid_rosbag)
+  target_link_libraries(mvreid_rosbag_io PRIVATE mvreid_librosbag)
   set_target_properties(mvreid_rosbag_io PROPERTIES CXX_VISIBILITY_PRESET hidden)
   install(TARGETS mvreid_rosbag_io LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/mvreid)
-  target_compile_definitions(mvreid_dataset PUBLIC MVREID_HAVE_ROSBAG=1
+  target_compile_definitions(mvreid_rosbag PUBLIC MVREID_HAVE_ROSBAG=1
                              PRIVATE MVREID_ROSBAG_IO_BUILD_DIR="$<TARGET_FILE_DIR:mvreid_rosbag_io>")
-  add_dependencies(mvreid_dataset mvreid_rosbag_io)
+  add_dependencies(mvreid_rosbag mvreid_rosbag_io)
 else()
-  target_compile_definitions(mvreid_dataset PRIVATE MVREID_ROSBAG_IO_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  target_compile_definitions(mvreid_rosbag PRIVATE MVREID_ROSBAG_IO_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 endif()
 
 add_library(mvreid_core INTERFACE)
 target_link_libraries(mvreid_core INTERFACE
-  mvreid_util mvreid_geometry mvreid_calibration mvreid_skeleton mvreid_pose mvreid_eval
-  mvreid_dataset mvreid_fusion mvreid_tracking mvreid_features mvreid_reid mvreid_pipeline mvreid_synthetic mvreid_annotation mvreid_overlay)
+  mvreid_util mvreid_options mvreid_geometry mvreid_calibration mvreid_skeleton mvreid_pose mvreid_dataset mvreid_detection
+  mvreid_rosbag mvreid_fusion mvreid_tracking mvreid_features mvreid_reid mvreid_evaluation mvreid_pipeline
+  mvreid_synthetic mvreid_annotation mvreid_overlay)
 target_compile_definitions(mvreid_util PUBLIC MVREID_VERSION="${PROJECT_VERSION}")

@@ -12,7 +12,7 @@ target_compile_definitions(mvreid_test_support PUBLIC
   MVREID_BINARY_DIR="${CMAKE_BINARY_DIR}"
   MVREID_CLI_PATH="$<TARGET_FILE:mvreid>")
 
-set(MVREID_TEST_MODULES util geometry calibration skeleton pose eval dataset synthetic fusion tracking features reid pipeline annotation overlay app)
+set(MVREID_TEST_MODULES util options geometry calibration skeleton pose dataset detection rosbag synthetic fusion tracking features reid evaluation pipeline annotation overlay app)
 foreach(module ${MVREID_TEST_MODULES})
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
   if(NOT test_sources)
@@ -24,6 +24,7 @@ foreach(module ${MVREID_TEST_MODULES})
   target_link_libraries(test_${module} PRIVATE mvreid_core mvreid_test_support GTest::gtest_main GTest::gmock)
   if(module STREQUAL "app")
     add_dependencies(test_app mvreid)
+    target_link_libraries(test_app PRIVATE mvreid_cli)  # the command line in the test's process
   endif()
   # Tests that write .mat files call matio themselves; the product resolves it at run time.
   if(module MATCHES "^(pose|calibration|app)$")
@@ -39,8 +40,8 @@ foreach(module ${MVREID_TEST_MODULES})
     target_link_libraries(test_${module} PRIVATE opencv_features2d)
   endif()
   # The bag import tests write their bags with librosbag; the product reads them through its plugin.
-  if(module STREQUAL "dataset" AND MVREID_HAVE_ROSBAG)
-    target_link_libraries(test_${module} PRIVATE mvreid_rosbag)
+  if(module STREQUAL "rosbag" AND MVREID_HAVE_ROSBAG)
+    target_link_libraries(test_${module} PRIVATE mvreid_librosbag)
   endif()
   # The programs under test keep their parts-model cache in the build tree, never in the user's:
   # a separate property, as gtest_discover_tests keeps only the first entry of an ENVIRONMENT list.

@@ -803,58 +803,6 @@
 <context>
     <name>mvreid::FusionPanel</name>
     <message>
-        <source>Best detections</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Parts-cluster centroids</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Minimum reprojection error (MRE)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Simulated (from the annotations)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Parts-based detector (PBD)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>PARSE_model.mat</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Browse...</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Parts model</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>MATLAB models (*.mat)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Method</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Candidates per view (k)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Detector</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Model</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>Run on selected frame-sets</source>
         <translation type="unfinished" />
     </message>
@@ -864,10 +812,6 @@
     </message>
     <message>
         <source>Frame-set</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>The parts-based detector needs a model file.</source>
         <translation type="unfinished" />
     </message>
     <message numerus="yes">
@@ -880,34 +824,6 @@
     </message>
     <message>
         <source>Error (px)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source> px</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Images are downscaled to fit this size before detection</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>off</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Non-maximum suppression overlap (the original uses 0.1); off keeps the candidates around each person for grouping</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Detection size</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>NMS overlap</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Detector candidates per view</source>
         <translation type="unfinished" />
     </message>
     <message>
@@ -935,30 +851,6 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Flip-aware</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Also try every candidate with left and right exchanged</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Robust views</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Drop a view whose error dominates (3 or more views)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Robust joints</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Per joint seen in 3 or more views, leave out the view that dominates its error</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <source>the dataset's runs/ folder</source>
         <translation type="unfinished" />
     </message>
@@ -972,10 +864,6 @@
     </message>
     <message>
         <source>Save runs in</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Options</source>
         <translation type="unfinished" />
     </message>
     <message>
@@ -1091,123 +979,7 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <source>Imported: %1</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Auto (exact on small spaces)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Exact</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Fast (large rigs)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Exact is proven minimal; fast scales to many cameras and says per person whether its answer is proven</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>MRE search</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Multiples of the detection size to detect at, separated by commas (e.g. 1,1.5,2): people too small for the model at the detection size are found at a larger one</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Detection scales</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Fuse on the floor</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Fuse twice: find the floor under the people of the first fusion, then fuse again on it (legs that do not reach it left out, people who do not stand on it refused)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>From the people</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>The calibration world's up axis (-y for CMU Panoptic, z for Pose2Sim): the floor stays level along it</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Automatic</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Views a person must be seen in (automatic: 3 on rigs of 4 or more cameras, else 2)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>World up</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Minimum views</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>On the floor, with 3 views required on a rig of 4 or more cameras: also a person seen in 2 views whom every other view explains (someone nearer stands in front)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Follow people over frame-sets</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Link each frame-set's people into tracks, fill short gaps and label every person with its track</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>None</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Butterworth (zero lag)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>One-euro (causal)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Smooth each track's joints over time (Butterworth needs a frame-set rate above twice its 6 Hz cut-off)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Bone-length prior</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Fuse each frame-set again with the track's median bone lengths as a soft prior</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Consistent facing</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Exchange left and right where that keeps a track facing the same way within 1 s (wrong for people who turn quickly)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Smoothing</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Tracking</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <source>Two-view people behind others</source>
+        <source>Cannot run: %1</source>
         <translation type="unfinished" />
     </message>
 </context>
@@ -1744,6 +1516,13 @@
     </message>
 </context>
 <context>
+    <name>mvreid::OptionForm</name>
+    <message>
+        <source>Browse...</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
     <name>mvreid::RankingBrowser</name>
     <message>
         <source>Select a query to see its ranking.</source>
@@ -1973,6 +1752,393 @@
     </message>
     <message>
         <source>incomplete</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>options</name>
+    <message>
+        <source>Detector</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Noise</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Pixel noise (standard deviation)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Left/right swaps</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Left/right swap probability</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Outliers</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Outlier probability per joint</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Random seed</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Fusion</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Method</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>How each person's views are fused (§2.3)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Best detections</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Parts-cluster centroids</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Minimum reprojection error (MRE)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Flip-aware</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Also try every candidate with left and right exchanged</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Robust views</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Drop a view whose error dominates (3 or more views)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Fuse on the floor</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Fuse twice: find the floor under the people of the first fusion, then fuse every frame-set again on it (legs that do not reach it left out, people who do not stand on it refused)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Robust joints</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Per joint seen in 3 or more views, leave out the view that dominates its error (e.g. an ankle put on the knee of a person whose legs leave the image)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Candidates per view (k)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Candidates per person and view</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>World up</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The calibration world's up axis (e.g. -y for CMU Panoptic, z for Pose2Sim): the floor is levelled along it</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>from the people</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Minimum views</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Views a person must be seen in (0: 3 on rigs of 4 or more cameras, else 2)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>automatic</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Two-view people behind others</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>With a floor and 3 or more views asked for: also people seen in 2 views whom every other view that could see them explains (a free candidate on them, or a nearer person over them)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>MRE search</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>exact: branch and bound, proven minimal; fast: polynomial in views and candidates, proven minimal when a short exact check closes the gap; auto: exact on small search spaces, fast beyond</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Auto (exact on small spaces)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Exact</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Fast (large rigs)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Where each view's 2D candidates come from: the parts-based detector, a simulation from the annotations, or detections of other tools (see `mvreid import detections`)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Simulated (from the annotations)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Parts-based detector (PBD)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Imported detections</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Detections</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The dataset's source of imported detections (default: the only one)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>the only one</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Minimum confidence</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Imported joints below this confidence are left out</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Model</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Parts model (.mat) of the original release, e.g. PARSE_model.mat</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>MATLAB models (*.mat)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Detection width</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Images are downscaled to fit this size before detection</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Detection height</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Detection scales</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Detection sizes relative to the target, separated by commas (e.g. 1,1.5,2): people too small for the model at the target size are found at a larger one</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>NMS overlap</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Non-maximum suppression with this overlap (the original uses 0.1); off keeps the candidates around each person for grouping</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>off</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Detector candidates per view</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Candidates the detector keeps per view before grouping</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Root threshold</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Root score threshold of the detector</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Detection threads</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Threads of the detector</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Tracking</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Follow people over frame-sets</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Follow people over the frame-sets: a track id per person, gaps filled, filters and priors per track</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Gate</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Metres a person may be from where the track is expected (plus the fastest motion per second unseen)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Fastest motion</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Fastest motion of a person</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Longest gap</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Frame-sets a track may miss; joints and people missing this long are filled in</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Smoothing</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>butterworth: zero-lag, forward-backward; one-euro: causal, for live use; none</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>None</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Butterworth (zero lag)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>One-euro (causal)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Cut-off</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Butterworth cut-off, below half the frame-set rate</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Order</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Butterworth order of each pass</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Still cut-off</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>One-euro cut-off of a still joint</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Speed coefficient</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>One-euro cut-off added per m/s of speed</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Speed cut-off</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>One-euro cut-off of its speed estimate</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Bone-length prior</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Fuse each frame-set again with the track's median bone lengths as a soft prior</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Bone tolerance</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Metres off its length at which a bone costs as much as a typical observation's error</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Consistent facing</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Exchange left and right where that keeps the person facing the way they face in the frame-sets around (flip-aware fusion cannot tell; wrong for people who turn quickly)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Facing window</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Seconds around a frame-set whose facings it must agree with</source>
         <translation type="unfinished" />
     </message>
 </context>

@@ -803,58 +803,6 @@
 <context>
     <name>mvreid::FusionPanel</name>
     <message>
-        <source>Best detections</source>
-        <translation>Migliori rilevamenti</translation>
-    </message>
-    <message>
-        <source>Parts-cluster centroids</source>
-        <translation>Centroidi dei gruppi di parti</translation>
-    </message>
-    <message>
-        <source>Minimum reprojection error (MRE)</source>
-        <translation>Minimo errore di riproiezione (MRE)</translation>
-    </message>
-    <message>
-        <source>Simulated (from the annotations)</source>
-        <translation>Simulato (dalle annotazioni)</translation>
-    </message>
-    <message>
-        <source>Parts-based detector (PBD)</source>
-        <translation>Rilevatore basato su parti (PBD)</translation>
-    </message>
-    <message>
-        <source>PARSE_model.mat</source>
-        <translation>PARSE_model.mat</translation>
-    </message>
-    <message>
-        <source>Browse...</source>
-        <translation>Sfoglia...</translation>
-    </message>
-    <message>
-        <source>Parts model</source>
-        <translation>Modello delle parti</translation>
-    </message>
-    <message>
-        <source>MATLAB models (*.mat)</source>
-        <translation>Modelli MATLAB (*.mat)</translation>
-    </message>
-    <message>
-        <source>Method</source>
-        <translation>Metodo</translation>
-    </message>
-    <message>
-        <source>Candidates per view (k)</source>
-        <translation>Candidati per vista (k)</translation>
-    </message>
-    <message>
-        <source>Detector</source>
-        <translation>Rilevatore</translation>
-    </message>
-    <message>
-        <source>Model</source>
-        <translation>Modello</translation>
-    </message>
-    <message>
         <source>Run on selected frame-sets</source>
         <translation>Esegui sui frame-set selezionati</translation>
     </message>
@@ -865,10 +813,6 @@
     <message>
         <source>Frame-set</source>
         <translation>Frame-set</translation>
-    </message>
-    <message>
-        <source>The parts-based detector needs a model file.</source>
-        <translation>Il rilevatore basato su parti richiede un file di modello.</translation>
     </message>
     <message numerus="yes">
         <source>Running on %n frame-set(s)...</source>
@@ -881,34 +825,6 @@
     <message>
         <source>Error (px)</source>
         <translation>Errore (px)</translation>
-    </message>
-    <message>
-        <source> px</source>
-        <translation> px</translation>
-    </message>
-    <message>
-        <source>Images are downscaled to fit this size before detection</source>
-        <translation>Le immagini sono ridotte a questa dimensione prima del rilevamento</translation>
-    </message>
-    <message>
-        <source>off</source>
-        <translation>spenta</translation>
-    </message>
-    <message>
-        <source>Non-maximum suppression overlap (the original uses 0.1); off keeps the candidates around each person for grouping</source>
-        <translation>Sovrapposizione della soppressione dei non massimi (l'originale usa 0.1); spenta tiene i candidati attorno a ogni persona per il raggruppamento</translation>
-    </message>
-    <message>
-        <source>Detection size</source>
-        <translation>Dimensione di rilevamento</translation>
-    </message>
-    <message>
-        <source>NMS overlap</source>
-        <translation>Sovrapposizione NMS</translation>
-    </message>
-    <message>
-        <source>Detector candidates per view</source>
-        <translation>Candidati del rilevatore per vista</translation>
     </message>
     <message>
         <source>simulated</source>
@@ -935,30 +851,6 @@
         <translation>Mostra o nasconde le impostazioni del metodo e del rilevatore</translation>
     </message>
     <message>
-        <source>Flip-aware</source>
-        <translation>Con scambio sinistra/destra</translation>
-    </message>
-    <message>
-        <source>Also try every candidate with left and right exchanged</source>
-        <translation>Prova anche ogni candidato con sinistra e destra scambiate</translation>
-    </message>
-    <message>
-        <source>Robust views</source>
-        <translation>Viste robuste</translation>
-    </message>
-    <message>
-        <source>Drop a view whose error dominates (3 or more views)</source>
-        <translation>Scarta una vista il cui errore domina (3 o più viste)</translation>
-    </message>
-    <message>
-        <source>Robust joints</source>
-        <translation>Giunti robusti</translation>
-    </message>
-    <message>
-        <source>Per joint seen in 3 or more views, leave out the view that dominates its error</source>
-        <translation>Per ogni giunto visto in 3 o più viste, esclude la vista che ne domina l'errore</translation>
-    </message>
-    <message>
         <source>the dataset's runs/ folder</source>
         <translation>la cartella runs/ del dataset</translation>
     </message>
@@ -973,10 +865,6 @@
     <message>
         <source>Save runs in</source>
         <translation>Salva le esecuzioni in</translation>
-    </message>
-    <message>
-        <source>Options</source>
-        <translation>Opzioni</translation>
     </message>
     <message>
         <source>Cannot save runs in %1: %2</source>
@@ -1091,124 +979,8 @@
         <translation>persona %1</translation>
     </message>
     <message>
-        <source>Imported: %1</source>
-        <translation>Importato: %1</translation>
-    </message>
-    <message>
-        <source>Auto (exact on small spaces)</source>
-        <translation>Automatica (esatta sugli spazi piccoli)</translation>
-    </message>
-    <message>
-        <source>Exact</source>
-        <translation>Esatta</translation>
-    </message>
-    <message>
-        <source>Fast (large rigs)</source>
-        <translation>Veloce (molte telecamere)</translation>
-    </message>
-    <message>
-        <source>Exact is proven minimal; fast scales to many cameras and says per person whether its answer is proven</source>
-        <translation>L'esatta è minima per dimostrazione; la veloce regge molte telecamere e dice per ogni persona se la sua risposta è dimostrata</translation>
-    </message>
-    <message>
-        <source>MRE search</source>
-        <translation>Ricerca MRE</translation>
-    </message>
-    <message>
-        <source>Multiples of the detection size to detect at, separated by commas (e.g. 1,1.5,2): people too small for the model at the detection size are found at a larger one</source>
-        <translation>Multipli della dimensione di rilevamento a cui rilevare, separati da virgole (es. 1,1.5,2): le persone troppo piccole per il modello alla dimensione di rilevamento sono trovate a una maggiore</translation>
-    </message>
-    <message>
-        <source>Detection scales</source>
-        <translation>Scale di rilevamento</translation>
-    </message>
-    <message>
-        <source>Fuse on the floor</source>
-        <translation>Fondi sul pavimento</translation>
-    </message>
-    <message>
-        <source>Fuse twice: find the floor under the people of the first fusion, then fuse again on it (legs that do not reach it left out, people who do not stand on it refused)</source>
-        <translation>Fondi due volte: trova il pavimento sotto le persone della prima fusione, poi fondi di nuovo su di esso (gambe che non lo raggiungono escluse, persone che non vi stanno in piedi rifiutate)</translation>
-    </message>
-    <message>
-        <source>From the people</source>
-        <translation>Dalle persone</translation>
-    </message>
-    <message>
-        <source>The calibration world's up axis (-y for CMU Panoptic, z for Pose2Sim): the floor stays level along it</source>
-        <translation>L'asse verticale del mondo della calibrazione (-y per CMU Panoptic, z per Pose2Sim): il pavimento resta orizzontale rispetto a esso</translation>
-    </message>
-    <message>
-        <source>Automatic</source>
-        <translation>Automatico</translation>
-    </message>
-    <message>
-        <source>Views a person must be seen in (automatic: 3 on rigs of 4 or more cameras, else 2)</source>
-        <translation>Viste in cui una persona deve essere vista (automatico: 3 con 4 o più telecamere, altrimenti 2)</translation>
-    </message>
-    <message>
-        <source>World up</source>
-        <translation>Alto del mondo</translation>
-    </message>
-    <message>
-        <source>Minimum views</source>
-        <translation>Viste minime</translation>
-    </message>
-    <message>
-        <source>On the floor, with 3 views required on a rig of 4 or more cameras: also a person seen in 2 views whom every other view explains (someone nearer stands in front)</source>
-        <translation>Sul pavimento, con 3 viste richieste su 4 o più telecamere: anche una persona vista in 2 viste che ogni altra vista spiega (qualcuno più vicino le sta davanti)</translation>
-    </message>
-    <message>
-        <source>Follow people over frame-sets</source>
-        <translation>Segui le persone nei frame-set</translation>
-    </message>
-    <message>
-        <source>Link each frame-set's people into tracks, fill short gaps and label every person with its track</source>
-        <translation>Collega le persone di ogni frame-set in tracce, riempie le brevi lacune ed etichetta ogni persona con la sua traccia</translation>
-    </message>
-    <message>
-        <source>None</source>
-        <translation>Nessuno</translation>
-    </message>
-    <message>
-        <source>Butterworth (zero lag)</source>
-        <translation>Butterworth (senza ritardo)</translation>
-    </message>
-    <message>
-        <source>One-euro (causal)</source>
-        <translation>One-euro (causale)</translation>
-    </message>
-    <message>
-        <source>Smooth each track's joints over time (Butterworth needs a frame-set rate above twice its 6 Hz cut-off)</source>
-        <translation>Leviga nel tempo le articolazioni di ogni traccia (Butterworth richiede una frequenza dei frame-set oltre il doppio del suo taglio a 6 Hz)</translation>
-    </message>
-    <message>
-        <source>Bone-length prior</source>
-        <translation>Vincolo sulle lunghezze delle ossa</translation>
-    </message>
-    <message>
-        <source>Fuse each frame-set again with the track's median bone lengths as a soft prior</source>
-        <translation>Fonde di nuovo ogni frame-set con le lunghezze mediane delle ossa della traccia come vincolo morbido</translation>
-    </message>
-    <message>
-        <source>Consistent facing</source>
-        <translation>Orientamento coerente</translation>
-    </message>
-    <message>
-        <source>Exchange left and right where that keeps a track facing the same way within 1 s (wrong for people who turn quickly)</source>
-        <translation>Scambia sinistra e destra dove questo mantiene una traccia rivolta nella stessa direzione entro 1 s (sbagliato per chi si gira in fretta)</translation>
-    </message>
-    <message>
-        <source>Smoothing</source>
-        <translation>Levigatura</translation>
-    </message>
-    <message>
-        <source>Tracking</source>
-        <translation>Tracciamento</translation>
-    </message>
-    <message>
-        <source>Two-view people behind others</source>
-        <translation>Persone di due viste dietro altre</translation>
+        <source>Cannot run: %1</source>
+        <translation>Impossibile eseguire: %1</translation>
     </message>
 </context>
 <context>
@@ -1744,6 +1516,13 @@
     </message>
 </context>
 <context>
+    <name>mvreid::OptionForm</name>
+    <message>
+        <source>Browse...</source>
+        <translation>Sfoglia...</translation>
+    </message>
+</context>
+<context>
     <name>mvreid::RankingBrowser</name>
     <message>
         <source>Select a query to see its ranking.</source>
@@ -1974,6 +1753,393 @@
     <message>
         <source>incomplete</source>
         <translation>incompleta</translation>
+    </message>
+</context>
+<context>
+    <name>options</name>
+    <message>
+        <source>Detector</source>
+        <translation>Rilevatore</translation>
+    </message>
+    <message>
+        <source>Noise</source>
+        <translation>Rumore</translation>
+    </message>
+    <message>
+        <source>Pixel noise (standard deviation)</source>
+        <translation>Rumore in pixel (deviazione standard)</translation>
+    </message>
+    <message>
+        <source>Left/right swaps</source>
+        <translation>Scambi sinistra/destra</translation>
+    </message>
+    <message>
+        <source>Left/right swap probability</source>
+        <translation>Probabilità di scambio sinistra/destra</translation>
+    </message>
+    <message>
+        <source>Outliers</source>
+        <translation>Valori anomali</translation>
+    </message>
+    <message>
+        <source>Outlier probability per joint</source>
+        <translation>Probabilità di valore anomalo per articolazione</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Seme</translation>
+    </message>
+    <message>
+        <source>Random seed</source>
+        <translation>Seme casuale</translation>
+    </message>
+    <message>
+        <source>Fusion</source>
+        <translation>Fusione</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Metodo</translation>
+    </message>
+    <message>
+        <source>How each person's views are fused (§2.3)</source>
+        <translation>Come si fondono le viste di ogni persona (§2.3)</translation>
+    </message>
+    <message>
+        <source>Best detections</source>
+        <translation>Migliori rilevamenti</translation>
+    </message>
+    <message>
+        <source>Parts-cluster centroids</source>
+        <translation>Centroidi dei gruppi di parti</translation>
+    </message>
+    <message>
+        <source>Minimum reprojection error (MRE)</source>
+        <translation>Minimo errore di riproiezione (MRE)</translation>
+    </message>
+    <message>
+        <source>Flip-aware</source>
+        <translation>Con scambio sinistra/destra</translation>
+    </message>
+    <message>
+        <source>Also try every candidate with left and right exchanged</source>
+        <translation>Prova anche ogni candidato con sinistra e destra scambiate</translation>
+    </message>
+    <message>
+        <source>Robust views</source>
+        <translation>Viste robuste</translation>
+    </message>
+    <message>
+        <source>Drop a view whose error dominates (3 or more views)</source>
+        <translation>Scarta una vista il cui errore domina (3 o più viste)</translation>
+    </message>
+    <message>
+        <source>Fuse on the floor</source>
+        <translation>Fondi sul pavimento</translation>
+    </message>
+    <message>
+        <source>Fuse twice: find the floor under the people of the first fusion, then fuse every frame-set again on it (legs that do not reach it left out, people who do not stand on it refused)</source>
+        <translation>Fonde due volte: trova il pavimento sotto le persone della prima fusione, poi fonde di nuovo ogni frame-set su di esso (le gambe che non lo raggiungono sono escluse, le persone che non vi stanno sopra rifiutate)</translation>
+    </message>
+    <message>
+        <source>Robust joints</source>
+        <translation>Giunti robusti</translation>
+    </message>
+    <message>
+        <source>Per joint seen in 3 or more views, leave out the view that dominates its error (e.g. an ankle put on the knee of a person whose legs leave the image)</source>
+        <translation>Per ogni articolazione vista in 3 o più viste, esclude la vista che ne domina l'errore (per esempio una caviglia messa sul ginocchio di una persona le cui gambe escono dall'immagine)</translation>
+    </message>
+    <message>
+        <source>Candidates per view (k)</source>
+        <translation>Candidati per vista (k)</translation>
+    </message>
+    <message>
+        <source>Candidates per person and view</source>
+        <translation>Candidati per persona e vista</translation>
+    </message>
+    <message>
+        <source>World up</source>
+        <translation>Alto del mondo</translation>
+    </message>
+    <message>
+        <source>The calibration world's up axis (e.g. -y for CMU Panoptic, z for Pose2Sim): the floor is levelled along it</source>
+        <translation>L'asse verticale del mondo della calibrazione (per esempio -y per CMU Panoptic, z per Pose2Sim): il pavimento resta orizzontale rispetto a esso</translation>
+    </message>
+    <message>
+        <source>from the people</source>
+        <translation>dalle persone</translation>
+    </message>
+    <message>
+        <source>Minimum views</source>
+        <translation>Viste minime</translation>
+    </message>
+    <message>
+        <source>Views a person must be seen in (0: 3 on rigs of 4 or more cameras, else 2)</source>
+        <translation>Viste in cui una persona deve essere vista (0: 3 con 4 o più telecamere, altrimenti 2)</translation>
+    </message>
+    <message>
+        <source>automatic</source>
+        <translation>automatico</translation>
+    </message>
+    <message>
+        <source>Two-view people behind others</source>
+        <translation>Persone di due viste dietro altre</translation>
+    </message>
+    <message>
+        <source>With a floor and 3 or more views asked for: also people seen in 2 views whom every other view that could see them explains (a free candidate on them, or a nearer person over them)</source>
+        <translation>Con un pavimento e 3 o più viste richieste: anche le persone viste in 2 viste che ogni altra vista che potrebbe vederle spiega (un candidato libero su di loro, o una persona più vicina davanti)</translation>
+    </message>
+    <message>
+        <source>MRE search</source>
+        <translation>Ricerca MRE</translation>
+    </message>
+    <message>
+        <source>exact: branch and bound, proven minimal; fast: polynomial in views and candidates, proven minimal when a short exact check closes the gap; auto: exact on small search spaces, fast beyond</source>
+        <translation>esatta: branch and bound, minimo dimostrato; veloce: polinomiale in viste e candidati, minimo dimostrato quando una breve verifica esatta chiude il divario; automatica: esatta su spazi di ricerca piccoli, veloce oltre</translation>
+    </message>
+    <message>
+        <source>Auto (exact on small spaces)</source>
+        <translation>Automatica (esatta sugli spazi piccoli)</translation>
+    </message>
+    <message>
+        <source>Exact</source>
+        <translation>Esatta</translation>
+    </message>
+    <message>
+        <source>Fast (large rigs)</source>
+        <translation>Veloce (molte telecamere)</translation>
+    </message>
+    <message>
+        <source>Where each view's 2D candidates come from: the parts-based detector, a simulation from the annotations, or detections of other tools (see `mvreid import detections`)</source>
+        <translation>Da dove vengono i candidati 2D di ogni vista: il rilevatore a parti, una simulazione dalle annotazioni, o rilevamenti di altri strumenti (vedi `mvreid import detections`)</translation>
+    </message>
+    <message>
+        <source>Simulated (from the annotations)</source>
+        <translation>Simulato (dalle annotazioni)</translation>
+    </message>
+    <message>
+        <source>Parts-based detector (PBD)</source>
+        <translation>Rilevatore basato su parti (PBD)</translation>
+    </message>
+    <message>
+        <source>Imported detections</source>
+        <translation>Rilevamenti importati</translation>
+    </message>
+    <message>
+        <source>Detections</source>
+        <translation>Rilevamenti</translation>
+    </message>
+    <message>
+        <source>The dataset's source of imported detections (default: the only one)</source>
+        <translation>La sorgente di rilevamenti importati del dataset (predefinita: l'unica)</translation>
+    </message>
+    <message>
+        <source>the only one</source>
+        <translation>l'unica</translation>
+    </message>
+    <message>
+        <source>Minimum confidence</source>
+        <translation>Confidenza minima</translation>
+    </message>
+    <message>
+        <source>Imported joints below this confidence are left out</source>
+        <translation>Le articolazioni importate sotto questa confidenza sono escluse</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Modello</translation>
+    </message>
+    <message>
+        <source>Parts model (.mat) of the original release, e.g. PARSE_model.mat</source>
+        <translation>Modello a parti (.mat) della release originale, per esempio PARSE_model.mat</translation>
+    </message>
+    <message>
+        <source>MATLAB models (*.mat)</source>
+        <translation>Modelli MATLAB (*.mat)</translation>
+    </message>
+    <message>
+        <source>Detection width</source>
+        <translation>Larghezza di rilevamento</translation>
+    </message>
+    <message>
+        <source>Images are downscaled to fit this size before detection</source>
+        <translation>Le immagini sono ridotte a questa dimensione prima del rilevamento</translation>
+    </message>
+    <message>
+        <source>Detection height</source>
+        <translation>Altezza di rilevamento</translation>
+    </message>
+    <message>
+        <source>Detection scales</source>
+        <translation>Scale di rilevamento</translation>
+    </message>
+    <message>
+        <source>Detection sizes relative to the target, separated by commas (e.g. 1,1.5,2): people too small for the model at the target size are found at a larger one</source>
+        <translation>Dimensioni di rilevamento relative all'obiettivo, separate da virgole (per esempio 1,1.5,2): le persone troppo piccole per il modello alla dimensione obiettivo si trovano a una maggiore</translation>
+    </message>
+    <message>
+        <source>NMS overlap</source>
+        <translation>Sovrapposizione NMS</translation>
+    </message>
+    <message>
+        <source>Non-maximum suppression with this overlap (the original uses 0.1); off keeps the candidates around each person for grouping</source>
+        <translation>Soppressione dei non massimi con questa sovrapposizione (l'originale usa 0.1); disattivata tiene i candidati attorno a ogni persona per il raggruppamento</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>spenta</translation>
+    </message>
+    <message>
+        <source>Detector candidates per view</source>
+        <translation>Candidati del rilevatore per vista</translation>
+    </message>
+    <message>
+        <source>Candidates the detector keeps per view before grouping</source>
+        <translation>Candidati che il rilevatore tiene per vista prima del raggruppamento</translation>
+    </message>
+    <message>
+        <source>Root threshold</source>
+        <translation>Soglia della radice</translation>
+    </message>
+    <message>
+        <source>Root score threshold of the detector</source>
+        <translation>Soglia del punteggio della radice del rilevatore</translation>
+    </message>
+    <message>
+        <source>Detection threads</source>
+        <translation>Thread di rilevamento</translation>
+    </message>
+    <message>
+        <source>Threads of the detector</source>
+        <translation>Thread del rilevatore</translation>
+    </message>
+    <message>
+        <source>Tracking</source>
+        <translation>Tracciamento</translation>
+    </message>
+    <message>
+        <source>Follow people over frame-sets</source>
+        <translation>Segui le persone nei frame-set</translation>
+    </message>
+    <message>
+        <source>Follow people over the frame-sets: a track id per person, gaps filled, filters and priors per track</source>
+        <translation>Segue le persone attraverso i frame-set: un identificativo di traccia per persona, lacune colmate, filtri e vincoli per traccia</translation>
+    </message>
+    <message>
+        <source>Gate</source>
+        <translation>Soglia di associazione</translation>
+    </message>
+    <message>
+        <source>Metres a person may be from where the track is expected (plus the fastest motion per second unseen)</source>
+        <translation>Metri a cui una persona può trovarsi da dove la traccia è attesa (più il moto più veloce per ogni secondo non vista)</translation>
+    </message>
+    <message>
+        <source>Fastest motion</source>
+        <translation>Moto più veloce</translation>
+    </message>
+    <message>
+        <source>Fastest motion of a person</source>
+        <translation>Il moto più veloce di una persona</translation>
+    </message>
+    <message>
+        <source>Longest gap</source>
+        <translation>Lacuna più lunga</translation>
+    </message>
+    <message>
+        <source>Frame-sets a track may miss; joints and people missing this long are filled in</source>
+        <translation>Frame-set che una traccia può perdere; le articolazioni e le persone mancanti per questo tempo sono ricostruite</translation>
+    </message>
+    <message>
+        <source>Smoothing</source>
+        <translation>Levigatura</translation>
+    </message>
+    <message>
+        <source>butterworth: zero-lag, forward-backward; one-euro: causal, for live use; none</source>
+        <translation>butterworth: senza ritardo, avanti e indietro; one-euro: causale, per l'uso dal vivo; nessuno</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>Nessuno</translation>
+    </message>
+    <message>
+        <source>Butterworth (zero lag)</source>
+        <translation>Butterworth (senza ritardo)</translation>
+    </message>
+    <message>
+        <source>One-euro (causal)</source>
+        <translation>One-euro (causale)</translation>
+    </message>
+    <message>
+        <source>Cut-off</source>
+        <translation>Frequenza di taglio</translation>
+    </message>
+    <message>
+        <source>Butterworth cut-off, below half the frame-set rate</source>
+        <translation>Frequenza di taglio di Butterworth, sotto la metà della frequenza dei frame-set</translation>
+    </message>
+    <message>
+        <source>Order</source>
+        <translation>Ordine</translation>
+    </message>
+    <message>
+        <source>Butterworth order of each pass</source>
+        <translation>Ordine di Butterworth di ogni passata</translation>
+    </message>
+    <message>
+        <source>Still cut-off</source>
+        <translation>Taglio da fermo</translation>
+    </message>
+    <message>
+        <source>One-euro cut-off of a still joint</source>
+        <translation>Frequenza di taglio one-euro di un'articolazione ferma</translation>
+    </message>
+    <message>
+        <source>Speed coefficient</source>
+        <translation>Coefficiente di velocità</translation>
+    </message>
+    <message>
+        <source>One-euro cut-off added per m/s of speed</source>
+        <translation>Frequenza di taglio one-euro aggiunta per ogni m/s di velocità</translation>
+    </message>
+    <message>
+        <source>Speed cut-off</source>
+        <translation>Taglio della velocità</translation>
+    </message>
+    <message>
+        <source>One-euro cut-off of its speed estimate</source>
+        <translation>Frequenza di taglio one-euro della sua stima di velocità</translation>
+    </message>
+    <message>
+        <source>Bone-length prior</source>
+        <translation>Vincolo sulle lunghezze delle ossa</translation>
+    </message>
+    <message>
+        <source>Fuse each frame-set again with the track's median bone lengths as a soft prior</source>
+        <translation>Fonde di nuovo ogni frame-set con le lunghezze mediane delle ossa della traccia come vincolo morbido</translation>
+    </message>
+    <message>
+        <source>Bone tolerance</source>
+        <translation>Tolleranza delle ossa</translation>
+    </message>
+    <message>
+        <source>Metres off its length at which a bone costs as much as a typical observation's error</source>
+        <translation>Metri di scarto dalla sua lunghezza per cui un osso costa quanto l'errore di un'osservazione tipica</translation>
+    </message>
+    <message>
+        <source>Consistent facing</source>
+        <translation>Orientamento coerente</translation>
+    </message>
+    <message>
+        <source>Exchange left and right where that keeps the person facing the way they face in the frame-sets around (flip-aware fusion cannot tell; wrong for people who turn quickly)</source>
+        <translation>Scambia sinistra e destra dove questo mantiene la persona rivolta come nei frame-set vicini (la fusione con scambio non può distinguerlo; sbagliato per chi si gira in fretta)</translation>
+    </message>
+    <message>
+        <source>Facing window</source>
+        <translation>Finestra dell'orientamento</translation>
+    </message>
+    <message>
+        <source>Seconds around a frame-set whose facings it must agree with</source>
+        <translation>Secondi attorno a un frame-set con i cui orientamenti deve concordare</translation>
     </message>
 </context>
 </TS>

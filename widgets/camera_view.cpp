@@ -13,7 +13,7 @@
 #include <QToolTip>
 #include <QWheelEvent>
 
-#include "eval/pose_evaluation.hpp"
+#include "evaluation/pose_evaluation.hpp"
 #include "widgets/scene_builder.hpp"
 
 namespace mvreid {

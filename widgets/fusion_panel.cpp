@@ -3,38 +3,32 @@
 #include <algorithm>
 #include <cmath>
 #include <ctime>
-#include <initializer_list>
 #include <map>
 
-#include <QCheckBox>
-#include <QComboBox>
 #include <QFileDialog>
-#include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QProgressBar>
-#include <QRegularExpressionValidator>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
-#include <QSpinBox>
 #include <QTableWidget>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <QtConcurrent>
 
-#include "dataset/detection_source.hpp"
-#include "dataset/simulated_detector.hpp"
-#include "fusion/fusion_comparison.hpp"
-#include "fusion/fusion_evaluation.hpp"
+#include "detection/detection_source.hpp"
+#include "evaluation/fusion_comparison.hpp"
+#include "evaluation/fusion_evaluation.hpp"
 #include "pipeline/fusion_run.hpp"
 #include "pipeline/fusion_run_files.hpp"
 #include "tracking/tracking_options.hpp"
 #include "widgets/adaptive_splitter.hpp"
 #include "widgets/chart_view.hpp"
 #include "widgets/fusion_runs.hpp"
+#include "widgets/option_form.hpp"
 #include "widgets/studio_paths.hpp"
 
 namespace mvreid {
@@ -56,25 +50,6 @@ QTableWidgetItem* countItem(int n) {
   return item;
 }
 
-// "1, 1.5" <-> {1, 1.5}; a piece that is not a number reads as NaN, which the detector's option
-// check refuses with its message.
-std::vector<double> scalesFromText(const QString& text) {
-  std::vector<double> scales;
-  for (const QString& piece : text.split(QLatin1Char(','), Qt::SkipEmptyParts)) {
-    if (piece.trimmed().isEmpty()) continue;
-    bool ok = false;
-    const double v = piece.trimmed().toDouble(&ok);
-    scales.push_back(ok ? v : std::nan(""));
-  }
-  return scales;
-}
-
-QString scalesText(const std::vector<double>& scales) {
-  QStringList pieces;
-  for (double s : scales) pieces << QString::number(s);
-  return pieces.join(QLatin1Char(','));
-}
-
 }  // namespace
 
 FusionRunOutput runFusion(const Dataset& dataset, const Annotations& truth, const FusionRunOptions& options,
@@ -90,6 +65,8 @@ FusionRunOutput runFusion(const Dataset& dataset, const Annotations& truth, cons
     out.report = evaluateFusionResults(truth, {out.results}).evaluation.report();
   } catch (const Cancelled&) {
     out.cancelled = true;
+  } catch (const Error& e) {
+    out.error = optionErrorText(e, fusionRunOptionSet().infos());
   } catch (const std::exception& e) {
     out.error = QString::fromStdString(e.what());
   }
@@ -126,139 +103,17 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
   status_->hide();
   layout->addWidget(status_);
 
-  // Settings: a compact form, fields at their natural width.
+  // Settings: every option of the run, from its one declaration (pipeline/fusion_run_options.hpp).
   auto* settings = new QWidget(this);
-  auto* form = new QFormLayout(settings);
-  form->setFieldGrowthPolicy(QFormLayout::FieldsStayAtSizeHint);
-  form->setContentsMargins(2, 2, 2, 2);
-  form->setVerticalSpacing(3);
-  method_ = new QComboBox(settings);
-  method_->addItem(tr("Best detections"), QStringLiteral("best"));
-  method_->addItem(tr("Parts-cluster centroids"), QStringLiteral("centroid"));
-  method_->addItem(tr("Minimum reprojection error (MRE)"), QStringLiteral("mre"));
-  method_->setCurrentIndex(2);
-  const FusionRunOptions defaults;
-  k_ = new QSpinBox(settings);
-  k_->setRange(1, 50);
-  k_->setValue(defaults.fusion.fusion.k);
-  flip_ = new QCheckBox(tr("Flip-aware"), settings);
-  flip_->setObjectName(QStringLiteral("flipAware"));
-  flip_->setToolTip(tr("Also try every candidate with left and right exchanged"));
-  robust_ = new QCheckBox(tr("Robust views"), settings);
-  robust_->setToolTip(tr("Drop a view whose error dominates (3 or more views)"));
-  robustJoints_ = new QCheckBox(tr("Robust joints"), settings);
-  robustJoints_->setToolTip(tr("Per joint seen in 3 or more views, leave out the view that dominates its error"));
-  robustJoints_->setObjectName(QStringLiteral("robustJoints"));
-  floorPass_ = new QCheckBox(tr("Fuse on the floor"), settings);
-  floorPass_->setObjectName(QStringLiteral("floorPass"));
-  floorPass_->setToolTip(tr("Fuse twice: find the floor under the people of the first fusion, then fuse again on it "
-                            "(legs that do not reach it left out, people who do not stand on it refused)"));
-  worldUp_ = new QComboBox(settings);
-  worldUp_->setObjectName(QStringLiteral("worldUp"));
-  worldUp_->addItem(tr("From the people"), QString());
-  for (const char* axis : {"x", "y", "z", "-x", "-y", "-z"}) worldUp_->addItem(QString::fromLatin1(axis), QString::fromLatin1(axis));
-  worldUp_->setToolTip(tr("The calibration world's up axis (-y for CMU Panoptic, z for Pose2Sim): the floor stays level along it"));
-  minViews_ = new QSpinBox(settings);
-  minViews_->setObjectName(QStringLiteral("minViews"));
-  minViews_->setRange(0, 64);
-  minViews_->setValue(defaults.fusion.association.minViews);
-  minViews_->setSpecialValueText(tr("Automatic"));
-  minViews_->setToolTip(tr("Views a person must be seen in (automatic: 3 on rigs of 4 or more cameras, else 2)"));
-  hiddenPairs_ = new QCheckBox(tr("Two-view people behind others"), settings);
-  hiddenPairs_->setObjectName(QStringLiteral("hiddenPairs"));
-  hiddenPairs_->setChecked(defaults.fusion.association.hiddenPairs);
-  hiddenPairs_->setToolTip(tr("On the floor, with 3 views required on a rig of 4 or more cameras: also a person seen "
-                              "in 2 views whom every other view explains (someone nearer stands in front)"));
-  // Tracking, as `mvreid fuse --track` takes it.
-  track_ = new QCheckBox(tr("Follow people over frame-sets"), settings);
-  track_->setObjectName(QStringLiteral("track"));
-  track_->setToolTip(tr("Link each frame-set's people into tracks, fill short gaps and label every person with "
-                        "its track"));
-  smoothing_ = new QComboBox(settings);
-  smoothing_->setObjectName(QStringLiteral("trackSmoothing"));
-  smoothing_->addItem(tr("None"), QStringLiteral("none"));
-  smoothing_->addItem(tr("Butterworth (zero lag)"), QStringLiteral("butterworth"));
-  smoothing_->addItem(tr("One-euro (causal)"), QStringLiteral("one-euro"));
-  smoothing_->setToolTip(tr("Smooth each track's joints over time (Butterworth needs a frame-set rate above twice "
-                            "its 6 Hz cut-off)"));
-  bonePrior_ = new QCheckBox(tr("Bone-length prior"), settings);
-  bonePrior_->setObjectName(QStringLiteral("bonePrior"));
-  bonePrior_->setToolTip(tr("Fuse each frame-set again with the track's median bone lengths as a soft prior"));
-  consistentFacing_ = new QCheckBox(tr("Consistent facing"), settings);
-  consistentFacing_->setObjectName(QStringLiteral("consistentFacing"));
-  consistentFacing_->setToolTip(tr("Exchange left and right where that keeps a track facing the same way within "
-                                   "1 s (wrong for people who turn quickly)"));
-  const auto trackingEnabled = [this](bool on) {
-    for (QWidget* w : std::initializer_list<QWidget*>{smoothing_, bonePrior_, consistentFacing_}) w->setEnabled(on);
-  };
-  connect(track_, &QCheckBox::toggled, this, trackingEnabled);
-  trackingEnabled(false);
-  // The MRE search, as `mvreid fuse --search` takes it.
-  search_ = new QComboBox(settings);
-  search_->setObjectName(QStringLiteral("mreSearch"));
-  search_->addItem(tr("Auto (exact on small spaces)"), QStringLiteral("auto"));
-  search_->addItem(tr("Exact"), QStringLiteral("exact"));
-  search_->addItem(tr("Fast (large rigs)"), QStringLiteral("fast"));
-  search_->setToolTip(tr("Exact is proven minimal; fast scales to many cameras and says per person whether its "
-                         "answer is proven"));
-  detector_ = new QComboBox(settings);
-  detector_->setObjectName(QStringLiteral("detector"));
-  // Item data: "simulated", "pbd", or an imported source's name (added by setDataset).
-  detector_->addItem(tr("Simulated (from the annotations)"), QStringLiteral("simulated"));
-  detector_->addItem(tr("Parts-based detector (PBD)"), QStringLiteral("pbd"));
-  model_ = new QLineEdit(settings);
-  model_->setObjectName(QStringLiteral("model"));
-  model_->setPlaceholderText(tr("PARSE_model.mat"));
-  model_->setMinimumWidth(160);
-  model_->setEnabled(false);
-  auto* browse = new QPushButton(tr("Browse..."), settings);
-  browse->setEnabled(false);
-  // The detector's options, as `mvreid fuse --detector pbd` takes them.
-  const DetectOptions pbd = defaults.pbd;
-  auto sizeBox = [settings, this](const char* name, double value) {
-    auto* box = new QSpinBox(settings);
-    box->setObjectName(QString::fromLatin1(name));
-    box->setRange(16, 4096);
-    box->setSuffix(tr(" px"));
-    box->setValue(static_cast<int>(value));
-    box->setEnabled(false);
-    return box;
-  };
-  detectWidth_ = sizeBox("detectWidth", pbd.targetWidth);
-  detectHeight_ = sizeBox("detectHeight", pbd.targetHeight);
-  detectWidth_->setToolTip(tr("Images are downscaled to fit this size before detection"));
-  detectHeight_->setToolTip(detectWidth_->toolTip());
-  nms_ = new QDoubleSpinBox(settings);
-  nms_->setObjectName(QStringLiteral("nmsOverlap"));
-  nms_->setRange(0.0, 1.0);
-  nms_->setSingleStep(0.05);
-  nms_->setSpecialValueText(tr("off"));
-  nms_->setValue(pbd.nms ? pbd.nmsOverlap : 0.0);
-  nms_->setToolTip(tr("Non-maximum suppression overlap (the original uses 0.1); off keeps the candidates around "
-                      "each person for grouping"));
-  nms_->setEnabled(false);
-  pbdCandidates_ = new QSpinBox(settings);
-  pbdCandidates_->setObjectName(QStringLiteral("pbdCandidates"));
-  pbdCandidates_->setRange(1, 2000);
-  pbdCandidates_->setValue(pbd.topK);
-  pbdCandidates_->setEnabled(false);
-  detectScales_ = new QLineEdit(scalesText(pbd.scales), settings);
-  detectScales_->setObjectName(QStringLiteral("detectScales"));
-  detectScales_->setValidator(new QRegularExpressionValidator(
-      QRegularExpression(QStringLiteral(R"(\s*\d*\.?\d*(\s*,\s*\d*\.?\d*)*\s*)")), detectScales_));
-  detectScales_->setToolTip(tr("Multiples of the detection size to detect at, separated by commas (e.g. 1,1.5,2): "
-                               "people too small for the model at the detection size are found at a larger one"));
-  detectScales_->setEnabled(false);
-  connect(detector_, &QComboBox::currentIndexChanged, this, [this, browse](int i) {
-    if (!listingDetectors_) preferredDetector_ = detector_->currentData().toString();
-    for (QWidget* w : std::initializer_list<QWidget*>{model_, browse, detectWidth_, detectHeight_, detectScales_, nms_,
-                                                           pbdCandidates_})
-      w->setEnabled(i == 1);
-  });
-  connect(browse, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getOpenFileName(this, tr("Parts model"), model_->text(), tr("MATLAB models (*.mat)"));
-    if (!f.isEmpty()) model_->setText(f);
-  });
+  auto* sl = new QVBoxLayout(settings);
+  sl->setContentsMargins(0, 0, 0, 0);
+  sl->setSpacing(2);
+  FusionRunOptions defaults;
+  // The shared PARSE model until the user chooses one.
+  if (const auto shared = sharedDataRoot() / "models" / "PARSE_model.mat"; std::filesystem::exists(shared))
+    defaults.model = shared;
+  options_ = new OptionForm(fusionRunOptionSet().infos(), fusionRunOptionSet().values(defaults), settings);
+  sl->addWidget(options_);
   runsFolder_ = new QLineEdit(settings);
   runsFolder_->setObjectName(QStringLiteral("runsFolder"));
   runsFolder_->setPlaceholderText(tr("the dataset's runs/ folder"));
@@ -269,42 +124,13 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
     const QString d = QFileDialog::getExistingDirectory(this, tr("Save runs in"), runsFolder());
     if (!d.isEmpty()) runsFolder_->setText(d);
   });
-  auto row = [settings](QWidget* a, QWidget* b, QWidget* c = nullptr) {
-    auto* w = new QWidget(settings);
-    auto* l = new QHBoxLayout(w);
-    l->setContentsMargins(0, 0, 0, 0);
-    for (QWidget* x : {a, b, c})
-      if (x) l->addWidget(x);
-    return w;
-  };
-  form->addRow(tr("Method"), method_);
-  form->addRow(tr("Candidates per view (k)"), k_);
-  auto* options = new QWidget(settings);
-  auto* ol = new QVBoxLayout(options);
-  ol->setContentsMargins(0, 0, 0, 0);
-  ol->setSpacing(2);
-  for (QCheckBox* box : {flip_, robust_, robustJoints_, floorPass_}) ol->addWidget(box);
-  form->addRow(tr("Options"), options);
-  form->addRow(tr("World up"), worldUp_);
-  form->addRow(tr("Minimum views"), minViews_);
-  form->addRow(QString(), hiddenPairs_);
-  auto* tracking = new QWidget(settings);
-  auto* tl = new QVBoxLayout(tracking);
-  tl->setContentsMargins(0, 0, 0, 0);
-  tl->setSpacing(2);
-  tl->addWidget(track_);
-  tl->addWidget(row(new QLabel(tr("Smoothing"), settings), smoothing_));
-  tl->addWidget(bonePrior_);
-  tl->addWidget(consistentFacing_);
-  form->addRow(tr("Tracking"), tracking);
-  form->addRow(tr("MRE search"), search_);
-  form->addRow(tr("Detector"), detector_);
-  form->addRow(tr("Model"), row(model_, browse));
-  form->addRow(tr("Detection size"), row(detectWidth_, new QLabel(QStringLiteral("x"), settings), detectHeight_));
-  form->addRow(tr("Detection scales"), detectScales_);
-  form->addRow(tr("NMS overlap"), nms_);
-  form->addRow(tr("Detector candidates per view"), pbdCandidates_);
-  form->addRow(tr("Save runs in"), row(runsFolder_, chooseFolder));
+  auto* folderRow = new QHBoxLayout();
+  folderRow->setContentsMargins(2, 0, 2, 0);
+  folderRow->addWidget(new QLabel(tr("Save runs in"), settings));
+  folderRow->addWidget(runsFolder_, 1);
+  folderRow->addWidget(chooseFolder);
+  sl->addLayout(folderRow);
+  sl->addStretch(1);
   auto* scroll = new QScrollArea(this);
   scroll->setWidget(settings);
   scroll->setWidgetResizable(true);
@@ -367,60 +193,13 @@ FusionPanel::~FusionPanel() {
 void FusionPanel::loadSettings() {
   QSettings s;
   s.beginGroup(kSettingsGroup);
-  const int m = method_->findData(s.value("method", method_->currentData()).toString());
-  if (m >= 0) method_->setCurrentIndex(m);
-  k_->setValue(s.value("k", k_->value()).toInt());
-  flip_->setChecked(s.value("flip", false).toBool());
-  robust_->setChecked(s.value("robust", false).toBool());
-  robustJoints_->setChecked(s.value("robust_joints", false).toBool());
-  floorPass_->setChecked(s.value("floor_pass", false).toBool());
-  worldUp_->setCurrentIndex(std::max(0, worldUp_->findData(s.value("up", QString()).toString())));
-  minViews_->setValue(s.value("min_views", minViews_->value()).toInt());
-  hiddenPairs_->setChecked(s.value("hidden_pairs", true).toBool());
-  track_->setChecked(s.value("track", false).toBool());
-  smoothing_->setCurrentIndex(std::max(0, smoothing_->findData(s.value("track_filter", QStringLiteral("none")).toString())));
-  bonePrior_->setChecked(s.value("bone_prior", false).toBool());
-  consistentFacing_->setChecked(s.value("consistent_facing", false).toBool());
-  search_->setCurrentIndex(std::max(0, search_->findData(s.value("search", QStringLiteral("auto")).toString())));
-  // An imported source is only listed once its dataset is open (setDataset).
-  preferredDetector_ = s.value("detector", QStringLiteral("simulated")).toString();
-  listingDetectors_ = true;
-  detector_->setCurrentIndex(std::max(0, detector_->findData(preferredDetector_)));
-  listingDetectors_ = false;
-  // The shared PARSE model when the user never chose one.
-  const auto shared = sharedDataRoot() / "models" / "PARSE_model.mat";
-  model_->setText(s.value("model", std::filesystem::exists(shared) ? QString::fromStdString(shared.string()) : QString()).toString());
-  detectWidth_->setValue(s.value("target_width", detectWidth_->value()).toInt());
-  detectHeight_->setValue(s.value("target_height", detectHeight_->value()).toInt());
-  nms_->setValue(s.value("nms", nms_->value()).toDouble());
-  pbdCandidates_->setValue(s.value("candidates", pbdCandidates_->value()).toInt());
-  detectScales_->setText(s.value("scales", detectScales_->text()).toString());
+  options_->load(s);
 }
 
 void FusionPanel::saveSettings() const {
   QSettings s;
   s.beginGroup(kSettingsGroup);
-  s.setValue("method", method_->currentData());
-  s.setValue("k", k_->value());
-  s.setValue("flip", flip_->isChecked());
-  s.setValue("robust", robust_->isChecked());
-  s.setValue("robust_joints", robustJoints_->isChecked());
-  s.setValue("floor_pass", floorPass_->isChecked());
-  s.setValue("up", worldUp_->currentData());
-  s.setValue("min_views", minViews_->value());
-  s.setValue("hidden_pairs", hiddenPairs_->isChecked());
-  s.setValue("track", track_->isChecked());
-  s.setValue("track_filter", smoothing_->currentData());
-  s.setValue("bone_prior", bonePrior_->isChecked());
-  s.setValue("consistent_facing", consistentFacing_->isChecked());
-  s.setValue("search", search_->currentData());
-  s.setValue("detector", preferredDetector_);
-  s.setValue("model", model_->text());
-  s.setValue("target_width", detectWidth_->value());
-  s.setValue("target_height", detectHeight_->value());
-  s.setValue("nms", nms_->value());
-  s.setValue("candidates", pbdCandidates_->value());
-  s.setValue("scales", detectScales_->text());
+  options_->save(s);
 }
 
 void FusionPanel::setRuns(FusionRuns* runs) {
@@ -435,16 +214,15 @@ void FusionPanel::setDataset(const Dataset* dataset, const Annotations* truth) {
   watcher_.waitForFinished();
   dataset_ = dataset;
   truth_ = truth;
-  // Imported detections of this dataset, one entry per source, after PBD and simulated.
-  const QString current = detector_->currentData().toString();
-  listingDetectors_ = true;
-  while (detector_->count() > 2) detector_->removeItem(2);
+  // Imported detections are offered where the dataset has a source of them.
+  std::vector<OptionChoice> sources;
   if (dataset_)
-    for (const std::string& name : detectionSourceNames(*dataset_))
-      detector_->addItem(tr("Imported: %1").arg(QString::fromStdString(name)), QString::fromStdString(name));
-  const int preferred = detector_->findData(preferredDetector_);
-  detector_->setCurrentIndex(preferred >= 0 ? preferred : std::max(0, detector_->findData(current)));
-  listingDetectors_ = false;
+    for (const std::string& name : detectionSourceNames(*dataset_)) sources.push_back({name, name});
+  std::vector<OptionChoice> detectors;
+  for (const OptionChoice& c : fusionRunOptionSet().find("detector")->choices)
+    if (c.value != "imported" || !sources.empty()) detectors.push_back(c);
+  options_->setChoices("detector", detectors);
+  options_->setChoices("source", sources);
   output_.reset();
   runsFolder_->clear();
   setStatus({});
@@ -452,8 +230,7 @@ void FusionPanel::setDataset(const Dataset* dataset, const Annotations* truth) {
 }
 
 void FusionPanel::setMethod(FusionMethod method) {
-  const int i = method_->findData(QString::fromUtf8(fusionMethodName(method).data()));
-  if (i >= 0) method_->setCurrentIndex(i);
+  options_->setValues({{"method", std::string(fusionMethodName(method))}});
 }
 
 void FusionPanel::setSettingsVisible(bool on) { settingsButton_->setChecked(on); }
@@ -467,33 +244,7 @@ QString FusionPanel::runsFolder() const {
 
 FusionRunOptions FusionPanel::runOptions() const {
   FusionRunOptions r;
-  FusionOptions& fusion = r.fusion.fusion;
-  fusion.method = fusionMethodFromName(method_->currentData().toString().toStdString());
-  fusion.k = k_->value();
-  fusion.flipAware = flip_->isChecked();
-  fusion.robust = robust_->isChecked();
-  fusion.robustJoints = robustJoints_->isChecked();
-  r.floorPass = floorPass_->isChecked();
-  if (const QString up = worldUp_->currentData().toString(); !up.isEmpty()) r.up = worldAxisFromName(up.toStdString());
-  r.fusion.association.minViews = minViews_->value();
-  r.fusion.association.hiddenPairs = hiddenPairs_->isChecked();
-  r.tracking.enabled = track_->isChecked();
-  if (r.tracking.enabled) {
-    r.tracking.filter = temporalFilterFromName(smoothing_->currentData().toString().toStdString());
-    r.tracking.bonePrior = bonePrior_->isChecked();
-    r.tracking.consistentFacing = consistentFacing_->isChecked();
-  }
-  fusion.search = mreSearchModeFromName(search_->currentData().toString().toStdString());
-  const int d = detector_->currentIndex();
-  r.detector = d == 0 ? FusionDetector::Simulated : d == 1 ? FusionDetector::Pbd : FusionDetector::Imported;
-  if (r.detector == FusionDetector::Imported) r.source = detector_->currentData().toString().toStdString();
-  r.model = model_->text().toStdString();
-  r.pbd.targetWidth = detectWidth_->value();
-  r.pbd.targetHeight = detectHeight_->value();
-  r.pbd.nms = nms_->value() > 0.0;
-  if (r.pbd.nms) r.pbd.nmsOverlap = nms_->value();
-  r.pbd.topK = pbdCandidates_->value();
-  r.pbd.scales = scalesFromText(detectScales_->text());
+  fusionRunOptionSet().apply(r, options_->values());
   if (selection_) r.framesets = selection_();
   if (r.framesets.empty() && dataset_) r.framesets = frameSetIndices(*dataset_);
   return r;
@@ -507,18 +258,20 @@ void FusionPanel::setStatus(const QString& text) {
 void FusionPanel::start() {
   if (!dataset_ || !truth_ || running()) return;
   saveSettings();
-  FusionRunOptions r = runOptions();
-  if (r.detector == FusionDetector::Pbd && r.model.empty()) {
-    setStatus(tr("The parts-based detector needs a model file."));
+  FusionRunOptions r;
+  try {
+    r = runOptions();
+    checkFusionRunOptions(r);
+  } catch (const Error& e) {
+    setStatus(tr("Cannot run: %1").arg(optionErrorText(e, fusionRunOptionSet().infos())));
     return;
   }
-  // The run's file, named after its start, method and detector.
+  // The run's file, named after its start, method and detector, as results name them.
   const std::filesystem::path folder = runsFolder().toStdString();
   FusionResults named;
-  named.options = r.fusion.fusion;
-  named.detector = r.detector == FusionDetector::Simulated ? std::string(kSimulatedDetectorName)
-                   : r.detector == FusionDetector::Pbd     ? std::string("pbd")
-                                                           : "imported-" + r.source;
+  named.options = r.fusion;
+  named.floorPass = r.floorPass;
+  named.detector = detectorName(r);
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
   if (ec) {

@@ -1,7 +1,6 @@
 #pragma once
-// Fusion panel: method (best, centroid, MRE with k, flip-aware, robust, robust joints) and
-// detector (PBD with a model and its detection options, simulated from the annotations, or a
-// source of imported detections);
+// Fusion panel: every option of a fusion run (method, detector, tracking: their one declaration,
+// pipeline/fusion_run_options.hpp, as an OptionForm);
 // runs on the selected frame-sets in the background with progress and cancel, saving the run in
 // the dataset's runs/ folder (or a folder the user chooses) as it goes. It shows the current
 // run (FusionRuns): a summary of what is known without ground truth (people, statures, floor,
@@ -21,25 +20,22 @@
 
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
-#include "eval/pose_evaluation.hpp"
+#include "evaluation/pose_evaluation.hpp"
 #include "fusion/fusion_result.hpp"
 #include "pipeline/fusion_run.hpp"
 #include "util/progress.hpp"
 
-class QCheckBox;
-class QDoubleSpinBox;
-class QComboBox;
 class QLabel;
 class QLineEdit;
 class QProgressBar;
 class QPushButton;
-class QSpinBox;
 class QTableWidget;
 class QToolButton;
 
 namespace mvreid {
 
 class ChartView;
+class OptionForm;
 class FusionRuns;
 struct FusionRunEntry;
 
@@ -107,27 +103,7 @@ private:
   const Annotations* truth_ = nullptr;
   FusionRuns* runs_ = nullptr;
   std::function<std::vector<int>()> selection_;
-  QComboBox* method_;
-  QSpinBox* k_;
-  QCheckBox* flip_;
-  QCheckBox* robust_;
-  QCheckBox* robustJoints_;
-  QCheckBox* floorPass_;
-  QComboBox* worldUp_;
-  QSpinBox* minViews_;
-  QCheckBox* hiddenPairs_;
-  QCheckBox* track_;
-  QComboBox* smoothing_;
-  QCheckBox* bonePrior_;
-  QCheckBox* consistentFacing_;
-  QComboBox* search_;
-  QComboBox* detector_;
-  QLineEdit* model_;
-  QSpinBox* detectWidth_;
-  QSpinBox* detectHeight_;
-  QDoubleSpinBox* nms_;
-  QSpinBox* pbdCandidates_;
-  QLineEdit* detectScales_;
+  OptionForm* options_;  // the run's options, from their declaration
   QLineEdit* runsFolder_;
   QToolButton* settingsButton_;
   QPushButton* run_;
@@ -141,8 +117,6 @@ private:
   QFutureWatcher<FusionRunOutput> watcher_;
   std::optional<FusionRunOutput> output_;
   std::size_t started_ = 0;  // frame-sets the running run was asked for
-  QString preferredDetector_;  // "simulated", "pbd" or an imported source, as last chosen
-  bool listingDetectors_ = false;  // setDataset is refilling the detector list
   bool settingsChosen_ = false;  // the user showed or hid the settings
 };
 

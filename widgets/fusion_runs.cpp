@@ -2,7 +2,7 @@
 
 #include <QFileInfo>
 
-#include "fusion/fusion_evaluation.hpp"
+#include "evaluation/fusion_evaluation.hpp"
 #include "fusion/fusion_result_io.hpp"
 #include "pipeline/fusion_run_files.hpp"
 

@@ -14,7 +14,7 @@
 
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
-#include "eval/pose_evaluation.hpp"
+#include "evaluation/pose_evaluation.hpp"
 #include "fusion/fusion_result.hpp"
 #include "fusion/fusion_summary.hpp"
 

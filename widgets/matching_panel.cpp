@@ -23,7 +23,7 @@
 #include <QToolButton>
 #include <opencv2/imgproc.hpp>
 
-#include "fusion/fusion_evaluation.hpp"
+#include "evaluation/fusion_evaluation.hpp"
 #include "reid/dataset_observations.hpp"
 #include "reid/person_sampling.hpp"
 #include "widgets/adaptive_splitter.hpp"

@@ -20,7 +20,7 @@
 #include "dataset/dataset.hpp"
 #include "features/descriptor.hpp"
 #include "fusion/fusion_result.hpp"
-#include "reid/reid_evaluation.hpp"
+#include "evaluation/reid_evaluation.hpp"
 #include "reid/signature_matching.hpp"
 #include "skeleton/skeleton.hpp"
 

@@ -10,7 +10,7 @@
 #include <QWidget>
 
 #include "dataset/annotations.hpp"
-#include "fusion/fusion_comparison.hpp"
+#include "evaluation/fusion_comparison.hpp"
 
 class QComboBox;
 class QLabel;

@@ -6,9 +6,10 @@
 
 #include "cli/command.hpp"
 #include "dataset/dataset_store.hpp"
-#include "dataset/detection_import.hpp"
-#include "dataset/detection_source_io.hpp"
+#include "detection/detection_import.hpp"
+#include "detection/detection_source_io.hpp"
 #include "dataset/importers.hpp"
+#include "rosbag/rosbag_import.hpp"
 #include "util/error.hpp"
 
 namespace mvreid::cli {

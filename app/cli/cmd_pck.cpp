@@ -7,7 +7,7 @@
 
 #include "cli/command.hpp"
 #include "util/index_list.hpp"
-#include "pose/parse_evaluation.hpp"
+#include "evaluation/parse_evaluation.hpp"
 #include "pose/parts_detector.hpp"
 #include "pose/parts_model_cache.hpp"
 #include "util/error.hpp"

@@ -13,7 +13,7 @@
 #include "fusion/fusion_result_io.hpp"
 #include "reid/dataset_observations.hpp"
 #include "reid/person_sampling.hpp"
-#include "reid/reid_evaluation.hpp"
+#include "evaluation/reid_evaluation.hpp"
 #include "util/error.hpp"
 #include "util/json_file.hpp"
 

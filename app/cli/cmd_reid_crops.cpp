@@ -9,8 +9,8 @@
 #include "cli/command.hpp"
 #include "pose/parts_detector.hpp"
 #include "pose/parts_model_cache.hpp"
-#include "reid/crop_descriptors.hpp"
-#include "reid/crop_signatures.hpp"
+#include "evaluation/crop_reid.hpp"
+#include "evaluation/crop_descriptors.hpp"
 #include "reid/metric_file.hpp"
 #include "util/error.hpp"
 

@@ -1,14 +1,14 @@
 // mvreid reid-train: learns a re-identification metric (XQDA or KISSME) from identity-labelled
 // images and writes it as a metric file (reid/metric_file.hpp) for reid-crops --metric.
-// Its settings are chosen on held-out identities of the training set itself (reid/metric_tuning.hpp).
+// Its settings are chosen on held-out identities of the training set itself (evaluation/metric_tuning.hpp).
 
 #include <chrono>
 #include <sstream>
 
 #include "cli/command.hpp"
-#include "reid/crop_descriptors.hpp"
+#include "evaluation/crop_descriptors.hpp"
 #include "reid/metric_file.hpp"
-#include "reid/metric_tuning.hpp"
+#include "evaluation/metric_tuning.hpp"
 #include "util/error.hpp"
 
 namespace mvreid::cli {

@@ -34,6 +34,10 @@ struct CommandRegistrar {
   explicit CommandRegistrar(Setup setup) { commandRegistry().push_back(std::move(setup)); }
 };
 
+// Parses the command line, runs the subcommand it names and returns the exit code (main's work,
+// also callable in a test's own process).
+int runCommandLine(int argc, char** argv);
+
 // Set by SIGINT, SIGTERM and SIGHUP.
 const std::atomic<bool>* interruptFlag();
 

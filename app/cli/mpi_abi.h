@@ -1,5 +1,5 @@
 #pragma once
-// The C interface of the MPI plugin (libmvreid_mpi.so, app/mpi/): the few MPI calls the CLI's
+// The C interface of the MPI plugin (libmvreid_mpi.so, cli/plugin/): the few MPI calls the CLI's
 // work sharing makes (cli/mpi_work_sharing.cpp), on MPI_COMM_WORLD. Open MPI's libmpi and the
 // libraries behind it (open-rte, open-pal, hwloc, libevent) cost every start of the program
 // about 2 ms of CPU; in a plugin they are loaded only when the process was started as a rank.

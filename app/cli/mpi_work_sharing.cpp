@@ -79,27 +79,9 @@ std::int64_t indexOf(const std::string& message) {
   return index;
 }
 
-// The test hook (see the header): the item that fails and how.
-struct FailureHook {
-  std::int64_t item = -1;  // -1: none
-  bool abort = false;
-};
-
-FailureHook failureHook() {
-  FailureHook hook;
-  const char* text = std::getenv("MVREID_TEST_RANK_FAILS");
-  long long item = -1;
-  char how[16] = {};
-  if (text && std::sscanf(text, "%lld:%15s", &item, how) == 2) {
-    hook.item = item;
-    hook.abort = std::strcmp(how, "abort") == 0;
-  }
-  return hook;
-}
-
 class MpiWorkSharing final : public WorkSharing {
 public:
-  MpiWorkSharing(int rank, int ranks) : rank_(rank), ranks_(ranks) { hook_ = failureHook(); }
+  MpiWorkSharing(int rank, int ranks) : rank_(rank), ranks_(ranks) {}
   int rank() const override { return rank_; }
   int ranks() const override { return ranks_; }
   bool started() const { return started_; }
@@ -175,10 +157,6 @@ private:
       int tag = kResult;
       std::string reply;
       try {
-        if (item == hook_.item) {
-          if (hook_.abort) std::abort();
-          throw Error("", "", "", "failed by MVREID_TEST_RANK_FAILS");
-        }
         reply = withIndex(item, work(static_cast<std::size_t>(item)));
       } catch (const Cancelled&) {
         tag = kFailure;
@@ -197,7 +175,6 @@ private:
 
   int rank_ = 0, ranks_ = 1;
   bool started_ = false;
-  FailureHook hook_;
 };
 
 MpiWorkSharing* gMpi = nullptr;

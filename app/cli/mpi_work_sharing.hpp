@@ -3,9 +3,6 @@
 // was started as one (mpirun, srun) and the build has MPI (MVREID_MPI), else this process alone.
 // Rank 0 only coordinates: it hands out items on request, gathers the results, writes the
 // outputs, draws the progress and notices Ctrl-C and failures at once; the other ranks work.
-//
-// Test hook: MVREID_TEST_RANK_FAILS=I:error|abort makes the rank that is handed item I (from 0,
-// in the run's order) fail it with an Error, or abort, as a rank that dies would.
 
 #include "pipeline/work_sharing.hpp"
 

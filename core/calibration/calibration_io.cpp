@@ -138,7 +138,7 @@ CalibrationFormat detectCalibrationFormat(const fs::path& path) {
     for (const auto& [key, value] : j.items()) campus = campus && value.is_object() && value.contains("fx") && value.contains("T");
     if (campus) return CalibrationFormat::Campus;
   }
-  throw Error(path.string(), "", "", "unknown calibration format (pass --format)");
+  throw Error(path.string(), "", "", "unknown calibration format (give the format)");
 }
 
 Rig readRig(const fs::path& path, const CalibrationReadOptions& options) {
@@ -147,9 +147,9 @@ Rig readRig(const fs::path& path, const CalibrationReadOptions& options) {
   const double unit = options.metresPerUnit;
   if (unit != 0 && format != CalibrationFormat::Toml && format != CalibrationFormat::EasyMocap &&
       format != CalibrationFormat::Jarvis)
-    throw Error(path.string(), "", "--unit",
+    throw Error(path.string(), "", "unit",
                 "applies to toml, easymocap and jarvis only (" + calibrationFormatName(format) + " files give their unit)");
-  if (!(unit >= 0) || !std::isfinite(unit)) throw Error(path.string(), "", "--unit", "expected a positive unit");
+  if (!(unit >= 0) || !std::isfinite(unit)) throw Error(path.string(), "", "unit", "expected a positive unit");
   Rig rig;
   switch (format) {
     case CalibrationFormat::Json: rig = readRigJson(path); break;

@@ -32,7 +32,7 @@ struct CalibrationReadOptions {
 };
 
 // "m", "cm", "mm" -> metres per unit; Error naming `field` otherwise.
-double lengthUnitFromName(const std::string& name, const std::string& field = "--unit");
+double lengthUnitFromName(const std::string& name, const std::string& field = "unit");
 // "metres", "centimetres", "millimetres" or "<x> m per unit", as recorded in Rig::source.units.
 std::string lengthUnitName(double metresPerUnit);
 

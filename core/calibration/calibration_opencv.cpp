@@ -311,7 +311,7 @@ Rig readRigOpenPTrack(const fs::path& path) {
 namespace {
 
 void checkUnit(double metresPerUnit, const std::string& file) {
-  if (!(metresPerUnit > 0) || !std::isfinite(metresPerUnit)) throw Error(file, "", "--unit", "expected a positive unit");
+  if (!(metresPerUnit > 0) || !std::isfinite(metresPerUnit)) throw Error(file, "", "unit", "expected a positive unit");
 }
 
 }  // namespace

@@ -59,7 +59,7 @@ toml::array array(const std::vector<double>& v) {
 
 Rig readRigToml(const fs::path& path, double metresPerUnit) {
   const std::string file = path.string();
-  if (!(metresPerUnit > 0) || !std::isfinite(metresPerUnit)) throw Error(file, "", "--unit", "expected a positive unit");
+  if (!(metresPerUnit > 0) || !std::isfinite(metresPerUnit)) throw Error(file, "", "unit", "expected a positive unit");
   const std::string bytes = readFileBytes(path);
   checkTomlText(bytes, file);
   toml::table root;
@@ -116,14 +116,14 @@ Rig readRigToml(const fs::path& path, double metresPerUnit) {
     validateRig(rig, file);
   } catch (const Error& e) {
     if (metresPerUnit == 1.0 && e.field() == "t")
-      throw Error(file, e.item(), e.field(), e.reason() + " (anipose writes the board's unit: try --unit mm)");
+      throw Error(file, e.item(), e.field(), e.reason() + " (anipose writes the board's unit: give the unit, e.g. mm)");
     throw;
   }
   return rig;
 }
 
 std::string rigTomlText(const Rig& rig, const std::string& file, double metresPerUnit) {
-  if (!(metresPerUnit > 0) || !std::isfinite(metresPerUnit)) throw Error(file, "", "--unit", "expected a positive unit");
+  if (!(metresPerUnit > 0) || !std::isfinite(metresPerUnit)) throw Error(file, "", "unit", "expected a positive unit");
   std::ostringstream out;
   // One table at a time, so the cameras keep their order in the file.
   for (std::size_t i = 0; i < rig.cameras.size(); ++i) {

@@ -54,21 +54,4 @@ struct Pose2SimImportOptions {
 Dataset importPose2Sim(const Pose2SimImportOptions& options, const std::filesystem::path& output,
                        const Progress& progress = {});
 
-// ROS bag with sensor_msgs/Image and sensor_msgs/CameraInfo topics (one camera per image topic;
-// its CameraInfo gives the intrinsics). Extrinsics from `calibration` if given, else identity
-// for every camera (recorded as such in the calibration source).
-struct RosbagImportOptions {
-  std::filesystem::path bag;
-  std::vector<std::string> imageTopics;  // empty = every sensor_msgs/Image topic
-  std::filesystem::path calibration;     // optional, camera ids = sanitised topic names
-  SyncOptions sync;
-  std::string name;
-};
-bool rosbagImportAvailable();  // false when built without librosbag
-Dataset importRosbag(const RosbagImportOptions& options, const std::filesystem::path& output,
-                     const Progress& progress = {});
-
-// Camera id from a ROS topic: "/cam1/image_raw" -> "cam1" (the namespace), else sanitised.
-std::string cameraIdFromTopic(const std::string& topic);
-
 }  // namespace mvreid

@@ -34,13 +34,13 @@ int descriptorLength(const DescriptorOptions& options) {
 }
 
 void checkDescriptorOptions(const DescriptorOptions& options) {
-  if (options.histogramBins < 0) throw Error("", "", "--bins", "expected 0 (the default) or more bins per dimension");
+  if (options.histogramBins < 0) throw Error("", "", "bins", "expected 0 (the default) or more bins per dimension");
   if (!isHistogram(options.kind)) return;
   const HistogramOptions h = histogramOptions(options);
   const long long bins = histogramBins(h);
   const long long cells = h.space == ColorSpace::Rg ? bins * bins : bins * bins * bins;
   if (cells > kMaxHistogramCells)
-    throw Error("", "", "--bins", std::to_string(bins) + " bins per dimension make " + std::to_string(cells) +
+    throw Error("", "", "bins", std::to_string(bins) + " bins per dimension make " + std::to_string(cells) +
                                       " cells per histogram, more than " + std::to_string(kMaxHistogramCells) +
                                       " (at most 16 bins for RGB and HSV, 64 for rg)");
 }

@@ -1,6 +1,6 @@
 #pragma once
 // The C interface of the OpenCV features plugin (libmvreid_opencv_features.so,
-// core/opencv_features/): OpenCV's SIFT descriptor. opencv_features2d and the opencv_flann behind
+// features/plugin/): OpenCV's SIFT descriptor. opencv_features2d and the opencv_flann behind
 // it cost every start of the program about 1.5 ms of CPU; in a plugin they are loaded only when
 // SIFT descriptors are computed. Plain C types only; no C++ exception crosses it.
 

@@ -24,7 +24,7 @@ namespace mvreid {
 
 enum class ExportFormat { Trc, Csv, Json };
 // "trc" | "csv" | "json"; Error naming `field` otherwise.
-ExportFormat exportFormatFromName(const std::string& name, const std::string& field = "--format");
+ExportFormat exportFormatFromName(const std::string& name, const std::string& field = "format");
 
 struct TrcOptions {
   int person = 0;        // which person of each frame-set (its index in the frame-set)

@@ -72,6 +72,10 @@ struct FusionResults {
   // Tracking's options (null when the run did not track) and its tracks.
   Json tracking = nullptr;
   std::vector<TrackRecord> tracks;
+  // The run's options as their declarations record them (pipeline/fusion_run_options.hpp), by
+  // results section ("fusion", "detector_options", "tracking"): the file holds every one of them,
+  // the fields above where they have one. Read back as the file has them.
+  Json recordedOptions = Json::object();
 
   const FrameSetFusionRecord* find(int frameset) const;
   // Seconds per frame-set: medianFramePeriod of the frame-sets' timestamps.

@@ -1,6 +1,7 @@
 #include "fusion/fusion_result_io.hpp"
 
 #include <algorithm>
+#include <set>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -263,6 +264,12 @@ Json fusionResultsHeaderToJson(const FusionResults& results, Json framesets) {
     tracking["tracks"] = std::move(tracks);
     out["tracking"] = std::move(tracking);
   }
+  // Options without a field of their own above (added since) as their declarations record them.
+  for (const auto& [section, recorded] : results.recordedOptions.items()) {
+    if (!recorded.is_object() || !out.contains(section) || !out[section].is_object()) continue;
+    for (const auto& [key, value] : recorded.items())
+      if (!out[section].contains(key)) out[section][key] = value;
+  }
   if (results.floor) {
     const Eigen::Vector3d& n = results.floor->normal;
     out["floor"] = {{"normal", {n.x(), n.y(), n.z()}}, {"offset_m", results.floor->offset}, {"ankles", results.floor->support}};
@@ -277,6 +284,13 @@ Json fusionResultsToJson(const FusionResults& results) {
   for (const auto& f : results.framesets) framesets.push_back(frameSetRecordToJson(f, results.cameras));
   return fusionResultsHeaderToJson(results, std::move(framesets));
 }
+
+namespace {
+// The keys of the "fusion" section that FusionResults holds in fields of their own.
+const std::set<std::string> kFusionFields = {"method", "k", "flip_aware", "robust", "robust_joints", "robust_ratio",
+                                             "robust_min_error_px", "search", "floor_pass", "up", "min_views",
+                                             "hidden_pairs"};
+}  // namespace
 
 FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
   const JsonReader r(file);
@@ -294,6 +308,10 @@ FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
     out.detectorOptions = Json::object();
   }
   out.complete = r.boolean(json, "complete", false);
+  // The fusion options without a field of their own (detector_options and tracking are kept whole).
+  if (json.contains("fusion") && json["fusion"].is_object())
+    for (const auto& [key, value] : json["fusion"].items())
+      if (!kFusionFields.count(key)) out.recordedOptions["fusion"][key] = value;
   out.ranks = r.integer(json, "ranks", 1);
   if (out.ranks < 1) r.fail("ranks", "expected 1 or more processes");
   const Json& fusion = r.require(json, "fusion");

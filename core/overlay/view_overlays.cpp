@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "eval/pose_evaluation.hpp"
+#include "evaluation/pose_evaluation.hpp"
 #include "fusion/fused_person_identity.hpp"
 
 namespace mvreid {

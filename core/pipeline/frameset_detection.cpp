@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "dataset/detection_source.hpp"
-#include "dataset/detection_source_io.hpp"
+#include "detection/detection_source.hpp"
+#include "detection/detection_source_io.hpp"
 #include "pose/parts_model.hpp"
 #include "util/error.hpp"
 #include "util/limits.hpp"
@@ -17,6 +17,15 @@ DetectOptions defaultFusionDetectOptions() {
   return d;
 }
 
+std::string_view fusionDetectorName(FusionDetector detector) {
+  switch (detector) {
+    case FusionDetector::Simulated: return "simulated";
+    case FusionDetector::Pbd: return "pbd";
+    case FusionDetector::Imported: return "imported";
+  }
+  return "simulated";
+}
+
 FusionDetector fusionDetectorFromName(std::string_view name, const std::string& field) {
   if (name == "simulated") return FusionDetector::Simulated;
   if (name == "pbd") return FusionDetector::Pbd;
@@ -27,19 +36,19 @@ FusionDetector fusionDetectorFromName(std::string_view name, const std::string& 
 void checkDetectorSpec(const DetectorSpec& spec) {
   switch (spec.detector) {
     case FusionDetector::Simulated:
-      if (spec.simulated.k < 1) throw Error("", "", "--k", "expected at least 1 candidate per view");
+      if (spec.simulated.k < 1) throw Error("", "", "k", "expected at least 1 candidate per view");
       checkSimulatedDetectorOptions(spec.simulated);
       return;
     case FusionDetector::Pbd:
-      if (spec.model.empty()) throw Error("", "", "--model", "--detector pbd needs --model MODEL.mat");
+      if (spec.model.empty()) throw Error("", "", "model", "the parts-based detector needs a model (.mat)");
       if (spec.pbd.topK < 1 || spec.pbd.topK > kMaxDetectionsPerView)
-        throw Error("", "", "--candidates", "expected 1 to " + std::to_string(kMaxDetectionsPerView) +
+        throw Error("", "", "candidates", "expected 1 to " + std::to_string(kMaxDetectionsPerView) +
                                                 " candidates per view but got " + std::to_string(spec.pbd.topK));
       checkDetectOptions(spec.pbd);
       return;
     case FusionDetector::Imported:
       if (!(spec.minConfidence >= 0.0 && spec.minConfidence <= 1.0))
-        throw Error("", "", "--min-confidence", "expected a confidence in [0, 1]");
+        throw Error("", "", "min_confidence", "expected a confidence in [0, 1]");
       return;
   }
 }
@@ -61,7 +70,7 @@ FrameSetDetector::FrameSetDetector(const Dataset& dataset, const DetectorSpec& s
       parts_ = std::make_shared<const PartsDetector>(readPartsModel(spec_.model.string()));
       break;
     case FusionDetector::Imported: {
-      spec_.source = resolveDetectionSource(dataset, spec_.source, "--source");
+      spec_.source = resolveDetectionSource(dataset, spec_.source, "source");
       const auto path = detectionSourcePath(dataset, spec_.source);
       auto source = std::make_shared<DetectionSource>(loadDetectionSource(path));
       if (source->cameras != dataset.cameras)
@@ -79,14 +88,16 @@ FrameSetDetector::FrameSetDetector(const Dataset& dataset, const DetectorSpec& s
 FrameSetDetector::~FrameSetDetector() = default;
 FrameSetDetector::FrameSetDetector(FrameSetDetector&&) noexcept = default;
 
-std::string FrameSetDetector::name() const {
-  switch (spec_.detector) {
+std::string detectorName(const DetectorSpec& spec) {
+  switch (spec.detector) {
     case FusionDetector::Simulated: return kSimulatedDetectorName;
     case FusionDetector::Pbd: return "pbd";
-    case FusionDetector::Imported: return "imported:" + spec_.source;
+    case FusionDetector::Imported: return "imported:" + spec.source;
   }
   return "";
 }
+
+std::string FrameSetDetector::name() const { return detectorName(spec_); }
 
 Json FrameSetDetector::options() const {
   switch (spec_.detector) {

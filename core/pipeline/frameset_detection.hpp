@@ -13,7 +13,7 @@
 
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
-#include "dataset/simulated_detector.hpp"
+#include "detection/simulated_detector.hpp"
 #include "pose/parts_detector.hpp"
 #include "pose/pose_candidate.hpp"
 #include "util/json_file.hpp"
@@ -25,7 +25,9 @@ class DetectionSource;
 
 enum class FusionDetector { Simulated, Pbd, Imported };
 
-// "simulated" | "pbd" | "imported"; anything else is an Error naming `field`.
+// "simulated" | "pbd" | "imported".
+std::string_view fusionDetectorName(FusionDetector detector);
+// Parses fusionDetectorName's names; anything else is an Error naming `field`.
 FusionDetector fusionDetectorFromName(std::string_view name, const std::string& field = "detector");
 
 // pbd: detection per view for fusion. Many candidates without suppression, so grouping sees the
@@ -46,7 +48,10 @@ struct DetectorSpec {
   bool operator==(const DetectorSpec&) const = default;
 };
 
-// Throws Error for a spec no detection can use, naming the CLI option: simulated options out of
+// As results record the detector: "simulated", "pbd", "imported:<source>".
+std::string detectorName(const DetectorSpec& spec);
+
+// Throws Error for a spec no detection can use, naming the option (fusion_run_options.hpp): simulated options out of
 // range, pbd without a model or with detection sizes, overlap or candidates out of range, a
 // confidence floor outside [0, 1].
 void checkDetectorSpec(const DetectorSpec& spec);

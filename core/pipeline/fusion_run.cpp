@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <optional>
 
 #include "fusion/floor_plane.hpp"
 #include "fusion/fusion_result_io.hpp"
@@ -22,7 +23,7 @@ std::vector<const FrameSet*> selectFrameSets(const Dataset& dataset, const std::
   for (int index : indices) {
     const FrameSet* f = dataset.findFrameSet(index);
     if (!f)
-      throw Error((dataset.folder / kDatasetFileName).string(), "frame-set " + std::to_string(index), "--framesets",
+      throw Error((dataset.folder / kDatasetFileName).string(), "frame-set " + std::to_string(index), "framesets",
                   "no such frame-set in the dataset");
     selected.push_back(f);
   }
@@ -30,28 +31,6 @@ std::vector<const FrameSet*> selectFrameSets(const Dataset& dataset, const std::
 }
 
 }  // namespace
-
-DetectorSpec FusionRunOptions::detectorSpec() const {
-  DetectorSpec spec = *this;
-  spec.simulated.k = fusion.fusion.k;
-  return spec;
-}
-
-void checkFusionRunOptions(const FusionRunOptions& options) {
-  if (options.fusion.fusion.k < 1) throw Error("", "", "--k", "expected at least 1 candidate per view");
-  if (options.fusion.fusion.k > kMaxFusionCandidates)
-    throw Error("", "", "--k", "expected at most " + std::to_string(kMaxFusionCandidates) + " candidates per view but got " +
-                                   std::to_string(options.fusion.fusion.k));
-  const int minViews = options.fusion.association.minViews;
-  if (minViews < 0 || minViews == 1)
-    throw Error("", "", "--min-views", "expected 0 (automatic) or at least 2 views but got " + std::to_string(minViews));
-  if (options.up && !(std::abs(options.up->norm() - 1.0) < 1e-6))
-    throw Error("", "", "--up", "expected a unit direction (the world's up axis)");
-  if (!(options.fusion.legTolerance > 0.0) || !std::isfinite(options.fusion.legTolerance))
-    throw Error("", "", "leg tolerance", "expected a positive fraction of the person's height");
-  checkDetectorSpec(options.detectorSpec());
-  checkTrackingOptions(options.tracking);
-}
 
 GroupingOptions separateDetectionsGrouping() {
   GroupingOptions g;
@@ -88,10 +67,10 @@ namespace {
 // The checks of a run on its dataset, before anything is detected; the selected frame-sets.
 std::vector<const FrameSet*> checkedFrameSets(const Dataset& dataset, const FusionRunOptions& options) {
   checkFusionRunOptions(options);
-  if (options.fusion.association.minViews > static_cast<int>(dataset.cameras.size()))
-    throw Error(dataset.folder.string(), "", "--min-views",
+  if (options.association.minViews > static_cast<int>(dataset.cameras.size()))
+    throw Error(dataset.folder.string(), "", "min_views",
                 "expected at most " + std::to_string(dataset.cameras.size()) + " views (the dataset's cameras) but got " +
-                    std::to_string(options.fusion.association.minViews));
+                    std::to_string(options.association.minViews));
   std::vector<const FrameSet*> selected = selectFrameSets(dataset, options.framesets);
   std::vector<double> times;
   for (const FrameSet* f : selected) times.push_back(f->timestamp);
@@ -104,13 +83,13 @@ FusionResults emptyResults(const Dataset& dataset, const FusionRunOptions& optio
   FusionResults results;
   results.detector = detector.name();
   results.detectorOptions = detector.options();
-  results.dataset = dataset.name.empty() ? dataset.folder.filename().string() : dataset.name;
-  if (dataset.isSynthetic()) results.dataset += " (" + dataset.synthetic + ")";
-  results.options = options.fusion.fusion;
+  results.dataset = fusionDatasetLabel(dataset);
+  results.options = options.fusion;
   results.floorPass = options.floorPass;
   results.up = options.up;
-  results.minViews = options.fusion.association.minViews;
-  results.hiddenPairs = options.fusion.association.hiddenPairs;
+  results.minViews = options.association.minViews;
+  results.hiddenPairs = options.association.hiddenPairs;
+  results.recordedOptions = fusionRunOptionSet().recorded(options);
   results.cameras = dataset.cameras;
   results.complete = false;
   return results;
@@ -118,7 +97,7 @@ FusionResults emptyResults(const Dataset& dataset, const FusionRunOptions& optio
 
 // The fusion options of the frame-sets of a run (cancel, the grouping of imported detections).
 FrameSetFusionOptions frameSetFusionOptions(const FusionRunOptions& options, const Progress& progress) {
-  FrameSetFusionOptions fusion = options.fusion;
+  FrameSetFusionOptions fusion = options.frameSetFusion();
   fusion.fusion.cancel = progress.cancel;  // large MRE searches take seconds per person
   if (options.detector == FusionDetector::Imported) fusion.grouping = separateDetectionsGrouping();
   return fusion;
@@ -142,13 +121,6 @@ void completeRun(FusionResults& results, const Dataset& dataset, const FusionRun
     if (options.tracking.enabled) writer->changedAll();  // tracks and filled gaps in every frame-set
     writer->save(results, true);
   }
-}
-
-// The file of a cancelled run: what finished (saves may have been skipped while it ran fast).
-FusionRun cancelledRun(FusionRun& run, std::optional<FusionResultsWriter>& writer) {
-  run.cancelled = true;
-  if (writer && writer->pending()) writer->save(run.results, true);
-  return std::move(run);
 }
 
 // A frame-set's record between ranks: in the results file's own format (doubles written so
@@ -188,60 +160,13 @@ std::optional<FloorPlane> floorFromBytes(const std::string& bytes) {
 
 FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, const Progress& progress,
                       const Annotations* truth, const std::function<void(const FrameSetFusionRecord&)>& onFrameSet) {
-  FusionRun run;
-  const std::vector<const FrameSet*> selected = checkedFrameSets(dataset, options);
-  run.selected = selected.size();
-
-  const FrameSetDetector detector(dataset, options.detectorSpec(), truth);
-  FusionResults& results = run.results;
-  results = emptyResults(dataset, options, detector);
-  std::optional<FusionResultsWriter> writer;
-  if (!options.output.empty()) writer.emplace(options.output);
-  if (writer) writer->save(results, true);  // a valid (empty) file from the start
-
-  FrameSetFusionOptions fusion = frameSetFusionOptions(options, progress);
-  const bool floorPass = options.floorPass && !fusion.floor;
-  std::vector<FrameSetDetections> kept;  // for the floor pass's second fusion
-  for (std::size_t i = 0; i < selected.size(); ++i) {
-    const FrameSet& fs = *selected[i];
-    progress(i, selected.size(), "frame-set " + std::to_string(fs.index));
-    FrameSetDetections detections = detectFrameSet(dataset, fs, detector, progress);
-    if (progress.cancelled()) return cancelledRun(run, writer);
-    try {
-      results.framesets.push_back(fuseDetectedFrameSet(dataset, fs, detections, fusion));
-    } catch (const Cancelled&) {
-      return cancelledRun(run, writer);
-    }
-    if (writer) writer->save(results);
-    if (floorPass)
-      kept.push_back(std::move(detections));
-    else if (onFrameSet)
-      onFrameSet(results.framesets.back());
-  }
-  if (floorPass) {
-    fusion.floor = estimateFloorPlane(results.skeletons(), options.up, runFloorOptions(options));
-    for (std::size_t i = 0; i < selected.size(); ++i) {
-      if (progress.cancelled()) return cancelledRun(run, writer);
-      try {
-        results.framesets[i] = fuseDetectedFrameSet(dataset, *selected[i], kept[i], fusion);
-      } catch (const Cancelled&) {
-        return cancelledRun(run, writer);
-      }
-      if (writer) {
-        writer->changed(i);
-        writer->save(results);
-      }
-      if (onFrameSet) onFrameSet(results.framesets[i]);
-    }
-  }
-  progress(selected.size(), selected.size(), "done");
-  completeRun(results, dataset, options, writer);
-  return run;
+  LocalWorkSharing here;
+  return fuseDataset(dataset, options, here, progress, truth, onFrameSet);
 }
 
 FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, WorkSharing& sharing,
-                      const Progress& progress, const Annotations* truth) {
-  if (sharing.ranks() <= 1) return fuseDataset(dataset, options, progress, truth);
+                      const Progress& progress, const Annotations* truth,
+                      const std::function<void(const FrameSetFusionRecord&)>& onFrameSet) {
   FusionRun run;
   const std::vector<const FrameSet*> selected = checkedFrameSets(dataset, options);
   const std::size_t n = selected.size();
@@ -249,18 +174,34 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, W
   const FrameSetDetector detector(dataset, options.detectorSpec(), truth);
   FusionResults& results = run.results;
   results = emptyResults(dataset, options, detector);
-  results.ranks = sharing.ranks();
+  if (sharing.ranks() > 1) results.ranks = sharing.ranks();
   const FusionResults header = results;
   const bool root = sharing.rank() == 0;
   std::optional<FusionResultsWriter> writer;
   if (root && !options.output.empty()) writer.emplace(options.output);
-  if (writer) writer->save(results, true);
+  if (writer) writer->save(results, true);  // a valid (empty) file from the start
 
   Progress cancelOnly;  // the work's: progress is drawn by rank 0 as results arrive
   cancelOnly.cancel = progress.cancel;
   FrameSetFusionOptions fusion = frameSetFusionOptions(options, progress);
   const bool floorPass = options.floorPass && !fusion.floor;
   const auto name = [&](std::size_t i) { return "frame-set " + std::to_string(selected[i]->index); };
+
+  // A frame-set's record crosses between processes as bytes; one that stays in this process is
+  // handed over as it is.
+  const bool alone = sharing.ranks() <= 1;
+  std::vector<std::optional<FrameSetFusionRecord>> handed(alone ? n : 0);
+  const auto send = [&](std::size_t i, FrameSetFusionRecord&& record) -> std::string {
+    if (!alone) return recordBytes(header, std::move(record));
+    handed[i] = std::move(record);
+    return {};
+  };
+  const auto receive = [&](std::size_t i, std::string&& bytes) -> FrameSetFusionRecord {
+    if (!alone) return recordFromBytes(bytes);
+    FrameSetFusionRecord record = std::move(*handed[i]);
+    handed[i].reset();
+    return record;
+  };
 
   // First (or only) fusion: frame-sets handed out as ranks ask; rank 0 keeps them in order and
   // rewrites the file whenever the frame-sets finished from the first on grow, so the file
@@ -271,20 +212,37 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, W
   const auto firstFusion = [&](std::size_t i) {
     FrameSetDetections detections = detectFrameSet(dataset, *selected[i], detector, cancelOnly);
     cancelOnly.throwIfCancelled();
-    std::string bytes = recordBytes(header, fuseDetectedFrameSet(dataset, *selected[i], detections, fusion));
+    FrameSetFusionRecord record = fuseDetectedFrameSet(dataset, *selected[i], detections, fusion);
     if (floorPass) kept[i] = std::move(detections);
-    return bytes;
+    return send(i, std::move(record));
   };
   const auto firstArrived = [&](std::size_t i, std::string&& bytes) {
-    arrived[i] = recordFromBytes(bytes);
-    if (++count < n) progress(count, n, name(i));
+    arrived[i] = receive(i, std::move(bytes));
+    if (++count < n) progress(count, n, name(count));
     const std::size_t before = inOrder;
-    for (; inOrder < n && arrived[inOrder]; ++inOrder) results.framesets.push_back(std::move(*arrived[inOrder]));
+    for (; inOrder < n && arrived[inOrder]; ++inOrder) {
+      results.framesets.push_back(std::move(*arrived[inOrder]));
+      arrived[inOrder].reset();
+    }
     if (writer && inOrder > before) writer->save(results);
+    if (!floorPass && onFrameSet)
+      for (std::size_t j = before; j < inOrder; ++j) onFrameSet(results.framesets[j]);
+  };
+  // Cancelled: the file keeps the frame-sets finished in order (and, in the floor pass, the first
+  // fusion of those not yet fused again), saved now if a save was skipped while the run was fast.
+  const auto cancelled = [&] {
+    run.cancelled = true;
+    if (writer && writer->pending()) writer->save(run.results, true);
+    return std::move(run);
   };
   if (root) progress(0, n, n ? name(0) : std::string());
-  const std::optional<std::vector<int>> owners = sharing.share(n, firstFusion, firstArrived, name, progress.cancel);
-  if (!owners) return cancelledRun(run, writer);
+  std::optional<std::vector<int>> owners;
+  try {
+    owners = sharing.share(n, firstFusion, firstArrived, name, progress.cancel);
+  } catch (const Cancelled&) {
+    return cancelled();
+  }
+  if (!owners) return cancelled();
   if (floorPass) {
     // The floor from every frame-set's people where they are gathered; each frame-set fused
     // again by the rank that holds its detections.
@@ -294,16 +252,21 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, W
     const auto secondFusion = [&](std::size_t i) {
       const auto it = kept.find(i);
       if (it == kept.end()) throw Error("", name(i), "", "its detections are not on this rank");
-      return recordBytes(header, fuseDetectedFrameSet(dataset, *selected[i], it->second, fusion));
+      return send(i, fuseDetectedFrameSet(dataset, *selected[i], it->second, fusion));
     };
     const auto secondArrived = [&](std::size_t i, std::string&& bytes) {
-      results.framesets[i] = recordFromBytes(bytes);
+      results.framesets[i] = receive(i, std::move(bytes));
       if (writer) {
         writer->changed(i);
         writer->save(results);
       }
+      if (onFrameSet) onFrameSet(results.framesets[i]);
     };
-    if (!sharing.share(n, secondFusion, secondArrived, name, progress.cancel, *owners)) return cancelledRun(run, writer);
+    try {
+      if (!sharing.share(n, secondFusion, secondArrived, name, progress.cancel, *owners)) return cancelled();
+    } catch (const Cancelled&) {
+      return cancelled();
+    }
   }
   if (!root) return run;
   progress(n, n, "done");

@@ -20,32 +20,12 @@
 #include "fusion/fusion_result.hpp"
 #include "fusion/person_association.hpp"
 #include "pipeline/frameset_detection.hpp"
+#include "pipeline/fusion_run_options.hpp"
 #include "pipeline/work_sharing.hpp"
 #include "tracking/tracking_options.hpp"
 #include "util/progress.hpp"
 
 namespace mvreid {
-
-// The detector's part of the options is a DetectorSpec (frameset_detection.hpp); the simulated
-// detector's k is the fusion's (fusion.fusion.k), whatever simulated.k says.
-struct FusionRunOptions : DetectorSpec {
-  FrameSetFusionOptions fusion;        // method, k, flip-aware, robust; grouping, association
-  TrackingOptions tracking;            // people followed over the frame-sets, once all are fused
-  // Unless fusion.floor is given: the selected frame-sets are fused once without a floor, the
-  // floor under their people is estimated (estimateFloorPlane, up from the people), and they are
-  // fused again on it (legs checked against it, people who do not stand on it refused; see
-  // FrameSetFusionOptions::floor). For real recordings, where legs land on the background.
-  bool floorPass = false;
-  // The world's up direction (unit), when the calibration's world is known to have one, e.g.
-  // -y for CMU Panoptic, +z for Qualisys/Pose2Sim: the floor (of the results and of the floor
-  // pass) is levelled along it. Unset: up is taken from the people (estimateUpDirection).
-  std::optional<Eigen::Vector3d> up;
-  std::vector<int> framesets;          // frame-set indices; empty = every frame-set
-  std::filesystem::path output;        // results file; empty = nothing written
-
-  // The detector as the run uses it (simulated.k = fusion.fusion.k).
-  DetectorSpec detectorSpec() const;
-};
 
 struct FusionRun {
   FusionResults results;      // the finished frame-sets; complete unless cancelled
@@ -53,9 +33,6 @@ struct FusionRun {
   bool cancelled = false;     // stopped through progress.cancel
   std::size_t people() const;
 };
-
-// Throws Error for options no run can use (k < 1, checkDetectorSpec, checkTrackingOptions).
-void checkFusionRunOptions(const FusionRunOptions& options);
 
 // Grouping for detectors that report each person once per view (imported detections): every
 // detection is a hypothesis of its own, so two people side by side are never merged.
@@ -67,26 +44,30 @@ GroupingOptions separateDetectionsGrouping();
 FrameSetFusionRecord fuseDetectedFrameSet(const Dataset& dataset, const FrameSet& frameset,
                                           const FrameSetDetections& detections, const FrameSetFusionOptions& fusion);
 
-// Reports (frame-sets done, selected, "frame-set N") before each frame-set is detected and
-// (selected, selected, "done") at the end; checks progress.cancel before every view and, in the
-// floor pass, before every frame-set (cancelled there, the file keeps the first fusion of the
-// frame-sets not yet redone). Bad options or input
-// (checkFusionRunOptions, unknown frame-sets, a missing model) throw Error before anything is
-// written. With tracking the finished run's people are tracked (trackPeople) before the last
-// save; a cancelled run's file has no tracks. The simulated detector takes the ground truth from
-// `truth`, or from the dataset's annotations file when it is null. `onFrameSet` sees each
-// finished frame-set (after it is saved; with the floor pass, once, in its second fusion).
+// The run of `mvreid fuse` and the studio, over the frame-sets shared by `sharing` (one loop for
+// a process of its own, LocalWorkSharing, and for the ranks of an MPI job): each frame-set
+// detected and fused by the rank it is handed to, the floor pass's second fusion by the rank
+// that holds its detections; the floor, tracking and the results file on rank 0, which gathers
+// the frame-sets in order and writes the file (plus "ranks" when shared). The other ranks return
+// a run without results; a rank's failure is an Error on rank 0 naming the rank and the
+// frame-set.
+//
+// Reports (0, selected, "frame-set N") before the first frame-set, (done, selected, "frame-set
+// N") as each finishes and (selected, selected, "done") at the end; checks progress.cancel
+// before every view and before every frame-set (cancelled in the floor pass, the file keeps the
+// first fusion of the frame-sets not yet redone). Bad options or input (checkFusionRunOptions,
+// unknown frame-sets, a missing model) throw Error before anything is written. With tracking the
+// finished run's people are tracked (trackPeople) before the last save; a cancelled run's file
+// has no tracks. The simulated detector takes the ground truth from `truth`, or from the
+// dataset's annotations file when it is null. `onFrameSet` sees each finished frame-set on rank
+// 0, in order (after it is saved; with the floor pass, once, in its second fusion).
+FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, WorkSharing& sharing,
+                      const Progress& progress, const Annotations* truth = nullptr,
+                      const std::function<void(const FrameSetFusionRecord&)>& onFrameSet = {});
+
+// The same run in this process alone.
 FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, const Progress& progress = {},
                       const Annotations* truth = nullptr,
                       const std::function<void(const FrameSetFusionRecord&)>& onFrameSet = {});
-
-// The same run shared among the ranks of `sharing` (with one rank, the run above): each
-// frame-set detected and fused by the rank it is handed to, the floor pass's second fusion by
-// the rank that holds its detections; the floor, tracking and the results file on rank 0, which
-// gathers the frame-sets in order and writes the file a single process writes (plus "ranks").
-// The other ranks return a run without results. A rank's failure is an Error on rank 0 naming
-// the rank and the frame-set.
-FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, WorkSharing& sharing,
-                      const Progress& progress, const Annotations* truth = nullptr);
 
 }  // namespace mvreid

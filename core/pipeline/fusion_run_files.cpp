@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
 
-#include "fusion/fusion_evaluation.hpp"
+#include "evaluation/fusion_evaluation.hpp"
+#include "pipeline/fusion_run_options.hpp"
 
 namespace mvreid {
 namespace {
@@ -19,13 +19,6 @@ std::string fileNamePart(const std::string& s) {
   }
   while (!out.empty() && out.back() == '-') out.pop_back();
   return out.empty() ? "run" : out;
-}
-
-std::string number(const Json& j) {
-  if (!j.is_number()) return j.is_string() ? j.get<std::string>() : j.dump();
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", j.get<double>());
-  return text;
 }
 
 }  // namespace
@@ -67,38 +60,7 @@ std::vector<std::filesystem::path> listFusionRunFiles(const std::filesystem::pat
 }
 
 std::string describeFusionRun(const FusionResults& results) {
-  std::string text = fusionSeriesName(results);
-  if (results.options.robustJoints) text += "+robust-joints";
-  if (results.options.method != FusionMethod::BestDetections) text += " k=" + std::to_string(results.options.k);
-  if (results.up) text += " up " + worldAxisName(*results.up);
-  if (results.minViews > 0) text += " min views " + std::to_string(results.minViews);
-  if (!results.hiddenPairs) text += " no hidden pairs";
-  if (results.tracking.is_object()) {
-    text += " tracked";
-    const Json& t = results.tracking;
-    if (t.contains("filter") && t["filter"].is_string() && t["filter"] != "none") text += " " + t["filter"].get<std::string>();
-    if (t.contains("bone_prior") && t["bone_prior"] == true) text += " bone prior";
-    if (t.contains("consistent_facing") && t["consistent_facing"] == true) text += " consistent facing";
-  }
-  text += ", " + results.detector;
-  const Json& d = results.detectorOptions;
-  if (!d.is_object()) return text;
-  if (results.detector == "pbd") {
-    if (d.contains("model")) text += " " + number(d["model"]);
-    if (d.contains("target_width") && d.contains("target_height"))
-      text += " " + number(d["target_width"]) + "x" + number(d["target_height"]);
-    // Several detection sizes (one, the default 1, says nothing).
-    if (d.contains("scales") && d["scales"].is_array() && d["scales"].size() > 1) {
-      text += " scales ";
-      for (std::size_t i = 0; i < d["scales"].size(); ++i) text += (i ? "," : "") + number(d["scales"][i]);
-    }
-    if (d.contains("nms")) text += d["nms"].is_null() ? " no nms" : " nms " + number(d["nms"]);
-    if (d.contains("candidates")) text += " " + number(d["candidates"]) + " candidates";
-  } else {
-    if (d.contains("noise_pixels")) text += " noise " + number(d["noise_pixels"]) + " px";
-    if (d.contains("seed")) text += " seed " + number(d["seed"]);
-  }
-  return text;
+  return fusionRunOptionSet().describe(fusionRunOptionsOf(results));
 }
 
 }  // namespace mvreid

@@ -1,11 +1,9 @@
 #include "pose/matio_library.hpp"
 
-#include <dlfcn.h>
-
-#include <cstdlib>
 #include <mutex>
 
 #include "util/error.hpp"
+#include "util/plugin_library.hpp"
 
 namespace mvreid {
 namespace {
@@ -20,28 +18,20 @@ struct Loaded {
   std::string problem;  // why it could not be loaded ("" when loaded)
 };
 
-template <typename F>
-bool bind(void* handle, const char* symbol, F& f) {
-  f = reinterpret_cast<F>(::dlsym(handle, symbol));
-  return f != nullptr;
-}
-
 Loaded load() {
   Loaded l;
-  const char* chosen = std::getenv("MVREID_MATIO_LIBRARY");
-  const std::string name = chosen && *chosen ? chosen : kMatioLibraryName;
-  void* handle = ::dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle) {
-    const char* why = ::dlerror();
-    l.problem = "the matio library " + name + ", which cannot be loaded (" + (why ? why : "no reason given") + ")";
+  const PluginLibrary library = openSystemLibrary("the matio library", kMatioLibraryName, "MVREID_MATIO_LIBRARY");
+  if (!library.problem.empty()) {
+    l.problem = library.problem;
     return l;
   }
   MatioLibrary& m = l.library;
   decltype(&::Mat_LogInitFunc) logInit = nullptr;
-  if (!bind(handle, "Mat_Open", m.open) || !bind(handle, "Mat_Close", m.close) || !bind(handle, "Mat_VarRead", m.varRead) ||
-      !bind(handle, "Mat_VarFree", m.varFree) || !bind(handle, "Mat_VarGetStructFieldByName", m.structField) ||
-      !bind(handle, "Mat_VarGetCell", m.cell) || !bind(handle, "Mat_LogInitFunc", logInit)) {
-    l.problem = "the matio library " + name + ", which lacks the functions this program calls";
+  if (!bindPluginFunction(library, "Mat_Open", m.open) || !bindPluginFunction(library, "Mat_Close", m.close) ||
+      !bindPluginFunction(library, "Mat_VarRead", m.varRead) || !bindPluginFunction(library, "Mat_VarFree", m.varFree) ||
+      !bindPluginFunction(library, "Mat_VarGetStructFieldByName", m.structField) ||
+      !bindPluginFunction(library, "Mat_VarGetCell", m.cell) || !bindPluginFunction(library, "Mat_LogInitFunc", logInit)) {
+    l.problem = "the matio library " + library.file + ", which lacks the functions this program calls";
     return l;
   }
   logInit("mvreid", logMessage);

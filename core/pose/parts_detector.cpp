@@ -29,12 +29,12 @@ void checkDetectOptions(const DetectOptions& d) {
     std::snprintf(text, sizeof text, "%g", v);
     return std::string(text);
   };
-  if (d.scales.empty()) throw Error("", "", "--scales", "expected at least one detection scale");
+  if (d.scales.empty()) throw Error("", "", "scales", "expected at least one detection scale");
   for (double s : d.scales)
     if (!(s > 0) || !std::isfinite(s))
-      throw Error("", "", "--scales", "expected positive detection scales but got " + number(s));
+      throw Error("", "", "scales", "expected positive detection scales but got " + number(s));
   if (!d.downscale && d.scales != std::vector<double>{1.0})
-    throw Error("", "", "--scales", "applies to downscaled detection (scales of the target size)");
+    throw Error("", "", "scales", "applies to downscaled detection (scales of the target size)");
   // Plain values, not a structured binding: clang 14 cannot capture those in a lambda.
   const double smallest = *std::min_element(d.scales.begin(), d.scales.end());
   const double largest = *std::max_element(d.scales.begin(), d.scales.end());
@@ -44,12 +44,71 @@ void checkDetectOptions(const DetectOptions& d) {
       throw Error("", "", option, "expected a detection size from 16 to " + std::to_string(kMaxImageSide) +
                                       " pixels (at every scale) but got " + number(value));
   };
-  size(d.targetWidth, "--target-width");
-  size(d.targetHeight, "--target-height");
+  size(d.targetWidth, "target_width");
+  size(d.targetHeight, "target_height");
   if (d.nms && !(d.nmsOverlap > 0 && d.nmsOverlap <= 1))
-    throw Error("", "", "--nms", "expected an overlap in (0, 1] but got " + number(d.nmsOverlap));
-  if (!std::isfinite(d.threshold)) throw Error("", "", "--threshold", "expected a finite root score threshold");
-  if (d.threads < 1 || d.threads > 256) throw Error("", "", "--threads", "expected 1 to 256 threads but got " + std::to_string(d.threads));
+    throw Error("", "", "nms", "expected an overlap in (0, 1] but got " + number(d.nmsOverlap));
+  if (!std::isfinite(d.threshold)) throw Error("", "", "threshold", "expected a finite root score threshold");
+  if (d.threads < 1 || d.threads > 256) throw Error("", "", "threads", "expected 1 to 256 threads but got " + std::to_string(d.threads));
+}
+
+const OptionSet<DetectOptions>& detectOptionSet() {
+  static const OptionSet<DetectOptions> set = [] {
+    OptionSet<DetectOptions> s;
+    const std::string g = MVREID_OPTION_TEXT("options", "Detector");
+    s.add(option("target_width", OptionKind::Number, g, MVREID_OPTION_TEXT("options", "Detection width"),
+                 MVREID_OPTION_TEXT("options", "Images are downscaled to fit this size before detection"))
+              .withUnit("px")
+              .inRange(16, kMaxImageSide)
+              .recordedIn("detector_options")
+              .describedAs("%1x%{target_height}", true),
+          [](auto& d) -> auto& { return d.targetWidth; });
+    s.add(option("target_height", OptionKind::Number, g, MVREID_OPTION_TEXT("options", "Detection height"),
+                 MVREID_OPTION_TEXT("options", "Images are downscaled to fit this size before detection"))
+              .withUnit("px")
+              .inRange(16, kMaxImageSide)
+              .recordedIn("detector_options"),
+          [](auto& d) -> auto& { return d.targetHeight; });
+    s.add(option("scales", OptionKind::Numbers, g, MVREID_OPTION_TEXT("options", "Detection scales"),
+                 MVREID_OPTION_TEXT("options",
+                                    "Detection sizes relative to the target, separated by commas (e.g. 1,1.5,2): "
+                                    "people too small for the model at the target size are found at a larger one"))
+              .inRange(0.01, std::nullopt)
+              .recordedIn("detector_options")
+              .describedAs("scales %1"),
+          [](auto& d) -> auto& { return d.scales; });
+    s.add(
+        option("nms", OptionKind::Number, g, MVREID_OPTION_TEXT("options", "NMS overlap"),
+               MVREID_OPTION_TEXT("options", "Non-maximum suppression with this overlap (the original uses 0.1); off "
+                                             "keeps the candidates around each person for grouping"))
+            .inRange(0.001, 1)
+            .unsetMeans(MVREID_OPTION_TEXT("options", "off"))
+            .recordedIn("detector_options")
+            .describedAs("nms %1")
+            .describedUnsetAs("no nms"),
+        [](const DetectOptions& d) -> OptionValue { return d.nms ? OptionValue(d.nmsOverlap) : OptionValue(); },
+        [](DetectOptions& d, const OptionValue& v) {
+          d.nms = std::holds_alternative<double>(v);
+          if (d.nms) d.nmsOverlap = std::get<double>(v);
+        });
+    s.add(option("candidates", OptionKind::Integer, g, MVREID_OPTION_TEXT("options", "Detector candidates per view"),
+                 MVREID_OPTION_TEXT("options", "Candidates the detector keeps per view before grouping"))
+              .inRange(1, kMaxDetectionsPerView)
+              .recordedIn("detector_options")
+              .describedAs("%1 candidates", true),
+          [](auto& d) -> auto& { return d.topK; });
+    s.add(option("threshold", OptionKind::Number, g, MVREID_OPTION_TEXT("options", "Root threshold"),
+                 MVREID_OPTION_TEXT("options", "Root score threshold of the detector"))
+              .recordedIn("detector_options"),
+          [](auto& d) -> auto& { return d.threshold; });
+    s.add(option("threads", OptionKind::Integer, g, MVREID_OPTION_TEXT("options", "Detection threads"),
+                 MVREID_OPTION_TEXT("options", "Threads of the detector"))
+              .inRange(1, 256)
+              .commandLineOnly(),
+          [](auto& d) -> auto& { return d.threads; });
+    return s;
+  }();
+  return set;
 }
 
 struct PartsDetector::Packed {

@@ -13,6 +13,7 @@
 
 #include "pose/feature_pyramid.hpp"
 #include "pose/parts_model.hpp"
+#include "options/option_set.hpp"
 #include "pose/pose_candidate.hpp"
 
 namespace mvreid {
@@ -51,7 +52,12 @@ struct DetectOptions {
   bool operator==(const DetectOptions&) const = default;
 };
 
-// Throws Error for options no detection can use, naming the command-line option: a detection
+// The options above that a user sets, declared once (the fusion run includes them for its parts
+// detector): target_width, target_height, scales, nms (unset: off), candidates (topK), threshold,
+// threads.
+const OptionSet<DetectOptions>& detectOptionSet();
+
+// Throws Error for options no detection can use, naming the option: a detection
 // size under 16x16 (when downscaling, at every scale), an overlap outside (0, 1], a threshold
 // that is not finite, no thread, no scale or a scale that is not positive, scales without
 // downscaling. topK is left to the caller (`detect` takes 0 for all candidates).

@@ -106,7 +106,7 @@ void checkBodyShapeOptions(const BodyShapeOptions& o) {
   checkLength(o.handLength, "handLength");
   checkLength(o.footLength, "footLength");
   if (!(o.scale > 0 && o.scale <= 5))
-    throw Error("", "body shape", "--body-scale", "must be in (0, 5] (got " + std::to_string(o.scale) + ")");
+    throw Error("", "body shape", "body_scale", "must be in (0, 5] (got " + std::to_string(o.scale) + ")");
 }
 
 std::vector<BodyCapsule> bodyCapsules(const Skeleton3D& s, const BodyShapeOptions& o) {

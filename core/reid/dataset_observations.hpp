@@ -12,7 +12,7 @@
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
 #include "fusion/fusion_result.hpp"
-#include "reid/reid_evaluation.hpp"
+#include "reid/person_observation.hpp"
 
 namespace mvreid {
 

@@ -23,15 +23,15 @@ std::optional<PatchPlacement> parsePatchPlacement(std::string_view name) {
 
 void checkPersonSamplingOptions(const PersonSamplingOptions& o) {
   if (o.background == BackgroundSource::Median && o.backgroundFrames < 3)
-    throw Error("", "person sampling", "--background-frames",
+    throw Error("", "person sampling", "background_frames",
                 "a median needs at least 3 frame-sets (got " + std::to_string(o.backgroundFrames) + ")");
   if (o.background == BackgroundSource::Folder && o.backgroundFolder.empty())
-    throw Error("", "person sampling", "--background", "no folder of empty-scene images given");
+    throw Error("", "person sampling", "background", "no folder of empty-scene images given");
   if (!std::isfinite(o.foreground.threshold) || o.foreground.threshold <= 0 || o.foreground.threshold >= 765)
-    throw Error("", "person sampling", "--foreground-threshold",
+    throw Error("", "person sampling", "foreground_threshold",
                 "must be in (0, 765), the range of a summed BGR difference (got " + std::to_string(o.foreground.threshold) + ")");
   if (o.minJointPixels < 1)
-    throw Error("", "person sampling", "--min-joint-pixels", "must be at least 1 (got " + std::to_string(o.minJointPixels) + ")");
+    throw Error("", "person sampling", "min_joint_pixels", "must be at least 1 (got " + std::to_string(o.minJointPixels) + ")");
   checkBodyShapeOptions(o.body);
 }
 

@@ -18,7 +18,8 @@
 #include "fusion/fusion_result.hpp"
 #include "reid/background_model.hpp"
 #include "reid/body_shape.hpp"
-#include "reid/reid_evaluation.hpp"
+#include "reid/identity_labels.hpp"
+#include "reid/person_observation.hpp"
 #include "util/progress.hpp"
 
 namespace mvreid {

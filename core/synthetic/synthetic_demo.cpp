@@ -60,10 +60,10 @@ double demoMemoryBytes(const DemoOptions& o, bool keepImages) {
 }
 
 std::string demoSource(const DemoOptions& o) {
-  std::string source = "mvreid demo --seed " + std::to_string(o.seed);
-  if (o.cameras != kDefaults.cameras) source += " --cameras " + std::to_string(o.cameras);
-  if (o.people != kDefaults.people) source += " --people " + std::to_string(o.people);
-  if (o.width != kDefaults.width || o.height != kDefaults.height) source += " --size " + sizeText(o);
+  std::string source = "synthetic demo: seed " + std::to_string(o.seed);
+  if (o.cameras != kDefaults.cameras) source += ", cameras " + std::to_string(o.cameras);
+  if (o.people != kDefaults.people) source += ", people " + std::to_string(o.people);
+  if (o.width != kDefaults.width || o.height != kDefaults.height) source += ", size " + sizeText(o);
   return source;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "options/option_set.hpp"
 #include "tracking/one_euro_filter.hpp"
 #include "util/json_file.hpp"
 
@@ -62,6 +63,10 @@ void checkTrackingOptions(const TrackingOptions& options);
 // Throws Error naming "cutoff_hz" when a Butterworth filter's cut-off is not below half the
 // frame-set rate `rateHz` (the sampling theorem's limit).
 void checkTrackingRate(const TrackingOptions& options, double rateHz);
+
+// The options above, declared once (for `mvreid fuse --track`, the studio's fusion panel, settings
+// and results); every option but "track" applies with tracking only.
+const OptionSet<TrackingOptions>& trackingOptionSet();
 
 // As recorded in fusion results ("tracking"): the fields above by their names; null when
 // tracking is off.

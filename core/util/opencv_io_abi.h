@@ -1,5 +1,5 @@
 #pragma once
-// The C interface of the OpenCV codecs plugin (libmvreid_opencv_io.so, core/opencv_io/): image
+// The C interface of the OpenCV codecs plugin (libmvreid_opencv_io.so, util/plugin/): image
 // formats other than JPEG and PNG, and video. OpenCV's imgcodecs and videoio pull in some two
 // hundred shared libraries (GDAL, GDCM, OpenEXR, GStreamer, FFmpeg) whose loading took most of
 // the program's start-up; in a plugin they are loaded only when such a file is read.

@@ -53,6 +53,18 @@ PluginLibrary openPluginLibrary(const std::string& what, const std::string& name
   return p;
 }
 
+PluginLibrary openSystemLibrary(const std::string& what, const std::string& soname, const char* environment) {
+  PluginLibrary p;
+  const char* chosen = std::getenv(environment);
+  p.file = chosen && *chosen ? chosen : soname;
+  p.handle = ::dlopen(p.file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!p.handle) {
+    const char* why = ::dlerror();
+    p.problem = what + " " + p.file + ", which cannot be loaded (" + (why ? why : "no reason given") + ")";
+  }
+  return p;
+}
+
 void* pluginSymbol(const PluginLibrary& plugin, const char* symbol) {
   return plugin.handle ? ::dlsym(plugin.handle, symbol) : nullptr;
 }

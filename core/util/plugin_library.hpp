@@ -1,6 +1,7 @@
 #pragma once
-// The project's own plugins (libmvreid_*.so): libraries whose dependencies are too costly to load
-// at every start of the program, loaded with dlopen when first needed. A plugin is looked for in
+// The one loader of optional libraries: the project's own plugins (libmvreid_*.so), libraries whose
+// dependencies are too costly to load at every start of the program, and system libraries loaded
+// for the same reason (matio), each with dlopen when first needed. A plugin is looked for in
 // the file named by its environment variable if that is set, else beside the executable, in the
 // installed library folder (../<libdir>/mvreid from the executable's folder, /usr/lib/mvreid for
 // the package) and in the build tree.
@@ -23,6 +24,10 @@ struct PluginLibrary {
 // components, which it loads itself, expect libmpi's symbols there).
 PluginLibrary openPluginLibrary(const std::string& what, const std::string& name, const char* environment,
                                 const std::string& buildDir, bool global = false);
+
+// A library of the system (matio), by its soname through the dynamic linker's own search, or the
+// file named by `environment` when that is set; problems read as openPluginLibrary's.
+PluginLibrary openSystemLibrary(const std::string& what, const std::string& soname, const char* environment);
 
 void* pluginSymbol(const PluginLibrary& plugin, const char* symbol);
 

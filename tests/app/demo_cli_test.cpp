@@ -61,7 +61,7 @@ TEST(DemoCli, LargerRigsAndCrowdsOfTheRequestedSize) {
   EXPECT_EQ(d.framesets.size(), 2u);
   EXPECT_EQ(d.rig.cameras[7].width, 320);
   EXPECT_EQ(readImageSize(d.imagePath(d.framesets[1], "cam8")), cv::Size(320, 240));
-  EXPECT_EQ(d.source, "mvreid demo --seed 1 --cameras 8 --people 6 --size 320x240");
+  EXPECT_EQ(d.source, "synthetic demo: seed 1, cameras 8, people 6, size 320x240");
   EXPECT_EQ(Json::parse(r.out)["name"], "mvreid synthetic demo (seed 1, 8 cameras, 6 people)");
 
   for (const auto& [option, value] : std::vector<std::pair<std::string, std::string>>{

@@ -4,10 +4,18 @@
 
 #ifdef MVREID_MPIEXEC
 
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -79,24 +87,84 @@ TEST_F(MpiCli, DemoFusedOnThreeRanksIsTheSingleProcessFile) {
   EXPECT_EQ(count(shared.err, "6/6 done"), 1u) << shared.err;   // one progress bar, rank 0's
 }
 
-TEST_F(MpiCli, FailingOrDyingRankFailsTheRunAndLeavesTheFrameSetsBefore) {
-  for (const char* how : {"error", "abort"}) {
-    SCOPED_TRACE(how);
-    const std::string out = file(std::string(how) + ".json");
-    writeJsonFileAtomic(out, Json{{"previous", true}});  // a previous run's file
-    const auto r = mpirun(3, fuse(out), {std::string("MVREID_TEST_RANK_FAILS=3:") + how});
-    EXPECT_NE(r.exitCode, 0) << r.err;
-    if (std::string(how) == "error") {
-      EXPECT_NE(r.err.find(", frame-set 3: failed by MVREID_TEST_RANK_FAILS"), std::string::npos) << r.err;
-    }
-    // Never half-written: a results file of at most the frame-sets before frame-set 3 (in
-    // order, as they finished), not the previous run's complete one.
-    const Json left = readJsonFile(out);
-    EXPECT_EQ(left["schema"], "mvreid.fusion_results");
-    EXPECT_FALSE(left["complete"].get<bool>());
-    ASSERT_LE(left["framesets"].size(), 3u);
-    EXPECT_EQ(left["ranks"], 3);
+// A results file a failed run leaves: the frame-sets finished before it, never half-written and
+// never the previous run's.
+void expectLeftByAFailedRun(const std::string& out, std::size_t atMost) {
+  const Json left = readJsonFile(out);
+  EXPECT_EQ(left["schema"], "mvreid.fusion_results");
+  EXPECT_FALSE(left["complete"].get<bool>());
+  EXPECT_LE(left["framesets"].size(), atMost);
+  EXPECT_EQ(left["ranks"], 3);
+}
+
+// A frame-set whose image cannot be read fails on the rank it is handed to: the run fails on
+// rank 0 naming that rank, the frame-set and the image.
+TEST_F(MpiCli, AFailingRankFailsTheRunNamingItAndTheFrameSet) {
+  MVREID_SHARED_FILE(model, "models/PARSE_model.mat");
+  const fs::path broken = fs::path(demo()) / "images" / "cam2" / "0003.jpg";
+  { std::ofstream(broken, std::ios::binary | std::ios::trunc) << "not a JPEG"; }
+  const std::string out = file("error.json");
+  writeJsonFileAtomic(out, Json{{"previous", true}});
+  const auto r = mpirun(3, {"fuse", "--dataset", demo(), "--detector", "pbd", "--model", model.string(), "--target-width",
+                            "64", "--target-height", "48", "--output", out, "--quiet"});
+  EXPECT_NE(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find(", frame-set 3: " + broken.string()), std::string::npos) << r.err;
+  expectLeftByAFailedRun(out, 3);
+}
+
+// A rank killed mid-run (as the machine or the scheduler would) ends the job; rank 0's file
+// holds what was finished before.
+TEST_F(MpiCli, ARankThatDiesFailsTheRun) {
+  MVREID_SHARED_FILE(model, "models/PARSE_model.mat");
+  const std::string out = file("killed.json");
+  writeJsonFileAtomic(out, Json{{"previous", true}});
+  std::vector<std::string> args = {"--oversubscribe", "--allow-run-as-root", "-np", "3", "-x", "MVREID_RANK_MARK=1"};
+  if (const char* asan = std::getenv("ASAN_OPTIONS")) {
+    args.push_back("-x");
+    args.push_back(std::string("ASAN_OPTIONS=") + asan + ":detect_leaks=0");
   }
+  for (const std::string& a : {test::cliPath().string(), std::string("fuse"), std::string("--dataset"), demo(),
+                               std::string("--detector"), std::string("pbd"), std::string("--model"), model.string(),
+                               std::string("--flip"), std::string("--output"), out, std::string("--quiet")})
+    args.push_back(a);
+  const pid_t job = ::fork();
+  ASSERT_GE(job, 0);
+  if (job == 0) {
+    std::vector<char*> argv{const_cast<char*>(MVREID_MPIEXEC)};
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execv(MVREID_MPIEXEC, argv.data());
+    std::_Exit(127);
+  }
+  // Once rank 0 has started the run's file, kill rank 1.
+  const auto rankOf = [](const fs::path& proc) {
+    std::ifstream f(proc / "environ", std::ios::binary);
+    const std::string env((std::istreambuf_iterator<char>(f)), {});
+    if (env.find("MVREID_RANK_MARK=1") == std::string::npos) return -1;
+    const auto at = env.find("OMPI_COMM_WORLD_RANK=");
+    return at == std::string::npos ? -1 : std::atoi(env.c_str() + at + 21);
+  };
+  pid_t victim = -1;
+  for (int tries = 0; tries < 60000 && victim < 0; ++tries) {
+    std::error_code ec;
+    const bool started = fs::exists(out, ec) && readJsonFile(out).contains("schema");
+    if (started)
+      for (const auto& entry : fs::directory_iterator("/proc", ec)) {
+        const std::string name = entry.path().filename().string();
+        if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+        if (rankOf(entry.path()) == 1) victim = static_cast<pid_t>(std::stoi(name));
+      }
+    if (victim < 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_GT(victim, 0) << "rank 1 was not seen";
+  ::kill(victim, SIGKILL);
+  int status = 0;
+  ::waitpid(job, &status, 0);
+  EXPECT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  expectLeftByAFailedRun(out, 5);
 }
 
 // MPI lives in the plugin libmvreid_mpi.so, loaded only in a rank (the tests above run through

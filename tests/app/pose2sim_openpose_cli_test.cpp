@@ -22,8 +22,8 @@
 #include <gtest/gtest.h>
 
 #include "dataset/dataset.hpp"
-#include "dataset/detection_source.hpp"
-#include "dataset/detection_source_io.hpp"
+#include "detection/detection_source.hpp"
+#include "detection/detection_source_io.hpp"
 #include "fusion/fusion_result_io.hpp"
 #include "skeleton/skeleton.hpp"
 #include "support/test_support.hpp"

@@ -19,12 +19,13 @@ TEST(TrackingCli, OptionsThatDoNotApplyAreRefusedNamingTheFlag) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"--filter", "butterworth"}, "--filter: applies with --track only"},
       {{"--track", "--order", "2"}, "--order: applies with --filter butterworth only"},
-      {{"--track", "--cutoff", "3"}, "--cutoff: applies with --filter butterworth or one-euro only"},
+      {{"--track", "--cutoff", "3"}, "--cutoff: applies with --filter butterworth only"},
+      {{"--track", "--filter", "one-euro", "--cutoff", "3"}, "--cutoff: applies with --filter butterworth only"},
       {{"--track", "--filter", "butterworth", "--beta", "3"}, "--beta: applies with --filter one-euro only"},
       {{"--track", "--bone-tolerance", "0.02"}, "--bone-tolerance: applies with --bone-prior only"},
       {{"--track", "--filter", "kalman"}, "--filter: expected butterworth, one-euro or none"},
       {{"--track", "--max-gap", "-1"}, "--max-gap: expected 0 or more frame-sets"},
-      {{"--track", "--filter", "one-euro", "--cutoff", "0"}, "--cutoff: expected a positive, finite cut-off"}};
+      {{"--track", "--filter", "one-euro", "--min-cutoff", "0"}, "--min-cutoff: expected a positive, finite cut-off"}};
   test::TempDir tmp;
   for (const auto& [flags, message] : cases) {
     std::vector<std::string> args = {"fuse", "--dataset", (tmp / "nowhere").string(), "--output", (tmp / "F.json").string()};

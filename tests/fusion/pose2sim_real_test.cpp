@@ -12,11 +12,11 @@
 #include <gtest/gtest.h>
 
 #include "dataset/dataset.hpp"
-#include "dataset/detection_import.hpp"
-#include "dataset/detection_source_io.hpp"
+#include "detection/detection_import.hpp"
+#include "detection/detection_source_io.hpp"
 #include "dataset/importers.hpp"
 #include "fusion/floor_plane.hpp"
-#include "fusion/fusion_comparison.hpp"
+#include "evaluation/fusion_comparison.hpp"
 #include "fusion/person_association.hpp"
 #include "pose/parts_detector.hpp"
 #include "pipeline/fusion_run.hpp"
@@ -166,8 +166,8 @@ TEST(Pose2SimRealData, OnePersonPerFrameSetWithStableBones) {
   saveDetectionSource(source, detectionSourcePath(d, source.name));
   FusionRunOptions reference;
   reference.detector = FusionDetector::Imported;
-  reference.fusion.fusion.flipAware = true;
-  reference.fusion.fusion.robustJoints = true;
+  reference.fusion.flipAware = true;
+  reference.fusion.robustJoints = true;
   for (const auto& fs : framesets) reference.framesets.push_back(fs.index);
   const FusionRun referenceRun = fuseDataset(d, reference);
   for (const auto& f : referenceRun.results.framesets) EXPECT_EQ(f.people.size(), 1u) << "reference, frame-set " << f.frameset;

@@ -32,17 +32,9 @@ mvreid_fuzz_target(fuzz_calibration LIBS mvreid_calibration SEEDS
 mvreid_fuzz_target(fuzz_parts_model LIBS mvreid_pose SEEDS
   ${MVREID_SHARED_DIR}/models/BUFFY_model.mat ${malformed}/model)
 
-if(EXISTS ${CMAKE_SOURCE_DIR}/core/dataset/dataset.cpp)
-  mvreid_fuzz_target(fuzz_dataset LIBS mvreid_dataset SEEDS ${malformed}/dataset ${malformed}/annotations
-    ${CMAKE_SOURCE_DIR}/tests/data/fuzz-seeds/detections_openpose_body_25b.json)
-endif()
-
-if(EXISTS ${CMAKE_SOURCE_DIR}/core/dataset/detection_import.cpp)
-  set(detection_library mvreid_dataset)
-else()
-  set(detection_library mvreid_detection)
-endif()
-mvreid_fuzz_target(fuzz_detections LIBS ${detection_library} mvreid_calibration SEEDS
+mvreid_fuzz_target(fuzz_dataset LIBS mvreid_detection SEEDS ${malformed}/dataset ${malformed}/annotations
+  ${CMAKE_SOURCE_DIR}/tests/data/fuzz-seeds/detections_openpose_body_25b.json)
+mvreid_fuzz_target(fuzz_detections LIBS mvreid_detection mvreid_calibration SEEDS
   ${CMAKE_SOURCE_DIR}/tests/data/fuzz-seeds/detections_openpose_body_25b.json
   ${CMAKE_SOURCE_DIR}/tests/data/fuzz-seeds/detections_coco_results.json
   ${CMAKE_SOURCE_DIR}/tests/data/fuzz-seeds/detections_dlc_cam1.csv
@@ -61,7 +53,7 @@ mvreid_fuzz_target(fuzz_image_header LIBS mvreid_util SEEDS ${malformed}/images
   ${malformed}/dataset/valid/images ${MVREID_SHARED_DIR}/pbd-reference/im0110.png
   ${MVREID_SHARED_DIR}/data/parse/im0101.jpg)
 
-mvreid_fuzz_target(fuzz_rosbag LIBS mvreid_dataset SEEDS ${malformed}/rosbag)
+mvreid_fuzz_target(fuzz_rosbag LIBS mvreid_rosbag SEEDS ${malformed}/rosbag)
 
 file(GLOB extra_targets CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cmake)
 foreach(f ${extra_targets})

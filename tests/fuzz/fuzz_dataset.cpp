@@ -5,7 +5,7 @@
 
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
-#include "dataset/detection_source_io.hpp"
+#include "detection/detection_source_io.hpp"
 #include "util/error.hpp"
 #include "util/json_file.hpp"
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 
 #include "calibration/calibration_io.hpp"
-#include "dataset/detection_import.hpp"
+#include "detection/detection_import.hpp"
 #include "fuzz_input.hpp"
 #include "util/error.hpp"
 

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "dataset/importers.hpp"
-#include "dataset/ros_wire.hpp"
+#include "rosbag/rosbag_import.hpp"
+#include "rosbag/ros_wire.hpp"
 #include "fuzz_input.hpp"
 #include "util/error.hpp"
 

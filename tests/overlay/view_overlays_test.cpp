@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "eval/pose_evaluation.hpp"
+#include "evaluation/pose_evaluation.hpp"
 #include "support/figure_layout.hpp"
 
 namespace mvreid {

@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "dataset/detection_source.hpp"
-#include "dataset/detection_source_io.hpp"
+#include "detection/detection_source.hpp"
+#include "detection/detection_source_io.hpp"
 #include "dataset/ground_truth.hpp"
 #include "synthetic/synthetic_demo.hpp"
 #include "fusion/fused_pose.hpp"
@@ -70,7 +70,7 @@ protected:
   static FusionRunOptions imported() {
     FusionRunOptions o;
     o.detector = FusionDetector::Imported;
-    o.fusion.fusion.method = FusionMethod::BestDetections;
+    o.fusion.method = FusionMethod::BestDetections;
     return o;
   }
 
@@ -152,7 +152,7 @@ TEST_F(FrameSetDetectionTest, ChoosingASourceAndItsErrors) {
     FrameSetDetector detector(d, spec);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_EQ(e.field(), "--source");
+    EXPECT_EQ(e.field(), "source");
     EXPECT_NE(e.reason().find("tool-body_25"), std::string::npos) << e.what();
   }
   spec.source.clear();

@@ -3,6 +3,8 @@
 
 #include "pipeline/fusion_run.hpp"
 
+#include <optional>
+
 #include <atomic>
 #include <cmath>
 #include <filesystem>
@@ -12,11 +14,12 @@
 
 #include "dataset/ground_truth.hpp"
 #include "synthetic/synthetic_demo.hpp"
-#include "fusion/fusion_evaluation.hpp"
+#include "evaluation/fusion_evaluation.hpp"
 #include "fusion/fusion_result_io.hpp"
 #include "support/test_support.hpp"
 #include "util/error.hpp"
 #include "util/file_io.hpp"
+#include "util/json_file.hpp"
 
 namespace mvreid {
 namespace {
@@ -40,9 +43,9 @@ protected:
 
   static FusionRunOptions mre() {
     FusionRunOptions o;
-    o.fusion.fusion.method = FusionMethod::MinimumReprojectionError;
-    o.fusion.fusion.flipAware = true;
-    o.fusion.fusion.k = 6;
+    o.fusion.method = FusionMethod::MinimumReprojectionError;
+    o.fusion.flipAware = true;
+    o.fusion.k = 6;
     return o;
   }
 
@@ -147,7 +150,7 @@ TEST_F(FusionRunTest, AnnotationsInMemoryGiveTheSameRunAsTheFile) {
   const Dataset dataset = loadDataset(folder());
   const Annotations truth = loadAnnotations(folder() / kAnnotationsFileName);
   FusionRunOptions o = mre();
-  o.fusion.fusion.method = FusionMethod::BestDetections;
+  o.fusion.method = FusionMethod::BestDetections;
   o.framesets = {dataset.framesets[1].index};
   const FusionRun fromFile = fuseDataset(dataset, o);
   const FusionRun fromMemory = fuseDataset(dataset, o, {}, &truth);
@@ -230,6 +233,73 @@ TEST_F(FusionRunTest, TheFloorPassReusesTheFirstPassDetections) {
   EXPECT_TRUE(fs::exists(away));
   EXPECT_TRUE(run.results.complete);
   EXPECT_EQ(seen.size(), 2u);
+// Rank 0 of a job of three whose workers finish the frame-sets in reverse order, one worker
+// failing one of them as MPI reports it: the run's one loop without mpirun.
+class ReversedRanks final : public WorkSharing {
+public:
+  std::optional<std::size_t> failing;  // an item whose worker fails
+  int rank() const override { return 0; }
+  int ranks() const override { return 3; }
+  std::optional<std::vector<int>> share(std::size_t count, const Work& work, const Done& done, const ItemName& itemName,
+                                        const std::atomic<bool>* cancel, const std::vector<int>& pinned) override {
+    std::vector<int> owner(count);
+    for (std::size_t i = 0; i < count; ++i) owner[i] = pinned.empty() ? 1 + static_cast<int>(i % 2) : pinned[i];
+    if (!pinned.empty()) EXPECT_EQ(pinned, owners_) << "the floor pass's frame-sets go where their detections are";
+    for (std::size_t k = count; k-- > 0;) {
+      if (cancel && cancel->load()) return std::nullopt;
+      if (failing && *failing == k)
+        throw Error("", "rank " + std::to_string(owner[k]) + ", " + itemName(k), "", "the worker failed");
+      std::string bytes = work(k);
+      EXPECT_FALSE(bytes.empty()) << "between ranks a frame-set travels as bytes";
+      done(k, std::move(bytes));
+    }
+    owners_ = owner;
+    return owner;
+  }
+  std::string broadcast(const std::string& bytes) override { return bytes; }
+
+private:
+  std::vector<int> owners_;
+};
+
+TEST_F(FusionRunTest, SharedAmongRanksTheRunWritesTheSingleProcessFile) {
+  const Dataset dataset = loadDataset(folder());
+  FusionRunOptions o = mre();
+  o.floorPass = true;  // a floor from every frame-set, each fused again where it was detected
+  o.tracking.enabled = true;
+  o.output = outputPath("local.json");
+  const FusionRun local = fuseDataset(dataset, o);
+  ASSERT_TRUE(local.results.complete);
+  ReversedRanks ranks;
+  o.output = outputPath("ranks.json");
+  std::vector<int> seen;
+  const FusionRun shared = fuseDataset(dataset, o, ranks, {}, nullptr, [&](const FrameSetFusionRecord& r) {
+    seen.push_back(r.frameset);
+  });
+  ASSERT_TRUE(shared.results.complete);
+  EXPECT_EQ(seen.size(), dataset.framesets.size());
+  Json a = readJsonFile(outputPath("local.json")), b = readJsonFile(outputPath("ranks.json"));
+  EXPECT_EQ(b["ranks"], 3);
+  b.erase("ranks");
+  EXPECT_EQ(a, b);
+}
+
+TEST_F(FusionRunTest, AFailingRankFailsTheRunAndLeavesTheFrameSetsFinishedInOrder) {
+  const Dataset dataset = loadDataset(folder());
+  FusionRunOptions o = mre();
+  o.output = outputPath("failed.json");
+  ReversedRanks ranks;
+  ranks.failing = 1;  // after 3 and 2: nothing is finished in order from the first
+  try {
+    fuseDataset(dataset, o, ranks, {});
+    FAIL() << "the run went on";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.item(), "rank 2, frame-set " + std::to_string(dataset.framesets[1].index));
+  }
+  const FusionResults left = loadFusionResults(o.output);
+  EXPECT_FALSE(left.complete);
+  EXPECT_TRUE(left.framesets.empty());
+  EXPECT_EQ(left.ranks, 3);
 }
 
 TEST_F(FusionRunTest, BadInputThrowsAndWritesNothing) {
@@ -239,9 +309,9 @@ TEST_F(FusionRunTest, BadInputThrowsAndWritesNothing) {
   o.framesets = {dataset.framesets[0].index, 999};
   EXPECT_THROW(fuseDataset(dataset, o), Error);
   o.framesets.clear();
-  o.fusion.fusion.k = 0;
+  o.fusion.k = 0;
   EXPECT_THROW(fuseDataset(dataset, o), Error);
-  o.fusion.fusion.k = 5;
+  o.fusion.k = 5;
   o.detector = FusionDetector::Pbd;
   EXPECT_THROW(fuseDataset(dataset, o), Error);  // no model
   o.model = outputPath("missing_model.mat");

@@ -59,9 +59,9 @@ const PanopticReid* panoptic(const std::filesystem::path& source, const std::fil
   run.pbd.nms = true;
   run.pbd.nmsOverlap = 0.1;
   run.pbd.topK = 10;
-  run.fusion.fusion.method = FusionMethod::MinimumReprojectionError;
-  run.fusion.fusion.flipAware = true;
-  run.fusion.fusion.robustJoints = true;
+  run.fusion.method = FusionMethod::MinimumReprojectionError;
+  run.fusion.flipAware = true;
+  run.fusion.robustJoints = true;
   const auto t0 = std::chrono::steady_clock::now();
   FusionRun fused = fuseDataset(d, run);
   std::printf("detection + fusion of 25 HD images: %.1f s, %zu people\n",

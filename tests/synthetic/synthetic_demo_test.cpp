@@ -207,7 +207,7 @@ TEST(SyntheticDemo, NeverLeavesAHalfWrittenFolder) {
 
 TEST(SyntheticDemo, DefaultsAreTheClassicDemo) {
   EXPECT_EQ(scene().dataset.name, "mvreid synthetic demo (seed 1)");
-  EXPECT_EQ(scene().dataset.source, "mvreid demo --seed 1");
+  EXPECT_EQ(scene().dataset.source, "synthetic demo: seed 1");
 }
 
 // A large rig and a crowd, end to end through the generator at a lean size: everybody is seen by
@@ -223,8 +223,8 @@ void checkLargeDemo(int cameras, int people) {
   EXPECT_EQ(s.dataset.synthetic, "synthetic demo");
   EXPECT_NE(s.dataset.name.find(std::to_string(cameras) + " cameras, " + std::to_string(people) + " people"),
             std::string::npos);
-  EXPECT_EQ(s.dataset.source, "mvreid demo --seed 1 --cameras " + std::to_string(cameras) + " --people " +
-                                  std::to_string(people) + " --size 320x240");
+  EXPECT_EQ(s.dataset.source, "synthetic demo: seed 1, cameras " + std::to_string(cameras) + ", people " +
+                                  std::to_string(people) + ", size 320x240");
   ASSERT_EQ(s.dataset.cameras.size(), static_cast<std::size_t>(cameras));
   ASSERT_EQ(s.dataset.persons.size(), static_cast<std::size_t>(people));
   ASSERT_EQ(s.truth.poses.size(), static_cast<std::size_t>(people * 3));

@@ -20,12 +20,14 @@
 #include <QProcess>
 #include <QProgressBar>
 #include <QSpinBox>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QtTest>
 
 #include "fusion/fusion_result_io.hpp"
+#include "support/test_option.hpp"
 #include "util/error.hpp"
 #include "widget_test_support.hpp"
 #include "widgets/camera_view.hpp"
@@ -207,12 +209,12 @@ private slots:
     QString error;
     QVERIFY2(test::showWithDataset(w, dir, &error), qPrintable(error));
     FusionPanel* panel = w.fusionPanel();
-    auto* bonePrior = panel->findChild<QCheckBox*>("bonePrior");
+    auto* bonePrior = panel->findChild<QCheckBox*>("bone_prior");
     QVERIFY(!bonePrior->isEnabled());  // a tracking option, without tracking
     panel->findChild<QCheckBox*>("track")->setChecked(true);
     QVERIFY(bonePrior->isEnabled());
     bonePrior->setChecked(true);
-    panel->findChild<QCheckBox*>("flipAware")->setChecked(true);
+    panel->findChild<QCheckBox*>("flip_aware")->setChecked(true);
     QVERIFY(runFusion(w, FusionMethod::MinimumReprojectionError));
     const FusionRunEntry* run = w.runs()->currentRun();
     QVERIFY(run);
@@ -245,7 +247,7 @@ private slots:
     QVERIFY(labelled > 0);
     // The panel keeps its settings when the window closes: none for the next window.
     panel->findChild<QCheckBox*>("track")->setChecked(false);
-    panel->findChild<QCheckBox*>("flipAware")->setChecked(false);
+    panel->findChild<QCheckBox*>("flip_aware")->setChecked(false);
     bonePrior->setChecked(false);
   }
 
@@ -434,10 +436,10 @@ private slots:
       FusionPanel* p = w.fusionPanel();
       p->findChild<QComboBox*>("detector")->setCurrentIndex(1);
       p->findChild<QLineEdit*>("model")->setText(QString::fromStdString(model.string()));
-      p->findChild<QSpinBox*>("detectWidth")->setValue(426);
-      p->findChild<QDoubleSpinBox*>("nmsOverlap")->setValue(0.1);
-      p->findChild<QLineEdit*>("detectScales")->setText(QStringLiteral("1, 1.5,2"));
-      p->findChild<QCheckBox*>("robustJoints")->setChecked(true);
+      p->findChild<QDoubleSpinBox*>("target_width")->setValue(426);
+      p->findChild<QDoubleSpinBox*>("nms")->setValue(0.1);
+      p->findChild<QLineEdit*>("scales")->setText(QStringLiteral("1, 1.5,2"));
+      p->findChild<QCheckBox*>("robust_joints")->setChecked(true);
     }
     MainWindow again;
     const FusionRunOptions o = again.fusionPanel()->runOptions();
@@ -447,7 +449,7 @@ private slots:
     QVERIFY(o.pbd.nms);
     QCOMPARE(o.pbd.nmsOverlap, 0.1);
     QVERIFY(o.pbd.scales == std::vector<double>({1.0, 1.5, 2.0}));
-    QVERIFY(o.fusion.fusion.robustJoints);
+    QVERIFY(o.fusion.robustJoints);
     QSettings().clear();
   }
 
@@ -479,6 +481,32 @@ private slots:
     const auto cmc = expected["cmc"].get<std::vector<double>>();
     QCOMPARE(ev.metrics.cmc.rate.size(), cmc.size());
     for (std::size_t r = 0; r < cmc.size(); ++r) QVERIFY(std::abs(ev.metrics.cmc.rate[r] - cmc[r]) < 1e-9);
+  }
+
+  // Last: the option it declares stays declared for the rest of the process.
+  void aDeclaredOptionReachesThePanelTheSettingsAndTheResults() {
+    const OptionInfo& declared = test::declareTestMargin();  // one declaration, nothing else
+    const auto dir = copyOfDemo("declared");
+    QString path;
+    {
+      MainWindow w;
+      QString error;
+      QVERIFY2(test::showWithDataset(w, dir, &error), qPrintable(error));
+      auto* margin = w.fusionPanel()->findChild<QDoubleSpinBox*>("test_margin");
+      QVERIFY(margin);
+      QCOMPARE(margin->value(), 0.25);  // the declared default
+      QCOMPARE(margin->maximum(), 5.0);  // and range
+      QVERIFY(margin->suffix().contains("m"));
+      margin->setValue(1.5);
+      QVERIFY(runFusion(w, FusionMethod::BestDetections));
+      path = w.fusionPanel()->output()->path;
+    }  // the panel saves its settings as it closes
+    const Json results = readJsonFile(path.toStdString());
+    QCOMPARE(results["fusion"]["test_margin"].get<double>(), 1.5);
+    QSettings settings;
+    QCOMPARE(settings.value("fusion/" + QString::fromStdString(declared.settingsName())).toString(), QString("1.5"));
+    MainWindow again;
+    QCOMPARE(again.fusionPanel()->findChild<QDoubleSpinBox*>("test_margin")->value(), 1.5);
   }
 };
 

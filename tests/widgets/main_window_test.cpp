@@ -18,7 +18,7 @@
 #include "geometry/projection.hpp"
 #include "geometry/triangulation.hpp"
 #include "widget_test_support.hpp"
-#include "fusion/fusion_evaluation.hpp"
+#include "evaluation/fusion_evaluation.hpp"
 #include "widgets/annotation_session.hpp"
 #include "widgets/frameset_browser.hpp"
 #include "widgets/fusion_panel.hpp"
@@ -253,15 +253,15 @@ private slots:
     QCOMPARE(panel->chart()->data().series.size(), std::size_t(6));
     QCOMPARE(panel->chart()->chart()->series().size(), 6);
 
-    QVERIFY(!panel->runOptions().fusion.fusion.robustJoints);
-    panel->findChild<QCheckBox*>("robustJoints")->setChecked(true);
-    QVERIFY(panel->runOptions().fusion.fusion.robustJoints);
-    panel->findChild<QCheckBox*>("robustJoints")->setChecked(false);
+    QVERIFY(!panel->runOptions().fusion.robustJoints);
+    panel->findChild<QCheckBox*>("robust_joints")->setChecked(true);
+    QVERIFY(panel->runOptions().fusion.robustJoints);
+    panel->findChild<QCheckBox*>("robust_joints")->setChecked(false);
     // The search defaults to auto, as on the command line.
-    QCOMPARE(panel->runOptions().fusion.fusion.search, MreSearchMode::Auto);
-    auto* search = panel->findChild<QComboBox*>("mreSearch");
+    QCOMPARE(panel->runOptions().fusion.search, MreSearchMode::Auto);
+    auto* search = panel->findChild<QComboBox*>("search");
     search->setCurrentIndex(search->findData(QStringLiteral("fast")));
-    QCOMPARE(panel->runOptions().fusion.fusion.search, MreSearchMode::Fast);
+    QCOMPARE(panel->runOptions().fusion.search, MreSearchMode::Fast);
     search->setCurrentIndex(search->findData(QStringLiteral("auto")));
 
     const auto out = temp_->path() / "cli_results.json";

@@ -186,7 +186,7 @@ private slots:
     const Dataset& dataset = *w.dataset();
     const Annotations annotations = loadAnnotations(dataset.folder / kAnnotationsFileName);
     FusionRunOptions fuse;  // mvreid fuse --detector simulated
-    fuse.fusion.fusion.method = FusionMethod::MinimumReprojectionError;
+    fuse.fusion.method = FusionMethod::MinimumReprojectionError;
     fuse.output = temp_->path() / "matching-fused.json";
     const FusionRun fused = fuseDataset(dataset, fuse);
     const QString fusedFile = QString::fromStdString(fuse.output.string());

@@ -15,9 +15,9 @@
 #include <QStandardPaths>
 #include <QtTest>
 
-#include "dataset/detection_source.hpp"
-#include "dataset/detection_source_io.hpp"
-#include "dataset/simulated_detector.hpp"
+#include "detection/detection_source.hpp"
+#include "detection/detection_source_io.hpp"
+#include "detection/simulated_detector.hpp"
 #include "synthetic/synthetic_demo.hpp"
 #include "pose/parts_detector.hpp"
 #include "pipeline/frameset_detection.hpp"
@@ -99,7 +99,7 @@ private slots:
 
     // The fusion panel's detector: simulated with its k.
     SimulatedDetectorOptions options;
-    options.k = w.fusionPanel()->runOptions().fusion.fusion.k;
+    options.k = w.fusionPanel()->runOptions().fusion.k;
     const ViewCandidates expected = simulateViewCandidates(w.session()->annotations(), fs, cam.id, options);
     QVERIFY(expected.size() >= 10);
     int checked = 0, changed = 0;
@@ -152,10 +152,10 @@ private slots:
     QCOMPARE(w.fusionPanel()->runOptions().detector, FusionDetector::Pbd);
     // The panel's detection options reach the detector.
     // 200x200 on the demo's 640x480 views: f = max(200/640, 200/480), so both sizes count.
-    auto* width = w.fusionPanel()->findChild<QSpinBox*>("detectWidth");
-    auto* height = w.fusionPanel()->findChild<QSpinBox*>("detectHeight");
-    auto* nms = w.fusionPanel()->findChild<QDoubleSpinBox*>("nmsOverlap");
-    auto* count = w.fusionPanel()->findChild<QSpinBox*>("pbdCandidates");
+    auto* width = w.fusionPanel()->findChild<QDoubleSpinBox*>("target_width");
+    auto* height = w.fusionPanel()->findChild<QDoubleSpinBox*>("target_height");
+    auto* nms = w.fusionPanel()->findChild<QDoubleSpinBox*>("nms");
+    auto* count = w.fusionPanel()->findChild<QSpinBox*>("candidates");
     QVERIFY(width && height && nms && count);
     QVERIFY(width->isEnabled() && height->isEnabled() && nms->isEnabled() && count->isEnabled());
     width->setValue(200);
@@ -224,9 +224,12 @@ private slots:
     QVERIFY(w.openDataset(QString::fromStdString(dir.string())));
     auto* detector = w.fusionPanel()->findChild<QComboBox*>("detector");
     QVERIFY(detector);
-    const int item = detector->findText("Imported: tool-coco_17");
+    const int item = detector->findData("imported");
     QVERIFY(item >= 0);
     detector->setCurrentIndex(item);
+    auto* source = w.fusionPanel()->findChild<QComboBox*>("source");
+    QVERIFY(source && source->isEnabled());
+    source->setCurrentIndex(source->findData("tool-coco_17"));
     QCOMPARE(w.fusionPanel()->runOptions().detector, FusionDetector::Imported);
     QCOMPARE(w.fusionPanel()->runOptions().source, std::string("tool-coco_17"));
 

@@ -74,10 +74,17 @@ private slots:
     // lupdate over today's sources into a scratch catalogue: same set of texts.
     QTemporaryDir tmp;
     const QString scratch = tmp.filePath("scratch_it.ts");
-    QStringList args{"-no-obsolete", "-locations", "none", "-silent"};
+    QStringList args{"-no-obsolete", "-locations", "none", "-silent", "-tr-function-alias",
+                     "QT_TRANSLATE_NOOP+=MVREID_OPTION_TEXT"};
     for (const QString& dir : {QStringLiteral("/widgets"), QStringLiteral("/app/studio")}) {
       QDir d(sourceDir() + dir);
       for (const QString& f : d.entryList({"*.cpp", "*.hpp"}, QDir::Files)) args << d.filePath(f);
+    }
+    // The declared options' texts (core/*/*.cpp, MVREID_OPTION_TEXT).
+    QDir core(sourceDir() + "/core");
+    for (const QString& module : core.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+      QDir d(core.filePath(module));
+      for (const QString& f : d.entryList({"*.cpp"}, QDir::Files)) args << d.filePath(f);
     }
     args << "-ts" << scratch;
     QString lupdate = QLibraryInfo::path(QLibraryInfo::BinariesPath) + "/lupdate";

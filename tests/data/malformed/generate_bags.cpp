@@ -13,7 +13,7 @@
 
 #include <rosbag/bag.h>
 
-#include "dataset/ros_messages.hpp"
+#include "rosbag/ros_messages.hpp"
 
 namespace {
 

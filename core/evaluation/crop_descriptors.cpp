@@ -1,0 +1,110 @@
+#include "evaluation/crop_descriptors.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <map>
+#include <mutex>
+#include <numeric>
+#include <optional>
+#include <span>
+#include <thread>
+
+#include "reid/metric_gallery.hpp"
+#include "util/image_file.hpp"
+
+namespace mvreid {
+
+Eigen::MatrixXf describeCrops(const std::vector<CropItem>& items, const StripeDescriptorOptions& options, int threads,
+                              const Progress& progress) {
+  checkStripeDescriptorOptions(options);
+  const int length = stripeDescriptorLength(options);
+  Eigen::MatrixXf out(static_cast<Eigen::Index>(items.size()), length);
+  std::atomic<std::size_t> next{0}, done{0};
+  std::exception_ptr failure;
+  std::mutex mutex;
+  auto work = [&] {
+    try {
+      for (std::size_t i = next++; i < items.size(); i = next++) {
+        progress.throwIfCancelled();
+        const cv::Mat crop = readColourImage(items[i].path);
+        const std::vector<float> d = stripeDescriptor(crop, {}, options);
+        out.row(static_cast<Eigen::Index>(i)) = Eigen::Map<const Eigen::RowVectorXf>(d.data(), length);
+        const std::size_t k = ++done;
+        std::lock_guard<std::mutex> lock(mutex);
+        progress(k, items.size(), "describing crops");
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!failure) failure = std::current_exception();
+      next = items.size();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return out;
+}
+
+std::vector<int> cropIdentityIndices(const std::vector<CropItem>& items) {
+  std::map<std::string, int> ids;
+  for (const CropItem& c : items) ids.emplace(c.identity, 0);
+  int k = 0;
+  for (auto& [name, index] : ids) index = k++;
+  std::vector<int> out;
+  out.reserve(items.size());
+  for (const CropItem& c : items) out.push_back(ids.at(c.identity));
+  return out;
+}
+
+ReidMetrics rankCrops(const Eigen::MatrixXf& qd, const std::vector<CropItem>& query, const Eigen::MatrixXf& gd,
+                      const std::vector<CropItem>& gallery, const CropRankingOptions& options) {
+  std::map<std::string, int> ids;
+  for (const CropItem& g : gallery) ids.emplace(g.identity, static_cast<int>(ids.size()));
+  // With a metric: one model per gallery crop, one view each.
+  std::optional<MetricGallery> metricGallery;
+  Eigen::MatrixXf queryProjected;
+  if (options.metric) {
+    metricGallery.emplace(options.metric);
+    metricGallery->reserve(gallery.size(), 1);
+    const Eigen::MatrixXf projected = metricGallery->project(gd);
+    for (std::size_t g = 0; g < gallery.size(); ++g)
+      metricGallery->addProjected(ids.at(gallery[g].identity), projected.row(static_cast<Eigen::Index>(g)));
+    queryProjected = metricGallery->project(qd);
+  }
+  // Row-major copies for the plain distances: one descriptor contiguous in memory.
+  using Rows = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const Rows qr = options.metric ? Rows() : Rows(qd), gr = options.metric ? Rows() : Rows(gd);
+  const std::size_t n = static_cast<std::size_t>(qd.cols());
+  std::vector<QueryRanking> rankings;
+  std::vector<double> dist(gallery.size());
+  std::vector<std::size_t> order(gallery.size());
+  for (std::size_t q = 0; q < query.size(); ++q) {
+    const auto qi = static_cast<Eigen::Index>(q);
+    if (metricGallery) {
+      dist = metricGallery->projectedDistances(queryProjected.row(qi));
+    } else {
+      for (std::size_t g = 0; g < gallery.size(); ++g)
+        dist[g] = descriptorDistance(std::span<const float>(qr.row(qi).data(), n),
+                                     std::span<const float>(gr.row(static_cast<Eigen::Index>(g)).data(), n),
+                                     options.distance);
+    }
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return dist[a] < dist[b]; });
+    const CropItem& item = query[q];
+    QueryRanking r;
+    const auto it = ids.find(item.identity);
+    r.identity = it == ids.end() ? -1 : it->second;
+    for (std::size_t g : order) {
+      const CropItem& gi = gallery[g];
+      if (gi.identity == item.identity && (gi.view == item.view || (options.crossCamera && gi.camera == item.camera)))
+        continue;
+      r.rankedIdentities.push_back(ids.at(gi.identity));
+    }
+    rankings.push_back(std::move(r));
+  }
+  return evaluateRankings(rankings);
+}
+
+}  // namespace mvreid
