@@ -12,18 +12,18 @@ namespace mvreid {
 void checkMetricTuningOptions(const MetricTuningOptions& o) {
   checkMetricTrainingOptions(o.base);
   if (!(o.tuneFraction > 0.0 && o.tuneFraction < 1.0))
-    throw Error("", "", "--tune-fraction", "expected a fraction of the identities in (0, 1)");
+    throw Error("", "", "tune_fraction", "expected a fraction of the identities in (0, 1)");
   for (double r : o.regularisations) {
     MetricTrainingOptions t = o.base;
     t.regularisation = r;
     try {
       checkMetricTrainingOptions(t);
     } catch (const Error& e) {
-      throw Error("", "", "--regularisation", e.reason());
+      throw Error("", "", "regularisation", e.reason());
     }
   }
   for (int d : o.dimensions)
-    if (d < 0 || d > 100000) throw Error("", "", "--dimension", "expected 0 (automatic) to 100000");
+    if (d < 0 || d > 100000) throw Error("", "", "dimension", "expected 0 (automatic) to 100000");
 }
 
 namespace {
@@ -112,7 +112,7 @@ TunedMetric tuneAndTrainMetric(const Eigen::MatrixXf& descriptors, const std::ve
         }
         out.tuning.push_back(row);
       }
-    if (!any) throw Error("", "", "--regularisation", "no candidate setting learned a metric on the tuning split");
+    if (!any) throw Error("", "", "regularisation", "no candidate setting learned a metric on the tuning split");
     progress(candidates, candidates + 1, "training");
   }
   progress.throwIfCancelled();

@@ -80,7 +80,7 @@ TEST(MetricTuning, SettingsThatLearnNothingAreNeverChosen) {
     tuneAndTrainMetric(s.x, s.items, o);
     FAIL() << "expected an error";
   } catch (const Error& e) {
-    EXPECT_EQ(e.field(), "--regularisation");
+    EXPECT_EQ(e.field(), "regularisation");
   }
   MetricTuningOptions bad;
   bad.tuneFraction = 1.0;
