@@ -22,13 +22,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct CliRun {
   int code = 0;
   std::string out, err;
 };
 
 // runCommandLine with standard output and error caught in files.
-Run runHere(const fs::path& dir, std::vector<std::string> args) {
+CliRun runHere(const fs::path& dir, std::vector<std::string> args) {
   args.insert(args.begin(), "mvreid");
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -41,7 +41,7 @@ Run runHere(const fs::path& dir, std::vector<std::string> args) {
   const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   ::dup2(o, 1);
   ::dup2(e, 2);
-  Run r;
+  CliRun r;
   r.code = cli::runCommandLine(static_cast<int>(args.size()), argv.data());
   std::fflush(stdout);
   std::fflush(stderr);
@@ -65,19 +65,19 @@ TEST(OptionDeclaration, ReachesTheCommandLineAndTheResults) {
   const auto demo = test::runCli({"demo", "--output", (tmp / "demo").string(), "--framesets", "2", "--quiet"});
   ASSERT_EQ(demo.exitCode, 0) << demo.err;
 
-  const Run help = runHere(tmp.path(), {"fuse", "--help"});
+  const CliRun help = runHere(tmp.path(), {"fuse", "--help"});
   EXPECT_EQ(help.code, 0) << help.err;
   EXPECT_NE(help.out.find("--test-margin"), std::string::npos) << help.out;
   EXPECT_NE(help.out.find("A margin that only a test declares (m); a number in [0, 5]"), std::string::npos) << help.out;
 
-  const Run refused =
+  const CliRun refused =
       runHere(tmp.path(), {"fuse", "--dataset", (tmp / "demo").string(), "--test-margin", "7", "--output",
                            (tmp / "refused.json").string(), "--quiet"});
   EXPECT_EQ(refused.code, 1);
   EXPECT_NE(refused.err.find("--test-margin: expected a number in [0, 5] but got 7"), std::string::npos) << refused.err;
 
   const fs::path results = tmp / "r.json";
-  const Run fused = runHere(tmp.path(), {"fuse", "--dataset", (tmp / "demo").string(), "--method", "best",
+  const CliRun fused = runHere(tmp.path(), {"fuse", "--dataset", (tmp / "demo").string(), "--method", "best",
                                          "--test-margin", "0.75", "--output", results.string(), "--quiet"});
   ASSERT_EQ(fused.code, 0) << fused.err;
   const Json j = readJsonFile(results);

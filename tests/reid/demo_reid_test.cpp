@@ -8,6 +8,7 @@
 
 #include "synthetic/synthetic_demo.hpp"
 #include "fusion/fusion_result_io.hpp"
+#include "evaluation/reid_evaluation.hpp"
 #include "reid/dataset_observations.hpp"
 #include "support/test_support.hpp"
 #include "util/error.hpp"

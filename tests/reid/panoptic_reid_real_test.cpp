@@ -20,6 +20,7 @@
 #include "dataset/importers.hpp"
 #include "geometry/projection.hpp"
 #include "pipeline/fusion_run.hpp"
+#include "evaluation/reid_evaluation.hpp"
 #include "reid/identity_labels.hpp"
 #include "reid/person_sampling.hpp"
 #include "support/test_support.hpp"

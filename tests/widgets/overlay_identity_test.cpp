@@ -227,9 +227,9 @@ private slots:
     const int item = detector->findData("imported");
     QVERIFY(item >= 0);
     detector->setCurrentIndex(item);
-    auto* source = w.fusionPanel()->findChild<QComboBox*>("source");
-    QVERIFY(source && source->isEnabled());
-    source->setCurrentIndex(source->findData("tool-coco_17"));
+    auto* sources = w.fusionPanel()->findChild<QComboBox*>("source");
+    QVERIFY(sources && sources->isEnabled());
+    sources->setCurrentIndex(sources->findData("tool-coco_17"));
     QCOMPARE(w.fusionPanel()->runOptions().detector, FusionDetector::Imported);
     QCOMPARE(w.fusionPanel()->runOptions().source, std::string("tool-coco_17"));
 
