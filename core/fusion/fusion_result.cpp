@@ -50,17 +50,11 @@ FusedPersonRecord makePersonRecord(int index, const FusedPerson& person) {
   return r;
 }
 
-namespace {
-
-// What results record as their dataset (FusionRun): its name (else its folder's), with the
-// synthetic label.
 std::string fusionDatasetLabel(const Dataset& dataset) {
   std::string label = dataset.name.empty() ? dataset.folder.filename().string() : dataset.name;
   if (dataset.isSynthetic()) label += " (" + dataset.synthetic + ")";
   return label;
 }
-
-}  // namespace
 
 void checkFusionResultsMatchDataset(const FusionResults& results, const Dataset& dataset, const std::string& file) {
   const std::string of = " of the dataset " + dataset.folder.string();

@@ -89,6 +89,10 @@ double medianFramePeriod(std::vector<double> timestamps);
 // A record from fuseFrameSet's output (best detection = each hypothesis' seed).
 FusedPersonRecord makePersonRecord(int index, const FusedPerson& person);
 
+// What results record as their dataset (FusionRun): its name (else its folder's), with the
+// synthetic label.
+std::string fusionDatasetLabel(const Dataset& dataset);
+
 // Throws Error naming `file` when `results` cannot be of `dataset`: a camera the dataset does
 // not have, a frame-set it does not have, or a frame-set recorded at another time.
 void checkFusionResultsMatchDataset(const FusionResults& results, const Dataset& dataset, const std::string& file);
