@@ -196,6 +196,7 @@ IT = {
     "Queries": "Interrogazioni",
     "Choose at least one descriptor.": "Scegli almeno un descrittore.",
     "Matching...": "Confronto in corso...",
+    "Matching: %1 (%2/%3)": "Confronto: %1 (%2/%3)",
     "%n method(s) evaluated": ("%n metodo valutato", "%n metodi valutati"),
     "Cumulative matching characteristic": "Caratteristica cumulativa di corrispondenza (CMC)",
     "Rank": "Rango",

@@ -1514,6 +1514,10 @@
         <source>Each joint's part of the 3D body, on the foreground against the median background; joints hidden by others left out</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Matching: %1 (%2/%3)</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>mvreid::OptionForm</name>

@@ -1514,6 +1514,10 @@
         <source>Each joint's part of the 3D body, on the foreground against the median background; joints hidden by others left out</source>
         <translation>La parte del corpo 3D di ogni articolazione, sul primo piano rispetto allo sfondo mediano; articolazioni nascoste da altri escluse</translation>
     </message>
+    <message>
+        <source>Matching: %1 (%2/%3)</source>
+        <translation>Confronto: %1 (%2/%3)</translation>
+    </message>
 </context>
 <context>
     <name>mvreid::OptionForm</name>

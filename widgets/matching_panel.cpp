@@ -17,16 +17,14 @@
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
-#include <QtConcurrent>
 
 #include <QScrollArea>
 #include <QToolButton>
 #include <opencv2/imgproc.hpp>
 
 #include "evaluation/fusion_evaluation.hpp"
-#include "reid/dataset_observations.hpp"
-#include "reid/person_sampling.hpp"
 #include "widgets/adaptive_splitter.hpp"
+#include "widgets/background_job.hpp"
 #include "widgets/chart_view.hpp"
 #include "widgets/fusion_runs.hpp"
 #include "widgets/ranking_browser.hpp"
@@ -64,57 +62,47 @@ QImage personCrop(const cv::Mat& image, const Skeleton2D& skeleton, int height, 
   return QImage(scaled.data, scaled.cols, scaled.rows, static_cast<qsizetype>(scaled.step), QImage::Format_BGR888).copy();
 }
 
-MatchingRunOutput runMatching(const Dataset& dataset, const Annotations& annotations, const FusionResults* fusion,
-                              const MatchingRunRequest& request) {
-  MatchingRunOutput out;
-  try {
-    const bool fromThePerson = request.useFusion && fusion && request.fromThePerson;
-    const auto observations =
-        fromThePerson ? observationsFromFusion(dataset, *fusion, &annotations, PersonSamplingOptions{}).observations
-                      : observationsFromSkeletons(dataset, request.useFusion && fusion
-                                                               ? skeletonsFromFusionResults(*fusion, &annotations)
-                                                               : skeletonsFromAnnotations(annotations));
-    const GallerySelection gallery = parseGallerySelection(request.gallery);
-    out.crops.reserve(observations.size());
-    for (const PersonObservation& o : observations) {
-      std::vector<QImage> views;
-      for (const PersonView& v : o.views)
-        views.push_back(personCrop(v.image, v.skeleton, 96, fromThePerson ? describedPixels(v) : cv::Mat()));
-      out.crops.push_back(std::move(views));
-    }
-    MatchingOptions matching;
-    matching.strategy = request.strategy;
-    for (int j = 0; j < kJointCount; ++j) {
-      matching.theta[static_cast<std::size_t>(j)] = request.groupTheta[static_cast<std::size_t>(jointGroup(j))];
-    }
-    for (DescriptorKind kind : request.descriptors) {
-      DescriptorOptions descriptor;
-      descriptor.kind = kind;
-      matching.distance = request.distance && distanceApplies(kind, *request.distance) ? *request.distance : defaultDistance(kind);
-      const auto signatures = extractSignatures(observations, descriptor);
-      MatchingMethodResult m;
-      m.name = QStringLiteral("%1 / %2 / %3")
-                   .arg(QString::fromUtf8(descriptorName(kind).data()), QString::fromUtf8(distanceName(matching.distance).data()),
-                        QString::fromUtf8(strategyName(matching.strategy).data()));
-      m.evaluation = evaluateReid(observations, signatures, gallery, matching);
-      const std::vector<int> framesets = observedFramesets(observations);
-      std::map<int, std::map<std::string, SkeletonSignature>> modelsFor;  // per query frame-set (leave-one-out)
-      for (const ReidQueryResult& q : m.evaluation.queries) {
-        if (!modelsFor.count(q.frameset))
-          modelsFor[q.frameset] = galleryModels(observations, signatures, gallery.forQueries(q.frameset, framesets));
-        const auto& models = modelsFor.at(q.frameset);
-        std::vector<DistanceBreakdown> top;
-        for (std::size_t k = 0; k < q.top.size() && k < static_cast<std::size_t>(kRankingTopK); ++k) {
-          top.push_back(signatureDistanceBreakdown(signatures[static_cast<std::size_t>(q.observation)],
-                                                   models.at(q.top[k]), matching));
-        }
-        m.breakdowns.push_back(std::move(top));
-      }
-      out.methods.push_back(std::move(m));
-    }
-  } catch (const std::exception& e) {
-    out.error = QString::fromStdString(e.what());
+MatchingRunOptions matchingRunOptions(const MatchingRunRequest& r) {
+  MatchingRunOptions o;
+  o.descriptors = r.descriptors;
+  o.distance = r.distance;
+  o.strategy = r.strategy;
+  o.gallery = r.gallery;
+  QStringList theta;
+  for (double t : r.groupTheta) theta << QString::number(t, 'g', 17);
+  o.theta = theta.join(',').toStdString();
+  if (!r.fromThePerson) {
+    // The method's squares at the reprojected joints, as on the annotated skeletons.
+    o.sampling.placement = PatchPlacement::JointSquares;
+    o.sampling.background = BackgroundSource::None;
+    o.sampling.leaveOutOccluded = false;
   }
+  o.breakdowns = kRankingTopK;
+  return o;
+}
+
+MatchingRunOutput runMatching(const Dataset& dataset, const Annotations& annotations, const FusionResults* fusion,
+                              const MatchingRunRequest& request, const Progress& progress) {
+  MatchingSource source;
+  source.dataset = &dataset;
+  source.annotations = &annotations;
+  source.annotationsFile = (dataset.folder / kAnnotationsFileName).string();
+  if (request.useFusion) source.fused = fusion;
+  const MatchingRun run = matchDataset(source, matchingRunOptions(request), progress);
+  MatchingRunOutput out;
+  out.crops.reserve(run.observations.size());
+  for (const PersonObservation& o : run.observations) {
+    std::vector<QImage> views;
+    // Sampled from the person: what the signature sees at full brightness, the rest dimmed.
+    for (const PersonView& v : o.views) views.push_back(personCrop(v.image, v.skeleton, 96, v.keypoints ? describedPixels(v) : cv::Mat()));
+    out.crops.push_back(std::move(views));
+  }
+  for (const MatchingMethodRun& m : run.methods)
+    out.methods.push_back({QStringLiteral("%1 / %2 / %3")
+                               .arg(QString::fromUtf8(descriptorName(m.method.descriptor).data()),
+                                    QString::fromUtf8(distanceName(m.method.distance).data()),
+                                    QString::fromUtf8(strategyName(m.method.strategy).data())),
+                           m.evaluation, m.breakdowns});
   return out;
 }
 
@@ -295,18 +283,16 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(outer, 1);
 
   connect(run_, &QPushButton::clicked, this, &MatchingPanel::start);
-  connect(&watcher_, &QFutureWatcher<MatchingRunOutput>::finished, this, [this] {
-    output_ = watcher_.result();
-    showOutput();
-    emit finished();
+  job_ = new BackgroundJob(this);
+  connect(job_, &BackgroundJob::progressed, this, [this](qint64 done, qint64 total, const QString& label) {
+    status_->setText(tr("Matching: %1 (%2/%3)").arg(label).arg(done).arg(total));
   });
   loadSettings();
 }
 
-MatchingPanel::~MatchingPanel() {
-  saveSettings();
-  watcher_.waitForFinished();
-}
+MatchingPanel::~MatchingPanel() { saveSettings(); }
+
+bool MatchingPanel::running() const { return job_->running(); }
 
 // What the user chose to match with, kept between sessions; the gallery names a recording's
 // frame-sets and persons, so only leave-one-out (which fits any recording) is kept of it.
@@ -348,7 +334,8 @@ void MatchingPanel::saveSettings() const {
 }
 
 void MatchingPanel::setDataset(const Dataset* dataset, const Annotations* annotations) {
-  watcher_.waitForFinished();
+  job_->abandon();  // a run of the dataset before
+  run_->setEnabled(true);
   dataset_ = dataset;
   annotations_ = annotations;
   output_.reset();
@@ -453,15 +440,19 @@ void MatchingPanel::start() {
   auto annotations = std::make_shared<Annotations>(*annotations_);
   const int run = skeletonSource();
   auto fusion = runs_ && run >= 0 && run < runs_->count() ? std::make_shared<FusionResults>(runs_->at(run).results) : nullptr;
-  watcher_.setFuture(QtConcurrent::run([dataset, annotations, fusion, r] {
-    return runMatching(*dataset, *annotations, fusion.get(), r);
-  }));
+  job_->run<MatchingRunOutput>(
+      [dataset, annotations, fusion, r](const Progress& progress) {
+        return runMatching(*dataset, *annotations, fusion.get(), r, progress);
+      },
+      [this](JobOutcome<MatchingRunOutput> done) {
+        output_ = done.result ? std::move(*done.result) : MatchingRunOutput{};
+        output_->error = done.message();
+        showOutput();
+        emit finished();
+      });
 }
 
-void MatchingPanel::waitForRun() {
-  watcher_.waitForFinished();
-  QCoreApplication::processEvents();
-}
+void MatchingPanel::waitForRun() { job_->wait(); }
 
 void MatchingPanel::showOutput() {
   run_->setEnabled(true);
@@ -510,7 +501,7 @@ void MatchingPanel::showRankings(int method) {
   rankings_->setRowCount(0);
   if (!output_ || method < 0 || method >= static_cast<int>(output_->methods.size())) return;
   const auto& ev = output_->methods[static_cast<std::size_t>(method)].evaluation;
-  const int topK = 5;
+  const int topK = kRankingTopK;
   rankings_->setColumnCount(3 + topK);
   QStringList headers{tr("Frame-set"), tr("Person"), tr("Rank")};
   for (int k = 1; k <= topK; ++k) headers << tr("#%1").arg(k);

@@ -1,7 +1,8 @@
 #pragma once
 // Matching panel (§3.3, §4.2.2): descriptors, distance, strategy (SPM, FSM), theta per joint
-// group (editable, or the detection rates of a fusion run), the gallery frame-sets; runs in
-// the background over the annotated skeletons or those of any fusion run, then shows the CMC
+// group (editable, or the detection rates of a fusion run), the gallery frame-sets; runs core's
+// matchDataset (pipeline/matching_run.hpp, as `mvreid reid` does) in the background
+// (BackgroundJob) over the annotated skeletons or those of any fusion run, then shows the CMC
 // curves of the chosen descriptors (integer ranks; enlarge and export from the chart's context
 // menu), a Table 4.2-style summary and a ranking browser per query.
 
@@ -12,7 +13,6 @@
 #include <optional>
 #include <vector>
 
-#include <QFutureWatcher>
 #include <QImage>
 #include <QWidget>
 
@@ -20,8 +20,7 @@
 #include "dataset/dataset.hpp"
 #include "features/descriptor.hpp"
 #include "fusion/fusion_result.hpp"
-#include "evaluation/reid_evaluation.hpp"
-#include "reid/signature_matching.hpp"
+#include "pipeline/matching_run.hpp"
 #include "skeleton/skeleton.hpp"
 
 class QCheckBox;
@@ -70,9 +69,13 @@ struct MatchingRunOutput {
 // `described` (8-bit, image size, may be empty): the pixels the signature sees; the rest is dimmed.
 QImage personCrop(const cv::Mat& image, const Skeleton2D& skeleton, int height = 96, const cv::Mat& described = {});
 
-// The work of one run, callable without GUI.
+// The options of core's matching run (pipeline/matching_run.hpp) the panel's request stands for.
+MatchingRunOptions matchingRunOptions(const MatchingRunRequest& request);
+
+// The work of one run, callable without GUI: core's matchDataset, with the crops the browser
+// shows. Throws what matchDataset throws (Error naming the option, Cancelled).
 MatchingRunOutput runMatching(const Dataset& dataset, const Annotations& annotations, const FusionResults* fusion,
-                              const MatchingRunRequest& request);
+                              const MatchingRunRequest& request, const Progress& progress = {});
 
 class ChartView;
 class FusionRuns;
@@ -93,7 +96,7 @@ public:
   MatchingRunRequest request() const;
   void setDescriptors(const std::vector<DescriptorKind>& kinds);
   void start();
-  bool running() const { return watcher_.isRunning(); }
+  bool running() const;
   void waitForRun();
 
   const std::optional<MatchingRunOutput>& output() const { return output_; }
@@ -143,7 +146,7 @@ private:
   QToolButton* leaveOneOut_;
   QString fixedGallery_;  // the frame-sets typed before leave-one-out was switched on
   class RankingBrowser* browser_;
-  QFutureWatcher<MatchingRunOutput> watcher_;
+  class BackgroundJob* job_;
   std::optional<MatchingRunOutput> output_;
 };
 

@@ -11,9 +11,7 @@
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
 #include "fusion/fusion_result_io.hpp"
-#include "reid/dataset_observations.hpp"
-#include "reid/person_sampling.hpp"
-#include "evaluation/reid_evaluation.hpp"
+#include "pipeline/matching_run.hpp"
 #include "util/error.hpp"
 #include "util/json_file.hpp"
 
@@ -22,22 +20,16 @@ namespace {
 
 struct ReidCliOptions {
   std::string dataset;
-  std::string gallery;
   std::string descriptor = "hist-rgb";
   std::string distance;
   std::string strategy = "spm";
-  std::string theta = "default";
   std::string results;
   std::string output;
   std::string csv;
   bool allMethods = false;
   bool quiet = false;
-  int threads = 2;
-  int bins = 0;
-  double patchFraction = KeypointOptions{}.patchFraction;
-  // Sampling of fused people (with --results): bound straight to the core struct, except the
-  // two choices given by name.
-  PersonSamplingOptions sampling;
+  // Bound straight to the core struct, except the choices given by name.
+  MatchingRunOptions run;
   std::string patches = std::string(patchPlacementName(PersonSamplingOptions{}.placement));
   std::string background = "median";
   bool keepOccluded = false;
@@ -58,6 +50,14 @@ void bindBackground(const std::string& text, PersonSamplingOptions& sampling) {
   }
 }
 
+// Core names the run's options (until their declaration gives the flags); the user knows them by
+// their flags.
+Error withReidFlag(const Error& e) {
+  const std::string& f = e.field();
+  const bool option = f == "gallery" || (e.item().empty() && (f == "descriptor" || f == "distance" || f == "theta"));
+  return option ? Error(e.file(), e.item(), "--" + f, e.reason()) : e;
+}
+
 void drawProgress(std::size_t done, std::size_t total, const std::string& label) {
   std::cerr << "\rreid: " << label << " (" << done << "/" << total << ")        " << std::flush;
   if (done == total) std::cerr << "\n";
@@ -75,104 +75,79 @@ Json metricsJson(const ReidEvaluation& ev) {
 
 
 void runReid(const ReidCliOptions& o) {
-  // Limits first: nothing is read or allocated for options that cannot run.
-  for (DescriptorKind kind : allDescriptors()) {
-    if (!o.allMethods && parseDescriptor(o.descriptor) != kind) continue;
-    DescriptorOptions check;
-    check.kind = kind;
-    check.histogramBins = o.bins;
-    checkDescriptorOptions(check);
-  }
-  const Dataset dataset = loadDataset(o.dataset);
-  const std::vector<int> framesets = frameSetIndices(dataset);
-  const GallerySelection gallery = parseGallerySelection(o.gallery, "--gallery", &framesets);
-  PersonSamplingOptions sampling = o.sampling;
+  MatchingRunOptions run = o.run;
   const auto placement = parsePatchPlacement(o.patches);
   if (!placement) throw Error("", "", "--patches", "expected body or squares but got \"" + o.patches + "\"");
-  sampling.placement = *placement;
-  sampling.leaveOutOccluded = !o.keepOccluded;
-  bindBackground(o.background, sampling);
-  checkPersonSamplingOptions(sampling);
-  std::vector<int> galleryFramesets = gallery.all;
-  for (const auto& [person, list] : gallery.perPerson) {
-    if (!dataset.findPerson(person))
-      throw Error(o.dataset, "person \"" + person + "\"", "--gallery", "no such person in the dataset");
-    galleryFramesets.insert(galleryFramesets.end(), list.begin(), list.end());
-  }
-  for (int f : galleryFramesets)
-    if (!dataset.findFrameSet(f))
-      throw Error(o.dataset, "frame-set " + std::to_string(f), "--gallery", "no such frame-set in the dataset");
-
-  std::vector<PersonObservation> observations;
-  std::string jointsSource, sampled, backgroundSource;
-  int unidentified = 0;
-  if (!o.results.empty()) {
-    const FusionResults results = loadFusionResults(o.results);
-    checkFusionResultsMatchDataset(results, dataset, o.results);
-    const auto annotationsPath = dataset.folder / kAnnotationsFileName;
-    std::optional<Annotations> annotations;
-    if (std::filesystem::exists(annotationsPath)) annotations = loadAnnotations(annotationsPath);
-    Progress progress;
-    if (!o.quiet) progress.report = drawProgress;
-    FusedObservations fused = observationsFromFusion(dataset, results, annotations ? &*annotations : nullptr, sampling, progress);
-    observations = std::move(fused.observations);
-    unidentified = fused.unidentified;
-    backgroundSource = fused.background;
-    jointsSource = "fused results (" + o.results + ", method " +
-                   std::string(fusionMethodName(results.options.method)) + ", detector " + results.detector +
-                   ", reprojected joints)";
-    sampled = sampling.placement == PatchPlacement::BodyParts
-                  ? "each joint's part of the 3D body, on the person's pixels"
-                  : std::string("squares at the reprojected joints") + (sampling.maskSquares ? ", on the person's pixels" : "");
-    if (sampling.leaveOutOccluded) sampled += ", joints hidden by others left out";
-  } else {
-    const auto path = dataset.folder / kAnnotationsFileName;
-    const Annotations annotations = loadAnnotations(path);
-    validateAnnotations(annotations, dataset, path.string());
-    observations = observationsFromSkeletons(dataset, skeletonsFromAnnotations(annotations));
-    jointsSource = "ground-truth annotations (" + path.string() + ", visible joints)";
-    sampled = "squares at the annotated joints (no 3D skeletons)";
-  }
-  checkOutputs({o.output, o.csv});
-  const JointTheta theta = parseTheta(o.theta, "--theta");
-
-  DescriptorOptions descriptor;
-  descriptor.histogramBins = o.bins;
-  descriptor.keypoints.patchFraction = o.patchFraction;
-
-  Json base = {{"dataset", dataset.folder.string()},
-               {"synthetic", dataset.synthetic},
-               {"joints_source", jointsSource},
-               {"gallery", o.gallery},
-               {"observations", observations.size()},
-               {"unidentified_fused_people", unidentified},
-               {"theta", theta},
-               {"patches", sampled},
-               {"background", backgroundSource.empty() ? Json(nullptr) : Json(backgroundSource)},
-               {"patch_fraction", o.patchFraction}};
-
+  run.sampling.placement = *placement;
+  run.sampling.leaveOutOccluded = !o.keepOccluded;
+  bindBackground(o.background, run.sampling);
   if (!o.allMethods) {
     const auto kind = parseDescriptor(o.descriptor);
     if (!kind) throw Error("", "", "--descriptor", "unknown descriptor \"" + o.descriptor + "\"");
-    const DistanceKind dist = o.distance.empty() ? defaultDistance(*kind) : [&] {
-      const auto d = parseDistance(o.distance);
-      if (!d) throw Error("", "", "--distance", "unknown distance \"" + o.distance + "\"");
-      return *d;
-    }();
-    if (!distanceApplies(*kind, dist))
-      throw Error("", "", "--distance",
-                  std::string(distanceName(dist)) + " does not apply to " + std::string(descriptorName(*kind)) +
-                      " (histograms: correlation, chi-square, intersection, bhattacharyya; SIFT/SURF: euclidean)");
-    const auto strategy = parseStrategy(o.strategy);
-    if (!strategy) throw Error("", "", "--strategy", "expected spm, fsm or fsm-same-camera");
-    descriptor.kind = *kind;
-    const auto signatures = extractSignatures(observations, descriptor);
-    MatchingOptions m{*strategy, dist, theta};
-    const ReidEvaluation ev = evaluateReid(observations, signatures, gallery, m, o.threads);
+    run.descriptors = {*kind};
+  }
+  run.allMethods = o.allMethods;
+  if (!o.distance.empty()) {
+    const auto d = parseDistance(o.distance);
+    if (!d) throw Error("", "", "--distance", "unknown distance \"" + o.distance + "\"");
+    run.distance = *d;
+  }
+  const auto strategy = parseStrategy(o.strategy);
+  if (!strategy) throw Error("", "", "--strategy", "expected spm, fsm or fsm-same-camera");
+  run.strategy = *strategy;
+  // Limits first: nothing is read or allocated for options that cannot run.
+  try {
+    checkMatchingRunOptions(run);
+  } catch (const Error& e) {
+    throw withReidFlag(e);
+  }
+  const Dataset dataset = loadDataset(o.dataset);
+  MatchingSource source;
+  source.dataset = &dataset;
+  std::optional<FusionResults> results;
+  std::optional<Annotations> annotations;
+  const auto annotationsPath = dataset.folder / kAnnotationsFileName;
+  source.annotationsFile = annotationsPath.string();
+  if (!o.results.empty()) {
+    results = loadFusionResults(o.results);
+    checkFusionResultsMatchDataset(*results, dataset, o.results);
+    if (std::filesystem::exists(annotationsPath)) annotations = loadAnnotations(annotationsPath);
+    source.fused = &*results;
+    source.fusedFile = o.results;
+  } else {
+    annotations = loadAnnotations(annotationsPath);
+    validateAnnotations(*annotations, dataset, annotationsPath.string());
+  }
+  source.annotations = annotations ? &*annotations : nullptr;
+  checkOutputs({o.output, o.csv});
+  Progress progress;
+  if (!o.quiet) progress.report = drawProgress;
+  const MatchingRun done = [&] {
+    try {
+      return matchDataset(source, run, progress);
+    } catch (const Error& e) {
+      throw withReidFlag(e);
+    }
+  }();
+
+  Json base = {{"dataset", dataset.folder.string()},
+               {"synthetic", dataset.synthetic},
+               {"joints_source", done.jointsSource},
+               {"gallery", run.gallery},
+               {"observations", done.observations.size()},
+               {"unidentified_fused_people", done.unidentified},
+               {"theta", done.theta},
+               {"patches", done.sampled},
+               {"background", done.background.empty() ? Json(nullptr) : Json(done.background)},
+               {"patch_fraction", run.patchFraction}};
+
+  if (!o.allMethods) {
+    const ReidEvaluation& ev = done.methods.front().evaluation;
+    const ReidMethod& method = done.methods.front().method;
     Json out = base;
-    out["descriptor"] = descriptorName(*kind);
-    out["distance"] = distanceName(dist);
-    out["strategy"] = strategyName(*strategy);
+    out["descriptor"] = descriptorName(method.descriptor);
+    out["distance"] = distanceName(method.distance);
+    out["strategy"] = strategyName(method.strategy);
     out.update(metricsJson(ev));
     Json queries = Json::array();
     for (const ReidQueryResult& q : ev.queries)
@@ -190,7 +165,7 @@ void runReid(const ReidCliOptions& o) {
   all["methods"] = Json::array();
   std::size_t ranks = 0;
   std::vector<std::pair<std::string, std::vector<double>>> curves;
-  for (const ReidMethodResult& r : evaluateEveryMethod(observations, gallery, theta, descriptor, o.threads)) {
+  for (const MatchingMethodRun& r : done.methods) {
     const ReidEvaluation& ev = r.evaluation;
     const std::string name = reidMethodName(r.method);
     char line[160];
@@ -215,8 +190,8 @@ void runReid(const ReidCliOptions& o) {
     csv << "\n";
   }
   std::cout << "# dataset: " << dataset.folder.string() << (dataset.isSynthetic() ? " (" + dataset.synthetic + ")" : "")
-            << "\n# joints: " << jointsSource << "\n# patches: " << sampled
-            << (backgroundSource.empty() ? "" : "\n# background: " + backgroundSource) << "\n# gallery: " << o.gallery
+            << "\n# joints: " << done.jointsSource << "\n# patches: " << done.sampled
+            << (done.background.empty() ? "" : "\n# background: " + done.background) << "\n# gallery: " << run.gallery
             << "\n" << table.str();
   OutputTransaction files;
   if (o.csv.empty()) {
@@ -236,7 +211,7 @@ void setupReid(CLI::App& app) {
   auto o = std::make_shared<ReidCliOptions>();
   CLI::App* cmd = app.add_subcommand("reid", "Re-identification on a dataset: CMC, rank-1, nAUC, mAP (§4.2.2)");
   cmd->add_option("--dataset,-d", o->dataset, "Dataset folder (dataset.json, annotations.json)")->required();
-  cmd->add_option("--gallery,-g", o->gallery,
+  cmd->add_option("--gallery,-g", o->run.gallery,
                   "Gallery models: frame-sets for everybody (0-2,7), per person (p1=0,4;p2=3), or leave-one-out "
                   "(each frame-set in turn the queries, the others the gallery)")
       ->required();
@@ -245,34 +220,34 @@ void setupReid(CLI::App& app) {
                   "correlation | chi-square | intersection | bhattacharyya (histograms), euclidean (SIFT/SURF); "
                   "default: correlation for histograms, euclidean otherwise");
   cmd->add_option("--strategy", o->strategy, "spm | fsm | fsm-same-camera");
-  cmd->add_option("--theta", o->theta, "Joint weights: 14 values, 7 per joint group, or default (Table 4.1)");
+  cmd->add_option("--theta", o->run.theta, "Joint weights: 14 values, 7 per joint group, or default (Table 4.1)");
   cmd->add_option("--results", o->results, "Fused results JSON giving the joints per view (default: ground truth)");
   cmd->add_flag("--all-methods", o->allMethods, "Evaluate every descriptor, distance and strategy (Table 4.2)");
   cmd->add_option("--csv", o->csv, "With --all-methods: write the CMC curves here instead of stdout")->check(outputFile(false));
   cmd->add_option("--output,-o", o->output, "Write the JSON here instead of stdout")->check(outputFile());
-  cmd->add_option("--threads", o->threads, "Matching threads")->check(CLI::Range(1, 64));
-  cmd->add_option("--bins", o->bins, "Histogram bins per dimension (default 8 for RGB/HSV, 16 for rg)")
+  cmd->add_option("--threads", o->run.threads, "Matching threads")->check(CLI::Range(1, 64));
+  cmd->add_option("--bins", o->run.bins, "Histogram bins per dimension (default 8 for RGB/HSV, 16 for rg)")
       ->check(CLI::Range(0, 64));
-  cmd->add_option("--patch-fraction", o->patchFraction, "Square patches: side as a fraction of the skeleton height")
+  cmd->add_option("--patch-fraction", o->run.patchFraction, "Square patches: side as a fraction of the skeleton height")
       ->check(CLI::Range(0.01, 1.0));
   const PersonSamplingOptions d;
   cmd->add_option("--patches", o->patches,
                   "With --results: body (each joint's part of the projected 3D body, on the person's pixels) or "
                   "squares (a square at each reprojected joint, the method's §3.1)")
       ->default_str(std::string(patchPlacementName(d.placement)));
-  cmd->add_flag("--mask-squares", o->sampling.maskSquares, "With --patches squares: keep only the person's pixels of each square");
+  cmd->add_flag("--mask-squares", o->run.sampling.maskSquares, "With --patches squares: keep only the person's pixels of each square");
   cmd->add_option("--background", o->background,
                   "Empty scene per camera for the person masks: median (of the recording's frame-sets), none, or a "
                   "folder of <camera>.png|jpg")
       ->default_str("median");
-  cmd->add_option("--background-frames", o->sampling.backgroundFrames, "Frame-sets the median background uses at most")
+  cmd->add_option("--background-frames", o->run.sampling.backgroundFrames, "Frame-sets the median background uses at most")
       ->default_val(d.backgroundFrames);
-  cmd->add_option("--foreground-threshold", o->sampling.foreground.threshold,
+  cmd->add_option("--foreground-threshold", o->run.sampling.foreground.threshold,
                   "Summed BGR difference from the background above which a pixel is a person's")
       ->default_val(d.foreground.threshold);
-  cmd->add_option("--body-scale", o->sampling.body.scale, "Scale of the body shape around the 3D skeleton")
+  cmd->add_option("--body-scale", o->run.sampling.body.scale, "Scale of the body shape around the 3D skeleton")
       ->default_val(d.body.scale);
-  cmd->add_option("--min-joint-pixels", o->sampling.minJointPixels,
+  cmd->add_option("--min-joint-pixels", o->run.sampling.minJointPixels,
                   "A joint with fewer visible pixels of its part of the body is not described")
       ->default_val(d.minJointPixels);
   cmd->add_flag("--keep-occluded", o->keepOccluded, "Describe joints hidden by another person too");

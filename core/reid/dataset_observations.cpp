@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "fusion/fused_person_identity.hpp"
 #include "util/error.hpp"
 
 namespace mvreid {
@@ -18,26 +17,6 @@ ViewSkeletons skeletonsFromAnnotations(const Annotations& annotations) {
     }
     out[{a.frameset, a.camera, a.person}] = s;
   }
-  return out;
-}
-
-ViewSkeletons skeletonsFromFusionResults(const FusionResults& results, const Annotations* annotations,
-                                         int* unidentified) {
-  ViewSkeletons out;
-  int missing = 0;
-  for (const FrameSetFusionRecord& fs : results.framesets) {
-    const std::vector<std::string> identity = fusedPersonIdentities(fs, results.cameras, annotations);
-    for (std::size_t i = 0; i < fs.people.size(); ++i) {
-      if (identity[i].empty()) {
-        ++missing;
-        continue;
-      }
-      const FusedPersonRecord& p = fs.people[i];
-      for (std::size_t v = 0; v < results.cameras.size() && v < p.pose.reprojected.size(); ++v)
-        out[{fs.frameset, results.cameras[v], identity[i]}] = p.pose.reprojected[v];
-    }
-  }
-  if (unidentified) *unidentified = missing;
   return out;
 }
 

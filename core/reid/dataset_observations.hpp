@@ -1,7 +1,7 @@
 #pragma once
 // Person observations of a dataset for re-identification: per frame-set and identity, the
 // views with their 2D joints, taken from the ground-truth annotations (joints marked visible)
-// or from another source of per-view skeletons (e.g. fused and reprojected results).
+// or from another source of per-view skeletons. (A fusion run's people: person_sampling.hpp.)
 
 #include <functional>
 #include <map>
@@ -21,14 +21,6 @@ using ViewSkeletons = std::map<std::tuple<int, std::string, std::string>, Skelet
 
 // Only joints annotated as visible (occluded joints would describe the occluder).
 ViewSkeletons skeletonsFromAnnotations(const Annotations& annotations);
-
-// The reprojected skeletons of fused results (§2.3), one per view, of the fused people with an
-// identity (fusion/fused_person_identity.hpp: by position against `annotations`, which may be
-// null, else as the results record it). People left without identity are counted in
-// `unidentified` and skipped. (person_sampling.hpp builds observations from the same results
-// with the 3D skeletons: body-shaped patches, occlusion.)
-ViewSkeletons skeletonsFromFusionResults(const FusionResults& results, const Annotations* annotations,
-                                         int* unidentified = nullptr);
 
 // One observation per (frame-set, person) with at least one view; images are decoded once
 // per frame-set and camera. Views are in dataset camera order; PersonView::camera is the

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 #include "fusion/fusion_result_io.hpp"
 #include "evaluation/reid_evaluation.hpp"
 #include "reid/dataset_observations.hpp"
+#include "reid/person_sampling.hpp"
 #include "support/test_support.hpp"
 #include "util/error.hpp"
 
@@ -212,15 +214,26 @@ TEST(DemoReid, CliUsesFusedResultsWhenGiven) {
     for (auto& p : fs.people)
       for (auto& s : p.sourcePerson) s.clear();
   const Annotations annotations = loadAnnotations(std::filesystem::path(folder) / kAnnotationsFileName);
-  int unidentified = -1;
-  const ViewSkeletons named = skeletonsFromFusionResults(results, nullptr, &unidentified);
-  EXPECT_EQ(unidentified, 0);
-  const ViewSkeletons recovered = skeletonsFromFusionResults(anonymous, &annotations, &unidentified);
-  EXPECT_EQ(unidentified, 0);
-  EXPECT_EQ(recovered.size(), named.size());
-  for (const auto& [key, skeleton] : named) EXPECT_TRUE(recovered.count(key)) << std::get<2>(key);
-  EXPECT_TRUE(skeletonsFromFusionResults(anonymous, nullptr, &unidentified).empty());
-  EXPECT_GT(unidentified, 0);
+  // The method's squares, no background (nothing to load).
+  PersonSamplingOptions squares;
+  squares.placement = PatchPlacement::JointSquares;
+  squares.background = BackgroundSource::None;
+  squares.leaveOutOccluded = false;
+  const Dataset dataset = loadDataset(folder);
+  const auto people = [](const FusedObservations& f) {
+    std::set<std::pair<int, std::string>> out;
+    for (const PersonObservation& o : f.observations) out.insert({o.frameset, o.person});
+    return out;
+  };
+  const FusedObservations named = observationsFromFusion(dataset, results, nullptr, squares);
+  EXPECT_EQ(named.unidentified, 0);
+  const FusedObservations recovered = observationsFromFusion(dataset, anonymous, &annotations, squares);
+  EXPECT_EQ(recovered.unidentified, 0);
+  EXPECT_FALSE(named.observations.empty());
+  EXPECT_EQ(people(recovered), people(named));
+  const FusedObservations nobody = observationsFromFusion(dataset, anonymous, nullptr, squares);
+  EXPECT_TRUE(nobody.observations.empty());
+  EXPECT_GT(nobody.unidentified, 0);
 }
 
 }  // namespace
