@@ -17,7 +17,6 @@
 #include <QTableWidget>
 #include <QToolButton>
 #include <QVBoxLayout>
-#include <QtConcurrent>
 
 #include "detection/detection_source.hpp"
 #include "evaluation/fusion_comparison.hpp"
@@ -26,6 +25,7 @@
 #include "pipeline/fusion_run_files.hpp"
 #include "tracking/tracking_options.hpp"
 #include "widgets/adaptive_splitter.hpp"
+#include "widgets/background_job.hpp"
 #include "widgets/chart_view.hpp"
 #include "widgets/fusion_runs.hpp"
 #include "widgets/option_form.hpp"
@@ -179,16 +179,13 @@ FusionPanel::FusionPanel(QWidget* parent) : QWidget(parent) {
 
   connect(run_, &QPushButton::clicked, this, &FusionPanel::start);
   connect(cancel_, &QPushButton::clicked, this, &FusionPanel::cancel);
-  connect(&watcher_, &QFutureWatcher<FusionRunOutput>::finished, this, &FusionPanel::runFinished);
+  job_ = new BackgroundJob(this);
+  connect(job_, &BackgroundJob::progressed, progress_, [this](qint64 done) { progress_->setValue(static_cast<int>(done)); });
   loadSettings();
   showRun(nullptr);
 }
 
-FusionPanel::~FusionPanel() {
-  saveSettings();
-  cancel();
-  watcher_.waitForFinished();
-}
+FusionPanel::~FusionPanel() { saveSettings(); }
 
 void FusionPanel::loadSettings() {
   QSettings s;
@@ -210,8 +207,11 @@ void FusionPanel::setRuns(FusionRuns* runs) {
 }
 
 void FusionPanel::setDataset(const Dataset* dataset, const Annotations* truth) {
-  cancel();
-  watcher_.waitForFinished();
+  if (job_->running()) {
+    job_->abandon();  // a run of the dataset before: its file keeps what it fused
+    run_->setEnabled(true);
+    cancel_->setEnabled(false);
+  }
   dataset_ = dataset;
   truth_ = truth;
   // Imported detections are offered where the dataset has a source of them.
@@ -279,7 +279,6 @@ void FusionPanel::start() {
     return;
   }
   r.output = newFusionRunPath(folder, named, std::time(nullptr));
-  cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
   started_ = r.framesets.size();
   progress_->setRange(0, static_cast<int>(r.framesets.size()));
   progress_->setValue(0);
@@ -289,31 +288,23 @@ void FusionPanel::start() {
   // The worker sees copies, so the GUI may change the annotations meanwhile.
   auto dataset = std::make_shared<Dataset>(*dataset_);
   auto truth = std::make_shared<Annotations>(*truth_);
-  auto flag = cancelFlag_;
-  QPointer<QProgressBar> bar(progress_);
-  watcher_.setFuture(QtConcurrent::run([dataset, truth, r, flag, bar] {
-    Progress progress;
-    progress.cancel = flag.get();
-    progress.report = [bar](std::size_t done, std::size_t, const std::string&) {
-      QMetaObject::invokeMethod(bar, [bar, done] {
-        if (bar) bar->setValue(static_cast<int>(done));
-      }, Qt::QueuedConnection);
-    };
-    return runFusion(*dataset, *truth, r, progress);
-  }));
+  job_->run<FusionRunOutput>(
+      [dataset, truth, r](const Progress& progress) { return runFusion(*dataset, *truth, r, progress); },
+      [this](JobOutcome<FusionRunOutput> done) {
+        // runFusion says its errors in its output; anything else it threw says itself.
+        output_ = done.result ? std::move(*done.result) : FusionRunOutput{};
+        if (!done.result) output_->error = done.message();
+        runFinished();
+      });
 }
 
-void FusionPanel::cancel() {
-  if (cancelFlag_) cancelFlag_->store(true);
-}
+bool FusionPanel::running() const { return job_->running(); }
 
-void FusionPanel::waitForRun() {
-  watcher_.waitForFinished();
-  QCoreApplication::processEvents();
-}
+void FusionPanel::cancel() { job_->cancel(); }
+
+void FusionPanel::waitForRun() { job_->wait(); }
 
 void FusionPanel::runFinished() {
-  output_ = watcher_.result();
   run_->setEnabled(true);
   cancel_->setEnabled(false);
   const FusionRunOutput& out = *output_;

@@ -15,7 +15,6 @@
 #include <optional>
 #include <vector>
 
-#include <QFutureWatcher>
 #include <QWidget>
 
 #include "dataset/annotations.hpp"
@@ -73,7 +72,7 @@ public:
   QString runsFolder() const;
   void start();
   void cancel();
-  bool running() const { return watcher_.isRunning(); }
+  bool running() const;
   // Waits for a started run to finish and its results to be shown (tests, screenshots).
   void waitForRun();
 
@@ -113,8 +112,7 @@ private:
   QLabel* summary_;
   QTableWidget* table_;
   ChartView* chart_;
-  std::shared_ptr<std::atomic<bool>> cancelFlag_;
-  QFutureWatcher<FusionRunOutput> watcher_;
+  class BackgroundJob* job_;  // the run
   std::optional<FusionRunOutput> output_;
   std::size_t started_ = 0;  // frame-sets the running run was asked for
   bool settingsChosen_ = false;  // the user showed or hid the settings
