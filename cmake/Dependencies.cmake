@@ -10,6 +10,9 @@ find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs features2d ca
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)  # aniposelib TOML calibrations
+# Bundle adjustment (calib refine, calib from-people), linked only by the calibration solvers
+# plugin (core/calibration_refinement/plugin).
+find_package(Ceres 2.1 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 find_package(ZLIB REQUIRED)  # checking .mat structure before matio allocates for it

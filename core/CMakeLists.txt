@@ -54,6 +54,9 @@ mvreid_core_module(synthetic  DEPENDS dataset geometry skeleton util LIBS ${MVRE
 mvreid_core_module(annotation DEPENDS dataset geometry skeleton util)
 # What the studio draws over a frame-set (views and 3D scene), computed without Qt.
 mvreid_core_module(overlay    DEPENDS annotation fusion pose dataset detection evaluation skeleton util)
+# Calibration from the people in the scene: refining a rig (bundle adjustment) or finding it.
+# Its solvers (Ceres, OpenCV's calib3d) sit behind the plugin below.
+mvreid_core_module(calibration_refinement DEPENDS fusion dataset geometry skeleton util)
 
 # The plugins, each inside the module it serves (<module>/plugin/) beside its C interface:
 # libmvreid_opencv_io.so: image formats other than JPEG/PNG and video, loaded by
@@ -97,9 +100,24 @@ else()
   target_compile_definitions(mvreid_rosbag PRIVATE MVREID_ROSBAG_IO_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 endif()
 
+# libmvreid_calibration_solvers.so: Ceres Solver (with glog, SuiteSparse, BLAS/LAPACK and the
+# Fortran run-time behind it: some 25 libraries, 4-6 ms of CPU at every start) and OpenCV's
+# calib3d (which the product does not link) behind calibration_refinement/calibration_solvers_abi.h,
+# loaded by calibration_refinement/calibration_solvers.cpp when a calibration is first refined or found.
+add_library(mvreid_calibration_solvers MODULE calibration_refinement/plugin/mvreid_calibration_solvers.cpp)
+mvreid_warnings(mvreid_calibration_solvers)
+target_include_directories(mvreid_calibration_solvers PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mvreid_calibration_solvers PRIVATE Ceres::ceres opencv_core opencv_calib3d)
+set_target_properties(mvreid_calibration_solvers PROPERTIES CXX_VISIBILITY_PRESET hidden)
+install(TARGETS mvreid_calibration_solvers LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/mvreid)
+target_compile_definitions(mvreid_calibration_refinement PRIVATE
+                           MVREID_CALIBRATION_SOLVERS_BUILD_DIR="$<TARGET_FILE_DIR:mvreid_calibration_solvers>")
+add_dependencies(mvreid_calibration_refinement mvreid_calibration_solvers)
+
 add_library(mvreid_core INTERFACE)
 target_link_libraries(mvreid_core INTERFACE
   mvreid_util mvreid_options mvreid_geometry mvreid_calibration mvreid_skeleton mvreid_pose mvreid_dataset mvreid_detection
   mvreid_rosbag mvreid_fusion mvreid_tracking mvreid_features mvreid_reid mvreid_evaluation mvreid_pipeline
-  mvreid_synthetic mvreid_annotation mvreid_overlay)
+  mvreid_synthetic mvreid_annotation mvreid_overlay
+  mvreid_calibration_refinement)
 target_compile_definitions(mvreid_util PUBLIC MVREID_VERSION="${PROJECT_VERSION}")

@@ -61,6 +61,8 @@ endfunction()
 # OpenCV's codecs and video, and its features (SIFT).
 check_plugin(libmvreid_opencv_io.so libopencv_imgcodecs libopencv-imgcodecs libopencv-videoio)
 check_plugin(libmvreid_opencv_features.so libopencv_features2d libopencv-features2d)
+# Ceres and OpenCV's calib3d: the calibration solvers (calib refine, calib from-people).
+check_plugin(libmvreid_calibration_solvers.so libceres libceres libopencv-calib3d)
 
 # matio and librosbag are loaded only when a .mat file or a bag is read: the program links
 # neither, the package still depends on both.

@@ -1,10 +1,12 @@
-// mvreid calib: convert a calibration to the project's JSON, OpenCV YAML or aniposelib TOML.
+// mvreid calib: convert a calibration to the project's JSON, OpenCV YAML or aniposelib TOML; its
+// subcommands refine or find one from the people in the scene (cli/calib_people.hpp).
 
 #include <cstdio>
 #include <iostream>
 #include <sstream>
 
 #include "calibration/calibration_io.hpp"
+#include "cli/calib_people.hpp"
 #include "cli/command.hpp"
 #include "util/error.hpp"
 #include "util/json_file.hpp"
@@ -40,17 +42,10 @@ void runCalib(const CalibOptions& o) {
   // --unit is the input's; every output is in metres (as Pose2Sim and Caliscope write TOML).
   const double unit = o.unit.empty() ? 0.0 : lengthUnitFromName(o.unit, "--unit");
   read.metresPerUnit = unit;
-  std::string to = o.to;
-  const std::string ext = std::filesystem::path(o.output).extension().string();
-  if (to.empty()) to = ext == ".yaml" || ext == ".yml" ? "opencv" : ext == ".toml" ? "toml" : "json";
-  if (to != "json" && to != "opencv" && to != "toml")
-    throw Error("", "", "--to", "expected json, opencv or toml but got \"" + to + "\"");
+  if (!o.to.empty() && o.to != "json" && o.to != "opencv" && o.to != "toml")
+    throw Error("", "", "--to", "expected json, opencv or toml but got \"" + o.to + "\"");
   const Rig rig = readRig(o.input, read);
-  // Never write what the readers would refuse.
-  validateRig(rig, o.output);
-  const std::string text = to == "opencv" ? rigOpenCvText(rig)
-                           : to == "toml" ? rigTomlText(rig, o.output)
-                                          : dumpJson(rigToJson(rig)) + "\n";
+  const std::string text = calibrationText(rig, o.output, o.to);
   if (o.output == "-") {
     std::cout << text;  // the calibration alone, no summary
     return;
@@ -75,8 +70,10 @@ void runCalib(const CalibOptions& o) {
 void setupCalib(CLI::App& app) {
   auto opts = std::make_shared<CalibOptions>();
   auto* cmd = app.add_subcommand(
-      "calib", "Convert a calibration into the project's JSON, OpenCV YAML or aniposelib TOML (by --to or extension)");
-  cmd->add_option("--input", opts->input, "Calibration file")->required();
+      "calib", "Convert a calibration into the project's JSON, OpenCV YAML or aniposelib TOML (by --to or extension); "
+               "refine or find one from the people in the scene (calib refine, calib from-people)");
+  // Required for the conversion only, not for the subcommands (checked in the callback).
+  auto* input = cmd->add_option("--input", opts->input, "Calibration file");
   cmd->add_option("--format", opts->format,
                   "auto|opencv|openptrack|panoptic|campus|qualisys|json|toml|easymocap|jarvis (a folder for the last two)")
       ->capture_default_str();
@@ -87,9 +84,15 @@ void setupCalib(CLI::App& app) {
   cmd->add_option("--cameras", opts->cameras, "Comma-separated camera ids to keep, in this order");
   cmd->add_option("--output", opts->output,
                   "Output file (.json own format, .yaml OpenCV, .toml aniposelib; - for standard output)")
-      ->required()
       ->check(outputFile());
-  cmd->callback([opts]() { runCalib(*opts); });
+  addCalibPeopleCommands(*cmd);
+  cmd->require_subcommand(0, 1);
+  cmd->callback([opts, cmd, input]() {
+    if (!cmd->get_subcommands().empty()) return;
+    if (input->count() == 0) throw CLI::RequiredError("--input");
+    if (opts->output.empty()) throw CLI::RequiredError("--output");
+    runCalib(*opts);
+  });
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstring>
+#include <exception>
 
 namespace mvreid {
 
@@ -11,6 +12,20 @@ inline void reportPluginError(const char* what, char* error, std::size_t size) {
   if (!error || size == 0) return;
   std::strncpy(error, what, size - 1);
   error[size - 1] = '\0';
+}
+
+// Runs `f` (a plugin function's body, returning 1 or 0) so that no exception crosses the C
+// interface: one becomes 0 with its text in the caller's buffer.
+template <typename F>
+int guardPluginCall(char* error, std::size_t size, F&& f) {
+  try {
+    return f();
+  } catch (const std::exception& e) {
+    reportPluginError(e.what(), error, size);
+  } catch (...) {
+    reportPluginError("unknown error", error, size);
+  }
+  return 0;
 }
 
 }  // namespace mvreid
