@@ -11,8 +11,14 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)  # aniposelib TOML calibrations
 # Bundle adjustment (calib refine, calib from-people), linked only by the calibration solvers
-# plugin (core/calibration_refinement/plugin).
+# plugin (core/calibration_refinement/plugin). Debian's CeresConfig imports the static libceres.a;
+# mvreid_ceres is the shared library of the same package (libceres3) with Ceres' own headers and
+# dependencies' targets, so that the plugin loads libceres.so.3 and the package depends on it.
 find_package(Ceres 2.1 REQUIRED)
+find_library(MVREID_CERES_SHARED NAMES libceres.so.3 libceres.so REQUIRED)
+add_library(mvreid_ceres INTERFACE)
+target_include_directories(mvreid_ceres SYSTEM INTERFACE $<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(mvreid_ceres INTERFACE ${MVREID_CERES_SHARED} glog::glog Eigen3::Eigen Threads::Threads)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 find_package(ZLIB REQUIRED)  # checking .mat structure before matio allocates for it

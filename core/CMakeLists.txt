@@ -107,7 +107,7 @@ endif()
 add_library(mvreid_calibration_solvers MODULE calibration_refinement/plugin/mvreid_calibration_solvers.cpp)
 mvreid_warnings(mvreid_calibration_solvers)
 target_include_directories(mvreid_calibration_solvers PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mvreid_calibration_solvers PRIVATE Ceres::ceres opencv_core opencv_calib3d)
+target_link_libraries(mvreid_calibration_solvers PRIVATE mvreid_ceres opencv_core opencv_calib3d)
 set_target_properties(mvreid_calibration_solvers PROPERTIES CXX_VISIBILITY_PRESET hidden)
 install(TARGETS mvreid_calibration_solvers LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/mvreid)
 target_compile_definitions(mvreid_calibration_refinement PRIVATE

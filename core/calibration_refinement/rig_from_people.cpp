@@ -115,27 +115,75 @@ RigFromPeople rigFromPeople(const Rig& intrinsics, const std::vector<JointTrack>
   to.weighted = true;
   Rig current = intrinsics;
   current.world = WorldFrame::FirstCamera;
+  // The pair's pose as x_b = Rab x_a + tab.
+  auto edge = [&](std::size_t a, std::size_t b) {
+    const RelativePose& rel = *pairs[std::min(a, b)][std::max(a, b)].pose;
+    return a < b ? std::pair{rel.R, rel.t} : std::pair{Eigen::Matrix3d(rel.R.transpose()), Eigen::Vector3d(-rel.R.transpose() * rel.t)};
+  };
+  // For camera b reached from a: per joint already triangulated by the placed cameras and seen by
+  // b, the distance along tab that puts it on b's ray u: u x (Rb X + Rab t_a + s tab) = 0.
+  auto scalesOf = [&](std::size_t a, std::size_t b) {
+    const auto [Rab, tab] = edge(a, b);
+    const Eigen::Matrix3d Rb = Rab * R[a];
+    std::vector<double> scales;
+    for (const JointTrack& tr : tracks) {
+      std::vector<Observation> known;
+      const Observation* mine = nullptr;
+      for (const Observation& v : tr.views) {
+        if (v.camera >= n) continue;
+        if (placed[v.camera]) known.push_back(v);
+        if (v.camera == b) mine = &v;
+      }
+      if (!mine || known.size() < 2) continue;
+      const TriangulatedPoint X = triangulate(current, known, to);
+      if (!X) continue;
+      const Eigen::Vector2d xn = pixelToNormalized(intrinsics.cameras[b], mine->pixel);
+      const Eigen::Vector3d u(xn.x(), xn.y(), 1.0);
+      const Eigen::Vector3d c = u.cross(tab), d = u.cross(Rb * *X.point + Rab * t[a]);
+      if (c.norm() < 1e-6 * u.norm()) continue;
+      const double si = -c.dot(d) / c.squaredNorm();
+      if (si > 0 && std::isfinite(si)) scales.push_back(si);
+    }
+    return scales;
+  };
+  constexpr std::size_t kMinScaleJoints = 5;
   for (std::size_t step = 1; step < n; ++step) {
+    // The pair with the most inliers from a camera placed to one that is not, among those whose
+    // new camera shares enough triangulated joints with the placed ones to set its distance (the
+    // first pair sets the unit).
     int best = -1;
     std::size_t from = 0, to_ = 0;
+    std::vector<double> scales;
+    std::string scaleProblem;
     for (std::size_t a = 0; a < n; ++a)
       for (std::size_t b = 0; b < n; ++b) {
         if (!placed[a] || placed[b]) continue;
         const CameraPairReport& p = report(a, b);
-        if (p.problem.empty() && p.inliers > best) {
-          best = p.inliers;
-          from = a;
-          to_ = b;
+        if (!p.problem.empty() || p.inliers <= best) continue;
+        std::vector<double> sc;
+        if (step > 1) {
+          sc = scalesOf(a, b);
+          if (sc.size() < kMinScaleJoints) {
+            scaleProblem = quoted(intrinsics.cameras[b].id) + ": a scale that cannot be fixed: it shares " +
+                           std::to_string(sc.size()) + " joints with two or more cameras placed before it (at least " +
+                           std::to_string(kMinScaleJoints) + " are needed to set its distance)";
+            continue;
+          }
         }
+        best = p.inliers;
+        from = a;
+        to_ = b;
+        scales = std::move(sc);
       }
     if (best < 0) {
-      // Name the first camera that cannot be placed and its best pair.
+      if (!scaleProblem.empty()) throw Error(scaleProblem);
+      // Name the first camera that cannot be placed and its best pair with the cameras placed.
       for (std::size_t b = 0; b < n; ++b) {
         if (placed[b]) continue;
         int most = 0;
         std::string with;
         for (std::size_t a = 0; a < n; ++a)
-          if (a != b && report(a, b).correspondences >= most) {
+          if (placed[a] && report(a, b).correspondences >= most) {
             most = report(a, b).correspondences;
             with = intrinsics.cameras[a].id;
           }
@@ -146,41 +194,9 @@ RigFromPeople rigFromPeople(const Rig& intrinsics, const std::vector<JointTrack>
       }
     }
     report(from, to_).tree = true;
-    // The pair's pose as x_to = Rab x_from + tab.
-    const bool forward = from < to_;
-    const RelativePose& rel = *pairs[std::min(from, to_)][std::max(from, to_)].pose;
-    const Eigen::Matrix3d Rab = forward ? rel.R : rel.R.transpose();
-    const Eigen::Vector3d tab = forward ? rel.t : Eigen::Vector3d(-rel.R.transpose() * rel.t);
+    const auto [Rab, tab] = edge(from, to_);
     R[to_] = Rab * R[from];
-    double s = 1.0;
-    if (step > 1) {
-      // The distance along tab that puts the joints already triangulated (by the placed cameras)
-      // on the new camera's rays: for ray u, u x (R X + Rab t_from + s tab) = 0.
-      std::vector<double> scales;
-      for (const JointTrack& tr : tracks) {
-        std::vector<Observation> known;
-        const Observation* mine = nullptr;
-        for (const Observation& v : tr.views) {
-          if (v.camera >= n) continue;
-          if (placed[v.camera]) known.push_back(v);
-          if (v.camera == to_) mine = &v;
-        }
-        if (!mine || known.size() < 2) continue;
-        const TriangulatedPoint X = triangulate(current, known, to);
-        if (!X) continue;
-        const Eigen::Vector2d xn = pixelToNormalized(intrinsics.cameras[to_], mine->pixel);
-        const Eigen::Vector3d u(xn.x(), xn.y(), 1.0);
-        const Eigen::Vector3d c = u.cross(tab), dvec = u.cross(R[to_] * *X.point + Rab * t[from]);
-        if (c.norm() < 1e-6 * u.norm()) continue;
-        const double si = -c.dot(dvec) / c.squaredNorm();
-        if (si > 0 && std::isfinite(si)) scales.push_back(si);
-      }
-      if (scales.size() < 5)
-        throw Error("", quoted(intrinsics.cameras[to_].id), "",
-                    "a scale that cannot be fixed: it shares " + std::to_string(scales.size()) +
-                        " joints with two or more cameras placed before it (at least 5 are needed to set its distance)");
-      s = median(scales);
-    }
+    const double s = step > 1 ? median(scales) : 1.0;
     t[to_] = Rab * t[from] + s * tab;
     placed[to_] = true;
     r.order.push_back(to_);
