@@ -56,7 +56,7 @@ mvreid_core_module(annotation DEPENDS dataset geometry skeleton util)
 mvreid_core_module(overlay    DEPENDS annotation fusion pose dataset detection evaluation skeleton util)
 # Calibration from the people in the scene: refining a rig (bundle adjustment) or finding it.
 # Its solvers (Ceres, OpenCV's calib3d) sit behind the plugin below.
-mvreid_core_module(calibration_refinement DEPENDS fusion dataset geometry skeleton util)
+mvreid_core_module(calibration_refinement DEPENDS fusion dataset calibration geometry skeleton util)
 
 # The plugins, each inside the module it serves (<module>/plugin/) beside its C interface:
 # libmvreid_opencv_io.so: image formats other than JPEG/PNG and video, loaded by
