@@ -3,7 +3,8 @@
 // release does (its resize, reduce and features routines): levels at scales 2^(-i/interval),
 // 32-dimensional features per cell (18 contrast-sensitive and 9 insensitive orientation
 // bins, 4 texture/energy features, 1 boundary feature), padded with the boundary feature
-// set to 1.
+// set to 1. Resize, reduce and HOG run in the kernel variants (pose/kernel_variant.hpp), each
+// bit for bit the original's numerics.
 
 #include <vector>
 

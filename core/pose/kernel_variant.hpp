@@ -1,8 +1,10 @@
 #pragma once
-// Which SIMD variant the detector's kernels (filter responses, distance transforms) run: chosen
-// at run time from what the CPU supports, the fastest by default. Every variant gives the same
-// detections; avx2 and avx512 give bit-identical responses and messages (the same fused
-// multiply-adds per output), portable differs from them only in the rounding of the responses.
+// Which SIMD variant the detector's kernels (feature pyramid, filter responses, distance
+// transforms) run: chosen at run time from what the CPU supports, the fastest by default. Every
+// variant gives the same detections; all three give bit-identical feature pyramids (the
+// original's operations, no fused multiply-add), avx2 and avx512 bit-identical responses and
+// messages (the same fused multiply-adds per output), portable differs from them only in the
+// rounding of the responses.
 
 #include <string>
 #include <vector>

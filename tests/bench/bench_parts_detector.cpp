@@ -10,7 +10,8 @@
 // Kernel variants (pose/kernel_variant.hpp): PartsDetector/320x240 and DetectProcess/320x240
 // run once per variant this CPU supports (a second argument, the variant's index, portable
 // first; MVREID_KERNELS for the process), so their ratios come from one run. The label names
-// the variant.
+// the variant. FeaturePyramid/320x240 and /427x240 (a Panoptic frame at the HD options' size)
+// time the pyramid alone per variant, in CPU time.
 
 #include <benchmark/benchmark.h>
 
@@ -50,7 +51,11 @@ cv::Mat image(const std::string& name) {
   auto it = cache.find(name);
   if (it != cache.end()) return it->second;
   cv::Mat im;
-  if (name == "320x240" || name == "640x480") {
+  if (name == "427x240") {
+    // A Panoptic HD frame as the HD options detect it (426x240 target, INTER_AREA).
+    const auto p = test::sharedFile("data/panoptic-demo/00_03/00_03_00004500.jpg");
+    if (!p.empty()) cv::resize(cv::imread(p.string(), cv::IMREAD_COLOR), im, cv::Size(), 240.0 / 1080, 240.0 / 1080, cv::INTER_AREA);
+  } else if (name == "320x240" || name == "640x480") {
     const auto p = test::sharedFile("pbd-reference/im0124.png");
     if (!p.empty()) {
       const cv::Mat src = cv::imread(p.string(), cv::IMREAD_COLOR);
@@ -108,6 +113,25 @@ void detect(benchmark::State& state, const std::string& name, int variant) {
   useDefaultKernelVariant();
 }
 
+// The feature pyramid alone (resize, reduce, HOG; one thread) under one kernel variant, in CPU
+// time: before the pyramid had variants every variant ran the portable code.
+void pyramid(benchmark::State& state, const std::string& name, int variant) {
+  const PartsDetector* det = detector();
+  const cv::Mat im = image(name);
+  if (!det || im.empty()) {
+    state.SkipWithError("shared model or image not found");
+    return;
+  }
+  useKernelVariant(supportedKernelVariants().at(static_cast<std::size_t>(variant)));
+  const RgbImage rgb = rgbImageFromMat(im);
+  for (auto _ : state) {
+    FeaturePyramid p = buildFeaturePyramid(rgb, det->model(), 1);
+    benchmark::DoNotOptimize(p.levels.data());
+  }
+  state.SetLabel(std::to_string(im.cols) + "x" + std::to_string(im.rows) + " " + kernelVariantName(activeKernelVariant()));
+  useDefaultKernelVariant();
+}
+
 void startup(benchmark::State& state, bool cached) {
   const auto path = test::sharedFile("models/PARSE_model.mat");
   if (path.empty()) {
@@ -129,8 +153,10 @@ double childrenCpuMs() {
          1e-3 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
-// One whole process; `cold` empties the cache first; `kernels` (if not empty) is its MVREID_KERNELS.
-void process(benchmark::State& state, const std::vector<std::string>& args, bool cold, const std::string& kernels = "") {
+// One whole process of `cli`; `cold` empties the cache first; `kernels` (if not empty) is its
+// MVREID_KERNELS.
+void process(benchmark::State& state, const std::string& cli, const std::vector<std::string>& args, bool cold,
+             const std::string& kernels = "") {
   const auto model = test::sharedFile("models/PARSE_model.mat");
   const cv::Mat im = image("320x240");
   if (model.empty() || im.empty()) {
@@ -147,7 +173,7 @@ void process(benchmark::State& state, const std::vector<std::string>& args, bool
     ::setenv("MVREID_KERNELS", kernels.c_str(), 1);
   std::vector<std::string> command;
   for (const auto& a : args) command.push_back(a == "MODEL" ? model.string() : a == "IMAGE" ? png : a);
-  test::runCli(command);  // warm: page cache, model cache
+  test::runProgram(cli, command);  // warm: page cache, model cache
   double childCpu = 0.0;
   for (auto _ : state) {
     if (cold) {
@@ -156,7 +182,7 @@ void process(benchmark::State& state, const std::vector<std::string>& args, bool
       state.ResumeTiming();
     }
     const double before = childrenCpuMs();
-    const auto r = test::runCli(command);
+    const auto r = test::runProgram(cli, command);
     childCpu += childrenCpuMs() - before;
     if (r.exitCode != 0) state.SkipWithError(r.err.c_str());
   }
@@ -173,18 +199,35 @@ const bool registered = [] {
   benchmark::RegisterBenchmark("DetectorStartup/cache", [](benchmark::State& s) { startup(s, true); })
       ->Unit(benchmark::kMillisecond);
   const std::vector<std::string> detectArgs{"detect", "--model", "MODEL", "IMAGE"};
-  benchmark::RegisterBenchmark("DetectProcess/version", [](benchmark::State& s) { process(s, {"--version"}, false); })
+  const std::string cli = test::cliPath().string();
+  benchmark::RegisterBenchmark("DetectProcess/version", [cli](benchmark::State& s) { process(s, cli, {"--version"}, false); })
       ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
-  benchmark::RegisterBenchmark("DetectProcess/320x240_cold_cache", [detectArgs](benchmark::State& s) { process(s, detectArgs, true); })
+  benchmark::RegisterBenchmark("DetectProcess/320x240_cold_cache", [cli, detectArgs](benchmark::State& s) {
+    process(s, cli, detectArgs, true);
+  })->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
+  benchmark::RegisterBenchmark("DetectProcess/320x240", [cli, detectArgs](benchmark::State& s) { process(s, cli, detectArgs, false); })
       ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
-  benchmark::RegisterBenchmark("DetectProcess/320x240", [detectArgs](benchmark::State& s) { process(s, detectArgs, false); })
-      ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
+  // With MVREID_BASELINE_CLI=/path/to/mvreid (a build of another commit, its plugins beside it):
+  // the warm process of that build too, for before and after in one run.
+  if (const char* baseline = std::getenv("MVREID_BASELINE_CLI"); baseline && *baseline) {
+    const std::string other = baseline;
+    benchmark::RegisterBenchmark("DetectProcess/320x240/baseline", [other, detectArgs](benchmark::State& s) {
+      process(s, other, detectArgs, false);
+    })->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
+  }
   const auto& variants = supportedKernelVariants();
   for (std::size_t v = 0; v + 1 < variants.size(); ++v) {
     const std::string kernels = kernelVariantName(variants[v]);
     benchmark::RegisterBenchmark(("DetectProcess/320x240_kernels_" + kernels).c_str(),
-                                 [detectArgs, kernels](benchmark::State& s) { process(s, detectArgs, false, kernels); })
+                                 [cli, detectArgs, kernels](benchmark::State& s) { process(s, cli, detectArgs, false, kernels); })
         ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
+  }
+  for (const char* name : {"320x240", "427x240"}) {
+    auto* b = benchmark::RegisterBenchmark((std::string("FeaturePyramid/") + name).c_str(), [name](benchmark::State& s) {
+      pyramid(s, name, static_cast<int>(s.range(0)));
+    });
+    for (std::size_t v = 0; v < variants.size(); ++v) b->Arg(static_cast<int>(v));
+    b->Unit(benchmark::kMillisecond);
   }
   for (const char* name : {"320x240", "640x480", "im0110", "im0111", "im0117", "im0124", "im0125"}) {
     const bool perVariant = std::string(name) == "320x240";
