@@ -1,11 +1,14 @@
 // mvreid reid-train: learns a re-identification metric (XQDA or KISSME) from identity-labelled
 // images and writes it as a metric file (reid/metric_file.hpp) for reid-crops --metric.
-// Its settings are chosen on held-out identities of the training set itself (evaluation/metric_tuning.hpp).
+// Its settings are chosen on held-out identities of the training set itself (reid/metric_tuning.hpp).
 
 #include <chrono>
+#include <optional>
 #include <sstream>
 
 #include "cli/command.hpp"
+#include "pose/parts_detector.hpp"
+#include "pose/parts_model_cache.hpp"
 #include "evaluation/crop_descriptors.hpp"
 #include "reid/metric_file.hpp"
 #include "evaluation/metric_tuning.hpp"
@@ -15,7 +18,8 @@ namespace mvreid::cli {
 namespace {
 
 struct TrainCliOptions {
-  std::string crops, output, report;
+  std::string crops, output, report, model;
+  double personHeight = CropOptions{}.personHeight;
   std::string metric = "xqda";
   std::string descriptor = "stripe";
   std::string illumination = std::string(illuminationName(StripeDescriptorOptions{}.illumination));
@@ -47,14 +51,23 @@ nlohmann::json metricsJson(const ReidMetrics& m) {
 void runTrain(TrainCliOptions o) {
   const auto kind = parseMetricKind(o.metric);
   if (!kind) throw Error("", "", "--metric", "expected xqda or kissme");
-  if (o.descriptor != "stripe") throw Error("", "", "--descriptor", "reid-train describes crops with: stripe");
-  const auto ill = parseIllumination(o.illumination);
-  if (!ill) throw Error("", "", "--illumination", "expected retinex or none");
-  o.stripe.illumination = *ill;
-  try {
-    checkStripeDescriptorOptions(o.stripe);
-  } catch (const Error& e) {
-    throw Error("", "", "--" + e.field(), e.reason());
+  CropVectorOptions vectors;
+  vectors.stripe = o.descriptor == "stripe";
+  if (vectors.stripe) {
+    const auto ill = parseIllumination(o.illumination);
+    if (!ill) throw Error("", "", "--illumination", "expected retinex or none");
+    o.stripe.illumination = *ill;
+    try {
+      checkStripeDescriptorOptions(o.stripe);
+    } catch (const Error& e) {
+      throw Error("", "", "--" + e.field(), e.reason());
+    }
+    vectors.stripeOptions = o.stripe;
+  } else {
+    const auto kind = parseDescriptor(o.descriptor);
+    if (!kind) throw Error("", "", "--descriptor", "expected stripe, hist-rgb, hist-hsv, hist-rg, sift, surf or surf128");
+    vectors.joints.kind = *kind;
+    vectors.crop.personHeight = o.personHeight;
   }
   o.tuning.base.kind = *kind;
   if (!o.regularisations.empty()) o.tuning.regularisations = parseList<double>(o.regularisations, "--regularisation");
@@ -62,17 +75,26 @@ void runTrain(TrainCliOptions o) {
   checkMetricTuningOptions(o.tuning);
   checkOutputs({o.output, o.report});
 
+  std::optional<PartsDetector> detector;
+  if (!vectors.stripe) {
+    const std::filesystem::path model = o.model.empty() ? defaultCropPartsModel() : std::filesystem::path(o.model);
+    if (!std::filesystem::exists(model))
+      throw Error(model.string(), "", "--model", "parts model not found (give the PARSE_model.mat path)");
+    detector.emplace(loadPartsModel(model));
+  }
   const Progress progress = interruptibleProgress(o.quiet);
   const auto items = listCropSet(o.crops);
   const auto t0 = std::chrono::steady_clock::now();
-  const Eigen::MatrixXf x = describeCrops(items, o.stripe, o.tuning.base.threads, progress);
+  const CropVectors described =
+      describeCropVectors(items, vectors, detector ? &*detector : nullptr, o.tuning.base.threads, progress);
+  const Eigen::MatrixXf& x = described.vectors;
   const auto t1 = std::chrono::steady_clock::now();
   const TunedMetric tuned = tuneAndTrainMetric(x, items, o.tuning, progress);
   const auto t2 = std::chrono::steady_clock::now();
 
   MetricFile file;
   file.metric = tuned.metric;
-  file.descriptor = stripeMetricDescriptor(o.stripe);
+  file.descriptor = cropMetricDescriptor(vectors);
   file.trainingSet = o.crops;
   nlohmann::json tuning = nlohmann::json::array();
   for (const MetricTuningRow& r : tuned.tuning)
@@ -96,7 +118,9 @@ void runTrain(TrainCliOptions o) {
   report["images"] = tuned.metric.examples;
   report["identities"] = tuned.metric.identities;
   report["metric"] = std::string(metricKindName(*kind));
+  report["descriptor"] = file.descriptor.name;
   report["descriptor_length"] = tuned.metric.inputDimension();
+  if (!vectors.stripe) report["undetected_crops"] = described.undetected;
   report["dimension"] = tuned.metric.dimension();
   report["subspace_dimension"] = tuned.metric.subspaceDimension;
   report["ridge"] = tuned.metric.ridge;
@@ -113,7 +137,12 @@ void setupReidTrain(CLI::App& app) {
   cmd->add_option("--metric", o->metric, "xqda | kissme");
   cmd->add_option("--output,-o", o->output, "Metric file to write")->required()->check(outputFile(false));
   cmd->add_option("--report", o->report, "Write the training report (JSON) here instead of stdout")->check(outputFile());
-  cmd->add_option("--descriptor", o->descriptor, "stripe");
+  cmd->add_option("--descriptor", o->descriptor,
+                  "stripe (the whole crop) | hist-rgb | hist-hsv | hist-rg | sift | surf | surf128 (at the joints the "
+                  "parts detector finds, one after the other)");
+  cmd->add_option("--model", o->model, "Parts model for joint descriptors (default $MVREID_SHARED/models/PARSE_model.mat)");
+  cmd->add_option("--person-height", o->personHeight, "Joint descriptors: height the crops are scaled to before detection")
+      ->check(CLI::Range(40.0, 600.0));
   cmd->add_option("--illumination", o->illumination, "retinex | none");
   cmd->add_option("--hsv-bins", o->stripe.hsvBins, "Stripe descriptor: HSV bins per channel");
   cmd->add_option("--scales", o->stripe.scales, "Stripe descriptor: scales (the image and its halvings)");

@@ -10,6 +10,8 @@
 #include <thread>
 
 #include "reid/metric_gallery.hpp"
+#include "reid/view_descriptors.hpp"
+#include "util/json_file.hpp"
 #include "util/image_file.hpp"
 
 namespace mvreid {
@@ -44,6 +46,53 @@ Eigen::MatrixXf describeCrops(const std::vector<CropItem>& items, const StripeDe
   work();
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
+  return out;
+}
+
+MetricDescriptor cropMetricDescriptor(const CropVectorOptions& o) {
+  if (o.stripe) return stripeMetricDescriptor(o.stripeOptions);
+  return jointMetricDescriptor(o.joints, {{"joints_source", "parts detector on the crop"},
+                                          {"person_height", o.crop.personHeight},
+                                          {"pad_fraction", o.crop.padFraction},
+                                          {"detector_threshold", o.crop.threshold}});
+}
+
+CropVectorOptions cropVectorOptionsFromMetric(const MetricDescriptor& d, const std::string& file) {
+  CropVectorOptions o;
+  o.stripe = !isJointMetric(d);
+  if (o.stripe) {
+    o.stripeOptions = stripeOptionsFromMetric(d, file);
+    return o;
+  }
+  o.joints = jointOptionsFromMetric(d, file);
+  const JsonReader r(file);
+  auto number = [&](const char* f) {
+    if (!d.parameters.contains(f) || !d.parameters[f].is_number())
+      r.fail(std::string("descriptor.parameters.") + f, "expected a number");
+    return d.parameters[f].get<double>();
+  };
+  o.crop.personHeight = number("person_height");
+  o.crop.padFraction = number("pad_fraction");
+  o.crop.threshold = number("detector_threshold");
+  return o;
+}
+
+CropVectors describeCropVectors(const std::vector<CropItem>& items, const CropVectorOptions& o,
+                                const PartsDetector* detector, int threads, const Progress& progress) {
+  CropVectors out;
+  if (o.stripe) {
+    out.vectors = describeCrops(items, o.stripeOptions, threads, progress);
+    return out;
+  }
+  if (!detector) throw std::invalid_argument("describeCropVectors: joint vectors need the parts detector");
+  const std::vector<CropDetection> detections = detectCrops(*detector, items, o.crop, threads, progress);
+  const std::vector<SkeletonSignature> signatures = cropSignatures(detections, items, o.joints);
+  out.vectors = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(items.size()), jointVectorLength(o.joints));
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    out.undetected += !detections[i].detected;
+    const Eigen::MatrixXf v = jointVectors(signatures[i], o.joints);
+    if (v.rows() > 0) out.vectors.row(static_cast<Eigen::Index>(i)) = v.row(0);
+  }
   return out;
 }
 

@@ -14,10 +14,31 @@
 #include "features/descriptor.hpp"
 #include "features/stripe_descriptor.hpp"
 #include "evaluation/crop_reid.hpp"
+#include "reid/metric_file.hpp"
 #include "reid/metric_learning.hpp"
 #include "util/progress.hpp"
 
 namespace mvreid {
+
+// What describes a whole crop as one vector: the stripe descriptor of the crop, or the joint vector
+// (view_descriptors.hpp) of a signature at the joints the parts detector finds on it.
+struct CropVectorOptions {
+  bool stripe = true;
+  StripeDescriptorOptions stripeOptions;
+  DescriptorOptions joints;  // when not stripe
+  CropOptions crop;          // when not stripe: how the detector sees the crop
+};
+// The metric descriptor of such vectors, and the options back from one (Error naming the field).
+MetricDescriptor cropMetricDescriptor(const CropVectorOptions& options);
+CropVectorOptions cropVectorOptionsFromMetric(const MetricDescriptor& descriptor, const std::string& file);
+
+struct CropVectors {
+  Eigen::MatrixXf vectors;  // one row per crop (zeros for a crop the detector found nothing on)
+  int undetected = 0;
+};
+// One vector per crop; joint vectors need the detector (std::invalid_argument without one).
+CropVectors describeCropVectors(const std::vector<CropItem>& items, const CropVectorOptions& options,
+                                const PartsDetector* detector, int threads = 2, const Progress& progress = {});
 
 // One descriptor a row, in `items` order. Reads every crop (Error naming the file for a bad one);
 // reports per crop and honours cancel.

@@ -1,6 +1,8 @@
 #include "evaluation/crop_reid.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+#include <atomic>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -11,6 +13,11 @@
 #include "util/image_file.hpp"
 
 namespace mvreid {
+
+std::filesystem::path defaultCropPartsModel() {
+  const char* shared = std::getenv("MVREID_SHARED");
+  return std::filesystem::path(shared && *shared ? shared : "../shared") / "models" / "PARSE_model.mat";
+}
 
 CropDetection detectCropSkeleton(const PartsDetector& detector, const cv::Mat& crop, const CropOptions& options) {
   CropDetection out;
@@ -64,61 +71,53 @@ std::vector<CropItem> listCropSet(const std::filesystem::path& dir) {
   return items;
 }
 
-namespace {
-SkeletonSignature cropSignature(const PartsDetector& detector, const CropItem& item, const CropReidOptions& o,
-                                bool& detected) {
-  // The one checked image reader: a cut or corrupt crop is an error, not a grey picture.
-  const cv::Mat crop = readColourImage(item.path);
-  const CropDetection det = detectCropSkeleton(detector, crop, o.crop);
-  detected = det.detected;
-  return extractSignature({PersonView{item.camera, det.image, det.skeleton, std::nullopt}}, o.descriptor);
+std::vector<CropDetection> detectCrops(const PartsDetector& detector, const std::vector<CropItem>& items,
+                                       const CropOptions& options, int threads, const Progress& progress) {
+  std::vector<CropDetection> out(items.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  std::exception_ptr failure;
+  std::mutex mutex;
+  auto work = [&] {
+    try {
+      for (std::size_t i = next++; i < items.size(); i = next++) {
+        progress.throwIfCancelled();
+        out[i] = detectCropSkeleton(detector, readColourImage(items[i].path), options);
+        const std::size_t k = ++done;
+        std::lock_guard<std::mutex> lock(mutex);
+        progress(k, items.size(), "detecting people in the crops");
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!failure) failure = std::current_exception();
+      next = items.size();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return out;
 }
-}  // namespace
 
-CropReidResult evaluateCropReid(const PartsDetector& detector, const std::vector<CropItem>& query,
-                                const std::vector<CropItem>& gallery, const CropReidOptions& options) {
-  CropReidResult r;
+std::vector<SkeletonSignature> cropSignatures(const std::vector<CropDetection>& detections,
+                                              const std::vector<CropItem>& items, const DescriptorOptions& options) {
+  std::vector<SkeletonSignature> out;
+  out.reserve(detections.size());
+  for (std::size_t i = 0; i < detections.size(); ++i)
+    out.push_back(extractSignature({PersonView{items[i].camera, detections[i].image, detections[i].skeleton, std::nullopt}},
+                                   options));
+  return out;
+}
+
+ReidMetrics rankCropSignatures(const std::vector<SkeletonSignature>& qsig, const std::vector<CropItem>& query,
+                               const std::vector<SkeletonSignature>& gsig, const std::vector<CropItem>& gallery,
+                               const CropReidOptions& options) {
   std::map<std::string, int> ids;
   for (const CropItem& g : gallery)
     if (!ids.count(g.identity)) ids.emplace(g.identity, static_cast<int>(ids.size()));
-  for (const auto& [name, idx] : ids) r.identities.push_back(name);
-
-  // Detection dominates: crops run on separate threads.
-  std::vector<SkeletonSignature> gsig(gallery.size()), qsig(query.size());
-  std::vector<char> gdet(gallery.size()), qdet(query.size());
-  auto work = [&](std::size_t k, std::size_t step) {
-    for (std::size_t i = k; i < gallery.size() + query.size(); i += step) {
-      bool det = false;
-      if (i < gallery.size()) {
-        gsig[i] = cropSignature(detector, gallery[i], options, det);
-        gdet[i] = det;
-      } else {
-        qsig[i - gallery.size()] = cropSignature(detector, query[i - gallery.size()], options, det);
-        qdet[i - gallery.size()] = det;
-      }
-    }
-  };
-  const std::size_t threads = static_cast<std::size_t>(std::max(1, options.threads));
-  std::vector<std::thread> pool;
-  std::exception_ptr failure;
-  std::mutex failureMutex;
-  for (std::size_t k = 0; k < threads; ++k)
-    pool.emplace_back([&, k] {
-      try {
-        work(k, threads);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(failureMutex);
-        failure = std::current_exception();
-      }
-    });
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
-
   Gallery g(options.matching.distance);
   for (std::size_t i = 0; i < gallery.size(); ++i) g.add(ids.at(gallery[i].identity), gsig[i], gallery[i].path.string());
-  for (char d : gdet) r.undetected += !d;
-  for (char d : qdet) r.undetected += !d;
-
   std::vector<QueryRanking> rankings;
   for (std::size_t q = 0; q < query.size(); ++q) {
     const CropItem& qi = query[q];
@@ -133,7 +132,24 @@ CropReidResult evaluateCropReid(const PartsDetector& detector, const std::vector
     }
     rankings.push_back(std::move(qr));
   }
-  r.metrics = evaluateRankings(rankings);
+  return evaluateRankings(rankings);
+}
+
+CropReidResult evaluateCropReid(const PartsDetector& detector, const std::vector<CropItem>& query,
+                                const std::vector<CropItem>& gallery, const CropReidOptions& options) {
+  CropReidResult r;
+  std::map<std::string, int> ids;
+  for (const CropItem& g : gallery) ids.emplace(g.identity, 0);
+  for (const auto& [name, idx] : ids) r.identities.push_back(name);
+  // Detection dominates: crops run on separate threads.
+  std::vector<CropItem> all = gallery;
+  all.insert(all.end(), query.begin(), query.end());
+  const std::vector<CropDetection> detections = detectCrops(detector, all, options.crop, options.threads);
+  for (const CropDetection& d : detections) r.undetected += !d.detected;
+  const std::vector<SkeletonSignature> signatures = cropSignatures(detections, all, options.descriptor);
+  const std::vector<SkeletonSignature> gsig(signatures.begin(), signatures.begin() + static_cast<std::ptrdiff_t>(gallery.size()));
+  const std::vector<SkeletonSignature> qsig(signatures.begin() + static_cast<std::ptrdiff_t>(gallery.size()), signatures.end());
+  r.metrics = rankCropSignatures(qsig, query, gsig, gallery, options);
   r.queryImages = static_cast<int>(query.size());
   r.galleryImages = static_cast<int>(gallery.size());
   return r;

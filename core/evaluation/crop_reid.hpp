@@ -14,6 +14,7 @@
 #include "pose/parts_detector.hpp"
 #include "reid/gallery.hpp"
 #include "reid/skeleton_signature.hpp"
+#include "util/progress.hpp"
 
 namespace mvreid {
 
@@ -29,6 +30,10 @@ struct CropDetection {
   double score = 0.0;
   bool detected = false;
 };
+
+// The parts model the crop commands use by default: $MVREID_SHARED/models/PARSE_model.mat, else
+// ../shared/models/PARSE_model.mat (the data README's layout).
+std::filesystem::path defaultCropPartsModel();
 
 CropDetection detectCropSkeleton(const PartsDetector& detector, const cv::Mat& crop, const CropOptions& options = {});
 
@@ -62,6 +67,21 @@ struct CropReidResult {
   std::vector<std::string> identities;
 };
 
+// The detector on every crop, `threads` crops at once (the one checked image reader: a cut or
+// corrupt crop is an Error naming it). Reports per crop and honours cancel.
+std::vector<CropDetection> detectCrops(const PartsDetector& detector, const std::vector<CropItem>& items,
+                                       const CropOptions& options = {}, int threads = 2, const Progress& progress = {});
+
+// The signature of each detected crop (one view, the crop's camera) for one descriptor.
+std::vector<SkeletonSignature> cropSignatures(const std::vector<CropDetection>& detections,
+                                              const std::vector<CropItem>& items, const DescriptorOptions& options);
+
+// Ranks the gallery signatures for every query signature (options.matching; the exclusions above).
+ReidMetrics rankCropSignatures(const std::vector<SkeletonSignature>& querySignatures, const std::vector<CropItem>& query,
+                               const std::vector<SkeletonSignature>& gallerySignatures,
+                               const std::vector<CropItem>& gallery, const CropReidOptions& options);
+
+// detectCrops, cropSignatures and rankCropSignatures in one.
 CropReidResult evaluateCropReid(const PartsDetector& detector, const std::vector<CropItem>& query,
                                 const std::vector<CropItem>& gallery, const CropReidOptions& options);
 

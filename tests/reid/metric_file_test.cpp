@@ -28,15 +28,6 @@ MetricFile smallMetric() {
   return f;
 }
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.field() + ": " + e.reason();
-  }
-  return "(no error)";
-}
-
 TEST(MetricFile, RoundTripKeepsEveryNumberAndTheTrainingFacts) {
   test::TempDir dir;
   const MetricFile f = smallMetric();
@@ -84,17 +75,17 @@ TEST(MetricFile, RefusesOtherVersionsAndInconsistentSizesNamingTheField) {
   auto refused = [&](const std::function<void(Json&)>& change) {
     Json k = j;
     change(k);
-    return errorOf([&] { metricFileFromJson(k, "m.json"); });
+    return test::errorText([&] { metricFileFromJson(k, "m.json"); });
   };
-  EXPECT_EQ(refused([](Json& k) { k["version"] = 2; }).rfind("version: version 2 is not read", 0), 0u);
-  EXPECT_EQ(refused([](Json& k) { k["format"] = "other"; }).rfind("format:", 0), 0u);
-  EXPECT_EQ(refused([](Json& k) { k["metric"] = "lmnn"; }).rfind("metric:", 0), 0u);
-  EXPECT_EQ(refused([](Json& k) { k["input_dimension"] = 7; }).rfind("input_dimension:", 0), 0u);
-  EXPECT_EQ(refused([](Json& k) { k["dimension"] = 4; }).rfind("projection: holds", 0), 0u);
-  EXPECT_EQ(refused([](Json& k) { k["projection"] = "@@@@"; }).rfind("projection: not base64", 0), 0u);
-  EXPECT_EQ(refused([](Json& k) { k["mean"] = "AACAfw=="; }).rfind("mean: holds", 0), 0u);  // one value of many
-  EXPECT_EQ(refused([](Json& k) { k["encoding"] = "float64"; }).rfind("encoding:", 0), 0u);
-  EXPECT_EQ(refused([](Json& k) { k.erase("descriptor"); }).rfind("descriptor: missing", 0), 0u);
+  EXPECT_EQ(refused([](Json& k) { k["version"] = 2; }).rfind("m.json: version: version 2 is not read", 0), 0u);
+  EXPECT_EQ(refused([](Json& k) { k["format"] = "other"; }).rfind("m.json: format:", 0), 0u);
+  EXPECT_EQ(refused([](Json& k) { k["metric"] = "lmnn"; }).rfind("m.json: metric:", 0), 0u);
+  EXPECT_EQ(refused([](Json& k) { k["input_dimension"] = 7; }).rfind("m.json: input_dimension:", 0), 0u);
+  EXPECT_EQ(refused([](Json& k) { k["dimension"] = 4; }).rfind("m.json: projection: holds", 0), 0u);
+  EXPECT_EQ(refused([](Json& k) { k["projection"] = "@@@@"; }).rfind("m.json: projection: not base64", 0), 0u);
+  EXPECT_EQ(refused([](Json& k) { k["mean"] = "AACAfw=="; }).rfind("m.json: mean: holds", 0), 0u);  // one value of many
+  EXPECT_EQ(refused([](Json& k) { k["encoding"] = "float64"; }).rfind("m.json: encoding:", 0), 0u);
+  EXPECT_EQ(refused([](Json& k) { k.erase("descriptor"); }).rfind("m.json: descriptor: missing", 0), 0u);
 }
 
 TEST(MetricFile, RefusesAnotherDescriptorNamingTheField) {
@@ -103,29 +94,29 @@ TEST(MetricFile, RefusesAnotherDescriptorNamingTheField) {
   o.scales = 1;
   o.hsvBins = 2;
   o.siltpRadii = {3};
-  EXPECT_EQ(errorOf([&] { checkMetricDescriptor(f, stripeMetricDescriptor(o), "m.json"); }), "(no error)");
+  EXPECT_EQ(test::errorText([&] { checkMetricDescriptor(f, stripeMetricDescriptor(o), "m.json"); }), "(no error)");
   StripeDescriptorOptions bins = o;
   bins.hsvBins = 4;
-  EXPECT_EQ(errorOf([&] { checkMetricDescriptor(f, stripeMetricDescriptor(bins), "m.json"); }),
-            "descriptor.parameters.hsv_bins: the metric was trained on 2, this run describes with 4");
+  EXPECT_EQ(test::errorText([&] { checkMetricDescriptor(f, stripeMetricDescriptor(bins), "m.json"); }),
+            "m.json: descriptor.parameters.hsv_bins: the metric was trained on 2, this run describes with 4");
   StripeDescriptorOptions light = o;
   light.illumination = Illumination::None;
-  EXPECT_EQ(errorOf([&] { checkMetricDescriptor(f, stripeMetricDescriptor(light), "m.json"); }).rfind(
-                "descriptor.parameters.illumination:", 0),
+  EXPECT_EQ(test::errorText([&] { checkMetricDescriptor(f, stripeMetricDescriptor(light), "m.json"); }).rfind(
+                "m.json: descriptor.parameters.illumination:", 0),
             0u);
   MetricDescriptor other = stripeMetricDescriptor(o);
   other.name = "hist-rgb";
-  EXPECT_EQ(errorOf([&] { checkMetricDescriptor(f, other, "m.json"); }).rfind("descriptor.name:", 0), 0u);
+  EXPECT_EQ(test::errorText([&] { checkMetricDescriptor(f, other, "m.json"); }).rfind("m.json: descriptor.name:", 0), 0u);
   other = stripeMetricDescriptor(o);
   other.length += 1;
-  EXPECT_EQ(errorOf([&] { checkMetricDescriptor(f, other, "m.json"); }).rfind("descriptor.length:", 0), 0u);
+  EXPECT_EQ(test::errorText([&] { checkMetricDescriptor(f, other, "m.json"); }).rfind("m.json: descriptor.length:", 0), 0u);
   // Parameters read back from a file are checked too.
   MetricDescriptor broken = f.descriptor;
   broken.parameters["window"] = 0;
-  EXPECT_EQ(errorOf([&] { stripeOptionsFromMetric(broken, "m.json"); }).rfind("descriptor.parameters.window:", 0), 0u);
+  EXPECT_EQ(test::errorText([&] { stripeOptionsFromMetric(broken, "m.json"); }).rfind("m.json: descriptor.parameters.window:", 0), 0u);
   broken = f.descriptor;
   broken.length = 5;
-  EXPECT_EQ(errorOf([&] { stripeOptionsFromMetric(broken, "m.json"); }).rfind("descriptor.length:", 0), 0u);
+  EXPECT_EQ(test::errorText([&] { stripeOptionsFromMetric(broken, "m.json"); }).rfind("m.json: descriptor.length:", 0), 0u);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include "support/test_support.hpp"
 #include "util/error.hpp"
 
 namespace mvreid {
@@ -181,31 +182,22 @@ TEST(MetricLearning, DescriptorsLongerThanTheExamplesAreRegularisedAndFinite) {
   }
 }
 
-std::string fieldOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.field() + ": " + e.reason();
-  }
-  return "(no error)";
-}
-
 TEST(MetricLearning, RefusesWhatCannotBeLearned) {
   Eigen::MatrixXf x = Eigen::MatrixXf::Random(6, 4);
   const MetricTrainingOptions o;
-  EXPECT_EQ(fieldOf([&] { trainMetric(x, {1, 1, 1, 1, 1, 1}, o); }).rfind("identities: training needs at least two", 0), 0u);
-  EXPECT_EQ(fieldOf([&] { trainMetric(x, {1, 2, 3, 4, 5, 6}, o); }).rfind("identities: every identity has one example", 0), 0u);
-  EXPECT_EQ(fieldOf([&] { trainMetric(x, {1, 2}, o); }).rfind("examples:", 0), 0u);
+  EXPECT_EQ(test::errorText([&] { trainMetric(x, {1, 1, 1, 1, 1, 1}, o); }).rfind("identities: training needs at least two", 0), 0u);
+  EXPECT_EQ(test::errorText([&] { trainMetric(x, {1, 2, 3, 4, 5, 6}, o); }).rfind("identities: every identity has one example", 0), 0u);
+  EXPECT_EQ(test::errorText([&] { trainMetric(x, {1, 2}, o); }).rfind("examples:", 0), 0u);
   Eigen::MatrixXf bad = x;
   bad(2, 1) = std::nanf("");
-  EXPECT_EQ(fieldOf([&] { trainMetric(bad, {1, 1, 2, 2, 3, 3}, o); }).rfind("examples:", 0), 0u);
-  EXPECT_EQ(fieldOf([&] { trainMetric(Eigen::MatrixXf::Ones(6, 4), {1, 1, 2, 2, 3, 3}, o); }).rfind("examples:", 0), 0u);
+  EXPECT_EQ(test::errorText([&] { trainMetric(bad, {1, 1, 2, 2, 3, 3}, o); }).rfind("examples:", 0), 0u);
+  EXPECT_EQ(test::errorText([&] { trainMetric(Eigen::MatrixXf::Ones(6, 4), {1, 1, 2, 2, 3, 3}, o); }).rfind("examples:", 0), 0u);
   MetricTrainingOptions wrong;
   wrong.regularisation = -1;
-  EXPECT_EQ(fieldOf([&] { trainMetric(x, {1, 1, 2, 2, 3, 3}, wrong); }).rfind("regularisation:", 0), 0u);
+  EXPECT_EQ(test::errorText([&] { trainMetric(x, {1, 1, 2, 2, 3, 3}, wrong); }).rfind("regularisation:", 0), 0u);
   wrong = {};
   wrong.minEigenvalue = 1e9;  // no direction separates people that much
-  EXPECT_EQ(fieldOf([&] { trainMetric(x, {1, 1, 2, 2, 3, 3}, wrong); }).rfind("min_eigenvalue:", 0), 0u);
+  EXPECT_EQ(test::errorText([&] { trainMetric(x, {1, 1, 2, 2, 3, 3}, wrong); }).rfind("min_eigenvalue:", 0), 0u);
 }
 
 }  // namespace
