@@ -88,35 +88,34 @@ std::map<std::string, SkeletonSignature> galleryModels(const std::vector<PersonO
 
 namespace {
 
-ReidEvaluation evaluateSelection(const std::vector<PersonObservation>& observations,
-                                 const std::vector<SkeletonSignature>& signatures, const GallerySelection& selection,
-                                 const MatchingOptions& matching, int threads) {
-  if (signatures.size() != observations.size())
-    throw Error("", "re-identification", "signatures", "one signature per observation expected");
+// Models per person (the usable observations the selection holds), then every usable observation
+// of a frame-set outside the selection ranked by the factory's ranker.
+ReidEvaluation evaluateSelection(const std::vector<PersonObservation>& observations, const std::vector<bool>& usable,
+                                 const GallerySelection& selection, const RankerFactory& factory) {
   std::set<int> galleryFs(selection.all.begin(), selection.all.end());
   for (const auto& [person, list] : selection.perPerson) galleryFs.insert(list.begin(), list.end());
   ReidEvaluation ev;
   ev.galleryFramesets = static_cast<int>(galleryFs.size());
 
-  std::map<std::string, std::vector<int>> used;
-  const std::map<std::string, SkeletonSignature> models = galleryModels(observations, signatures, selection, &used);
+  GalleryModelsOf models;
+  for (std::size_t i = 0; i < observations.size(); ++i)
+    if (usable[i] && selection.contains(observations[i].frameset, observations[i].person))
+      models[observations[i].person].push_back(static_cast<int>(i));
   if (models.empty())
     throw Error("", "re-identification", "gallery", "no person with descriptors in the gallery frame-sets");
-
-  Gallery gallery(matching.distance);
   std::map<std::string, int> identityIndex;
-  for (const auto& [person, model] : models) {
+  for (const auto& [person, used] : models) {
     identityIndex[person] = static_cast<int>(ev.galleryIdentities.size());
     ev.galleryIdentities.push_back(person);
-    ev.galleryObservations.push_back(used[person]);
-    gallery.add(identityIndex[person], model, person);
+    ev.galleryObservations.push_back(used);
   }
+  const std::unique_ptr<GalleryRanker> ranker = factory(models);
 
   std::vector<QueryRanking> rankings;
   for (std::size_t i = 0; i < observations.size(); ++i) {
     const PersonObservation& o = observations[i];
-    if (galleryFs.count(o.frameset) || signatures[i].empty()) continue;
-    const auto ranked = gallery.rank(signatures[i], matching.strategy, matching.theta, threads);
+    if (galleryFs.count(o.frameset) || !usable[i]) continue;
+    const auto ranked = ranker->rank(i);
     QueryRanking qr;
     const auto it = identityIndex.find(o.person);
     qr.identity = it == identityIndex.end() ? -1 : it->second;
@@ -150,16 +149,41 @@ ReidEvaluation evaluateSelection(const std::vector<PersonObservation>& observati
   return ev;
 }
 
+// The signatures' ranker: one Gallery of the merged signatures of each model.
+class SignatureRanker : public GalleryRanker {
+public:
+  SignatureRanker(const std::vector<SkeletonSignature>& signatures, const GalleryModelsOf& models,
+                  const MatchingOptions& matching, int threads)
+      : signatures_(signatures), matching_(matching), threads_(threads), gallery_(matching.distance) {
+    int index = 0;
+    for (const auto& [person, used] : models) {
+      SkeletonSignature model;
+      for (int i : used) {
+        model.kind = signatures[static_cast<std::size_t>(i)].kind;
+        model.merge(signatures[static_cast<std::size_t>(i)]);
+      }
+      gallery_.add(index++, model, person);
+    }
+  }
+  std::vector<GalleryMatch> rank(std::size_t observation) const override {
+    return gallery_.rank(signatures_[observation], matching_.strategy, matching_.theta, threads_);
+  }
+
+private:
+  const std::vector<SkeletonSignature>& signatures_;
+  MatchingOptions matching_;
+  int threads_;
+  Gallery gallery_;
+};
+
 // Leave-one-out: the folds' rankings measured together.
-ReidEvaluation evaluateLeaveOneOut(const std::vector<PersonObservation>& observations,
-                                   const std::vector<SkeletonSignature>& signatures, const MatchingOptions& matching,
-                                   int threads) {
+ReidEvaluation evaluateLeaveOneOut(const std::vector<PersonObservation>& observations, const std::vector<bool>& usable,
+                                   const RankerFactory& factory) {
   const std::vector<int> framesets = observedFramesets(observations);
   if (framesets.size() < 2)
     throw Error("", "re-identification", "gallery", "leave-one-out needs observations of at least 2 frame-sets");
   ReidEvaluation ev;
   std::map<std::string, std::set<int>> members;
-  std::vector<std::vector<std::string>> rankedNames;
   int largest = 0;
   for (int f : framesets) {
     GallerySelection loo;
@@ -167,11 +191,11 @@ ReidEvaluation evaluateLeaveOneOut(const std::vector<PersonObservation>& observa
     const GallerySelection g = loo.forQueries(f, framesets);
     bool anyQuery = false, anyModel = false;
     for (std::size_t i = 0; i < observations.size(); ++i) {
-      if (signatures[i].empty()) continue;
+      if (!usable[i]) continue;
       (observations[i].frameset == f ? anyQuery : anyModel) = true;
     }
     if (!anyQuery || !anyModel) continue;
-    ReidEvaluation part = evaluateSelection(observations, signatures, g, matching, threads);
+    ReidEvaluation part = evaluateSelection(observations, usable, g, factory);
     largest = std::max(largest, static_cast<int>(part.galleryIdentities.size()));
     ev.galleryFramesets = std::max(ev.galleryFramesets, part.galleryFramesets);
     for (std::size_t k = 0; k < part.galleryIdentities.size(); ++k)
@@ -210,13 +234,24 @@ ReidEvaluation evaluateLeaveOneOut(const std::vector<PersonObservation>& observa
 
 }  // namespace
 
+ReidEvaluation evaluateReidWith(const std::vector<PersonObservation>& observations, const std::vector<bool>& usable,
+                                const GallerySelection& selection, const RankerFactory& factory) {
+  if (usable.size() != observations.size())
+    throw Error("", "re-identification", "signatures", "one signature per observation expected");
+  return selection.leaveOneOut ? evaluateLeaveOneOut(observations, usable, factory)
+                               : evaluateSelection(observations, usable, selection, factory);
+}
+
 ReidEvaluation evaluateReid(const std::vector<PersonObservation>& observations,
                             const std::vector<SkeletonSignature>& signatures, const GallerySelection& selection,
                             const MatchingOptions& matching, int threads) {
   if (signatures.size() != observations.size())
     throw Error("", "re-identification", "signatures", "one signature per observation expected");
-  return selection.leaveOneOut ? evaluateLeaveOneOut(observations, signatures, matching, threads)
-                               : evaluateSelection(observations, signatures, selection, matching, threads);
+  std::vector<bool> usable(signatures.size());
+  for (std::size_t i = 0; i < signatures.size(); ++i) usable[i] = !signatures[i].empty();
+  return evaluateReidWith(observations, usable, selection, [&](const GalleryModelsOf& models) {
+    return std::make_unique<SignatureRanker>(signatures, models, matching, threads);
+  });
 }
 
 std::string reidMethodName(const ReidMethod& m) {

@@ -3,7 +3,9 @@
 // gallery models from chosen frame-sets (one model per identity: the union of that person's
 // views there), every other observation a query, rankings and metrics.
 
+#include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -96,6 +98,23 @@ inline ReidEvaluation evaluateReid(const std::vector<PersonObservation>& observa
                                    int threads = 2) {
   return evaluateReid(observations, signatures, GallerySelection{galleryFramesets, {}}, matching, threads);
 }
+
+// What ranks the gallery of one evaluation for every query observation, whatever describes and
+// compares them (signatures and a distance, vectors and a learned metric): made from the models
+// (per person in name order, the observation indices of its model; model k is identity k of the
+// matches it returns).
+class GalleryRanker {
+public:
+  virtual ~GalleryRanker() = default;
+  virtual std::vector<GalleryMatch> rank(std::size_t observation) const = 0;
+};
+using GalleryModelsOf = std::map<std::string, std::vector<int>>;
+using RankerFactory = std::function<std::unique_ptr<GalleryRanker>(const GalleryModelsOf& models)>;
+
+// evaluateReid with another ranker: `usable` says which observations have descriptors (the others
+// are neither queries nor in a model).
+ReidEvaluation evaluateReidWith(const std::vector<PersonObservation>& observations, const std::vector<bool>& usable,
+                                const GallerySelection& gallery, const RankerFactory& ranker);
 
 // One re-identification method of Table 4.2: a descriptor, a distance and a strategy.
 struct ReidMethod {

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <set>
 
@@ -21,7 +22,9 @@
 #include "geometry/projection.hpp"
 #include "pipeline/fusion_run.hpp"
 #include "evaluation/reid_evaluation.hpp"
+#include "evaluation/crop_descriptors.hpp"
 #include "reid/identity_labels.hpp"
+#include "reid/metric_reid.hpp"
 #include "reid/person_sampling.hpp"
 #include "support/test_support.hpp"
 
@@ -36,11 +39,13 @@ struct PanopticReid {
   FusionResults fused;
 };
 
-// The demo imported, the labels added, fused with the README's HD options (once per binary).
-const PanopticReid* panoptic(const std::filesystem::path& source, const std::filesystem::path& model,
-                             const std::filesystem::path& folder) {
+// The demo imported, the labels added, fused with the README's HD options (once per binary, in a
+// folder that lives as long as the binary: the dataset's images are read from it).
+const PanopticReid* panoptic(const std::filesystem::path& source, const std::filesystem::path& model) {
   static std::optional<PanopticReid> cached;
   if (cached) return &*cached;
+  static test::TempDir dir;
+  const std::filesystem::path folder = dir / "panoptic";
   PanopticImportOptions io;
   io.source = source;
   Dataset d = importPanoptic(io, folder);
@@ -127,11 +132,83 @@ TEST(PanopticReidRealData, LabelsAreOnePersonEachAndAgreeAcrossViews) {
   EXPECT_EQ(people.size(), 10u);
 }
 
+// Every view of an observation on its own (a query seen by one camera; a gallery model still
+// gathers all views of the person's gallery observations).
+std::vector<PersonObservation> singleViews(const std::vector<PersonObservation>& observations) {
+  std::vector<PersonObservation> out;
+  for (const PersonObservation& o : observations)
+    for (const PersonView& v : o.views) out.push_back({o.frameset, o.person, {v}});
+  return out;
+}
+
+// The stripe descriptor of each view's person pixels (body parts of the reprojected skeleton on
+// the foreground) and the joint vectors of HSV histograms per body part, matched with a metric
+// trained on the pedestrian crops (another place, other cameras, other people) or on the people
+// of the other frame-sets (each leave-one-out fold trains on its own gallery, never on its
+// queries); next to the thesis's best fixed distance on the same observations. Queries are the
+// fused people (all their views) and, harder, each of their views alone. Called from the test
+// below, which fuses the demo once for both (each test runs in a process of its own).
+void learnedMetricsLeaveOneFrameSetOut(const FusedObservations& after, const std::filesystem::path& crops) {
+  const GallerySelection loo = parseGallerySelection("leave-one-out");
+  auto items = listCropSet(crops);
+  if (test::leanRealDataTests()) items.resize(items.size() / 4);  // the sanitizer build: 15 of 62 identities
+  const ViewVectorOptions stripe;
+  MetricTrainingOptions xqda;
+  const auto cropMetric = std::make_shared<const LearnedMetric>(
+      trainMetric(describeCrops(items, stripe.stripeOptions), cropIdentityIndices(items), xqda));
+  ViewVectorOptions joints;
+  joints.stripe = false;
+  joints.joints.kind = DescriptorKind::HistHsv;
+  MetricTrainingOptions kissme;
+  kissme.kind = MetricKind::Kissme;
+
+  for (const bool single : {false, true}) {
+    const std::vector<PersonObservation> obs = single ? singleViews(after.observations) : after.observations;
+    const auto stripeVectors = observationVectors(obs, stripe);
+    const auto jointVectors = observationVectors(obs, joints);
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      EXPECT_LE(stripeVectors[i].rows(), static_cast<Eigen::Index>(obs[i].views.size()));
+      EXPECT_EQ(jointVectors[i].cols(), 14 * 512);
+    }
+    struct Row {
+      const char* name;
+      ReidEvaluation evaluation;
+    };
+    std::vector<Row> rows;
+    DescriptorOptions hsv;
+    hsv.kind = DescriptorKind::HistHsv;
+    rows.push_back({"SPM-HIST-HSV-CORRELATION (no learning)",
+                    evaluateReid(obs, extractSignatures(obs, hsv), loo, {MatchingStrategy::Spm, DistanceKind::Correlation, defaultJointTheta()})});
+    rows.push_back({"STRIPE + XQDA trained on the crops", evaluateReidWithMetric(obs, stripeVectors, loo, fixedMetric(cropMetric))});
+    rows.push_back({"STRIPE + XQDA trained on the other frame-sets",
+                    evaluateReidWithMetric(obs, stripeVectors, loo, metricTrainedOnGallery(obs, stripeVectors, xqda))});
+    rows.push_back({"STRIPE + KISSME trained on the other frame-sets",
+                    evaluateReidWithMetric(obs, stripeVectors, loo, metricTrainedOnGallery(obs, stripeVectors, kissme))});
+    rows.push_back({"JOINTS/HIST-HSV + XQDA trained on the other frame-sets",
+                    evaluateReidWithMetric(obs, jointVectors, loo, metricTrainedOnGallery(obs, jointVectors, xqda))});
+    std::printf("leave-one-frame-set-out, %s, %d queries:\n%-56s %10s %7s %7s\n",
+                single ? "single-view queries" : "fused people as queries", rows.front().evaluation.metrics.queries,
+                "method", "rank-1 %", "nAUC", "mAP");
+    for (const Row& r : rows) {
+      std::printf("%-56s %10.1f %7.3f %7.3f\n", r.name, 100 * r.evaluation.metrics.rank1, r.evaluation.metrics.nAuc,
+                  r.evaluation.metrics.mAP);
+      // The same people are asked for, whatever ranks them, and every distance is a number.
+      EXPECT_EQ(r.evaluation.metrics.queries, rows.front().evaluation.metrics.queries) << r.name;
+      for (const ReidQueryResult& q : r.evaluation.queries) {
+        ASSERT_FALSE(q.distances.empty()) << r.name;
+        for (double d : q.distances) ASSERT_TRUE(std::isfinite(d)) << r.name;
+      }
+    }
+    // Which generalises: seen one view at a time, people are told apart better by a metric learned
+    // on the other frame-sets of this studio than by one learned on the crops.
+    if (single) EXPECT_GT(rows[2].evaluation.metrics.mAP, rows[1].evaluation.metrics.mAP);
+  }
+}
+
 TEST(PanopticReidRealData, SignaturesFromThePersonReidentifyThePeopleSeenAgain) {
   MVREID_SHARED_FILE(source, "data/panoptic-demo/camera_parameters.json");
   MVREID_SHARED_FILE(model, "models/PARSE_model.mat");
-  test::TempDir dir;
-  const PanopticReid* p = panoptic(source.parent_path(), model, dir / "panoptic");
+  const PanopticReid* p = panoptic(source.parent_path(), model);
   const GallerySelection loo = parseGallerySelection("leave-one-out");
 
   const FusedObservations after = observationsFromFusion(p->dataset, p->fused, &p->labels, PersonSamplingOptions{});
@@ -178,6 +255,9 @@ TEST(PanopticReidRealData, SignaturesFromThePersonReidentifyThePeopleSeenAgain) 
   // The goal of issue 17: a re-appearing person ranked first at least 7 times in 8.
   EXPECT_GE(best.metrics.rank1, 7.0 / 8.0);
   EXPECT_GE(best.metrics.mAP, 0.9);
+
+  MVREID_SHARED_FILE(crops, "data/reid-crops/train");
+  learnedMetricsLeaveOneFrameSetOut(after, crops);
 }
 
 }  // namespace
