@@ -9,7 +9,12 @@
 #include "cli/command.hpp"
 #include "pose/parts_detector.hpp"
 #include "pose/parts_model_cache.hpp"
+#include "dataset/annotations.hpp"
+#include "dataset/dataset.hpp"
+#include "fusion/fusion_result_io.hpp"
 #include "evaluation/crop_descriptors.hpp"
+#include "reid/metric_reid.hpp"
+#include "reid/person_sampling.hpp"
 #include "reid/metric_file.hpp"
 #include "evaluation/metric_tuning.hpp"
 #include "util/error.hpp"
@@ -18,7 +23,7 @@ namespace mvreid::cli {
 namespace {
 
 struct TrainCliOptions {
-  std::string crops, output, report, model;
+  std::string crops, dataset, results, output, report, model;
   double personHeight = CropOptions{}.personHeight;
   std::string metric = "xqda";
   std::string descriptor = "stripe";
@@ -48,7 +53,49 @@ nlohmann::json metricsJson(const ReidMetrics& m) {
           {"nauc", m.nAuc}, {"queries", m.queries}};
 }
 
+// The examples of a dataset's fused people: every view of every identified person and frame-set
+// (body parts of the reprojected 3D skeleton on the foreground against the median background),
+// as the crops' items (identity = person, camera = the view's camera).
+struct FusedExamples {
+  Eigen::MatrixXf x;
+  std::vector<CropItem> items;
+  int observations = 0;
+};
+
+FusedExamples fusedExamples(const TrainCliOptions& o, const ViewVectorOptions& vectors, const Progress& progress) {
+  const Dataset dataset = loadDataset(o.dataset);
+  const FusionResults results = loadFusionResults(o.results);
+  checkFusionResultsMatchDataset(results, dataset, o.results);
+  const auto annotationsPath = dataset.folder / kAnnotationsFileName;
+  std::optional<Annotations> annotations;
+  if (std::filesystem::exists(annotationsPath)) annotations = loadAnnotations(annotationsPath);
+  const FusedObservations fused =
+      observationsFromFusion(dataset, results, annotations ? &*annotations : nullptr, PersonSamplingOptions{}, progress);
+  const std::vector<Eigen::MatrixXf> views = observationVectors(fused.observations, vectors);
+  FusedExamples out;
+  out.observations = static_cast<int>(fused.observations.size());
+  Eigen::Index rows = 0;
+  for (const Eigen::MatrixXf& v : views) rows += v.rows();
+  out.x.resize(rows, viewMetricDescriptor(vectors).length);
+  Eigen::Index r = 0;
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    const PersonObservation& obs = fused.observations[i];
+    for (Eigen::Index k = 0; k < views[i].rows(); ++k, ++r) {
+      out.x.row(r) = views[i].row(k);
+      CropItem item;
+      item.identity = obs.person;
+      item.camera = obs.views[static_cast<std::size_t>(std::min<Eigen::Index>(k, static_cast<Eigen::Index>(obs.views.size()) - 1))].camera;
+      item.view = "frame-set " + std::to_string(obs.frameset) + " view " + std::to_string(k);
+      item.path = o.dataset;
+      out.items.push_back(std::move(item));
+    }
+  }
+  return out;
+}
+
 void runTrain(TrainCliOptions o) {
+  if (o.crops.empty() == o.dataset.empty()) throw Error("", "", "--crops", "give --crops DIR or --dataset D --results F");
+  if (!o.dataset.empty() && o.results.empty()) throw Error("", "", "--results", "--dataset needs the fused results of a run");
   const auto kind = parseMetricKind(o.metric);
   if (!kind) throw Error("", "", "--metric", "expected xqda or kissme");
   CropVectorOptions vectors;
@@ -76,26 +123,37 @@ void runTrain(TrainCliOptions o) {
   checkOutputs({o.output, o.report});
 
   std::optional<PartsDetector> detector;
-  if (!vectors.stripe) {
+  if (!vectors.stripe && !o.crops.empty()) {
     const std::filesystem::path model = o.model.empty() ? defaultCropPartsModel() : std::filesystem::path(o.model);
     if (!std::filesystem::exists(model))
       throw Error(model.string(), "", "--model", "parts model not found (give the PARSE_model.mat path)");
     detector.emplace(loadPartsModel(model));
   }
   const Progress progress = interruptibleProgress(o.quiet);
-  const auto items = listCropSet(o.crops);
   const auto t0 = std::chrono::steady_clock::now();
-  const CropVectors described =
-      describeCropVectors(items, vectors, detector ? &*detector : nullptr, o.tuning.base.threads, progress);
-  const Eigen::MatrixXf& x = described.vectors;
+  std::vector<CropItem> items;
+  Eigen::MatrixXf x;
+  int undetected = 0;
+  if (!o.crops.empty()) {
+    items = listCropSet(o.crops);
+    CropVectors described =
+        describeCropVectors(items, vectors, detector ? &*detector : nullptr, o.tuning.base.threads, progress);
+    x = std::move(described.vectors);
+    undetected = described.undetected;
+  } else {
+    FusedExamples fused = fusedExamples(o, vectors, progress);
+    x = std::move(fused.x);
+    items = std::move(fused.items);
+  }
   const auto t1 = std::chrono::steady_clock::now();
   const TunedMetric tuned = tuneAndTrainMetric(x, items, o.tuning, progress);
   const auto t2 = std::chrono::steady_clock::now();
 
   MetricFile file;
   file.metric = tuned.metric;
-  file.descriptor = cropMetricDescriptor(vectors);
-  file.trainingSet = o.crops;
+  // Fused people's joint vectors carry no crop detection parameters.
+  file.descriptor = o.crops.empty() ? viewMetricDescriptor(vectors) : cropMetricDescriptor(vectors);
+  file.trainingSet = o.crops.empty() ? o.dataset + " (" + o.results + ")" : o.crops;
   nlohmann::json tuning = nlohmann::json::array();
   for (const MetricTuningRow& r : tuned.tuning)
     tuning.push_back({{"regularisation", r.regularisation}, {"dimension", r.dimension},
@@ -114,13 +172,13 @@ void runTrain(TrainCliOptions o) {
   const double describeSeconds = std::chrono::duration<double>(t1 - t0).count();
   const double trainSeconds = std::chrono::duration<double>(t2 - t1).count();
   nlohmann::json report = file.training;
-  report["set"] = o.crops;
+  report["set"] = file.trainingSet;
   report["images"] = tuned.metric.examples;
   report["identities"] = tuned.metric.identities;
   report["metric"] = std::string(metricKindName(*kind));
   report["descriptor"] = file.descriptor.name;
   report["descriptor_length"] = tuned.metric.inputDimension();
-  if (!vectors.stripe) report["undetected_crops"] = described.undetected;
+  if (!vectors.stripe && !o.crops.empty()) report["undetected_crops"] = undetected;
   report["dimension"] = tuned.metric.dimension();
   report["subspace_dimension"] = tuned.metric.subspaceDimension;
   report["ridge"] = tuned.metric.ridge;
@@ -133,7 +191,9 @@ void runTrain(TrainCliOptions o) {
 void setupReidTrain(CLI::App& app) {
   auto o = std::make_shared<TrainCliOptions>();
   CLI::App* cmd = app.add_subcommand("reid-train", "Learn a re-identification metric (XQDA, KISSME) from labelled crops");
-  cmd->add_option("--crops", o->crops, "Training crops: <identity>/<camera>_<angle>.png")->required();
+  cmd->add_option("--crops", o->crops, "Training crops: <identity>/<camera>_<angle>.png");
+  cmd->add_option("--dataset", o->dataset, "Or a dataset whose fused people (--results) are identified");
+  cmd->add_option("--results", o->results, "Fused results of the dataset (mvreid fuse --output)");
   cmd->add_option("--metric", o->metric, "xqda | kissme");
   cmd->add_option("--output,-o", o->output, "Metric file to write")->required()->check(outputFile(false));
   cmd->add_option("--report", o->report, "Write the training report (JSON) here instead of stdout")->check(outputFile());

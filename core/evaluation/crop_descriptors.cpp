@@ -50,7 +50,7 @@ Eigen::MatrixXf describeCrops(const std::vector<CropItem>& items, const StripeDe
 }
 
 MetricDescriptor cropMetricDescriptor(const CropVectorOptions& o) {
-  if (o.stripe) return stripeMetricDescriptor(o.stripeOptions);
+  if (o.stripe) return viewMetricDescriptor(o);
   return jointMetricDescriptor(o.joints, {{"joints_source", "parts detector on the crop"},
                                           {"person_height", o.crop.personHeight},
                                           {"pad_fraction", o.crop.padFraction},
@@ -59,12 +59,8 @@ MetricDescriptor cropMetricDescriptor(const CropVectorOptions& o) {
 
 CropVectorOptions cropVectorOptionsFromMetric(const MetricDescriptor& d, const std::string& file) {
   CropVectorOptions o;
-  o.stripe = !isJointMetric(d);
-  if (o.stripe) {
-    o.stripeOptions = stripeOptionsFromMetric(d, file);
-    return o;
-  }
-  o.joints = jointOptionsFromMetric(d, file);
+  static_cast<ViewVectorOptions&>(o) = viewVectorOptionsFromMetric(d, file);
+  if (o.stripe) return o;
   const JsonReader r(file);
   auto number = [&](const char* f) {
     if (!d.parameters.contains(f) || !d.parameters[f].is_number())

@@ -16,17 +16,15 @@
 #include "evaluation/crop_reid.hpp"
 #include "reid/metric_file.hpp"
 #include "reid/metric_learning.hpp"
+#include "reid/view_descriptors.hpp"
 #include "util/progress.hpp"
 
 namespace mvreid {
 
 // What describes a whole crop as one vector: the stripe descriptor of the crop, or the joint vector
 // (view_descriptors.hpp) of a signature at the joints the parts detector finds on it.
-struct CropVectorOptions {
-  bool stripe = true;
-  StripeDescriptorOptions stripeOptions;
-  DescriptorOptions joints;  // when not stripe
-  CropOptions crop;          // when not stripe: how the detector sees the crop
+struct CropVectorOptions : ViewVectorOptions {
+  CropOptions crop;  // joint vectors: how the detector sees the crop
 };
 // The metric descriptor of such vectors, and the options back from one (Error naming the field).
 MetricDescriptor cropMetricDescriptor(const CropVectorOptions& options);

@@ -8,20 +8,6 @@
 
 namespace mvreid {
 
-MetricDescriptor viewMetricDescriptor(const ViewVectorOptions& o) {
-  return o.stripe ? stripeMetricDescriptor(o.stripeOptions) : jointMetricDescriptor(o.joints);
-}
-
-ViewVectorOptions viewVectorOptionsFromMetric(const MetricDescriptor& d, const std::string& file) {
-  ViewVectorOptions o;
-  o.stripe = !isJointMetric(d);
-  if (o.stripe)
-    o.stripeOptions = stripeOptionsFromMetric(d, file);
-  else
-    o.joints = jointOptionsFromMetric(d, file);
-  return o;
-}
-
 std::vector<Eigen::MatrixXf> observationVectors(const std::vector<PersonObservation>& observations,
                                                 const ViewVectorOptions& o) {
   std::vector<Eigen::MatrixXf> out;

@@ -20,16 +20,9 @@
 #include "reid/metric_file.hpp"
 #include "reid/metric_learning.hpp"
 #include "reid/reid_evaluation.hpp"
+#include "reid/view_descriptors.hpp"
 
 namespace mvreid {
-
-struct ViewVectorOptions {
-  bool stripe = true;
-  StripeDescriptorOptions stripeOptions;
-  DescriptorOptions joints;  // when not stripe
-};
-MetricDescriptor viewMetricDescriptor(const ViewVectorOptions& options);
-ViewVectorOptions viewVectorOptionsFromMetric(const MetricDescriptor& descriptor, const std::string& file);
 
 // One matrix per observation, a row per view that has a descriptor (none: zero rows).
 std::vector<Eigen::MatrixXf> observationVectors(const std::vector<PersonObservation>& observations,

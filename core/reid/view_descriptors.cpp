@@ -87,4 +87,18 @@ std::optional<std::vector<float>> personViewStripe(const PersonView& view, const
   return stripeDescriptor(view.image(box), mask(box), options);
 }
 
+MetricDescriptor viewMetricDescriptor(const ViewVectorOptions& o) {
+  return o.stripe ? stripeMetricDescriptor(o.stripeOptions) : jointMetricDescriptor(o.joints);
+}
+
+ViewVectorOptions viewVectorOptionsFromMetric(const MetricDescriptor& d, const std::string& file) {
+  ViewVectorOptions o;
+  o.stripe = !isJointMetric(d);
+  if (o.stripe)
+    o.stripeOptions = stripeOptionsFromMetric(d, file);
+  else
+    o.joints = jointOptionsFromMetric(d, file);
+  return o;
+}
+
 }  // namespace mvreid

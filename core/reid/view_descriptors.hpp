@@ -38,6 +38,16 @@ DescriptorOptions jointOptionsFromMetric(const MetricDescriptor& descriptor, con
 // Whether a metric descriptor describes joint vectors (its name starts with "joints/").
 bool isJointMetric(const MetricDescriptor& descriptor);
 
+// Which vector describes a view: the stripe descriptor of its person's pixels, or the joint vector.
+struct ViewVectorOptions {
+  bool stripe = true;
+  StripeDescriptorOptions stripeOptions;
+  DescriptorOptions joints;  // when not stripe
+};
+MetricDescriptor viewMetricDescriptor(const ViewVectorOptions& options);
+// The options back from a metric's descriptor (Error naming the field).
+ViewVectorOptions viewVectorOptionsFromMetric(const MetricDescriptor& descriptor, const std::string& file);
+
 // The stripe descriptor of the pixels a view's keypoints describe (describedPixels), or nullopt when
 // they are fewer than `minPixels`.
 std::optional<std::vector<float>> personViewStripe(const PersonView& view, const StripeDescriptorOptions& options,

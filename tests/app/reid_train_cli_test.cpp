@@ -127,5 +127,23 @@ TEST(ReidTrainCli, AMetricOfAnotherDescriptorOrVersionIsRefusedNamingTheField) {
   EXPECT_NE(r.err.find("--hsv-bins:"), std::string::npos) << r.err;
 }
 
+TEST(ReidTrainCli, LearnsFromTheFusedPeopleOfADataset) {
+  test::TempDir tmp;
+  const std::string demo = (tmp / "demo").string(), fused = (tmp / "demo" / "mre.json").string();
+  ASSERT_EQ(test::runCli({"demo", "--output", demo, "--framesets", "4", "-q"}).exitCode, 0);
+  ASSERT_EQ(test::runCli({"fuse", "--dataset", demo, "--method", "mre", "--output", fused, "-q"}).exitCode, 0);
+  const std::string metric = (tmp / "m.json").string();
+  auto r = test::runCli({"reid-train", "--dataset", demo, "--results", fused, "--metric", "xqda", "--output", metric, "-q"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const Json report = Json::parse(r.out);
+  EXPECT_EQ(report["identities"], 4);  // the demo's four people
+  EXPECT_GT(report["images"].get<int>(), 4 * 4);  // their views in every frame-set
+  EXPECT_EQ(readJsonFile(metric)["training"]["set"], demo + " (" + fused + ")");
+  r = test::runCli({"reid-train", "--dataset", demo, "--output", metric});
+  EXPECT_NE(r.err.find("--results: --dataset needs the fused results"), std::string::npos) << r.err;
+  r = test::runCli({"reid-train", "--dataset", demo, "--crops", demo, "--results", fused, "--output", metric});
+  EXPECT_NE(r.err.find("--crops: give --crops DIR or --dataset D --results F"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace mvreid
