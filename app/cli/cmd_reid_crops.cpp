@@ -14,7 +14,7 @@
 #include "evaluation/crop_reid.hpp"
 #include "evaluation/crop_descriptors.hpp"
 #include "reid/metric_file.hpp"
-#include "reid/reid_evaluation.hpp"
+#include "evaluation/reid_evaluation.hpp"
 #include "util/error.hpp"
 
 namespace mvreid::cli {

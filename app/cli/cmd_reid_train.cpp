@@ -13,7 +13,7 @@
 #include "dataset/dataset.hpp"
 #include "fusion/fusion_result_io.hpp"
 #include "evaluation/crop_descriptors.hpp"
-#include "reid/metric_reid.hpp"
+#include "evaluation/metric_reid.hpp"
 #include "reid/person_sampling.hpp"
 #include "reid/metric_file.hpp"
 #include "evaluation/metric_tuning.hpp"

@@ -24,7 +24,7 @@
 #include "evaluation/reid_evaluation.hpp"
 #include "evaluation/crop_descriptors.hpp"
 #include "reid/identity_labels.hpp"
-#include "reid/metric_reid.hpp"
+#include "evaluation/metric_reid.hpp"
 #include "reid/person_sampling.hpp"
 #include "support/test_support.hpp"
 

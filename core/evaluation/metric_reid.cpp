@@ -1,4 +1,4 @@
-#include "reid/metric_reid.hpp"
+#include "evaluation/metric_reid.hpp"
 
 #include <map>
 

@@ -19,7 +19,7 @@
 #include "features/stripe_descriptor.hpp"
 #include "reid/metric_file.hpp"
 #include "reid/metric_learning.hpp"
-#include "reid/reid_evaluation.hpp"
+#include "evaluation/reid_evaluation.hpp"
 #include "reid/view_descriptors.hpp"
 
 namespace mvreid {
