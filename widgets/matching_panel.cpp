@@ -26,6 +26,7 @@
 #include "widgets/adaptive_splitter.hpp"
 #include "widgets/background_job.hpp"
 #include "widgets/chart_view.hpp"
+#include "widgets/option_form.hpp"
 #include "widgets/fusion_runs.hpp"
 #include "widgets/ranking_browser.hpp"
 
@@ -64,6 +65,7 @@ QImage personCrop(const cv::Mat& image, const Skeleton2D& skeleton, int height, 
 
 MatchingRunOptions matchingRunOptions(const MatchingRunRequest& r) {
   MatchingRunOptions o;
+  matchingRunOptionSet().apply(o, r.sampling);
   o.descriptors = r.descriptors;
   o.distance = r.distance;
   o.strategy = r.strategy;
@@ -212,6 +214,10 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   thetaBox->addWidget(theta_);
   thetaBox->addWidget(thetaFromRates_);
   top->addLayout(thetaBox);
+  // The declared options the panel has no editor of its own for (pipeline/matching_run_options.hpp).
+  samplingForm_ = new OptionForm(matchingRunOptionSet().infos(), matchingRunOptionSet().values(MatchingRunOptions{}), this);
+  samplingForm_->setObjectName(QStringLiteral("samplingOptions"));
+  top->addWidget(samplingForm_);
   auto* settings = new QWidget(this);
   auto* settingsLayout = new QVBoxLayout(settings);
   settingsLayout->setContentsMargins(0, 0, 0, 0);
@@ -315,6 +321,8 @@ void MatchingPanel::loadSettings() {
       const double value = theta[g].toDouble(&ok);
       if (ok && value >= 0.0) theta_->item(g, 0)->setText(QString::number(value, 'f', 2));
     }
+  s.beginGroup("sampling");
+  samplingForm_->load(s);
 }
 
 void MatchingPanel::saveSettings() const {
@@ -331,6 +339,8 @@ void MatchingPanel::saveSettings() const {
   QStringList theta;
   for (int g = 0; g < kJointGroupCount; ++g) theta << theta_->item(g, 0)->text();
   s.setValue("theta", theta);
+  s.beginGroup("sampling");
+  samplingForm_->save(s);
 }
 
 void MatchingPanel::setDataset(const Dataset* dataset, const Annotations* annotations) {
@@ -424,6 +434,7 @@ MatchingRunRequest MatchingPanel::request() const {
   r.gallery = gallery_->text().toStdString();
   r.useFusion = skeletonSource() >= 0;
   r.fromThePerson = fromThePerson_->isChecked();
+  r.sampling = samplingForm_->values();
   return r;
 }
 
@@ -447,6 +458,14 @@ void MatchingPanel::start() {
       [this](JobOutcome<MatchingRunOutput> done) {
         output_ = done.result ? std::move(*done.result) : MatchingRunOutput{};
         output_->error = done.message();
+        if (done.error && !done.cancelled()) {
+          try {  // an option said by its label, as the form shows it
+            std::rethrow_exception(done.error);
+          } catch (const Error& e) {
+            output_->error = optionErrorText(e, matchingRunOptionSet().infos());
+          } catch (...) {
+          }
+        }
         showOutput();
         emit finished();
       });

@@ -45,6 +45,8 @@ struct MatchingRunRequest {
   // (reid/person_sampling.hpp, default options): each joint's part of the 3D body on the
   // foreground against the median background, joints hidden by others left out.
   bool fromThePerson = true;
+  // The sampling form's values (the declared options the panel shows: bins, patches, background...).
+  OptionValues sampling;
 };
 
 inline constexpr int kRankingTopK = 5;  // gallery identities shown per query
@@ -135,6 +137,7 @@ private:
   QTableWidget* theta_;
   QPushButton* thetaFromRates_;
   QCheckBox* fromThePerson_;
+  class OptionForm* samplingForm_;
   QPushButton* run_;
   QLabel* status_;
   ChartView* chart_;

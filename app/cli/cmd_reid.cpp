@@ -7,6 +7,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli/cli_options.hpp"
 #include "cli/command.hpp"
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
@@ -20,43 +21,11 @@ namespace {
 
 struct ReidCliOptions {
   std::string dataset;
-  std::string descriptor = "hist-rgb";
-  std::string distance;
-  std::string strategy = "spm";
   std::string results;
   std::string output;
   std::string csv;
-  bool allMethods = false;
   bool quiet = false;
-  // Bound straight to the core struct, except the choices given by name.
-  MatchingRunOptions run;
-  std::string patches = std::string(patchPlacementName(PersonSamplingOptions{}.placement));
-  std::string background = "median";
-  bool keepOccluded = false;
 };
-
-// --background: median | none | a folder of empty-scene images.
-void bindBackground(const std::string& text, PersonSamplingOptions& sampling) {
-  sampling.backgroundFolder.clear();
-  if (text == "median") {
-    sampling.background = BackgroundSource::Median;
-  } else if (text == "none") {
-    sampling.background = BackgroundSource::None;
-  } else {
-    if (!std::filesystem::is_directory(text))
-      throw Error(text, "", "--background", "expected median, none or a folder of empty-scene images (<camera>.png)");
-    sampling.background = BackgroundSource::Folder;
-    sampling.backgroundFolder = text;
-  }
-}
-
-// Core names the run's options (until their declaration gives the flags); the user knows them by
-// their flags.
-Error withReidFlag(const Error& e) {
-  const std::string& f = e.field();
-  const bool option = f == "gallery" || (e.item().empty() && (f == "descriptor" || f == "distance" || f == "theta"));
-  return option ? Error(e.file(), e.item(), "--" + f, e.reason()) : e;
-}
 
 void drawProgress(std::size_t done, std::size_t total, const std::string& label) {
   std::cerr << "\rreid: " << label << " (" << done << "/" << total << ")        " << std::flush;
@@ -74,33 +43,9 @@ Json metricsJson(const ReidEvaluation& ev) {
 }
 
 
-void runReid(const ReidCliOptions& o) {
-  MatchingRunOptions run = o.run;
-  const auto placement = parsePatchPlacement(o.patches);
-  if (!placement) throw Error("", "", "--patches", "expected body or squares but got \"" + o.patches + "\"");
-  run.sampling.placement = *placement;
-  run.sampling.leaveOutOccluded = !o.keepOccluded;
-  bindBackground(o.background, run.sampling);
-  if (!o.allMethods) {
-    const auto kind = parseDescriptor(o.descriptor);
-    if (!kind) throw Error("", "", "--descriptor", "unknown descriptor \"" + o.descriptor + "\"");
-    run.descriptors = {*kind};
-  }
-  run.allMethods = o.allMethods;
-  if (!o.distance.empty()) {
-    const auto d = parseDistance(o.distance);
-    if (!d) throw Error("", "", "--distance", "unknown distance \"" + o.distance + "\"");
-    run.distance = *d;
-  }
-  const auto strategy = parseStrategy(o.strategy);
-  if (!strategy) throw Error("", "", "--strategy", "expected spm, fsm or fsm-same-camera");
-  run.strategy = *strategy;
+void runReid(const ReidCliOptions& o, const MatchingRunOptions& run) {
   // Limits first: nothing is read or allocated for options that cannot run.
-  try {
-    checkMatchingRunOptions(run);
-  } catch (const Error& e) {
-    throw withReidFlag(e);
-  }
+  checkMatchingRunOptions(run);
   const Dataset dataset = loadDataset(o.dataset);
   MatchingSource source;
   source.dataset = &dataset;
@@ -122,13 +67,7 @@ void runReid(const ReidCliOptions& o) {
   checkOutputs({o.output, o.csv});
   Progress progress;
   if (!o.quiet) progress.report = drawProgress;
-  const MatchingRun done = [&] {
-    try {
-      return matchDataset(source, run, progress);
-    } catch (const Error& e) {
-      throw withReidFlag(e);
-    }
-  }();
+  const MatchingRun done = matchDataset(source, run, progress);
 
   Json base = {{"dataset", dataset.folder.string()},
                {"synthetic", dataset.synthetic},
@@ -141,7 +80,7 @@ void runReid(const ReidCliOptions& o) {
                {"background", done.background.empty() ? Json(nullptr) : Json(done.background)},
                {"patch_fraction", run.patchFraction}};
 
-  if (!o.allMethods) {
+  if (!run.allMethods) {
     const ReidEvaluation& ev = done.methods.front().evaluation;
     const ReidMethod& method = done.methods.front().method;
     Json out = base;
@@ -211,48 +150,18 @@ void setupReid(CLI::App& app) {
   auto o = std::make_shared<ReidCliOptions>();
   CLI::App* cmd = app.add_subcommand("reid", "Re-identification on a dataset: CMC, rank-1, nAUC, mAP (§4.2.2)");
   cmd->add_option("--dataset,-d", o->dataset, "Dataset folder (dataset.json, annotations.json)")->required();
-  cmd->add_option("--gallery,-g", o->run.gallery,
-                  "Gallery models: frame-sets for everybody (0-2,7), per person (p1=0,4;p2=3), or leave-one-out "
-                  "(each frame-set in turn the queries, the others the gallery)")
-      ->required();
-  cmd->add_option("--descriptor", o->descriptor, "hist-rgb | hist-hsv | hist-rg | sift | surf | surf128");
-  cmd->add_option("--distance", o->distance,
-                  "correlation | chi-square | intersection | bhattacharyya (histograms), euclidean (SIFT/SURF); "
-                  "default: correlation for histograms, euclidean otherwise");
-  cmd->add_option("--strategy", o->strategy, "spm | fsm | fsm-same-camera");
-  cmd->add_option("--theta", o->run.theta, "Joint weights: 14 values, 7 per joint group, or default (Table 4.1)");
+  // Every option of the run, from its one declaration (pipeline/matching_run_options.hpp).
+  auto flags = std::make_shared<OptionFlags<MatchingRunOptions>>(cmd, matchingRunOptionSet());
+  cmd->get_option("--gallery")->required();
   cmd->add_option("--results", o->results, "Fused results JSON giving the joints per view (default: ground truth)");
-  cmd->add_flag("--all-methods", o->allMethods, "Evaluate every descriptor, distance and strategy (Table 4.2)");
   cmd->add_option("--csv", o->csv, "With --all-methods: write the CMC curves here instead of stdout")->check(outputFile(false));
   cmd->add_option("--output,-o", o->output, "Write the JSON here instead of stdout")->check(outputFile());
-  cmd->add_option("--threads", o->run.threads, "Matching threads")->check(CLI::Range(1, 64));
-  cmd->add_option("--bins", o->run.bins, "Histogram bins per dimension (default 8 for RGB/HSV, 16 for rg)")
-      ->check(CLI::Range(0, 64));
-  cmd->add_option("--patch-fraction", o->run.patchFraction, "Square patches: side as a fraction of the skeleton height")
-      ->check(CLI::Range(0.01, 1.0));
-  const PersonSamplingOptions d;
-  cmd->add_option("--patches", o->patches,
-                  "With --results: body (each joint's part of the projected 3D body, on the person's pixels) or "
-                  "squares (a square at each reprojected joint, the method's §3.1)")
-      ->default_str(std::string(patchPlacementName(d.placement)));
-  cmd->add_flag("--mask-squares", o->run.sampling.maskSquares, "With --patches squares: keep only the person's pixels of each square");
-  cmd->add_option("--background", o->background,
-                  "Empty scene per camera for the person masks: median (of the recording's frame-sets), none, or a "
-                  "folder of <camera>.png|jpg")
-      ->default_str("median");
-  cmd->add_option("--background-frames", o->run.sampling.backgroundFrames, "Frame-sets the median background uses at most")
-      ->default_val(d.backgroundFrames);
-  cmd->add_option("--foreground-threshold", o->run.sampling.foreground.threshold,
-                  "Summed BGR difference from the background above which a pixel is a person's")
-      ->default_val(d.foreground.threshold);
-  cmd->add_option("--body-scale", o->run.sampling.body.scale, "Scale of the body shape around the 3D skeleton")
-      ->default_val(d.body.scale);
-  cmd->add_option("--min-joint-pixels", o->run.sampling.minJointPixels,
-                  "A joint with fewer visible pixels of its part of the body is not described")
-      ->default_val(d.minJointPixels);
-  cmd->add_flag("--keep-occluded", o->keepOccluded, "Describe joints hidden by another person too");
   cmd->add_flag("--quiet,-q", o->quiet, "No progress on stderr");
-  cmd->callback([o] { runReid(*o); });
+  cmd->callback([o, flags] {
+    MatchingRunOptions run;
+    flags->apply(run);
+    runReid(*o, run);
+  });
 }
 
 }  // namespace

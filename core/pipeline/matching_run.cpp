@@ -14,9 +14,6 @@ DistanceKind distanceFor(DescriptorKind kind, const std::optional<DistanceKind>&
   return distance && distanceApplies(kind, *distance) ? *distance : defaultDistance(kind);
 }
 
-std::vector<DescriptorKind> descriptorsOf(const MatchingRunOptions& o) {
-  return o.allMethods ? allDescriptors() : o.descriptors;
-}
 
 // The gallery, every frame-set and person it names being the dataset's.
 GallerySelection gallerySelection(const Dataset& dataset, const std::string& text) {
@@ -55,26 +52,6 @@ std::vector<std::vector<DistanceBreakdown>> breakdownsOf(const std::vector<Perso
 }
 
 }  // namespace
-
-void checkMatchingRunOptions(const MatchingRunOptions& o) {
-  if (descriptorsOf(o).empty()) throw Error("", "", "descriptor", "choose at least one descriptor");
-  for (DescriptorKind kind : descriptorsOf(o)) {
-    DescriptorOptions check;
-    check.kind = kind;
-    check.histogramBins = o.bins;
-    checkDescriptorOptions(check);
-  }
-  if (o.distance && !o.allMethods &&
-      std::none_of(o.descriptors.begin(), o.descriptors.end(), [&](DescriptorKind k) { return distanceApplies(k, *o.distance); })) {
-    std::string names;
-    for (DescriptorKind k : o.descriptors) names += (names.empty() ? "" : ", ") + std::string(descriptorName(k));
-    throw Error("", "", "distance",
-                std::string(distanceName(*o.distance)) + " does not apply to " + names +
-                    " (histograms: correlation, chi-square, intersection, bhattacharyya; SIFT/SURF: euclidean)");
-  }
-  parseTheta(o.theta, "theta");
-  checkPersonSamplingOptions(o.sampling);
-}
 
 MatchingRun matchDataset(const MatchingSource& source, const MatchingRunOptions& o, const Progress& progress) {
   checkMatchingRunOptions(o);

@@ -4,8 +4,7 @@
 // skeletons, or a fusion run's people sampled as PersonSamplingOptions say), each chosen
 // descriptor's signatures, the gallery models, every query ranked and measured (CMC, rank-1,
 // nAUC, mAP), and for the studio the per-joint split of each query's first distances. Its options
-// are declared once (matchingRunOptionSet): the command line's flags, the panel's form and its
-// settings come from there.
+// are declared once (matching_run_options.hpp).
 
 #include <string>
 #include <vector>
@@ -14,36 +13,13 @@
 #include "dataset/dataset.hpp"
 #include "features/descriptor.hpp"
 #include "fusion/fusion_result.hpp"
+#include "pipeline/matching_run_options.hpp"
 #include "reid/person_sampling.hpp"
 #include "evaluation/reid_evaluation.hpp"
 #include "reid/signature_matching.hpp"
 #include "util/progress.hpp"
 
 namespace mvreid {
-
-struct MatchingRunOptions {
-  std::vector<DescriptorKind> descriptors = {DescriptorKind::HistRgb};
-  // Unset: each descriptor's default (correlation for histograms, euclidean for SIFT/SURF); set:
-  // for every chosen descriptor it applies to, the others keeping their default.
-  std::optional<DistanceKind> distance;
-  MatchingStrategy strategy = MatchingStrategy::Spm;
-  // Every descriptor, strategy and distance that applies instead (Table 4.2).
-  bool allMethods = false;
-  std::string gallery;            // parseGallerySelection's syntax: "0-2,7", "p1=0;p2=3", "leave-one-out"
-  std::string theta = "default";  // parseTheta's: 14 values, 7 per joint group, or "default" (Table 4.1)
-  int bins = 0;                   // histogram bins per dimension (0: the descriptor's default)
-  double patchFraction = KeypointOptions{}.patchFraction;
-  PersonSamplingOptions sampling;  // how a fusion run's people are sampled
-  int threads = 2;
-  // Per query, the per-joint split of its first this many distances (the studio's browser).
-  int breakdowns = 0;
-};
-
-// Every option of a matching run, declared once. Mutable only so that a test can declare one more.
-// OptionSet<MatchingRunOptions>& matchingRunOptionSet();
-
-// Throws Error naming the option for options no run can use (before any input is read).
-void checkMatchingRunOptions(const MatchingRunOptions& options);
 
 // What is matched: the annotated skeletons of `annotations`, or `fused`'s people (identified by
 // fusion/fused_person_identity.hpp's rule against `annotations`, which may then be null).

@@ -55,8 +55,8 @@ struct PersonSamplingOptions {
   bool masks() const { return placement == PatchPlacement::BodyParts || maskSquares; }
 };
 
-// Throws Error naming the CLI option (--background-frames, --foreground-threshold, --body-scale,
-// --min-joint-pixels, --background) of a value no run can use.
+// Throws Error naming the option (background_frames, foreground_threshold, body_scale,
+// min_joint_pixels, background) of a value no run can use.
 void checkPersonSamplingOptions(const PersonSamplingOptions& options);
 
 // The background the options ask for (an empty model for None). A median leaves out the pixels

@@ -119,6 +119,18 @@ TEST(MatchingRun, OptionsNoRunCanUseAreRefusedNamingTheOption) {
   EXPECT_NO_THROW(checkMatchingRunOptions(o));
   o.theta = "1,2,x";
   EXPECT_TRUE(names([&] { checkMatchingRunOptions(o); }, "theta"));
+  // Values outside their declaration (pipeline/matching_run_options.cpp).
+  o = {};
+  o.bins = 65;
+  EXPECT_TRUE(names([&] { checkMatchingRunOptions(o); }, "bins"));
+  o = {};
+  o.patchFraction = 0;
+  EXPECT_TRUE(names([&] { checkMatchingRunOptions(o); }, "patch_fraction"));
+  o = {};
+  EXPECT_TRUE(names([&] { matchingRunOptionSet().apply(o, {{"patches", std::string("circles")}}); }, "patches"));
+  matchingRunOptionSet().apply(o, {{"patches", std::string("squares")}, {"keep_occluded", true}});
+  EXPECT_EQ(o.sampling.placement, PatchPlacement::JointSquares);
+  EXPECT_FALSE(o.sampling.leaveOutOccluded);
   o = {};
   o.descriptors.clear();
   EXPECT_TRUE(names([&] { checkMatchingRunOptions(o); }, "descriptor"));

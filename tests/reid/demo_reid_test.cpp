@@ -178,6 +178,19 @@ TEST(DemoReid, CliPrintsMetricsAndTable) {
                                  "--distance", "correlation"});
   EXPECT_EQ(bad.exitCode, 1);
   EXPECT_NE(bad.err.find("--distance"), std::string::npos);
+  // The run's declared options (pipeline/matching_run_options.cpp) are refused by their flags.
+  const auto bins = test::runCli({"reid", "--dataset", folder, "--gallery", "0", "--bins", "65"});
+  EXPECT_EQ(bins.exitCode, 1);
+  EXPECT_NE(bins.err.find("--bins"), std::string::npos) << bins.err;
+  const auto patches = test::runCli({"reid", "--dataset", folder, "--gallery", "0", "--patches", "circles"});
+  EXPECT_EQ(patches.exitCode, 1);
+  EXPECT_NE(patches.err.find("--patches"), std::string::npos) << patches.err;
+  const auto frames = test::runCli({"reid", "--dataset", folder, "--gallery", "0", "--background-frames", "2"});
+  EXPECT_EQ(frames.exitCode, 1);
+  EXPECT_NE(frames.err.find("--background-frames"), std::string::npos) << frames.err;
+  const auto noGallery = test::runCli({"reid", "--dataset", folder});
+  EXPECT_NE(noGallery.exitCode, 0);
+  EXPECT_NE(noGallery.err.find("--gallery"), std::string::npos) << noGallery.err;
   const auto missing = test::runCli({"reid", "--dataset", folder, "--gallery", "99"});
   EXPECT_EQ(missing.exitCode, 1);
   EXPECT_NE(missing.err.find("frame-set 99"), std::string::npos);

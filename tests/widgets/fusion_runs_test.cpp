@@ -37,6 +37,7 @@
 #include "widgets/fusion_runs.hpp"
 #include "widgets/main_window.hpp"
 #include "widgets/matching_panel.hpp"
+#include "widgets/option_form.hpp"
 #include "widgets/run_comparison_panel.hpp"
 #include "widgets/scene_builder.hpp"
 
@@ -459,7 +460,7 @@ private slots:
     const auto a = cliFuse(dir, temp_->path() / "match-best.json", {"--method", "best"});
     QVERIFY(!a.empty() && !b.empty());
     const auto cli = test::runCli({"reid", "--dataset", dir.string(), "--gallery", "0", "--descriptor", "hist-hsv", "--strategy", "spm",
-                                   "--results", b.string()});
+                                   "--results", b.string(), "--patches", "squares", "--keep-occluded"});
     QVERIFY2(cli.exitCode == 0, cli.err.c_str());
     const Json expected = Json::parse(cli.out);
 
@@ -472,6 +473,12 @@ private slots:
     panel->setSkeletonSource(w.runs()->indexOf(QString::fromStdString(b.string())));  // not the current run
     panel->setDescriptors({DescriptorKind::HistHsv});
     panel->setGallery("0");
+    // The declared sampling options, in the panel's form as on the command line.
+    auto* sampling = panel->findChild<OptionForm*>("samplingOptions");
+    QVERIFY(sampling);
+    QVERIFY(sampling->field("patches") && sampling->field("keep_occluded") && sampling->field("foreground_threshold"));
+    QVERIFY(!sampling->field("gallery"));  // the panel's own editor
+    sampling->setValues({{"patches", std::string("squares")}, {"keep_occluded", true}});
     QSignalSpy done(panel, &MatchingPanel::finished);
     panel->start();
     QVERIFY(done.wait(120000));
