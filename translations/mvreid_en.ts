@@ -2145,5 +2145,177 @@
         <source>Seconds around a frame-set whose facings it must agree with</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Matching</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Gallery</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Gallery models: frame-sets for everybody (0-2,7), per person (p1=0,4;p2=3), or leave-one-out (each frame-set in turn the queries, the others the gallery)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Descriptor</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The descriptor taken at each joint</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Distance</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Between two descriptors: correlation, chi-square, intersection or bhattacharyya for histograms, euclidean for SIFT and SURF</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>each descriptor's default (correlation, euclidean)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Strategy</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Skeleton parts matching (spm), full skeleton matching (fsm), or fsm between views of the same camera (§3.3)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Skeleton parts matching (SPM)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Full skeleton matching (FSM)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>FSM, same camera</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Every method</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Evaluate every descriptor, distance and strategy (Table 4.2)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Joint weights</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Joint weights: 14 values, 7 per joint group, or default (Table 4.1)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Threads</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Matching threads</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Sampling</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Histogram bins</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Histogram bins per dimension (8 for RGB and HSV, 16 for rg by default)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>the descriptor's default</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Square side</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Square patches: side as a fraction of the skeleton height</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Patches</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>With fused results: body (each joint's part of the projected 3D body, on the person's pixels) or squares (a square at each reprojected joint, the method's §3.1)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Parts of the body</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Squares at the joints</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Mask the squares</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>With square patches: keep only the person's pixels of each square</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Background</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Empty scene per camera for the person masks: median (of the recording's frame-sets), none, or a folder of &lt;camera&gt;.png|jpg</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Background frame-sets</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Frame-sets the median background uses at most</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Foreground threshold</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Summed BGR difference from the background above which a pixel is a person's</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Body scale</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Scale of the body shape around the 3D skeleton</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Minimum joint pixels</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>A joint with fewer visible pixels of its part of the body is not described</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Keep occluded joints</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Describe joints hidden by another person too</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 </TS>

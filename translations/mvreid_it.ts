@@ -2145,5 +2145,177 @@
         <source>Seconds around a frame-set whose facings it must agree with</source>
         <translation>Secondi attorno a un frame-set con i cui orientamenti deve concordare</translation>
     </message>
+    <message>
+        <source>Matching</source>
+        <translation>Confronto</translation>
+    </message>
+    <message>
+        <source>Gallery</source>
+        <translation>Galleria</translation>
+    </message>
+    <message>
+        <source>Gallery models: frame-sets for everybody (0-2,7), per person (p1=0,4;p2=3), or leave-one-out (each frame-set in turn the queries, the others the gallery)</source>
+        <translation>Modelli della galleria: frame-set per tutti (0-2,7), per persona (p1=0,4;p2=3), o leave-one-out (ogni frame-set a turno le interrogazioni, gli altri la galleria)</translation>
+    </message>
+    <message>
+        <source>Descriptor</source>
+        <translation>Descrittore</translation>
+    </message>
+    <message>
+        <source>The descriptor taken at each joint</source>
+        <translation>Il descrittore preso a ogni articolazione</translation>
+    </message>
+    <message>
+        <source>Distance</source>
+        <translation>Distanza</translation>
+    </message>
+    <message>
+        <source>Between two descriptors: correlation, chi-square, intersection or bhattacharyya for histograms, euclidean for SIFT and SURF</source>
+        <translation>Tra due descrittori: correlazione, chi quadro, intersezione o Bhattacharyya per gli istogrammi, euclidea per SIFT e SURF</translation>
+    </message>
+    <message>
+        <source>each descriptor's default (correlation, euclidean)</source>
+        <translation>la predefinita di ogni descrittore (correlazione, euclidea)</translation>
+    </message>
+    <message>
+        <source>Strategy</source>
+        <translation>Strategia</translation>
+    </message>
+    <message>
+        <source>Skeleton parts matching (spm), full skeleton matching (fsm), or fsm between views of the same camera (§3.3)</source>
+        <translation>Corrispondenza per parti dello scheletro (spm), dello scheletro intero (fsm), o fsm tra viste della stessa telecamera (§3.3)</translation>
+    </message>
+    <message>
+        <source>Skeleton parts matching (SPM)</source>
+        <translation>Confronto per parti dello scheletro (SPM)</translation>
+    </message>
+    <message>
+        <source>Full skeleton matching (FSM)</source>
+        <translation>Confronto dello scheletro intero (FSM)</translation>
+    </message>
+    <message>
+        <source>FSM, same camera</source>
+        <translation>FSM, stessa telecamera</translation>
+    </message>
+    <message>
+        <source>Every method</source>
+        <translation>Ogni metodo</translation>
+    </message>
+    <message>
+        <source>Evaluate every descriptor, distance and strategy (Table 4.2)</source>
+        <translation>Valuta ogni descrittore, distanza e strategia (Tabella 4.2)</translation>
+    </message>
+    <message>
+        <source>Joint weights</source>
+        <translation>Pesi delle articolazioni</translation>
+    </message>
+    <message>
+        <source>Joint weights: 14 values, 7 per joint group, or default (Table 4.1)</source>
+        <translation>Pesi delle articolazioni: 14 valori, 7 per gruppo di articolazioni, o default (Tabella 4.1)</translation>
+    </message>
+    <message>
+        <source>Threads</source>
+        <translation>Thread</translation>
+    </message>
+    <message>
+        <source>Matching threads</source>
+        <translation>Thread della corrispondenza</translation>
+    </message>
+    <message>
+        <source>Sampling</source>
+        <translation>Campionamento</translation>
+    </message>
+    <message>
+        <source>Histogram bins</source>
+        <translation>Intervalli dell'istogramma</translation>
+    </message>
+    <message>
+        <source>Histogram bins per dimension (8 for RGB and HSV, 16 for rg by default)</source>
+        <translation>Intervalli dell'istogramma per dimensione (8 per RGB e HSV, 16 per rg in modo predefinito)</translation>
+    </message>
+    <message>
+        <source>the descriptor's default</source>
+        <translation>il predefinito del descrittore</translation>
+    </message>
+    <message>
+        <source>Square side</source>
+        <translation>Lato del quadrato</translation>
+    </message>
+    <message>
+        <source>Square patches: side as a fraction of the skeleton height</source>
+        <translation>Riquadri quadrati: lato come frazione dell'altezza dello scheletro</translation>
+    </message>
+    <message>
+        <source>Patches</source>
+        <translation>Riquadri</translation>
+    </message>
+    <message>
+        <source>With fused results: body (each joint's part of the projected 3D body, on the person's pixels) or squares (a square at each reprojected joint, the method's §3.1)</source>
+        <translation>Con risultati fusi: body (la parte del corpo 3D proiettato di ogni articolazione, sui pixel della persona) o squares (un quadrato a ogni articolazione riproiettata, §3.1 del metodo)</translation>
+    </message>
+    <message>
+        <source>Parts of the body</source>
+        <translation>Parti del corpo</translation>
+    </message>
+    <message>
+        <source>Squares at the joints</source>
+        <translation>Quadrati alle articolazioni</translation>
+    </message>
+    <message>
+        <source>Mask the squares</source>
+        <translation>Maschera i quadrati</translation>
+    </message>
+    <message>
+        <source>With square patches: keep only the person's pixels of each square</source>
+        <translation>Con riquadri quadrati: tiene solo i pixel della persona in ogni quadrato</translation>
+    </message>
+    <message>
+        <source>Background</source>
+        <translation>Sfondo</translation>
+    </message>
+    <message>
+        <source>Empty scene per camera for the person masks: median (of the recording's frame-sets), none, or a folder of &lt;camera&gt;.png|jpg</source>
+        <translation>Scena vuota per telecamera per le maschere delle persone: median (dei frame-set della registrazione), none, o una cartella di &lt;camera&gt;.png|jpg</translation>
+    </message>
+    <message>
+        <source>Background frame-sets</source>
+        <translation>Frame-set dello sfondo</translation>
+    </message>
+    <message>
+        <source>Frame-sets the median background uses at most</source>
+        <translation>Frame-set usati al massimo dallo sfondo mediano</translation>
+    </message>
+    <message>
+        <source>Foreground threshold</source>
+        <translation>Soglia del primo piano</translation>
+    </message>
+    <message>
+        <source>Summed BGR difference from the background above which a pixel is a person's</source>
+        <translation>Differenza BGR sommata dallo sfondo oltre la quale un pixel è di una persona</translation>
+    </message>
+    <message>
+        <source>Body scale</source>
+        <translation>Scala del corpo</translation>
+    </message>
+    <message>
+        <source>Scale of the body shape around the 3D skeleton</source>
+        <translation>Scala della forma del corpo attorno allo scheletro 3D</translation>
+    </message>
+    <message>
+        <source>Minimum joint pixels</source>
+        <translation>Pixel minimi per articolazione</translation>
+    </message>
+    <message>
+        <source>A joint with fewer visible pixels of its part of the body is not described</source>
+        <translation>Un'articolazione con meno pixel visibili della sua parte del corpo non è descritta</translation>
+    </message>
+    <message>
+        <source>Keep occluded joints</source>
+        <translation>Tieni le articolazioni occluse</translation>
+    </message>
+    <message>
+        <source>Describe joints hidden by another person too</source>
+        <translation>Descrive anche le articolazioni nascoste da un'altra persona</translation>
+    </message>
 </context>
 </TS>

@@ -27,7 +27,8 @@ std::string commandPath(const CLI::App* app) {
 std::string conditionTextOf(const OptionCondition& condition, const std::vector<const OptionInfo*>& options);
 
 std::string helpText(const OptionInfo& o, const std::vector<const OptionInfo*>& all) {
-  std::string help = o.help;
+  // A flag on by default is given to turn it off: its help says what is left off.
+  std::string help = o.kind == OptionKind::Flag && onByDefault(o) ? "Off (on by default: " + o.help + ")" : o.help;
   if (!o.unit.empty()) help += " (" + o.unit + ")";
   if (o.kind == OptionKind::Choice && !o.choices.empty()) {
     help += ": ";

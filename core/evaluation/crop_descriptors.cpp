@@ -1,18 +1,16 @@
 #include "evaluation/crop_descriptors.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <map>
-#include <mutex>
 #include <numeric>
 #include <optional>
 #include <span>
-#include <thread>
 
 #include "reid/metric_gallery.hpp"
 #include "reid/view_descriptors.hpp"
-#include "util/json_file.hpp"
 #include "util/image_file.hpp"
+#include "util/json_file.hpp"
+#include "util/parallel_items.hpp"
 
 namespace mvreid {
 
@@ -21,31 +19,11 @@ Eigen::MatrixXf describeCrops(const std::vector<CropItem>& items, const StripeDe
   checkStripeDescriptorOptions(options);
   const int length = stripeDescriptorLength(options);
   Eigen::MatrixXf out(static_cast<Eigen::Index>(items.size()), length);
-  std::atomic<std::size_t> next{0}, done{0};
-  std::exception_ptr failure;
-  std::mutex mutex;
-  auto work = [&] {
-    try {
-      for (std::size_t i = next++; i < items.size(); i = next++) {
-        progress.throwIfCancelled();
-        const cv::Mat crop = readColourImage(items[i].path);
-        const std::vector<float> d = stripeDescriptor(crop, {}, options);
-        out.row(static_cast<Eigen::Index>(i)) = Eigen::Map<const Eigen::RowVectorXf>(d.data(), length);
-        const std::size_t k = ++done;
-        std::lock_guard<std::mutex> lock(mutex);
-        progress(k, items.size(), "describing crops");
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!failure) failure = std::current_exception();
-      next = items.size();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  forEachItem(items.size(), threads, progress, "describing crops", [&](std::size_t i) {
+    const cv::Mat crop = readColourImage(items[i].path);
+    const std::vector<float> d = stripeDescriptor(crop, {}, options);
+    out.row(static_cast<Eigen::Index>(i)) = Eigen::Map<const Eigen::RowVectorXf>(d.data(), length);
+  });
   return out;
 }
 

@@ -2,15 +2,13 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <atomic>
 #include <map>
-#include <mutex>
-#include <thread>
 
 #include <opencv2/imgproc.hpp>
 
 #include "util/error.hpp"
 #include "util/image_file.hpp"
+#include "util/parallel_items.hpp"
 
 namespace mvreid {
 
@@ -74,29 +72,9 @@ std::vector<CropItem> listCropSet(const std::filesystem::path& dir) {
 std::vector<CropDetection> detectCrops(const PartsDetector& detector, const std::vector<CropItem>& items,
                                        const CropOptions& options, int threads, const Progress& progress) {
   std::vector<CropDetection> out(items.size());
-  std::atomic<std::size_t> next{0}, done{0};
-  std::exception_ptr failure;
-  std::mutex mutex;
-  auto work = [&] {
-    try {
-      for (std::size_t i = next++; i < items.size(); i = next++) {
-        progress.throwIfCancelled();
-        out[i] = detectCropSkeleton(detector, readColourImage(items[i].path), options);
-        const std::size_t k = ++done;
-        std::lock_guard<std::mutex> lock(mutex);
-        progress(k, items.size(), "detecting people in the crops");
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!failure) failure = std::current_exception();
-      next = items.size();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  forEachItem(items.size(), threads, progress, "detecting people in the crops", [&](std::size_t i) {
+    out[i] = detectCropSkeleton(detector, readColourImage(items[i].path), options);
+  });
   return out;
 }
 

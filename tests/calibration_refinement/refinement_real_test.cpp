@@ -103,8 +103,8 @@ TEST(RefinementRealData, Pose2SimOpenPoseRefinedAndFound) {
   saveDetectionSource(source, detectionSourcePath(d, source.name));
   FusionRunOptions run;
   run.detector = FusionDetector::Imported;
-  run.fusion.fusion.flipAware = true;
-  run.fusion.fusion.robustJoints = true;
+  run.fusion.flipAware = true;
+  run.fusion.robustJoints = true;
   const FusionRun fused = fuseDataset(d, run);
   const std::vector<JointTrack> tracks = jointTracksFromResults(fused.results, d.rig);
   ASSERT_GE(tracks.size(), test::leanRealDataTests() ? 150u : 700u);
@@ -156,8 +156,8 @@ TEST(RefinementRealData, PanopticPartsDetectorRefinedWithWarnings) {
   run.pbd.nms = true;
   run.pbd.nmsOverlap = 0.1;
   run.pbd.topK = 10;
-  run.fusion.fusion.flipAware = true;
-  run.fusion.fusion.robustJoints = true;
+  run.fusion.flipAware = true;
+  run.fusion.robustJoints = true;
   run.floorPass = true;
   run.up = Eigen::Vector3d(0, -1, 0);
   // The sanitizer build detects in three of the five frame-sets.

@@ -233,6 +233,8 @@ TEST_F(FusionRunTest, TheFloorPassReusesTheFirstPassDetections) {
   EXPECT_TRUE(fs::exists(away));
   EXPECT_TRUE(run.results.complete);
   EXPECT_EQ(seen.size(), 2u);
+}
+
 // Rank 0 of a job of three whose workers finish the frame-sets in reverse order, one worker
 // failing one of them as MPI reports it: the run's one loop without mpirun.
 class ReversedRanks final : public WorkSharing {

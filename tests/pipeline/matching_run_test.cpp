@@ -82,7 +82,7 @@ TEST(MatchingRun, QueriesAreTheTruePeopleOutsideTheGallery) {
 TEST(MatchingRun, AFusionRunsPeopleAreEverybody) {
   const Demo l;
   FusionRunOptions fuse;
-  fuse.fusion.fusion.method = FusionMethod::MinimumReprojectionError;
+  fuse.fusion.method = FusionMethod::MinimumReprojectionError;
   const FusionRun fused = fuseDataset(l.dataset, fuse);
   MatchingRunOptions o;
   o.gallery = kLeaveOneOutGallery;
