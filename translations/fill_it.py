@@ -521,6 +521,7 @@ IT = {
     "Tracking": "Tracciamento",
     "Smoothing": "Levigatura",
     "Cannot run: %1": "Impossibile eseguire: %1",
+    "Sampling options": "Opzioni di campionamento",
     # The declared options of a run (core, context "options").
     'Gallery models: frame-sets for everybody (0-2,7), per person (p1=0,4;p2=3), or leave-one-out (each frame-set in turn the queries, the others the gallery)': 'Modelli della galleria: frame-set per tutti (0-2,7), per persona (p1=0,4;p2=3), o leave-one-out (ogni frame-set a turno le interrogazioni, gli altri la galleria)',
     'Descriptor': 'Descrittore',

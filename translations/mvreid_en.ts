@@ -1518,6 +1518,10 @@
         <source>Matching: %1 (%2/%3)</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Sampling options</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 <context>
     <name>mvreid::OptionForm</name>

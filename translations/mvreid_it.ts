@@ -1518,6 +1518,10 @@
         <source>Matching: %1 (%2/%3)</source>
         <translation>Confronto: %1 (%2/%3)</translation>
     </message>
+    <message>
+        <source>Sampling options</source>
+        <translation>Opzioni di campionamento</translation>
+    </message>
 </context>
 <context>
     <name>mvreid::OptionForm</name>

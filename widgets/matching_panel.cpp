@@ -168,6 +168,24 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(QString(), fromThePerson_);
   form->addRow(tr("Gallery"), galleryRow);
   top->addLayout(form);
+  // The declared options the panel has no editor of its own for (pipeline/matching_run_options.hpp),
+  // folded away until asked for.
+  auto* samplingToggle = new QToolButton(this);
+  samplingToggle->setObjectName(QStringLiteral("samplingToggle"));
+  samplingToggle->setText(tr("Sampling options"));
+  samplingToggle->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  samplingToggle->setArrowType(Qt::RightArrow);
+  samplingToggle->setCheckable(true);
+  samplingToggle->setAutoRaise(true);
+  samplingForm_ = new OptionForm(matchingRunOptionSet().infos(), matchingRunOptionSet().values(MatchingRunOptions{}), this);
+  samplingForm_->setObjectName(QStringLiteral("samplingOptions"));
+  samplingForm_->setVisible(false);
+  connect(samplingToggle, &QToolButton::toggled, this, [this, samplingToggle](bool open) {
+    samplingToggle->setArrowType(open ? Qt::DownArrow : Qt::RightArrow);
+    samplingForm_->setVisible(open);
+  });
+  top->addWidget(samplingToggle);
+  top->addWidget(samplingForm_);
 
   galleryTable_ = new QTableWidget(this);
   galleryTable_->setObjectName("galleryPicker");
@@ -214,10 +232,6 @@ MatchingPanel::MatchingPanel(QWidget* parent) : QWidget(parent) {
   thetaBox->addWidget(theta_);
   thetaBox->addWidget(thetaFromRates_);
   top->addLayout(thetaBox);
-  // The declared options the panel has no editor of its own for (pipeline/matching_run_options.hpp).
-  samplingForm_ = new OptionForm(matchingRunOptionSet().infos(), matchingRunOptionSet().values(MatchingRunOptions{}), this);
-  samplingForm_->setObjectName(QStringLiteral("samplingOptions"));
-  top->addWidget(samplingForm_);
   auto* settings = new QWidget(this);
   auto* settingsLayout = new QVBoxLayout(settings);
   settingsLayout->setContentsMargins(0, 0, 0, 0);

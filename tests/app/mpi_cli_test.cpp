@@ -102,7 +102,8 @@ void expectLeftByAFailedRun(const std::string& out, std::size_t atMost) {
 TEST_F(MpiCli, AFailingRankFailsTheRunNamingItAndTheFrameSet) {
   MVREID_SHARED_FILE(model, "models/PARSE_model.mat");
   const fs::path broken = fs::path(demo()) / "images" / "cam2" / "0003.jpg";
-  { std::ofstream(broken, std::ios::binary | std::ios::trunc) << "not a JPEG"; }
+  // Cut short after its header: the dataset's check of image sizes passes, decoding it fails.
+  fs::resize_file(broken, fs::file_size(broken) * 3 / 5);
   const std::string out = file("error.json");
   writeJsonFileAtomic(out, Json{{"previous", true}});
   const auto r = mpirun(3, {"fuse", "--dataset", demo(), "--detector", "pbd", "--model", model.string(), "--target-width",

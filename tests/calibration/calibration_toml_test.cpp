@@ -98,7 +98,7 @@ TEST(TomlCalibration, AniposeMillimetresNeedTheirUnit) {
     readRig(dir / "calibration.toml");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("--unit mm"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("give the unit, e.g. mm"), std::string::npos) << e.what();
   }
   CalibrationReadOptions o;
   o.metresPerUnit = lengthUnitFromName("mm");

@@ -144,9 +144,7 @@ private slots:
       if (box->findText("Parts-based detector (PBD)") >= 0) detector = box;
     QVERIFY(detector);
     detector->setCurrentIndex(detector->findText("Parts-based detector (PBD)"));
-    QLineEdit* path = nullptr;
-    for (QLineEdit* edit : w.fusionPanel()->findChildren<QLineEdit*>())
-      if (edit->placeholderText() == "PARSE_model.mat") path = edit;
+    auto* path = w.fusionPanel()->findChild<QLineEdit*>("model");  // the declared option's editor
     QVERIFY(path);
     path->setText(QString::fromStdString(model.string()));
     QCOMPARE(w.fusionPanel()->runOptions().detector, FusionDetector::Pbd);
