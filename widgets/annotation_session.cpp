@@ -181,7 +181,12 @@ bool AnnotationSession::saveNow() {
   autosave_.stop();
   if (file_.empty() || !tool_.isOpen()) return false;
   try {
-    tool_.save(file_);
+    const Snapshot before = snapshot();
+    // Another process's edits merged in by the save are shown like edits made here.
+    if (tool_.save(file_) > 0) {
+      emit changed(tool_.frameset());
+      notify(before, tool_.frameset());
+    }
     emit saved(QString::fromStdString(file_.string()));
     return true;
   } catch (const std::exception& e) {

@@ -51,7 +51,9 @@ public:
   // What happened, for the status bar ("Placed ...", "Click outside the image of 00_12: ...").
   QString explain(const ToolResult& result) const;
 
-  // Writes now (also called by the autosave timer). Returns false and emits saveFailed on error.
+  // Writes now (also called by the autosave timer), merging in another process's edits of the
+  // dataset (see AnnotationTool::save; the widgets are told as after an edit). Returns false and
+  // emits saveFailed on error, e.g. a conflict with that edit (the edits here stay unsaved).
   bool saveNow();
   bool hasUnsavedChanges() const { return tool_.modified(); }
   // The autosave runs this long after the first unsaved change (not the last: a stream of

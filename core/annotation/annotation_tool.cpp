@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <map>
 
+#include "dataset/dataset_merge.hpp"
+#include "dataset/dataset_store.hpp"
 #include "util/error.hpp"
 
 namespace mvreid {
@@ -37,6 +39,20 @@ void AnnotationTool::open(Dataset* dataset, Annotations annotations) {
   history_.clear();
   savedRevision_ = history_.revision();
   savedPersons_ = document_.persons;
+  savedAnnotations_ = document_.annotations;
+  // A base for merging others' edits only when what was opened is what the dataset's annotations
+  // file holds (not annotations made in memory, or a dataset whose files are elsewhere).
+  savedFile_.clear();
+  if (dataset && !dataset->folder.empty()) {
+    std::error_code ec;
+    const std::filesystem::path file = dataset->folder / kAnnotationsFileName;
+    try {
+      const Annotations onDisk = std::filesystem::exists(file, ec) ? loadAnnotations(file) : Annotations{};
+      if (onDisk.items == document_.annotations.items) savedFile_ = file;
+    } catch (const Error&) {
+      // Unreadable: no base; the first save writes what is open.
+    }
+  }
   frameset_ = dataset && !dataset->framesets.empty() ? dataset->framesets.front().index : -1;
   camera_ = 0;
   person_ = document_.persons.empty() ? std::string() : document_.persons.front().id;
@@ -550,11 +566,51 @@ const AnnotationEdit* AnnotationTool::jumpTo(std::size_t position) {
   return last;
 }
 
-void AnnotationTool::save(const std::filesystem::path& annotationsFile) {
-  if (!dataset_) return;
-  saveAnnotatedDataset(*dataset_, savedPersons_, document_.annotations, annotationsFile);
+int AnnotationTool::save(const std::filesystem::path& annotationsFile) {
+  namespace fs = std::filesystem;
+  if (!dataset_) return 0;
+  DatasetStore store(dataset_->folder);
+  AnnotatedDataset mine{document_.persons, document_.annotations};
+  Dataset written = *dataset_;  // dataset.json as it will be written
+  Persons onDisk = savedPersons_;
+  int taken = 0;
+  if (!savedFile_.empty() && savedFile_ == annotationsFile) {
+    // What the folder holds now, under the lock; another process's edit since it was read here
+    // is merged in (theirs == base merges to mine).
+    const AnnotatedDataset base{savedPersons_, savedAnnotations_};
+    AnnotatedDataset theirs = base;
+    std::error_code ec;
+    const fs::path datasetFile = dataset_->folder / kDatasetFileName;
+    if (fs::exists(datasetFile, ec)) {
+      written = datasetFromJson(readJsonFile(datasetFile), datasetFile.string());  // its other fields kept
+      written.folder = dataset_->folder;
+      theirs.persons = onDisk = written.persons;
+    }
+    theirs.annotations = fs::exists(annotationsFile, ec) ? loadAnnotations(annotationsFile) : Annotations{};
+    DatasetMerge merge = mergeAnnotatedDatasets(base, mine, theirs);
+    if (!merge.ok()) {
+      const MergeConflict& first = merge.conflicts.front();
+      const std::size_t more = merge.conflicts.size() - 1;
+      throw Error(dataset_->folder.string(), first.item, first.field,
+                  first.reason + (more ? " (and " + std::to_string(more) + " more)" : std::string()) +
+                      ": nothing written over the other edit; the edits here are kept, unsaved");
+    }
+    mine = std::move(merge.merged);
+    taken = merge.takenFromTheirs;
+  }
+  written.persons = mine.persons;
+  stageAnnotatedDataset(store, written, onDisk, mine.annotations, annotationsFile);
+  store.commit();
+  document_.persons = mine.persons;
+  document_.annotations = std::move(mine.annotations);
+  dataset_->persons = document_.persons;
+  if (!person_.empty() && !findPerson(document_.persons, person_))
+    person_ = document_.persons.empty() ? std::string() : document_.persons.front().id;
   savedPersons_ = document_.persons;
+  savedAnnotations_ = document_.annotations;
+  savedFile_ = annotationsFile;
   savedRevision_ = history_.revision();
+  return taken;
 }
 
 }  // namespace mvreid

@@ -162,9 +162,14 @@ public:
 
   // --- saving ----------------------------------------------------------------------------------
   bool modified() const { return history_.revision() != savedRevision_; }
-  // Writes the annotations (and the dataset's persons when they changed) so that a kill at any
-  // moment leaves files that load; see saveAnnotatedDataset.
-  void save(const std::filesystem::path& annotationsFile);
+  // Writes the annotations (and the dataset's persons when they changed) as one edit of the
+  // dataset store (locked, all or nothing). When another process changed them on disk since they
+  // were opened or last saved here, its changes are merged in first (mergeAnnotatedDatasets,
+  // field by field): they join the open document and the edits here are kept; returns how many
+  // people and views came from it. Where both changed the same field, or one removed what the
+  // other changed, nothing is written: an Error naming the dataset folder, the first conflict's
+  // person or view and its field; the edits here stay unsaved (modified()).
+  int save(const std::filesystem::path& annotationsFile);
 
 private:
   bool viewReady(std::size_t camera, ToolResult& result) const;
@@ -186,6 +191,8 @@ private:
   AnnotationHistory history_;
   std::uint64_t savedRevision_ = 0;
   Persons savedPersons_;
+  Annotations savedAnnotations_;       // as opened or last saved: the base of a merge
+  std::filesystem::path savedFile_;    // the file they are the contents of (empty: not known)
   int frameset_ = -1;
   int camera_ = 0;
   std::string person_;

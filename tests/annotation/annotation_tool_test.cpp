@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "annotation/annotation_fixture.hpp"
+#include "dataset/persons.hpp"
 #include "geometry/triangulation.hpp"
 #include "support/test_support.hpp"
 
@@ -386,6 +389,61 @@ TEST_F(AnnotationToolTest, SaveWritesAnnotationsAndPersons) {
   EXPECT_EQ(d.persons, tool_.persons());
   tool_.undo();
   EXPECT_TRUE(tool_.modified());
+}
+
+// Another process (the CLI) edits the dataset while it is open here: its people, views and joints
+// join the document at the next save and the edits here are kept, both on disk; the same joint
+// changed on both sides is not written over, and the edit here stays unsaved.
+TEST_F(AnnotationToolTest, SaveMergesAnotherProcesssEditsAndRefusesConflicts) {
+  test::TempDir tmp;
+  const std::filesystem::path file = tmp / kAnnotationsFileName;
+  dataset_.folder = tmp.path();
+  saveDataset(dataset_, tmp.path());
+  tool_.open(&dataset_, {});  // what the folder holds: no annotations yet
+  tool_.armJoint(0);
+  ASSERT_TRUE(tool_.place(0, {10, 10}));  // person A's head, frame-set 10, the first camera
+  const JointAnnotation headHere = findAnnotation(tool_.annotations(), 10, cam(0).id, "A")->joints[0];
+  // The other process's edit goes through the store as the CLI's does (locked, read, written).
+  auto otherProcess = [&](const std::function<void(Dataset&, Annotations&)>& edit) {
+    Dataset other = loadDataset(tmp.path(), {.checkImages = false, .checkImageSizes = false});
+    const Persons before = other.persons;
+    Annotations a = std::filesystem::exists(file) ? loadAnnotations(file) : Annotations{};
+    edit(other, a);
+    saveAnnotatedDataset(other, before, a, file);
+  };
+  const JointAnnotation neckThere{15, 15, Visibility::Occluded};
+  otherProcess([&](Dataset& d, Annotations& a) {
+    addPerson(d.persons, {"C", "", "red coat"});
+    setJoint(a, 11, cam(1).id, "C", 3, {20, 20, Visibility::Visible});
+    setJoint(a, 10, cam(0).id, "A", 1, neckThere);  // the view annotated here, another joint
+  });
+  EXPECT_EQ(tool_.save(file), 3);  // person C, C's view, A's view with the neck
+  EXPECT_FALSE(tool_.modified());
+  const Annotations onDisk = loadAnnotations(file);
+  EXPECT_EQ(onDisk.items, tool_.annotations().items);
+  ASSERT_TRUE(findAnnotation(onDisk, 11, cam(1).id, "C"));
+  EXPECT_EQ(findAnnotation(onDisk, 11, cam(1).id, "C")->joints[3], (JointAnnotation{20, 20, Visibility::Visible}));
+  const PersonAnnotation* a = findAnnotation(onDisk, 10, cam(0).id, "A");
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->joints[0], headHere);
+  EXPECT_EQ(a->joints[1], neckThere);
+  const Dataset reloaded = loadDataset(tmp.path(), {.checkImages = false, .checkImageSizes = false});
+  ASSERT_TRUE(reloaded.findPerson("C"));
+  EXPECT_EQ(reloaded.findPerson("C")->description, "red coat");
+  EXPECT_EQ(reloaded.persons, tool_.persons());
+
+  // Both move A's head in that view: refused, naming the dataset, the view's person and the joint.
+  tool_.armJoint(0);
+  ASSERT_TRUE(tool_.place(0, {12, 12}));
+  const JointAnnotation headThere{30, 30, Visibility::Visible};
+  otherProcess([&](Dataset&, Annotations& a) { setJoint(a, 10, cam(0).id, "A", 0, headThere); });
+  EXPECT_EQ(test::errorText([&] { tool_.save(file); }),
+            tmp.path().string() + ": frame-set 10, camera \"" + cam(0).id +
+                "\", person \"A\": joints.head: changed here and by another process: nothing written over the "
+                "other edit; the edits here are kept, unsaved");
+  EXPECT_TRUE(tool_.modified());
+  EXPECT_EQ(findAnnotation(loadAnnotations(file), 10, cam(0).id, "A")->joints[0], headThere);
+  EXPECT_NE(findAnnotation(tool_.annotations(), 10, cam(0).id, "A")->joints[0], headThere);
 }
 
 }  // namespace

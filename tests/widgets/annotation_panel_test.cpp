@@ -403,6 +403,60 @@ private slots:
 
   // The done-when of the annotation tool: three people, 14 joints, five views, with the
   // proposals doing the work; the clicks and keys are counted.
+  // The CLI edits the dataset the studio has open: the studio's next save keeps both edits (on
+  // disk and in the People list); an edit of what the CLI removed is refused and stays unsaved.
+  void anotherProcesssEditsJoinTheOpenDataset() {
+    const fs::path dir = copyOfImport("shared");
+    MainWindow w;
+    QString error;
+    QVERIFY2(open(w, dir, &error), qPrintable(error));
+    w.session()->setAutosaveDelay(3600 * 1000);  // saved by Ctrl+S only, whatever the machine's load
+    key(w, Qt::Key_P);
+    QCOMPARE(w.currentPerson(), std::string("A"));
+    const int fs0 = w.currentFrameSet();
+    const std::string cam0 = w.rig().cameras[0].id;
+    auto place = [&](int j) {
+      clickJointRow(w, j);
+      click(w.cameraView(0), *projectPoint(w.rig().cameras[0], person(0).joints[static_cast<std::size_t>(j)]));
+      settle(w);
+      QVERIFY(joint(w.session()->annotations(), fs0, cam0, "A", j));
+    };
+    place(0);
+    key(w, Qt::Key_S, Qt::ControlModifier);
+    place(1);  // unsaved while the CLI edits
+    auto cli = [&](std::vector<std::string> args) {
+      args.insert(args.begin(), "persons");
+      args.insert(args.begin() + 2, {"--dataset", dir.string()});
+      const auto r = test::runCli(args);
+      QVERIFY2(r.exitCode == 0, r.err.c_str());
+    };
+    cli({"add", "--name", "Zoe"});
+    cli({"describe", "--person", "A", "--description", "red coat"});
+    key(w, Qt::Key_S, Qt::ControlModifier);
+    QVERIFY(!w.session()->hasUnsavedChanges());
+    const Persons both{{"A", "", "red coat"}, {"B", "Zoe", ""}};
+    QCOMPARE(loadDataset(dir).persons, both);
+    QCOMPARE(w.dataset()->persons, both);
+    const Annotations onDisk = loadAnnotations(dir / kAnnotationsFileName);
+    QVERIFY(joint(onDisk, fs0, cam0, "A", 0) && joint(onDisk, fs0, cam0, "A", 1));
+    QListWidget* people = w.annotationPanel()->personList();
+    QCOMPARE(people->count(), 2);
+    QCOMPARE(people->item(0)->text(), QString("A \u2014 red coat"));
+    QCOMPARE(people->item(1)->text(), QString("B  Zoe"));
+
+    // A's right shoulder placed here while the CLI removes A with their views.
+    place(2);
+    cli({"remove", "--person", "A", "--with-annotations"});
+    key(w, Qt::Key_S, Qt::ControlModifier);
+    const QString expected = QString::fromStdString(dir.string() + ": frame-set " + std::to_string(fs0) + ", camera \"" + cam0 +
+                                                    "\", person \"A\": joints.right_shoulder: changed here, removed by another process");
+    QVERIFY2(w.statusBar()->currentMessage().contains(expected), qPrintable(w.statusBar()->currentMessage()));
+    QVERIFY(w.session()->hasUnsavedChanges());
+    QCOMPARE(loadDataset(dir).persons, (Persons{{"B", "Zoe", ""}}));
+    QVERIFY(loadAnnotations(dir / kAnnotationsFileName).items.empty());
+    QVERIFY(joint(w.session()->annotations(), fs0, cam0, "A", 2));
+  }
+
   void threePeopleInFiveViewsUnderThreeClicksPerJoint() {
     const fs::path dir = copyOfImport("three");
     MainWindow w;
