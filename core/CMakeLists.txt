@@ -46,10 +46,12 @@ mvreid_core_module(rosbag     DEPENDS dataset calibration geometry util LIBS ${M
 mvreid_core_module(fusion     DEPENDS geometry skeleton pose dataset detection util)
 mvreid_core_module(features   DEPENDS skeleton util LIBS ${MVREID_OPENCV})
 mvreid_core_module(reid       DEPENDS features skeleton dataset pose fusion util)
-mvreid_core_module(tracking   DEPENDS fusion geometry skeleton options util)
+# Which way fused people face: evidence from faces, face keypoints and the nose (facing/).
+mvreid_core_module(facing     DEPENDS fusion dataset geometry skeleton pose util LIBS ${MVREID_OPENCV})
+mvreid_core_module(tracking   DEPENDS facing fusion geometry skeleton options util)
 # Every measure of §4 and the evaluations of runs (pose, fusion, re-identification, PARSE).
 mvreid_core_module(evaluation DEPENDS reid fusion features pose dataset detection skeleton geometry util)
-mvreid_core_module(pipeline   DEPENDS pose detection fusion tracking reid dataset evaluation options util)
+mvreid_core_module(pipeline   DEPENDS pose detection fusion facing tracking reid dataset evaluation options util)
 mvreid_core_module(synthetic  DEPENDS dataset geometry skeleton util LIBS ${MVREID_OPENCV})
 mvreid_core_module(annotation DEPENDS dataset geometry skeleton util)
 # What the studio draws over a frame-set (views and 3D scene), computed without Qt.
@@ -82,6 +84,17 @@ set_target_properties(mvreid_opencv_features PROPERTIES CXX_VISIBILITY_PRESET hi
 install(TARGETS mvreid_opencv_features LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/mvreid)
 target_compile_definitions(mvreid_features PRIVATE MVREID_OPENCV_FEATURES_BUILD_DIR="$<TARGET_FILE_DIR:mvreid_opencv_features>")
 add_dependencies(mvreid_features mvreid_opencv_features)
+
+# libmvreid_opencv_faces.so: OpenCV's cascade classifiers (opencv_objdetect) behind
+# facing/opencv_faces_abi.h, loaded by facing/face_detector.cpp when faces are first looked for.
+add_library(mvreid_opencv_faces MODULE facing/plugin/mvreid_opencv_faces.cpp)
+mvreid_warnings(mvreid_opencv_faces)
+target_include_directories(mvreid_opencv_faces PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mvreid_opencv_faces PRIVATE opencv_core opencv_objdetect)
+set_target_properties(mvreid_opencv_faces PROPERTIES CXX_VISIBILITY_PRESET hidden)
+install(TARGETS mvreid_opencv_faces LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/mvreid)
+target_compile_definitions(mvreid_facing PRIVATE MVREID_OPENCV_FACES_BUILD_DIR="$<TARGET_FILE_DIR:mvreid_opencv_faces>")
+add_dependencies(mvreid_facing mvreid_opencv_faces)
 
 # libmvreid_rosbag_io.so: librosbag (and the roslib, Python and Boost behind it) behind the C
 # interface of rosbag/rosbag_io_abi.h, loaded by rosbag/rosbag_io_plugin.cpp when a bag is
@@ -117,7 +130,7 @@ add_dependencies(mvreid_calibration_refinement mvreid_calibration_solvers)
 add_library(mvreid_core INTERFACE)
 target_link_libraries(mvreid_core INTERFACE
   mvreid_util mvreid_options mvreid_geometry mvreid_calibration mvreid_skeleton mvreid_pose mvreid_dataset mvreid_detection
-  mvreid_rosbag mvreid_fusion mvreid_tracking mvreid_features mvreid_reid mvreid_evaluation mvreid_pipeline
+  mvreid_rosbag mvreid_fusion mvreid_facing mvreid_tracking mvreid_features mvreid_reid mvreid_evaluation mvreid_pipeline
   mvreid_synthetic mvreid_annotation mvreid_overlay
   mvreid_calibration_refinement)
 target_compile_definitions(mvreid_util PUBLIC MVREID_VERSION="${PROJECT_VERSION}")

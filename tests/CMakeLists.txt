@@ -12,7 +12,7 @@ target_compile_definitions(mvreid_test_support PUBLIC
   MVREID_BINARY_DIR="${CMAKE_BINARY_DIR}"
   MVREID_CLI_PATH="$<TARGET_FILE:mvreid>")
 
-set(MVREID_TEST_MODULES util options geometry calibration skeleton pose dataset detection rosbag synthetic fusion tracking features reid evaluation pipeline annotation overlay calibration_refinement app)
+set(MVREID_TEST_MODULES util options geometry calibration skeleton pose dataset detection rosbag synthetic fusion facing tracking features reid evaluation pipeline annotation overlay calibration_refinement app)
 foreach(module ${MVREID_TEST_MODULES})
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
   if(NOT test_sources)
@@ -34,6 +34,12 @@ foreach(module ${MVREID_TEST_MODULES})
   # not use (linked without --as-needed, it would pull in features2d and flann).
   if(module MATCHES "^(geometry|calibration|calibration_refinement)$")
     target_link_libraries(test_${module} PRIVATE opencv_calib3d)
+  endif()
+  # The face tests compare against OpenCV's own cascade classifiers; the product reaches them
+  # through its plugin.
+  if(module STREQUAL "facing")
+    target_link_libraries(test_${module} PRIVATE opencv_objdetect)
+    add_dependencies(test_${module} mvreid_opencv_faces)
   endif()
   # The SIFT tests compare against OpenCV's own SIFT; the product reaches it through its plugin.
   if(module STREQUAL "features")

@@ -516,6 +516,14 @@ IT = {
     "Fuse each frame-set again with the track's median bone lengths as a soft prior":
         "Fonde di nuovo ogni frame-set con le lunghezze mediane delle ossa della traccia come vincolo morbido",
     "Consistent facing": "Orientamento coerente",
+    "Facing": "Orientamento",
+    "Which evidence decides the way each person faces (faces in the head region, face keypoints of imported detections, the direction of travel of a track): a person it says is mirrored has left and right exchanged as a whole":
+        "Quali indizi decidono verso dove guarda ogni persona (volti nella regione della testa, punti del volto dei rilevamenti importati, la direzione di marcia di una traccia): una persona che dicono specchiata ha sinistra e destra scambiate per intero",
+    "All that apply": "Tutti quelli applicabili",
+    "None (as fused)": "Nessuno (come fusa)",
+    "Faces": "Volti",
+    "Face keypoints": "Punti del volto",
+    "Direction of travel": "Direzione di marcia",
     "Exchange left and right where that keeps a track facing the same way within 1 s (wrong for people who turn quickly)":
         "Scambia sinistra e destra dove questo mantiene una traccia rivolta nella stessa direzione entro 1 s (sbagliato per chi si gira in fretta)",
     "Tracking": "Tracciamento",

@@ -2321,5 +2321,33 @@
         <source>Describe joints hidden by another person too</source>
         <translation type="unfinished" />
     </message>
+    <message>
+        <source>Facing</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Which evidence decides the way each person faces (faces in the head region, face keypoints of imported detections, the direction of travel of a track): a person it says is mirrored has left and right exchanged as a whole</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>All that apply</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>None (as fused)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Faces</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Face keypoints</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Direction of travel</source>
+        <translation type="unfinished" />
+    </message>
 </context>
 </TS>

@@ -2321,5 +2321,33 @@
         <source>Describe joints hidden by another person too</source>
         <translation>Descrive anche le articolazioni nascoste da un'altra persona</translation>
     </message>
+    <message>
+        <source>Facing</source>
+        <translation>Orientamento</translation>
+    </message>
+    <message>
+        <source>Which evidence decides the way each person faces (faces in the head region, face keypoints of imported detections, the direction of travel of a track): a person it says is mirrored has left and right exchanged as a whole</source>
+        <translation>Quali indizi decidono verso dove guarda ogni persona (volti nella regione della testa, punti del volto dei rilevamenti importati, la direzione di marcia di una traccia): una persona che dicono specchiata ha sinistra e destra scambiate per intero</translation>
+    </message>
+    <message>
+        <source>All that apply</source>
+        <translation>Tutti quelli applicabili</translation>
+    </message>
+    <message>
+        <source>None (as fused)</source>
+        <translation>Nessuno (come fusa)</translation>
+    </message>
+    <message>
+        <source>Faces</source>
+        <translation>Volti</translation>
+    </message>
+    <message>
+        <source>Face keypoints</source>
+        <translation>Punti del volto</translation>
+    </message>
+    <message>
+        <source>Direction of travel</source>
+        <translation>Direzione di marcia</translation>
+    </message>
 </context>
 </TS>

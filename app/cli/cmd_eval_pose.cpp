@@ -112,9 +112,11 @@ void runEvalPose(const EvalPoseOptions& o) {
     results.push_back(std::move(r));
   }
   checkOutputs({o.json, o.csv, o.summaryCsv});
-  const FusionEvaluation ev = evaluateFusionResults(truth, results);
-  if (ev.evaluation.empty())
-    throw Error(o.results.front(), "", "framesets", "no fused person matches an annotated person");
+  const FusionEvaluation ev = evaluateFusionResults(truth, results, {}, &dataset.rig);
+  // Nothing to compare only when no frame-set of the results has an annotated person; people
+  // that no fused person matches are counted, not an error.
+  if (ev.annotatedPeople == 0)
+    throw Error(o.results.front(), "", "framesets", "no annotated person in the frame-sets of the results");
   const PoseEvaluationReport report = ev.evaluation.report(o.radius);
 
   Json json = poseEvaluationToJson(report);
@@ -124,6 +126,7 @@ void runEvalPose(const EvalPoseOptions& o) {
   for (const auto& r : results) json["detectors"].push_back(r.detector);
   json["annotated_people"] = ev.annotatedPeople;
   json["matched_people"] = ev.matchedPeople;
+  json["people"] = peopleEvaluationToJson(ev.people);
   // All files or none: a failure on the last leaves no first one behind.
   OutputTransaction files;
   if (!o.json.empty()) files.stage(o.json, dumpJson(json) + "\n");
@@ -133,8 +136,8 @@ void runEvalPose(const EvalPoseOptions& o) {
     std::cout << "Pose evaluation of " << dataset.name;
     if (dataset.isSynthetic()) std::cout << " (" << dataset.synthetic << ")";
     std::cout << ", detector " << results.front().detector << ": " << ev.matchedPeople << " of " << ev.annotatedPeople
-              << " annotated people matched\n"
-              << poseEvaluationTable(report);
+              << " annotated people matched, " << ev.people.front().mirrored << " of them mirrored\n"
+              << poseEvaluationTable(report) << peopleEvaluationTable(ev.people);
   }
   commitOutputs(files);
 }

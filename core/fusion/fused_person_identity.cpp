@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>
 
+#include "skeleton/skeleton_distance.hpp"
+
 namespace mvreid {
 
 namespace {
@@ -57,15 +59,11 @@ std::string recordedPerson(const FusedPersonRecord& fused) {
 
 double annotationDistancePx(const FusedPersonRecord& fused, const std::vector<std::string>& cameras,
                             const std::vector<const PersonAnnotation*>& annotations) {
-  double sum = 0.0;
-  int joints = 0;
-  for (const auto& [estimate, a] : comparedViews(fused, cameras, annotations))
-    for (std::size_t j = 0; j < static_cast<std::size_t>(kJointCount); ++j) {
-      if (!estimate->valid[j] || !a->joints[j].labelled()) continue;
-      sum += (estimate->joints[j] - Eigen::Vector2d(a->joints[j].x, a->joints[j].y)).norm();
-      ++joints;
-    }
-  return joints ? sum / joints : std::numeric_limits<double>::infinity();
+  // However the skeleton faces: each left/right pair of joints in its nearer pairing, so a
+  // mirrored skeleton is still its person.
+  SkeletonDistance d;
+  for (const auto& [estimate, a] : comparedViews(fused, cameras, annotations)) d.add(compareSkeletons(*estimate, a->skeleton()));
+  return d.sideFree();
 }
 
 std::vector<IdentifiedPerson> identifyFusedPeople(const FrameSetFusionRecord& frameset,

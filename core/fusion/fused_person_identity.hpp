@@ -31,8 +31,9 @@ struct FusedIdentityOptions {
 
 // The mean distance (pixels) between a fused person's reprojections and one person's annotations
 // in the same frame-set, over the views (`cameras`: the results' view order) and joints both
-// have; infinity when they share none. `annotations` are that person's, one per camera at most.
-// The measure of the rule: a distance that does not depend on left and right plugs in here.
+// have, each left/right pair of joints in its nearer pairing (skeleton/skeleton_distance.hpp: a
+// skeleton facing backwards is still its person); infinity when they share none. `annotations`
+// are that person's, one per camera at most.
 double annotationDistancePx(const FusedPersonRecord& fused, const std::vector<std::string>& cameras,
                             const std::vector<const PersonAnnotation*>& annotations);
 

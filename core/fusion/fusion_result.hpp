@@ -11,6 +11,7 @@
 #include "dataset/dataset.hpp"
 #include "fusion/floor_plane.hpp"
 #include "fusion/person_association.hpp"
+#include "fusion/person_facing.hpp"
 #include "util/json_file.hpp"
 
 namespace mvreid {
@@ -27,6 +28,8 @@ struct FusedPersonRecord {
   std::optional<int> track;
   PerJoint<bool> interpolated{};
   bool filled = false;
+  // Which way the person faces and the evidence (core/facing), when the run decided it.
+  std::optional<PersonFacing> facing;
 };
 
 struct FrameSetFusionRecord {
@@ -71,6 +74,8 @@ struct FusionResults {
   std::optional<FloorPlane> floor;
   // Tracking's options (null when the run did not track) and its tracks.
   Json tracking = nullptr;
+  // The facing cues and weights of the run (null when it decided no facing).
+  Json facing = nullptr;
   std::vector<TrackRecord> tracks;
   // The run's options as their declarations record them (pipeline/fusion_run_options.hpp), by
   // results section ("fusion", "detector_options", "tracking"): the file holds every one of them,

@@ -187,6 +187,63 @@ void readSearch(const JsonReader& r, const Json& j, FusedPose& pose) {
   pose.searchGapPx = r.number(j, "gap_px", 0.0);
 }
 
+Json vector3ToJson(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+Eigen::Vector3d readVector3(const JsonReader& r, const Json& obj, const std::string& field) {
+  const Json& j = r.require(obj, field);
+  if (!j.is_array() || j.size() != 3) r.fail(field, "expected [x, y, z]");
+  Eigen::Vector3d v;
+  for (int i = 0; i < 3; ++i) {
+    if (!j[i].is_number()) r.fail(field, "expected [x, y, z] numbers");
+    v[i] = j[i].get<double>();
+  }
+  if (!v.allFinite()) r.fail(field, "expected finite numbers");
+  return v;
+}
+
+Json facingToJson(const PersonFacing& f) {
+  Json evidence = Json::array();
+  for (const FacingEvidence& e : f.evidence) {
+    Json item = {{"cue", facingCueName(e.cue)}, {"direction", vector3ToJson(e.direction)}, {"weight", e.weight}};
+    if (!e.view.empty()) item["view"] = e.view;
+    if (!e.detail.empty()) item["detail"] = e.detail;
+    evidence.push_back(std::move(item));
+  }
+  return {{"direction", vector3ToJson(f.direction)},
+          {"confidence", f.confidence},
+          {"swapped", f.swapped},
+          {"evidence", std::move(evidence)}};
+}
+
+PersonFacing readFacing(const JsonReader& r, const Json& j) {
+  if (!j.is_object()) r.fail("facing", "expected an object");
+  const JsonReader& fr = r;
+  PersonFacing f;
+  f.direction = readVector3(fr, j, "direction");
+  f.confidence = fr.number(j, "confidence");
+  if (!(f.confidence >= 0.0 && f.confidence <= 1.0)) fr.fail("confidence", "expected a probability in [0, 1]");
+  f.swapped = readBool(fr, j, "swapped", false);
+  if (j.contains("evidence")) {
+    const Json& list = j["evidence"];
+    if (!list.is_array()) fr.fail("evidence", "expected an array");
+    for (const Json& ej : list) {
+      if (!ej.is_object()) fr.fail("evidence", "expected objects");
+      FacingEvidence e;
+      try {
+        e.cue = facingCueFromName(fr.string(ej, "cue"), "evidence.cue");
+      } catch (const Error& err) {
+        fr.fail("evidence.cue", err.reason());
+      }
+      e.direction = readVector3(fr, ej, "direction");
+      e.weight = fr.number(ej, "weight");
+      if (ej.contains("view")) e.view = fr.string(ej, "view");
+      if (ej.contains("detail")) e.detail = fr.string(ej, "detail");
+      f.evidence.push_back(std::move(e));
+    }
+  }
+  return f;
+}
+
 }  // namespace
 
 Json frameSetRecordToJson(const FrameSetFusionRecord& f, const std::vector<std::string>& cameras) {
@@ -232,6 +289,7 @@ Json frameSetRecordToJson(const FrameSetFusionRecord& f, const std::vector<std::
     Json interpolated = jointList(p.interpolated);
     if (!interpolated.empty()) person["interpolated"] = std::move(interpolated);
     if (p.filled) person["filled"] = true;
+    if (p.facing) person["facing"] = facingToJson(*p.facing);
     people.push_back(std::move(person));
   }
   Json record = {{"frameset", f.frameset}, {"people", std::move(people)}};
@@ -264,6 +322,7 @@ Json fusionResultsHeaderToJson(const FusionResults& results, Json framesets) {
     tracking["tracks"] = std::move(tracks);
     out["tracking"] = std::move(tracking);
   }
+  if (!results.facing.is_null()) out["facing"] = results.facing;
   // Options without a field of their own above (added since) as their declarations record them.
   for (const auto& [section, recorded] : results.recordedOptions.items()) {
     if (!recorded.is_object() || !out.contains(section) || !out[section].is_object()) continue;
@@ -378,6 +437,10 @@ FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
       out.tracking.erase("tracks");
     }
   }
+  if (json.contains("facing") && !json["facing"].is_null()) {
+    if (!json["facing"].is_object()) r.fail("facing", "expected an object or null");
+    out.facing = json["facing"];
+  }
   const Json& cameras = r.require(json, "cameras");
   if (!cameras.is_array()) r.fail("cameras", "expected an array of camera ids");
   for (const auto& c : cameras) {
@@ -424,6 +487,7 @@ FusionResults fusionResultsFromJson(const Json& json, const std::string& file) {
       if (pj.contains("track")) p.track = pr.integer(pj, "track");
       if (pj.contains("interpolated")) p.interpolated = readJointList(pr, pj, "interpolated");
       p.filled = readBool(pr, pj, "filled", false);
+      if (pj.contains("facing") && !pj["facing"].is_null()) p.facing = readFacing(pr, pj["facing"]);
       const Json& views = pr.require(pj, "views");
       if (!views.is_object()) pr.fail("views", "expected an object keyed by camera id");
       p.pose.observed.assign(n, Skeleton2D{});

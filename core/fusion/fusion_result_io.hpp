@@ -21,6 +21,10 @@
 //  and, with tracking, "tracking": {options..., "tracks": [{"track", "first_frameset",
 //  "last_frameset", "framesets", "filled", "bone_length_m": {"right_shoulder-right_elbow": m, ...},
 //  "bone_cv_fused": {...}, "bone_cv": {...}, "reprojection_px": {"fused": px, "tracked": px}}]}.
+//  With facing decided (core/facing), "facing": {"cues", "weights", ...} and per person
+//  "facing": {"direction": [x, y, z] (the chest's, horizontal, world), "confidence": p, "swapped":
+//  true when left and right were exchanged from fusion's labelling, "evidence": [{"cue": "face" |
+//  "keypoints" | "nose" | "motion", "view", "detail", "direction": [x, y, z], "weight": log-odds}]}.
 // Every field added since version 1 is optional, so older files read as they are.
 
 #include <chrono>

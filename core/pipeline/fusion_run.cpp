@@ -40,7 +40,8 @@ GroupingOptions separateDetectionsGrouping() {
 }
 
 FrameSetFusionRecord fuseDetectedFrameSet(const Dataset& dataset, const FrameSet& frameset,
-                                          const FrameSetDetections& detections, const FrameSetFusionOptions& fusion) {
+                                          const FrameSetDetections& detections, const FrameSetFusionOptions& fusion,
+                                          const FrameSetFacing* facing, const std::optional<Eigen::Vector3d>& up) {
   FrameSetFusionRecord record;
   record.frameset = frameset.index;
   record.timestamp = frameset.timestamp;
@@ -53,6 +54,7 @@ FrameSetFusionRecord fuseDetectedFrameSet(const Dataset& dataset, const FrameSet
     }
     record.people.push_back(std::move(r));
   }
+  if (facing) facing->decide(record, dataset, frameset, detections.views, up);
   return record;
 }
 
@@ -95,6 +97,15 @@ FusionResults emptyResults(const Dataset& dataset, const FusionRunOptions& optio
   return results;
 }
 
+// The facing of a run's frame-sets, and its record in the results.
+FrameSetFacing runFacing(const FusionRunOptions& options, FusionResults& results) {
+  FrameSetFacing facing(options.facing);
+  FacingOptions applied = options.facing;
+  applied.motion = applied.motion && options.tracking.enabled;  // motion needs tracks
+  if (applied.any()) results.facing = facingOptionsToJson(applied, facing.unavailable());
+  return facing;
+}
+
 // The fusion options of the frame-sets of a run (cancel, the grouping of imported detections).
 FrameSetFusionOptions frameSetFusionOptions(const FusionRunOptions& options, const Progress& progress) {
   FrameSetFusionOptions fusion = options.frameSetFusion();
@@ -114,7 +125,7 @@ FloorOptions runFloorOptions(const FusionRunOptions& options) {
 // and the complete file.
 void completeRun(FusionResults& results, const Dataset& dataset, const FusionRunOptions& options,
                  std::optional<FusionResultsWriter>& writer) {
-  trackPeople(results, dataset.rig, options.tracking);
+  trackPeople(results, dataset.rig, options.tracking, options.facing);
   results.complete = true;
   results.floor = estimateFloorPlane(results.skeletons(), options.up, runFloorOptions(options));
   if (writer) {
@@ -174,6 +185,7 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, W
   const FrameSetDetector detector(dataset, options.detectorSpec(), truth);
   FusionResults& results = run.results;
   results = emptyResults(dataset, options, detector);
+  const FrameSetFacing facing = runFacing(options, results);
   if (sharing.ranks() > 1) results.ranks = sharing.ranks();
   const FusionResults header = results;
   const bool root = sharing.rank() == 0;
@@ -212,7 +224,8 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, W
   const auto firstFusion = [&](std::size_t i) {
     FrameSetDetections detections = detectFrameSet(dataset, *selected[i], detector, cancelOnly);
     cancelOnly.throwIfCancelled();
-    FrameSetFusionRecord record = fuseDetectedFrameSet(dataset, *selected[i], detections, fusion);
+    FrameSetFusionRecord record = fuseDetectedFrameSet(dataset, *selected[i], detections, fusion,
+                                                        floorPass ? nullptr : &facing, options.up);
     if (floorPass) kept[i] = std::move(detections);
     return send(i, std::move(record));
   };
@@ -252,7 +265,7 @@ FusionRun fuseDataset(const Dataset& dataset, const FusionRunOptions& options, W
     const auto secondFusion = [&](std::size_t i) {
       const auto it = kept.find(i);
       if (it == kept.end()) throw Error("", name(i), "", "its detections are not on this rank");
-      return send(i, fuseDetectedFrameSet(dataset, *selected[i], it->second, fusion));
+      return send(i, fuseDetectedFrameSet(dataset, *selected[i], it->second, fusion, &facing, options.up));
     };
     const auto secondArrived = [&](std::size_t i, std::string&& bytes) {
       results.framesets[i] = receive(i, std::move(bytes));

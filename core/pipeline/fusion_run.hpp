@@ -17,6 +17,7 @@
 
 #include "dataset/annotations.hpp"
 #include "dataset/dataset.hpp"
+#include "facing/frameset_facing.hpp"
 #include "fusion/fusion_result.hpp"
 #include "fusion/person_association.hpp"
 #include "pipeline/frameset_detection.hpp"
@@ -41,8 +42,12 @@ GroupingOptions separateDetectionsGrouping();
 // The people of one frame-set from its detections: grouped, associated, fused, each with the
 // person its chosen candidates came from where the detector knows it. Throws Cancelled when
 // `fusion.fusion.cancel` is set during a long search.
+// With `facing`, each person's facing is decided from the views (up: the world's, else each
+// person's own) and mirrored people are put right.
 FrameSetFusionRecord fuseDetectedFrameSet(const Dataset& dataset, const FrameSet& frameset,
-                                          const FrameSetDetections& detections, const FrameSetFusionOptions& fusion);
+                                          const FrameSetDetections& detections, const FrameSetFusionOptions& fusion,
+                                          const FrameSetFacing* facing = nullptr,
+                                          const std::optional<Eigen::Vector3d>& up = std::nullopt);
 
 // The run of `mvreid fuse` and the studio, over the frame-sets shared by `sharing` (one loop for
 // a process of its own, LocalWorkSharing, and for the ranks of an MPI job): each frame-set

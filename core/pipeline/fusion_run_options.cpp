@@ -59,6 +59,27 @@ void declareFusion(OptionSet<FusionRunOptions>& s) {
           .describedAs("+robust-joints"),
       [](auto& r) -> auto& { return r.fusion.robustJoints; });
   s.add(
+      option("facing", OptionKind::Choice, g, MVREID_OPTION_TEXT("options", "Facing"),
+             MVREID_OPTION_TEXT(
+                 "options",
+                 "Which evidence decides the way each person faces (faces in the head region, face keypoints of "
+                 "imported detections, the direction of travel of a track): a person it says is mirrored has left "
+                 "and right exchanged as a whole"))
+          .withChoices({{"all", MVREID_OPTION_TEXT("options", "All that apply")},
+                        {"none", MVREID_OPTION_TEXT("options", "None (as fused)")},
+                        {"faces", MVREID_OPTION_TEXT("options", "Faces")},
+                        {"keypoints", MVREID_OPTION_TEXT("options", "Face keypoints")},
+                        {"motion", MVREID_OPTION_TEXT("options", "Direction of travel")}})
+          .describedAs("facing %1"),
+      [](const FusionRunOptions& r) -> OptionValue { return facingCuesName(r.facing); },
+      [](FusionRunOptions& r, const OptionValue& v) {
+        const std::string* cues = std::get_if<std::string>(&v);
+        const FacingOptions chosen = facingOptionsFromName(cues ? *cues : std::string("all"), "facing");
+        r.facing.faces = chosen.faces;
+        r.facing.keypoints = chosen.keypoints;
+        r.facing.motion = chosen.motion;
+      });
+  s.add(
       option("k", OptionKind::Integer, g, MVREID_OPTION_TEXT("options", "Candidates per view (k)"),
              MVREID_OPTION_TEXT("options", "Candidates per person and view"))
           .inRange(1, kMaxFusionCandidates)
@@ -204,6 +225,14 @@ FusionRunOptions fusionRunOptionsOf(const FusionResults& results) {
     sections["tracking"] = results.tracking;
   }
   fusionRunOptionSet().applyRecorded(r, sections, "");
+  // The cues the run applied, in its "facing" section (none without one).
+  const FacingOptions cues = results.facing.is_object() && results.facing.contains("cues") &&
+                                     results.facing["cues"].is_string()
+                                 ? facingOptionsFromName(results.facing["cues"].get<std::string>(), "facing")
+                                 : facingOptionsFromName("none", "facing");
+  r.facing.faces = cues.faces;
+  r.facing.keypoints = cues.keypoints;
+  r.facing.motion = cues.motion;
   return r;
 }
 

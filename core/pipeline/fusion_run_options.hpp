@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "facing/frameset_facing.hpp"
 #include "fusion/fusion_result.hpp"
 #include "fusion/person_association.hpp"
 #include "options/option_set.hpp"
@@ -22,6 +23,10 @@ namespace mvreid {
 // detector's k is the fusion's (fusion.k), whatever simulated.k says.
 struct FusionRunOptions : DetectorSpec, FrameSetFusionOptions {
   TrackingOptions tracking;  // people followed over the frame-sets, once all are fused
+  // Which way each fused person faces, from faces, face keypoints and (tracked) the direction of
+  // travel; a person the evidence says is mirrored has left and right exchanged as a whole
+  // before tracking (facing/frameset_facing.hpp). All cues by default: each applies where it can.
+  FacingOptions facing;
   // Unless `floor` is given: the selected frame-sets are fused once without a floor, the floor
   // under their people is estimated (estimateFloorPlane, up from the people), and they are fused
   // again on it (legs checked against it, people who do not stand on it refused; see

@@ -8,23 +8,10 @@
 
 namespace mvreid {
 
-std::optional<Eigen::Vector3d> facingDirection(const Skeleton3D& s, const Eigen::Vector3d& up) {
-  Eigen::Vector3d right = Eigen::Vector3d::Zero();
-  for (const auto& [r, l] : {std::pair{Joint::RightHip, Joint::LeftHip}, std::pair{Joint::RightShoulder, Joint::LeftShoulder}}) {
-    const int a = static_cast<int>(r), b = static_cast<int>(l);
-    if (!s.valid[a] || !s.valid[b]) return std::nullopt;
-    right += s.joints[a] - s.joints[b];
-  }
-  const Eigen::Vector3d u = up.normalized();
-  const Eigen::Vector3d f = u.cross(right);
-  // A side (nearly) along up has no horizontal facing.
-  if (!(f.norm() > 1e-3 * right.norm())) return std::nullopt;
-  return f.normalized();
-}
-
 std::vector<bool> facingFlips(const std::vector<std::optional<Eigen::Vector3d>>& facing, const std::vector<double>& times,
-                              double windowSeconds) {
+                              double windowSeconds, const std::vector<double>& support) {
   if (facing.size() != times.size()) throw Error("", "", "times", "expected one time per facing");
+  if (!support.empty() && support.size() != facing.size()) throw Error("", "", "support", "expected one support per facing");
   const std::size_t n = facing.size();
   // Neighbours: the frames with a facing within the window. Only a clear verdict counts:
   // facings within 60 degrees agree, more than 120 degrees apart disagree, in between (a fast
@@ -43,7 +30,7 @@ std::vector<bool> facingFlips(const std::vector<std::optional<Eigen::Vector3d>>&
   for (std::size_t pass = 0; pass < 2 * n + 2; ++pass) {
     bool changed = false;
     for (std::size_t i = 0; i < n; ++i) {
-      double agreement = 0.0;
+      double agreement = support.empty() || !facing[i] ? 0.0 : support[i];
       for (std::size_t j : neighbours[i]) agreement += sign[j] * evidence(i, j);
       if (sign[i] * agreement < 0) {
         sign[i] = -sign[i];

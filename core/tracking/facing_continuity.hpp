@@ -11,14 +11,10 @@
 
 #include <Eigen/Core>
 
+#include "facing/facing_decision.hpp"  // facingDirection
 #include "skeleton/skeleton.hpp"
 
 namespace mvreid {
-
-// The horizontal direction (unit, perpendicular to `up`) a skeleton faces: up x its right
-// side (right hip - left hip plus right shoulder - left shoulder). nullopt without a hip or a
-// shoulder pair, or when the side lies along `up`.
-std::optional<Eigen::Vector3d> facingDirection(const Skeleton3D& skeleton, const Eigen::Vector3d& up);
 
 // Per frame of one track (times in seconds) whether to exchange left and right so that the
 // facings of frames at most `windowSeconds` apart agree. Only clear verdicts count: two facings
@@ -26,8 +22,11 @@ std::optional<Eigen::Vector3d> facingDirection(const Skeleton3D& skeleton, const
 // frames says nothing). From the labelling as fused, a frame is flipped while it disagrees with
 // its neighbours more than it agrees, until no frame changes (each flip raises the total
 // agreement, so it ends); frames without a facing are never flipped and count for nobody. The
-// labelling most frames agree with stays.
+// labelling most frames agree with stays. `support` (empty, or one per frame) adds each frame's
+// own evidence for its labelling as it is (facingSupport, log-odds; negative: for its mirror
+// image), weighed as one clear neighbour per unit.
 std::vector<bool> facingFlips(const std::vector<std::optional<Eigen::Vector3d>>& facing,
-                              const std::vector<double>& times, double windowSeconds);
+                              const std::vector<double>& times, double windowSeconds,
+                              const std::vector<double>& support = {});
 
 }  // namespace mvreid

@@ -90,6 +90,50 @@ double observationScalePx(const std::vector<const FusedPose*>& poses) {
   return e.empty() ? 1.0 : std::max(1.0, median(e));
 }
 
+// Where a person is, whichever way it faces: the hip centre, else the neck.
+std::optional<Eigen::Vector3d> bodyPosition(const Skeleton3D& s) {
+  const int rh = static_cast<int>(Joint::RightHip), lh = static_cast<int>(Joint::LeftHip), neck = static_cast<int>(Joint::Neck);
+  if (s.valid[rh] && s.valid[lh]) return 0.5 * (s.joints[rh] + s.joints[lh]);
+  if (s.valid[neck]) return s.joints[neck];
+  return std::nullopt;
+}
+
+// Per frame-set of one track: its velocity between the farthest frame-sets of the track within
+// the window before and after it (or itself), as evidence of its facing, and the facing decided
+// again with it.
+void decideFacingFromMotion(FusionResults& results, const std::vector<TrackSlot>& slots, const Eigen::Vector3d& up,
+                            const FacingOptions& facing) {
+  std::vector<std::optional<Eigen::Vector3d>> position;
+  std::vector<double> times;
+  for (const TrackSlot& s : slots) {
+    const FrameSetFusionRecord& f = results.framesets[s.frameset];
+    position.push_back(bodyPosition(f.people[s.person].pose.skeleton));
+    times.push_back(timeOf(f, s.step));
+  }
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    if (!position[i]) continue;
+    std::size_t a = i, b = i;
+    for (std::size_t k = 0; k < slots.size(); ++k) {
+      if (!position[k]) continue;
+      if (times[k] < times[a] && times[i] - times[k] <= facing.motionWindowSeconds) a = k;
+      if (times[k] > times[b] && times[k] - times[i] <= facing.motionWindowSeconds) b = k;
+    }
+    if (a == b || !(times[b] > times[a])) continue;
+    const std::optional<FacingEvidence> e = motionEvidence((*position[b] - *position[a]) / (times[b] - times[a]), up, facing.weights);
+    if (!e) continue;
+    FusedPersonRecord& person = results.framesets[slots[i].frameset].people[slots[i].person];
+    std::vector<FacingEvidence> evidence = person.facing ? person.facing->evidence : std::vector<FacingEvidence>{};
+    // The facing of the skeleton as fused: undo an earlier swap before deciding again.
+    if (person.facing && person.facing->swapped) swapPersonSides(person);
+    evidence.push_back(*e);
+    std::optional<PersonFacing> decided = decideFacing(person.pose.skeleton, up, std::move(evidence));
+    if (!decided) continue;
+    person.facing.reset();
+    if (decided->swapped) swapPersonSides(person);
+    person.facing = std::move(decided);
+  }
+}
+
 FusedPersonRecord filledPerson(int index, int track, FusionMethod method, std::size_t views) {
   FusedPersonRecord p;
   p.person = index;
@@ -116,6 +160,10 @@ double medianReprojectionErrorPx(const std::vector<const FusedPose*>& poses) {
 }
 
 void trackPeople(FusionResults& results, const Rig& rig, const TrackingOptions& options) {
+  trackPeople(results, rig, options, facingOptionsFromName("none"));
+}
+
+void trackPeople(FusionResults& results, const Rig& rig, const TrackingOptions& options, const FacingOptions& facingOptions) {
   checkTrackingOptions(options);
   if (!options.enabled) return;
   const std::vector<std::size_t> order = timeline(results);
@@ -144,24 +192,27 @@ void trackPeople(FusionResults& results, const Rig& rig, const TrackingOptions& 
     }
   }
 
-  // Facing kept per track, before any bone length or trajectory is taken from the track.
+  // Facing from the direction of travel, then kept per track, before any bone length or
+  // trajectory is taken from the track.
   std::optional<Eigen::Vector3d> up = results.up;
-  if (options.consistentFacing && !up) up = estimateUpDirection(results.skeletons());
+  const bool motion = facingOptions.motion;
+  if ((options.consistentFacing || motion) && !up) up = estimateUpDirection(results.skeletons());
+  if (motion && up)
+    for (auto& [id, slots] : tracks) decideFacingFromMotion(results, slots, *up, facingOptions);
   if (options.consistentFacing && up)
     for (auto& [id, slots] : tracks) {
       std::vector<std::optional<Eigen::Vector3d>> facing;
-      std::vector<double> times;
+      std::vector<double> times, support;
       for (const TrackSlot& s : slots) {
         const FrameSetFusionRecord& f = results.framesets[s.frameset];
-        facing.push_back(facingDirection(f.people[s.person].pose.skeleton, *up));
+        const FusedPersonRecord& p = f.people[s.person];
+        facing.push_back(facingDirection(p.pose.skeleton, *up));
         times.push_back(timeOf(f, s.step));
+        support.push_back(facing.back() && p.facing ? facingSupport(*facing.back(), p.facing->evidence) : 0.0);
       }
-      const std::vector<bool> flips = facingFlips(facing, times, options.facingWindowSeconds);
+      const std::vector<bool> flips = facingFlips(facing, times, options.facingWindowSeconds, support);
       for (std::size_t i = 0; i < slots.size(); ++i)
-        if (flips[i]) {
-          FusedPose& pose = results.framesets[slots[i].frameset].people[slots[i].person].pose;
-          pose = mirroredFusedPose(pose);
-        }
+        if (flips[i]) swapPersonSides(results.framesets[slots[i].frameset].people[slots[i].person]);
     }
 
   results.tracks.clear();

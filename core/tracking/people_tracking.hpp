@@ -8,6 +8,7 @@
 // trajectory filtered in time (Butterworth forward-backward, zero lag, or the causal One-Euro
 // filter), and the skeletons reprojected and measured against the same observations again.
 
+#include "facing/frameset_facing.hpp"
 #include "fusion/fusion_result.hpp"
 #include "geometry/camera.hpp"
 #include "tracking/tracking_options.hpp"
@@ -22,6 +23,12 @@ namespace mvreid {
 // Butterworth cut-off at or above half the frame-set rate, naming "cutoff_hz". Does nothing when
 // options.enabled is false.
 void trackPeople(FusionResults& results, const Rig& rig, const TrackingOptions& options);
+// The same with the run's facing cues: with `facing.motion`, once the people are associated, each
+// person's direction of travel over its track (facing.motionWindowSeconds either side) is added to
+// its facing evidence and the facing decided again (a person the evidence says is mirrored
+// exchanges left and right), before consistent facing, the bone prior and the filters; with
+// consistent facing, each person's evidence weighs in against its neighbours'.
+void trackPeople(FusionResults& results, const Rig& rig, const TrackingOptions& options, const FacingOptions& facing);
 
 // The median reprojection error (px) of the given people against their observations: every
 // observed joint of every view with a measured error, as fusion reports it.

@@ -173,6 +173,43 @@ TEST_F(FuseCli, BadInputFailsWithAClearMessageAndWritesNothing) {
   EXPECT_NE(r.err.find("missing.json"), std::string::npos) << r.err;
 }
 
+// Fused people that nobody annotated near them are counted, not an error: eval-pose reports how
+// many annotated people it matched (none here, the annotations moved 400 px) and how many are
+// mirrored; only results with no annotated person in their frame-sets are refused.
+TEST_F(FuseCli, EvalPoseNeverFailsWhilePeopleAreThereToCompare) {
+  const fs::path moved = dir() / "moved";
+  fs::copy(demo(), moved, fs::copy_options::recursive);
+  Json a = readJsonFile(moved / "annotations.json");
+  for (auto& item : a["annotations"])
+    for (auto& [name, joint] : item["joints"].items())
+      if (joint.is_array()) joint[0] = joint[0].get<double>() + 400.0;
+  writeJsonFileAtomic(moved / "annotations.json", a);
+  const fs::path fused = dir() / "moved-fused.json", json = dir() / "moved-eval.json";
+  auto r = runCli({"fuse", "--dataset", demo(), "--quiet", "--output", fused.string()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = runCli({"eval-pose", "--dataset", moved.string(), "--results", fused.string(), "--json", json.string()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const Json e = readJsonFile(json);
+  EXPECT_GT(e["annotated_people"].get<int>(), 0);
+  EXPECT_EQ(e["matched_people"], 0);
+  ASSERT_EQ(e["people"].size(), 1u);
+  EXPECT_EQ(e["people"][0]["mirrored"], 0);
+  EXPECT_NE(r.out.find("0 of " + std::to_string(e["annotated_people"].get<int>()) + " annotated people matched"), std::string::npos)
+      << r.out;
+  // The same results on the demo's own annotations: every person matched, none mirrored.
+  r = runCli({"eval-pose", "--dataset", demo(), "--results", fused.string(), "--json", json.string(), "-q"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const Json own = readJsonFile(json);
+  EXPECT_EQ(own["matched_people"], own["annotated_people"]);
+  EXPECT_EQ(own["people"][0]["mirrored"], 0);
+  // No annotated person in the results' frame-sets: nothing to compare.
+  a["annotations"] = Json::array();
+  writeJsonFileAtomic(moved / "annotations.json", a);
+  r = runCli({"eval-pose", "--dataset", moved.string(), "--results", fused.string()});
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("no annotated person"), std::string::npos) << r.err;
+}
+
 TEST_F(FuseCli, InterruptLeavesAValidPartialFile) {
   const fs::path big = dir() / "big";
   auto r = runCli({"demo", "--output", big.string(), "--framesets", "20", "--quiet"});

@@ -2,6 +2,7 @@
 
 #include "evaluation/fusion_evaluation.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -87,6 +88,108 @@ TEST(FusionEvaluation, MreBeatsSingleCameraBestDetection) {
   int withReprojection = 0;
   for (double e : report.reprojectionErrorPx) withReprojection += std::isfinite(e);
   EXPECT_GT(withReprojection, 0);
+}
+
+TEST(FusionEvaluation, MirroredPeopleAreMatchedAndCountedAsTheirOwnFigure) {
+  // The same fusion twice, the second with every other person's left and right exchanged: a
+  // mirrored skeleton reprojects as well as the right one, joint for joint it is a body's width
+  // off. Both are matched to the same people; the mirrored ones are counted, and as if unmirrored
+  // their error is the right fusion's.
+  SimulatedDetectorOptions det;
+  det.noisePixels = 2.0;
+  det.swapProbability = 0.0;
+  det.outlierProbability = 0.0;
+  FrameSetFusionOptions fusion;
+  fusion.fusion.method = FusionMethod::BestDetections;
+  const FusionResults right = fuseDemo(fusion, det);
+  FusionResults mirrored = right;
+  int swapped = 0;
+  for (auto& f : mirrored.framesets)
+    for (std::size_t p = 0; p < f.people.size(); p += 2) {
+      f.people[p].pose = mirroredFusedPose(f.people[p].pose);
+      ++swapped;
+    }
+  const FusionEvaluation a = evaluateFusionResults(demoScene().annotations, {right});
+  const FusionEvaluation b = evaluateFusionResults(demoScene().annotations, {mirrored});
+  ASSERT_EQ(a.people.size(), 1u);
+  ASSERT_EQ(b.people.size(), 1u);
+  EXPECT_GT(a.matchedPeople, 0);
+  EXPECT_EQ(b.matchedPeople, a.matchedPeople);
+  EXPECT_EQ(a.people[0].mirrored, 0);
+  EXPECT_TRUE(std::isnan(a.people[0].mirroredErrorPx));
+  EXPECT_EQ(b.people[0].mirrored, swapped);
+  ASSERT_EQ(b.people[0].people.size(), a.people[0].people.size());
+  // As if unmirrored, the mirrored people's pictures have the right fusion's error.
+  const auto ra = a.evaluation.report(), rb = b.evaluation.report();
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < a.people[0].people.size(); ++i) {
+    const MatchedPersonEvaluation& pa = a.people[0].people[i];
+    const MatchedPersonEvaluation& pb = b.people[0].people[i];
+    EXPECT_EQ(pa.person, pb.person);
+    EXPECT_EQ(pb.mirrored, pb.fused % 2 == 0);
+    EXPECT_NEAR(pb.distancePx, pa.distancePx, 1e-9);  // left/right-free: the same
+    if (!pb.mirrored) continue;
+    EXPECT_NEAR(pb.mirroredPx, pa.asFusedPx, 1e-9);
+    for (std::size_t k = 0; k < ra.pictures.size(); ++k)
+      if (ra.pictures[k].frameset == pa.frameset && ra.pictures[k].person == pa.person) {
+        sum += ra.perPictureErrorPx.at(fusionSeriesName(right))[k];
+        ++n;
+      }
+  }
+  ASSERT_GT(n, 0);
+  EXPECT_NEAR(b.people[0].unmirroredErrorPx, sum / n, 1e-6);
+  EXPECT_GT(b.people[0].mirroredErrorPx, 3 * b.people[0].unmirroredErrorPx);
+}
+
+// The 3D joint error against the annotations triangulated with the rig: without noise the fused
+// skeletons are the scene's own, so as fused they lie on the triangulated annotations and a
+// skeleton mirrored as a whole lies, joint for joint, as far off as the scene's 3D truth puts
+// each joint from its mirrored one; left and right in their nearer pairing, on them again.
+TEST(FusionEvaluation, JointErrorIn3DAgainstTheTriangulatedAnnotations) {
+  SimulatedDetectorOptions det;
+  det.noisePixels = 0.0;
+  det.swapProbability = 0.0;
+  det.outlierProbability = 0.0;
+  FrameSetFusionOptions fusion;
+  fusion.fusion.method = FusionMethod::BestDetections;
+  const FusionResults right = fuseDemo(fusion, det);
+  FusionResults mirrored = right;
+  for (auto& f : mirrored.framesets)
+    for (auto& p : f.people) p.pose = mirroredFusedPose(p.pose);
+  const Rig& rig = demoScene().dataset.rig;
+  const FusionEvaluation a = evaluateFusionResults(demoScene().annotations, {right}, {}, &rig);
+  const FusionEvaluation b = evaluateFusionResults(demoScene().annotations, {mirrored}, {}, &rig);
+  ASSERT_EQ(b.people.size(), 1u);
+  EXPECT_LT(a.people[0].jointErrorM, 1e-6);
+  EXPECT_LT(b.people[0].sideFreeJointErrorM, 1e-6);
+  ASSERT_FALSE(b.people[0].people.empty());
+  double sum = 0.0;
+  int joints = 0;
+  for (const MatchedPersonEvaluation& m : b.people[0].people) {
+    const PersonPose3D* truth = demoScene().truth.find(m.frameset, m.person);
+    ASSERT_NE(truth, nullptr);
+    const auto f = std::find_if(mirrored.framesets.begin(), mirrored.framesets.end(),
+                                [&](const FrameSetFusionRecord& r) { return r.frameset == m.frameset; });
+    ASSERT_NE(f, mirrored.framesets.end());
+    const Skeleton3D& fused = f->people[static_cast<std::size_t>(m.fused)].pose.skeleton;
+    double personSum = 0.0;
+    int personJoints = 0;
+    for (int j = 0; j < kJointCount; ++j) {
+      const auto i = static_cast<std::size_t>(j), k = static_cast<std::size_t>(mirroredJoint(j));
+      if (!fused.valid[i] || !truth->skeleton.valid[i] || !truth->skeleton.valid[k]) continue;
+      personSum += (truth->skeleton.joints[k] - truth->skeleton.joints[i]).norm();
+      ++personJoints;
+    }
+    EXPECT_EQ(m.joints3d, personJoints) << m.person;
+    EXPECT_NEAR(m.jointErrorM, personSum / personJoints, 1e-6) << m.person;
+    EXPECT_GT(m.jointErrorM, 0.1) << m.person;
+    sum += personSum;
+    joints += personJoints;
+  }
+  EXPECT_NEAR(b.people[0].jointErrorM, sum / joints, 1e-6);
+  // Without a rig: no 3D error.
+  EXPECT_TRUE(std::isnan(evaluateFusionResults(demoScene().annotations, {right}).people[0].jointErrorM));
 }
 
 }  // namespace

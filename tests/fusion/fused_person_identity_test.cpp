@@ -100,6 +100,40 @@ TEST(FusedPersonIdentity, WithinHalfThePersonsSizeAtAnyScale) {
   }
 }
 
+// A figure 260 px tall whose left joints are 100 px to one side of its head and its right ones
+// 100 px to the other.
+Skeleton2D wideFigure(double x, double y) {
+  Skeleton2D s = standingFigure(x, y);
+  for (int j = 0; j < kJointCount; ++j)
+    if (mirroredJoint(j) != j) s.joints[static_cast<std::size_t>(j)].x() = x + (mirroredJoint(j) > j ? -100.0 : 100.0);
+  return s;
+}
+
+// A skeleton whose left and right are exchanged as a whole (it faces backwards) is still its
+// person: each left/right pair is compared in its nearer pairing. Joint for joint it is 200 px
+// off on 12 of its 14 joints, beyond half its size, where the plain distance lost it.
+TEST(FusedPersonIdentity, AMirroredSkeletonIsStillItsPerson) {
+  Annotations a;
+  for (const auto& camera : kCameras) {
+    annotate(a, 0, camera, "anna", wideFigure(300, 50));
+    annotate(a, 0, camera, "bruno", wideFigure(900, 50));
+  }
+  const Skeleton2D backwards = wideFigure(300, 50).mirrored();
+  double plain = 0.0;
+  for (int j = 0; j < kJointCount; ++j)
+    plain += (backwards.joints[static_cast<std::size_t>(j)] - wideFigure(300, 50).joints[static_cast<std::size_t>(j)]).norm();
+  ASSERT_GT(plain / kJointCount, 0.5 * 260.0);
+  FrameSetFusionRecord record;
+  record.people = {fused(0, shifted(wideFigure(900, 50), 4, 0), shifted(wideFigure(900, 50), 4, 0)),
+                   fused(1, shifted(backwards, 0, 3), shifted(backwards, 0, 3))};
+  const auto identified = identifyFusedPeople(record, kCameras, &a);
+  ASSERT_EQ(identified.size(), 2u);
+  EXPECT_EQ(identified[0].person, "anna");
+  EXPECT_NEAR(identified[0].distancePx, 3.0, 1e-12);
+  EXPECT_EQ(identified[1].person, "bruno");
+  EXPECT_NEAR(identified[1].distancePx, 4.0, 1e-12);
+}
+
 TEST(FusedPersonIdentity, RecordedSourceWhereNoAnnotationSaysWho) {
   Annotations a;
   for (const auto& camera : kCameras) annotate(a, 0, camera, "anna", standingFigure(100, 50));

@@ -330,5 +330,69 @@ TEST(FusionResultsWriter, SkipsSavesThatAreNotDueUntilForced) {
   EXPECT_EQ(fileBytes(dir / "written.json"), fileBytes(dir / "saved.json"));
 }
 
+// A person's facing and its evidence round-trip; a file without them (written before facing was
+// decided) reads with none; a bad cue or confidence names the field.
+TEST(FusionResultIo, KeepsEachPersonsFacingAndItsEvidence) {
+  FusionResults res = sampleResults();
+  PersonFacing facing;
+  facing.direction = Eigen::Vector3d(0.6, -0.8, 0.0);
+  facing.confidence = 0.82;
+  facing.swapped = true;
+  FacingEvidence face;
+  face.cue = FacingCue::Face;
+  face.view = "cam2";
+  face.detail = "frontal 3.4";
+  face.direction = Eigen::Vector3d(0.0, -1.0, 0.0);
+  face.weight = 1.5;
+  FacingEvidence motion;
+  motion.cue = FacingCue::Motion;
+  motion.detail = "0.90 m/s";
+  motion.direction = Eigen::Vector3d(0.8, -0.6, 0.0);
+  motion.weight = 1.25;
+  facing.evidence = {face, motion};
+  res.framesets[0].people[0].facing = facing;
+  res.facing = {{"cues", "all"}};
+  const Json json = fusionResultsToJson(res);
+  const FusionResults back = fusionResultsFromJson(json, "fused.json");
+  EXPECT_EQ(back.facing, res.facing);
+  ASSERT_TRUE(back.framesets[0].people[0].facing);
+  const PersonFacing& f = *back.framesets[0].people[0].facing;
+  EXPECT_EQ(f.direction, facing.direction);
+  EXPECT_EQ(f.confidence, 0.82);
+  EXPECT_TRUE(f.swapped);
+  ASSERT_EQ(f.evidence.size(), 2u);
+  EXPECT_EQ(f.evidence[0].cue, FacingCue::Face);
+  EXPECT_EQ(f.evidence[0].view, "cam2");
+  EXPECT_EQ(f.evidence[0].detail, "frontal 3.4");
+  EXPECT_EQ(f.evidence[0].direction, face.direction);
+  EXPECT_EQ(f.evidence[1].cue, FacingCue::Motion);
+  EXPECT_TRUE(f.evidence[1].view.empty());
+  EXPECT_EQ(f.evidence[1].weight, 1.25);
+
+  Json old = json;
+  old.erase("facing");
+  old["framesets"][0]["people"][0].erase("facing");
+  const FusionResults before = fusionResultsFromJson(old, "old.json");
+  EXPECT_TRUE(before.facing.is_null());
+  EXPECT_FALSE(before.framesets[0].people[0].facing);
+
+  Json bad = json;
+  bad["framesets"][0]["people"][0]["facing"]["evidence"][0]["cue"] = "smell";
+  EXPECT_THROW(
+      {
+        try {
+          fusionResultsFromJson(bad, "fused.json");
+        } catch (const Error& e) {
+          EXPECT_NE(std::string(e.what()).find("evidence.cue"), std::string::npos) << e.what();
+          EXPECT_NE(std::string(e.what()).find("smell"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      Error);
+  bad = json;
+  bad["framesets"][0]["people"][0]["facing"]["confidence"] = 1.5;
+  EXPECT_THROW(fusionResultsFromJson(bad, "fused.json"), Error);
+}
+
 }  // namespace
 }  // namespace mvreid

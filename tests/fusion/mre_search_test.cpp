@@ -163,7 +163,7 @@ TEST(MreSearch, CancelStopsTheSearch) {
   std::vector<ViewCandidates> candidates(perView.size());
   for (std::size_t v = 0; v < perView.size(); ++v)
     for (std::size_t c = 0; c < perView[v].size(); ++c)
-      candidates[v].push_back({perView[v][c], 1.0 - 0.01 * static_cast<double>(c), {}, 0});
+      candidates[v].push_back({perView[v][c], 1.0 - 0.01 * static_cast<double>(c), {}, 0, {}});
   FusionOptions options;
   options.cancel = &cancel;
   EXPECT_THROW(fusePose(rig, candidates, options), Cancelled);

@@ -233,7 +233,7 @@ TEST(PoseFusion, ViewsWithoutCandidatesAreLeftOut) {
   const Rig rig = circleRig(3);
   const Skeleton3D truth = standingPerson();
   std::vector<ViewCandidates> cands(3);
-  for (int v : {0, 2}) cands[v].push_back({projectSkeleton(rig.cameras[v], truth), 1.0, {}, 0});
+  for (int v : {0, 2}) cands[v].push_back({projectSkeleton(rig.cameras[v], truth), 1.0, {}, 0, {}});
   const FusedPose pose = fuseMinimumReprojectionError(rig, cands);
   EXPECT_EQ(pose.chosen[1].index, -1);
   EXPECT_FALSE(pose.viewUsed[1]);

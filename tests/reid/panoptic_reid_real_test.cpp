@@ -115,8 +115,10 @@ TEST(PanopticReidRealData, LabelsAreOnePersonEachAndAgreeAcrossViews) {
     const double headAboveNeck = p.joints[1]->y() - p.joints[0]->y();
     EXPECT_GT(headAboveNeck, 0.15) << p.person;
     EXPECT_LT(headAboveNeck, 0.35) << p.person;
-    // Every labelled view agrees with the triangulated head within 30 px.
+    // Every view with a head label agrees with the triangulated head within 30 px (a view whose
+    // top cuts the head off has its other joints only).
     for (const PersonAnnotation* a : annotationsOfPerson(labels, p.frameset, p.person)) {
+      if (!a->joints[0].labelled()) continue;
       const auto px = projectPoint(d.rig.camera(a->camera), *p.joints[0]);
       ASSERT_TRUE(px);
       EXPECT_LT((*px - Eigen::Vector2d(a->joints[0].x, a->joints[0].y)).norm(), 30.0)

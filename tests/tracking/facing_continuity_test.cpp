@@ -1,5 +1,5 @@
-// Facing over a track against closed-form cases: a standing person turned to known headings,
-// and tracks whose labelling was flipped in known frame-sets.
+// Facing over a track against closed-form cases: tracks whose labelling was flipped in known
+// frame-sets, with and without evidence of each frame-set's own facing.
 
 #include "tracking/facing_continuity.hpp"
 
@@ -8,46 +8,13 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include "../fusion/synthetic_rig.hpp"
+#include "util/error.hpp"
+
 
 namespace mvreid {
 namespace {
 
-Skeleton3D turned(double heading) {
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  Skeleton3D s = test::standingPerson();
-  for (auto& X : s.joints) X = R * X + Eigen::Vector3d(1, 2, 0);
-  return s;
-}
-
-Skeleton3D mirroredSkeleton(const Skeleton3D& s) {
-  Skeleton3D m = s;
-  for (int j = 0; j < kJointCount; ++j) {
-    m.joints[j] = s.joints[mirroredJoint(j)];
-    m.valid[j] = s.valid[mirroredJoint(j)];
-  }
-  return m;
-}
-
 Eigen::Vector3d heading(double a) { return {std::cos(a), std::sin(a), 0.0}; }
-
-TEST(FacingDirection, IsWhereTheChestPointsAndReversesWithTheSides) {
-  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  for (double a : {0.0, 0.7, 2.0, -2.5}) {
-    const auto f = facingDirection(turned(a), up);
-    ASSERT_TRUE(f);
-    // standingPerson faces +x; its shoulders and hips are level, so the facing is exact.
-    EXPECT_LT((*f - heading(a)).norm(), 1e-9) << a;
-    const auto back = facingDirection(mirroredSkeleton(turned(a)), up);
-    ASSERT_TRUE(back);
-    EXPECT_LT((*back + heading(a)).norm(), 1e-9) << a;
-  }
-  // Up need not be a unit vector.
-  EXPECT_LT((*facingDirection(turned(0.3), 3.0 * up) - heading(0.3)).norm(), 1e-9);
-  Skeleton3D noHip = turned(0.0);
-  noHip.valid[static_cast<int>(Joint::LeftHip)] = false;
-  EXPECT_FALSE(facingDirection(noHip, up));
-}
 
 TEST(FacingFlips, FlippedFrameSetsOfASteadyTurnAreFoundAndATurnRoundIsKept) {
   // 10 frame-sets per second, the person turning at 45 degrees per second; frame-sets 3, 4
@@ -79,6 +46,17 @@ TEST(FacingFlips, FlippedFrameSetsOfASteadyTurnAreFoundAndATurnRoundIsKept) {
   // The labelling most frame-sets have stays: 3 of 5 face +x, the other 2 are flipped.
   facing = {heading(0), -heading(0), heading(0), -heading(0), heading(0)};
   EXPECT_EQ(facingFlips(facing, {0, 0.1, 0.2, 0.3, 0.4}, 1.0), std::vector<bool>({false, true, false, true, false}));
+}
+
+TEST(FacingFlips, EvidenceOfAFrameSetOutweighsItsNeighbours) {
+  // Three frame-sets, the last two with their sides exchanged: on their own the first, which both
+  // neighbours contradict, is flipped. With strong evidence (log-odds) that the first is as fused
+  // and some that the second is mirrored, the second and then the third are flipped instead.
+  const std::vector<std::optional<Eigen::Vector3d>> facing = {heading(0), -heading(0), -heading(0)};
+  const std::vector<double> times = {0, 0.5, 1.0};
+  EXPECT_EQ(facingFlips(facing, times, 2.0), (std::vector<bool>{true, false, false}));
+  EXPECT_EQ(facingFlips(facing, times, 2.0, {3.0, -0.5, 0.0}), (std::vector<bool>{false, true, true}));
+  EXPECT_THROW(facingFlips(facing, times, 2.0, {1.0}), Error);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "../fusion/synthetic_rig.hpp"
+#include "facing/facing_decision.hpp"
 #include "fusion/fused_pose.hpp"
 #include "fusion/fusion_result.hpp"
 #include "fusion/fusion_result_io.hpp"
@@ -430,6 +431,40 @@ TEST(BoneLengths, VariationIsTheSampleCoefficientOfVariation) {
   }
   EXPECT_EQ(limbBones().size(), 8u);
   for (int b : limbBones()) EXPECT_GE(b, 0);
+}
+
+TEST(PeopleTracking, TheDirectionOfTravelPutsMirroredWalkersRight) {
+  // Two walkers at 1 m/s and 0.5 m/s, fused with left and right exchanged in every frame-set
+  // but the 4th and 5th: the skeleton then faces backwards. With motion as evidence every
+  // frame-set faces its direction of travel; without it nothing changes.
+  const std::vector<Walker> walkers = {{{-1.5, -1.0, 0}, {1.0, 0.0, 0}}, {{1.0, 1.0, 0}, {0.0, -0.5, 0}}};
+  Scene s = makeScene(walkers, 20, 1.0);
+  for (auto& f : s.results.framesets)
+    if (f.frameset != 4 && f.frameset != 5)
+      for (auto& p : f.people) p.pose = mirroredFusedPose(p.pose);
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  const auto facesTravel = [&](const FrameSetFusionRecord& f, std::size_t p) {
+    const Eigen::Vector3d v = walkers[static_cast<std::size_t>(s.truthOf[f.frameset][p])].velocity.normalized();
+    return facingDirection(f.people[p].pose.skeleton, up)->dot(v) > 0.9;
+  };
+  FusionResults plain = s.results;
+  trackPeople(plain, s.rig, tracking());
+  int forwards = 0;
+  for (const auto& f : plain.framesets)
+    for (std::size_t p = 0; p < f.people.size(); ++p) forwards += facesTravel(f, p);
+  EXPECT_EQ(forwards, 4);  // frame-sets 4 and 5, two people each
+  FusionResults moving = s.results;
+  moving.up = up;
+  trackPeople(moving, s.rig, tracking(), facingOptionsFromName("motion"));
+  for (const auto& f : moving.framesets)
+    for (std::size_t p = 0; p < f.people.size(); ++p) {
+      EXPECT_TRUE(facesTravel(f, p)) << "frame-set " << f.frameset << " person " << p;
+      ASSERT_TRUE(f.people[p].facing);
+      EXPECT_EQ(f.people[p].facing->swapped, f.frameset != 4 && f.frameset != 5) << "frame-set " << f.frameset;
+      ASSERT_FALSE(f.people[p].facing->evidence.empty());
+      EXPECT_EQ(f.people[p].facing->evidence.back().cue, FacingCue::Motion);
+      EXPECT_GT(f.people[p].facing->confidence, 0.7);
+    }
 }
 
 }  // namespace
