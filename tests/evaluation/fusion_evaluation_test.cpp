@@ -42,16 +42,22 @@ FusionResults fuseDemo(const FrameSetFusionOptions& fusion, const SimulatedDetec
   return res;
 }
 
-TEST(FusionEvaluation, PoseEvaluationReproducesTheSimulatedNoise) {
-  // Pure Gaussian noise of sigma px per axis: the distance of a candidate joint to the truth is
-  // Rayleigh distributed with mean sigma * sqrt(pi / 2).
+// The demo fused from its best detections, the candidates off by Gaussian noise of `sigma` px
+// per axis alone (no left/right swaps, no outliers).
+FusionResults bestOfGaussianNoise(double sigma) {
   SimulatedDetectorOptions det;
-  det.noisePixels = 3.0;
+  det.noisePixels = sigma;
   det.swapProbability = 0.0;
   det.outlierProbability = 0.0;
   FrameSetFusionOptions fusion;
   fusion.fusion.method = FusionMethod::BestDetections;
-  const FusionEvaluation ev = evaluateFusionResults(demoScene().annotations, {fuseDemo(fusion, det)});
+  return fuseDemo(fusion, det);
+}
+
+TEST(FusionEvaluation, PoseEvaluationReproducesTheSimulatedNoise) {
+  // Pure Gaussian noise of sigma px per axis: the distance of a candidate joint to the truth is
+  // Rayleigh distributed with mean sigma * sqrt(pi / 2).
+  const FusionEvaluation ev = evaluateFusionResults(demoScene().annotations, {bestOfGaussianNoise(3.0)});
   EXPECT_GT(ev.matchedPeople, 0);
   EXPECT_GE(ev.matchedPeople, ev.annotatedPeople * 3 / 4);
   const auto report = ev.evaluation.report(30.0);
@@ -95,13 +101,7 @@ TEST(FusionEvaluation, MirroredPeopleAreMatchedAndCountedAsTheirOwnFigure) {
   // mirrored skeleton reprojects as well as the right one, joint for joint it is a body's width
   // off. Both are matched to the same people; the mirrored ones are counted, and as if unmirrored
   // their error is the right fusion's.
-  SimulatedDetectorOptions det;
-  det.noisePixels = 2.0;
-  det.swapProbability = 0.0;
-  det.outlierProbability = 0.0;
-  FrameSetFusionOptions fusion;
-  fusion.fusion.method = FusionMethod::BestDetections;
-  const FusionResults right = fuseDemo(fusion, det);
+  const FusionResults right = bestOfGaussianNoise(2.0);
   FusionResults mirrored = right;
   int swapped = 0;
   for (auto& f : mirrored.framesets)
@@ -147,13 +147,7 @@ TEST(FusionEvaluation, MirroredPeopleAreMatchedAndCountedAsTheirOwnFigure) {
 // skeleton mirrored as a whole lies, joint for joint, as far off as the scene's 3D truth puts
 // each joint from its mirrored one; left and right in their nearer pairing, on them again.
 TEST(FusionEvaluation, JointErrorIn3DAgainstTheTriangulatedAnnotations) {
-  SimulatedDetectorOptions det;
-  det.noisePixels = 0.0;
-  det.swapProbability = 0.0;
-  det.outlierProbability = 0.0;
-  FrameSetFusionOptions fusion;
-  fusion.fusion.method = FusionMethod::BestDetections;
-  const FusionResults right = fuseDemo(fusion, det);
+  const FusionResults right = bestOfGaussianNoise(0.0);
   FusionResults mirrored = right;
   for (auto& f : mirrored.framesets)
     for (auto& p : f.people) p.pose = mirroredFusedPose(p.pose);
