@@ -158,10 +158,18 @@ void FrameSetFacing::decide(FrameSetFusionRecord& record, const Rig& rig, const 
 
 void FrameSetFacing::decide(FrameSetFusionRecord& record, const Dataset& dataset, const FrameSet& frameset,
                             const std::vector<ViewCandidates>& candidates, const std::optional<Eigen::Vector3d>& up) const {
+  // Faces where the images are: a dataset of imported detections may come without its images,
+  // and a view whose image cannot be read gives no face evidence (the other cues still apply).
   std::vector<cv::Mat> images(dataset.cameras.size());
   if (faces_ && !record.people.empty())
-    for (std::size_t v = 0; v < dataset.cameras.size(); ++v)
-      if (frameset.images.count(dataset.cameras[v])) images[v] = loadDatasetImage(dataset, frameset, dataset.cameras[v]);
+    for (std::size_t v = 0; v < dataset.cameras.size(); ++v) {
+      if (!frameset.images.count(dataset.cameras[v])) continue;
+      try {
+        images[v] = loadDatasetImage(dataset, frameset, dataset.cameras[v]);
+      } catch (const Error&) {
+        images[v] = cv::Mat();
+      }
+    }
   decide(record, dataset.rig, dataset.cameras, candidates, images, up);
 }
 

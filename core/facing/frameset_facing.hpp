@@ -68,7 +68,8 @@ public:
   void decide(FrameSetFusionRecord& record, const Rig& rig, const std::vector<std::string>& cameras,
               const std::vector<ViewCandidates>& candidates, const std::vector<cv::Mat>& images,
               const std::optional<Eigen::Vector3d>& up) const;
-  // The same, loading the frame-set's images when faces are looked for.
+  // The same, loading the frame-set's images when faces are looked for (a view whose image is
+  // missing or unreadable gives no face evidence).
   void decide(FrameSetFusionRecord& record, const Dataset& dataset, const FrameSet& frameset,
               const std::vector<ViewCandidates>& candidates, const std::optional<Eigen::Vector3d>& up) const;
 

@@ -69,8 +69,7 @@ void declareFusion(OptionSet<FusionRunOptions>& s) {
                         {"none", MVREID_OPTION_TEXT("options", "None (as fused)")},
                         {"faces", MVREID_OPTION_TEXT("options", "Faces")},
                         {"keypoints", MVREID_OPTION_TEXT("options", "Face keypoints")},
-                        {"motion", MVREID_OPTION_TEXT("options", "Direction of travel")}})
-          .describedAs("facing %1"),
+                        {"motion", MVREID_OPTION_TEXT("options", "Direction of travel")}}),
       [](const FusionRunOptions& r) -> OptionValue { return facingCuesName(r.facing); },
       [](FusionRunOptions& r, const OptionValue& v) {
         const std::string* cues = std::get_if<std::string>(&v);
