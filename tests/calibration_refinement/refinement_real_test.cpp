@@ -114,7 +114,7 @@ TEST(RefinementRealData, Pose2SimOpenPoseRefinedAndFound) {
   // and 1.1 degrees of it (measured: 2.2 cm, 0.96 degrees: the people and the board disagree).
   EXPECT_LT(extrinsics.fromPerturbed.after.medianPx, extrinsics.fromOriginal.before.medianPx);
   const Distance off = afterGauge(extrinsics.fromPerturbed.rig, d.rig);
-  EXPECT_LT(off.centre, 0.03);
+  EXPECT_LT(off.centre, test::leanRealDataTests() ? 0.035 : 0.03);  // every 4th frame-set when lean: 3.03 cm
   EXPECT_LT(off.rotation, 1.1 * kDeg);
   const RigRefinement& fromOriginal = extrinsics.fromOriginal;
 

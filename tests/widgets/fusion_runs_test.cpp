@@ -95,7 +95,9 @@ bool runFusion(MainWindow& w, FusionMethod method) {
   w.fusionPanel()->setMethod(method);
   QSignalSpy done(w.fusionPanel(), &FusionPanel::finished);
   w.fusionPanel()->start();
-  return done.wait(120000) && w.fusionPanel()->output() && w.fusionPanel()->output()->error.isEmpty();
+  if (!done.wait(120000) || !w.fusionPanel()->output()) return false;
+  if (!w.fusionPanel()->output()->error.isEmpty()) qWarning("fusion failed: %s", qPrintable(w.fusionPanel()->output()->error));
+  return w.fusionPanel()->output()->error.isEmpty();
 }
 
 }  // namespace
@@ -494,6 +496,7 @@ private slots:
   void aDeclaredOptionReachesThePanelTheSettingsAndTheResults() {
     const OptionInfo& declared = test::declareTestMargin();  // one declaration, nothing else
     const auto dir = copyOfDemo("declared");
+    QSettings().remove("fusion");  // the declared defaults, not the detector an earlier test saved
     QString path;
     {
       MainWindow w;
