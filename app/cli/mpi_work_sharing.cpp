@@ -52,19 +52,19 @@ std::string loadMpi() {
                                               /*global=*/true);
   if (!lib.problem.empty()) return lib.problem;
   Mpi& m = gMpiCalls;
-  if (!bindPluginFunction(lib, "mvreid_mpi_abi", m.abi) || !bindPluginFunction(lib, "mvreid_mpi_init", m.init) ||
-      !bindPluginFunction(lib, "mvreid_mpi_finalize", m.finalize) || !bindPluginFunction(lib, "mvreid_mpi_abort", m.abort) ||
-      !bindPluginFunction(lib, "mvreid_mpi_send_bytes", m.sendBytes) ||
-      !bindPluginFunction(lib, "mvreid_mpi_recv_bytes", m.recvBytes) ||
-      !bindPluginFunction(lib, "mvreid_mpi_send_int64", m.sendInt64) ||
-      !bindPluginFunction(lib, "mvreid_mpi_recv_int64", m.recvInt64) || !bindPluginFunction(lib, "mvreid_mpi_probe", m.probe) ||
-      !bindPluginFunction(lib, "mvreid_mpi_bcast_uint64", m.bcastUint64) ||
-      !bindPluginFunction(lib, "mvreid_mpi_bcast_bytes", m.bcastBytes))
-    return "the MPI plugin " + lib.file + ", which lacks the plugin's functions";
-  if (m.abi() != MVREID_MPI_ABI)
-    return "the MPI plugin " + lib.file + ", which is of another version (interface " + std::to_string(m.abi()) + ", expected " +
-           std::to_string(MVREID_MPI_ABI) + ")";
-  return "";
+  return pluginInterfaceProblem("the MPI plugin", lib,
+                                bindPluginFunction(lib, "mvreid_mpi_abi", m.abi) &&
+                                bindPluginFunction(lib, "mvreid_mpi_init", m.init) &&
+                                bindPluginFunction(lib, "mvreid_mpi_finalize", m.finalize) &&
+                                bindPluginFunction(lib, "mvreid_mpi_abort", m.abort) &&
+                                bindPluginFunction(lib, "mvreid_mpi_send_bytes", m.sendBytes) &&
+                                bindPluginFunction(lib, "mvreid_mpi_recv_bytes", m.recvBytes) &&
+                                bindPluginFunction(lib, "mvreid_mpi_send_int64", m.sendInt64) &&
+                                bindPluginFunction(lib, "mvreid_mpi_recv_int64", m.recvInt64) &&
+                                bindPluginFunction(lib, "mvreid_mpi_probe", m.probe) &&
+                                bindPluginFunction(lib, "mvreid_mpi_bcast_uint64", m.bcastUint64) &&
+                                bindPluginFunction(lib, "mvreid_mpi_bcast_bytes", m.bcastBytes),
+                                m.abi, MVREID_MPI_ABI);
 }
 
 std::string withIndex(std::int64_t index, const std::string& text) {

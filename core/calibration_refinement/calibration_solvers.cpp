@@ -31,15 +31,11 @@ Plugin load() {
     p.problem = lib.problem;
     return p;
   }
-  if (!bindPluginFunction(lib, "mvreid_calibration_solvers_abi", p.abi) ||
-      !bindPluginFunction(lib, "mvreid_calibration_bundle_adjust", p.bundle) ||
-      !bindPluginFunction(lib, "mvreid_calibration_relative_pose", p.relative)) {
-    p.problem = std::string(kWhat) + " " + lib.file + ", which lacks the plugin's functions";
-    return p;
-  }
-  if (p.abi() != MVREID_CALIBRATION_SOLVERS_ABI)
-    p.problem = std::string(kWhat) + " " + lib.file + ", which is of another version (interface " +
-                std::to_string(p.abi()) + ", expected " + std::to_string(MVREID_CALIBRATION_SOLVERS_ABI) + ")";
+  p.problem = pluginInterfaceProblem(kWhat, lib,
+                                     bindPluginFunction(lib, "mvreid_calibration_solvers_abi", p.abi) &&
+                                     bindPluginFunction(lib, "mvreid_calibration_bundle_adjust", p.bundle) &&
+                                     bindPluginFunction(lib, "mvreid_calibration_relative_pose", p.relative),
+                                     p.abi, MVREID_CALIBRATION_SOLVERS_ABI);
   return p;  // kept loaded for the life of the process
 }
 

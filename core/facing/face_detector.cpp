@@ -28,16 +28,12 @@ Plugin loadPlugin() {
     p.problem = lib.problem;
     return p;
   }
-  if (!bindPluginFunction(lib, "mvreid_opencv_faces_abi", p.abi) ||
-      !bindPluginFunction(lib, "mvreid_opencv_faces_load", p.load) ||
-      !bindPluginFunction(lib, "mvreid_opencv_faces_free", p.free) ||
-      !bindPluginFunction(lib, "mvreid_opencv_faces_detect", p.detect)) {
-    p.problem = "OpenCV's faces plugin " + lib.file + ", which lacks the plugin's functions";
-    return p;
-  }
-  if (p.abi() != MVREID_OPENCV_FACES_ABI)
-    p.problem = "OpenCV's faces plugin " + lib.file + ", which is of another version (interface " + std::to_string(p.abi()) +
-                ", expected " + std::to_string(MVREID_OPENCV_FACES_ABI) + ")";
+  p.problem = pluginInterfaceProblem("OpenCV's faces plugin", lib,
+                                     bindPluginFunction(lib, "mvreid_opencv_faces_abi", p.abi) &&
+                                     bindPluginFunction(lib, "mvreid_opencv_faces_load", p.load) &&
+                                     bindPluginFunction(lib, "mvreid_opencv_faces_free", p.free) &&
+                                     bindPluginFunction(lib, "mvreid_opencv_faces_detect", p.detect),
+                                     p.abi, MVREID_OPENCV_FACES_ABI);
   return p;  // kept loaded for the life of the process
 }
 

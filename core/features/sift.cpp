@@ -30,14 +30,10 @@ Plugin load() {
     p.problem = lib.problem;
     return p;
   }
-  if (!bindPluginFunction(lib, "mvreid_opencv_features_abi", p.abi) ||
-      !bindPluginFunction(lib, "mvreid_opencv_features_sift", p.sift)) {
-    p.problem = "OpenCV's features plugin " + lib.file + ", which lacks the plugin's functions";
-    return p;
-  }
-  if (p.abi() != MVREID_OPENCV_FEATURES_ABI)
-    p.problem = "OpenCV's features plugin " + lib.file + ", which is of another version (interface " + std::to_string(p.abi()) +
-                ", expected " + std::to_string(MVREID_OPENCV_FEATURES_ABI) + ")";
+  p.problem = pluginInterfaceProblem("OpenCV's features plugin", lib,
+                                     bindPluginFunction(lib, "mvreid_opencv_features_abi", p.abi) &&
+                                     bindPluginFunction(lib, "mvreid_opencv_features_sift", p.sift),
+                                     p.abi, MVREID_OPENCV_FEATURES_ABI);
   return p;  // kept loaded for the life of the process
 }
 

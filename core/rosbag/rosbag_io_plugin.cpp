@@ -30,22 +30,17 @@ Plugin load() {
     p.problem = lib.problem;
     return p;
   }
-  if (!bindPluginFunction(lib, "mvreid_rosbag_io_abi", p.abi) || !bindPluginFunction(lib, "mvreid_rosbag_io_open", p.open) ||
-      !bindPluginFunction(lib, "mvreid_rosbag_io_close", p.close) ||
-      !bindPluginFunction(lib, "mvreid_rosbag_io_connection_count", p.connectionCount) ||
-      !bindPluginFunction(lib, "mvreid_rosbag_io_connection", p.connection) ||
-      !bindPluginFunction(lib, "mvreid_rosbag_io_messages_open", p.messagesOpen) ||
-      !bindPluginFunction(lib, "mvreid_rosbag_io_messages_close", p.messagesClose) ||
-      !bindPluginFunction(lib, "mvreid_rosbag_io_messages_next", p.messagesNext) ||
-      !bindPluginFunction(lib, "mvreid_rosbag_io_messages_bytes", p.messagesBytes)) {
-    p.problem = "the ROS bag plugin " + lib.file + ", which lacks the plugin's functions";
-    return p;
-  }
-  if (p.abi() != MVREID_ROSBAG_IO_ABI) {
-    p.problem = "the ROS bag plugin " + lib.file + ", which is of another version (interface " + std::to_string(p.abi()) +
-                ", expected " + std::to_string(MVREID_ROSBAG_IO_ABI) + ")";
-    return p;
-  }
+  p.problem = pluginInterfaceProblem("the ROS bag plugin", lib,
+                                     bindPluginFunction(lib, "mvreid_rosbag_io_abi", p.abi) &&
+                                     bindPluginFunction(lib, "mvreid_rosbag_io_open", p.open) &&
+                                     bindPluginFunction(lib, "mvreid_rosbag_io_close", p.close) &&
+                                     bindPluginFunction(lib, "mvreid_rosbag_io_connection_count", p.connectionCount) &&
+                                     bindPluginFunction(lib, "mvreid_rosbag_io_connection", p.connection) &&
+                                     bindPluginFunction(lib, "mvreid_rosbag_io_messages_open", p.messagesOpen) &&
+                                     bindPluginFunction(lib, "mvreid_rosbag_io_messages_close", p.messagesClose) &&
+                                     bindPluginFunction(lib, "mvreid_rosbag_io_messages_next", p.messagesNext) &&
+                                     bindPluginFunction(lib, "mvreid_rosbag_io_messages_bytes", p.messagesBytes),
+                                     p.abi, MVREID_ROSBAG_IO_ABI);
   return p;  // kept loaded for the life of the process
 }
 

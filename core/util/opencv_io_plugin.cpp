@@ -28,19 +28,14 @@ Plugin load() {
     p.problem = lib.problem;
     return p;
   }
-  if (!bindPluginFunction(lib, "mvreid_opencv_io_abi", p.abi) || !bindPluginFunction(lib, "mvreid_opencv_io_decode", p.decode) ||
-      !bindPluginFunction(lib, "mvreid_opencv_io_video_open", p.videoOpen) ||
-      !bindPluginFunction(lib, "mvreid_opencv_io_video_info", p.videoInfo) ||
-      !bindPluginFunction(lib, "mvreid_opencv_io_video_read", p.videoRead) ||
-      !bindPluginFunction(lib, "mvreid_opencv_io_video_close", p.videoClose)) {
-    p.problem = "OpenCV's codecs plugin " + lib.file + ", which lacks the plugin's functions";
-    return p;
-  }
-  if (p.abi() != MVREID_OPENCV_IO_ABI) {
-    p.problem = "OpenCV's codecs plugin " + lib.file + ", which is of another version (interface " + std::to_string(p.abi()) +
-                ", expected " + std::to_string(MVREID_OPENCV_IO_ABI) + ")";
-    return p;
-  }
+  p.problem = pluginInterfaceProblem("OpenCV's codecs plugin", lib,
+                                     bindPluginFunction(lib, "mvreid_opencv_io_abi", p.abi) &&
+                                     bindPluginFunction(lib, "mvreid_opencv_io_decode", p.decode) &&
+                                     bindPluginFunction(lib, "mvreid_opencv_io_video_open", p.videoOpen) &&
+                                     bindPluginFunction(lib, "mvreid_opencv_io_video_info", p.videoInfo) &&
+                                     bindPluginFunction(lib, "mvreid_opencv_io_video_read", p.videoRead) &&
+                                     bindPluginFunction(lib, "mvreid_opencv_io_video_close", p.videoClose),
+                                     p.abi, MVREID_OPENCV_IO_ABI);
   return p;  // kept loaded for the life of the process
 }
 

@@ -69,4 +69,13 @@ void* pluginSymbol(const PluginLibrary& plugin, const char* symbol) {
   return plugin.handle ? ::dlsym(plugin.handle, symbol) : nullptr;
 }
 
+std::string pluginInterfaceProblem(const std::string& what, const PluginLibrary& plugin, bool bound, long long version,
+                                   long long expected) {
+  if (!bound) return what + " " + plugin.file + ", which lacks the plugin's functions";
+  if (version != expected)
+    return what + " " + plugin.file + ", which is of another version (interface " + std::to_string(version) +
+           ", expected " + std::to_string(expected) + ")";
+  return "";
+}
+
 }  // namespace mvreid

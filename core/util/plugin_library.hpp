@@ -38,4 +38,14 @@ bool bindPluginFunction(const PluginLibrary& plugin, const char* symbol, F& f) {
   return f != nullptr;
 }
 
+// Why a loaded plugin cannot serve, after `what` as in PluginLibrary::problem: it lacks one of its
+// functions (`bound` false), or its interface version (`abi()`) is not `expected`; "" when it can.
+std::string pluginInterfaceProblem(const std::string& what, const PluginLibrary& plugin, bool bound, long long version,
+                                   long long expected);
+template <typename Abi>
+std::string pluginInterfaceProblem(const std::string& what, const PluginLibrary& plugin, bool bound, const Abi& abi,
+                                   long long expected) {
+  return pluginInterfaceProblem(what, plugin, bound, bound ? static_cast<long long>(abi()) : expected, expected);
+}
+
 }  // namespace mvreid
